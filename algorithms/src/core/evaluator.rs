@@ -1,0 +1,216 @@
+//! The one place where evaluations are counted.
+//!
+//! Every cost an optimiser sees comes through an [`Evaluator`]. It enforces the evaluation
+//! budget exactly (a population is cut short rather than overspending), maps NaN to
+//! `+inf`, keeps the best point ever evaluated and the convergence trace, and turns a
+//! problem's error into a [`Stop`]. Batches are evaluated in parallel; the bookkeeping is
+//! done afterwards in index order, so the outcome does not depend on the thread count.
+
+use serde::{Deserialize, Serialize};
+
+use crate::core::error::{ProblemError, Stop};
+use crate::core::problem::{Bounds, Problem};
+
+/// One point of the convergence trace: the best cost after `evaluations` evaluations.
+/// A point is recorded at every improvement.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TracePoint {
+    /// Evaluations spent when the improvement happened.
+    pub evaluations: u64,
+    /// Best cost so far.
+    pub best_cost: f64,
+}
+
+/// Counting, budget-enforcing wrapper around a [`Problem`].
+pub struct Evaluator<'p> {
+    problem: &'p dyn Problem,
+    max_evaluations: Option<u64>,
+    parallel: bool,
+    evaluations: u64,
+    best_x: Vec<f64>,
+    best_cost: f64,
+    trace: Vec<TracePoint>,
+    results: Vec<Result<f64, ProblemError>>,
+}
+
+impl<'p> Evaluator<'p> {
+    /// Wraps `problem`; `max_evaluations = None` means no limit. With `parallel`, batches go
+    /// through [`Problem::evaluate_batch`] (rayon); otherwise points are evaluated in turn.
+    pub fn new(problem: &'p dyn Problem, max_evaluations: Option<u64>, parallel: bool) -> Self {
+        Self {
+            problem,
+            max_evaluations,
+            parallel,
+            evaluations: 0,
+            best_x: Vec::new(),
+            best_cost: f64::INFINITY,
+            trace: Vec::new(),
+            results: Vec::new(),
+        }
+    }
+
+    /// Bounds of the problem.
+    pub fn bounds(&self) -> &[Bounds] {
+        self.problem.bounds()
+    }
+
+    /// Dimension of the problem.
+    pub fn dim(&self) -> usize {
+        self.problem.dim()
+    }
+
+    /// Evaluations spent so far.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    /// Evaluations still allowed (`u64::MAX` without a limit).
+    pub fn remaining(&self) -> u64 {
+        self.max_evaluations
+            .map_or(u64::MAX, |m| m.saturating_sub(self.evaluations))
+    }
+
+    /// Best cost ever evaluated (`+inf` before the first evaluation).
+    pub fn best_cost(&self) -> f64 {
+        self.best_cost
+    }
+
+    /// Best point ever evaluated (empty before the first evaluation).
+    pub fn best_x(&self) -> &[f64] {
+        &self.best_x
+    }
+
+    /// Convergence trace: one point per improvement.
+    pub fn trace(&self) -> &[TracePoint] {
+        &self.trace
+    }
+
+    /// Cost of one point.
+    pub fn evaluate(&mut self, x: &[f64]) -> Result<f64, Stop> {
+        if self.remaining() == 0 {
+            return Err(Stop::Budget);
+        }
+        let r = self.problem.evaluate(x);
+        self.record(x, r)
+    }
+
+    /// Costs of a population, in order. If the budget allows only the first `n < len`
+    /// points, those are evaluated and recorded and `Err(Stop::Budget)` is returned.
+    pub fn evaluate_batch(&mut self, xs: &[Vec<f64>]) -> Result<Vec<f64>, Stop> {
+        let mut costs = vec![0.0; xs.len()];
+        self.evaluate_batch_into(xs, &mut costs)?;
+        Ok(costs)
+    }
+
+    /// As [`Evaluator::evaluate_batch`], writing into `costs` (same length as `xs`).
+    pub fn evaluate_batch_into(&mut self, xs: &[Vec<f64>], costs: &mut [f64]) -> Result<(), Stop> {
+        assert_eq!(xs.len(), costs.len(), "one cost slot per point");
+        let allowed = usize::try_from(self.remaining()).unwrap_or(usize::MAX);
+        let n = xs.len().min(allowed);
+        if n == 0 && !xs.is_empty() {
+            return Err(Stop::Budget);
+        }
+        let mut results = std::mem::take(&mut self.results);
+        results.clear();
+        results.resize(n, Ok(f64::INFINITY));
+        if self.parallel && n > 1 {
+            self.problem.evaluate_batch(&xs[..n], &mut results);
+        } else {
+            for (x, r) in xs[..n].iter().zip(results.iter_mut()) {
+                *r = self.problem.evaluate(x);
+            }
+        }
+        let mut outcome = Ok(());
+        for (i, r) in results.drain(..).enumerate() {
+            match self.record(&xs[i], r) {
+                Ok(c) => costs[i] = c,
+                Err(stop) => {
+                    outcome = Err(stop);
+                    break;
+                }
+            }
+        }
+        self.results = results;
+        outcome?;
+        for c in &mut costs[n..] {
+            *c = f64::INFINITY;
+        }
+        if n < xs.len() {
+            return Err(Stop::Budget);
+        }
+        Ok(())
+    }
+
+    fn record(&mut self, x: &[f64], r: Result<f64, ProblemError>) -> Result<f64, Stop> {
+        self.evaluations += 1;
+        let cost = match r {
+            Ok(c) if c.is_nan() => f64::INFINITY,
+            Ok(c) => c,
+            Err(error) => {
+                return Err(Stop::Problem {
+                    evaluation: self.evaluations,
+                    error,
+                })
+            }
+        };
+        if cost < self.best_cost {
+            self.best_cost = cost;
+            self.best_x.clear();
+            self.best_x.extend_from_slice(x);
+            self.trace.push(TracePoint {
+                evaluations: self.evaluations,
+                best_cost: cost,
+            });
+        }
+        Ok(cost)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::problem::FnProblem;
+
+    fn line() -> FnProblem {
+        FnProblem::new(
+            "line",
+            vec![Bounds::new(-1.0, 1.0).unwrap()],
+            |x: &[f64]| {
+                if x[0] > 0.9 {
+                    Err(ProblemError::new("diverged"))
+                } else if x[0] < -0.9 {
+                    Ok(f64::NAN)
+                } else {
+                    Ok(x[0])
+                }
+            },
+        )
+    }
+
+    #[test]
+    fn budget_cuts_a_batch_short_and_counts_exactly() {
+        let p = line();
+        let mut ev = Evaluator::new(&p, Some(3), true);
+        let xs: Vec<Vec<f64>> = (0..5).map(|i| vec![0.1 * i as f64]).collect();
+        let mut costs = vec![0.0; 5];
+        assert_eq!(ev.evaluate_batch_into(&xs, &mut costs), Err(Stop::Budget));
+        assert_eq!(ev.evaluations(), 3);
+        assert_eq!(&costs[..3], &[0.0, 0.1, 0.2]);
+        assert!(costs[3].is_infinite());
+        assert_eq!(ev.evaluate(&[0.0]), Err(Stop::Budget));
+    }
+
+    #[test]
+    fn nan_counts_as_infinity_and_errors_stop() {
+        let p = line();
+        let mut ev = Evaluator::new(&p, None, false);
+        assert_eq!(ev.evaluate(&[-0.95]), Ok(f64::INFINITY));
+        assert_eq!(ev.evaluate(&[0.5]), Ok(0.5));
+        let err = ev.evaluate_batch(&[vec![0.2], vec![0.95], vec![0.0]]);
+        assert!(matches!(err, Err(Stop::Problem { evaluation: 4, .. })));
+        // The failing point stops the batch: the point after it was never recorded.
+        assert_eq!(ev.best_cost(), 0.2);
+        assert_eq!(ev.best_x(), &[0.2]);
+        assert_eq!(ev.trace().len(), 2);
+    }
+}

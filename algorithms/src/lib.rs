@@ -1,0 +1,35 @@
+//! # tmdopt-algorithms
+//!
+//! The optimisation framework of tmdopt: a bounded, continuous [`Problem`], an
+//! [`Optimizer`] that performs one iteration per call, and an [`Executor`] that owns the
+//! loop, the [`Budget`], the evaluation count, the observers and the random generator.
+//!
+//! The crate knows no concrete problem; problems live in `tmdopt-problems`.
+//!
+//! ```
+//! use tmdopt_algorithms::{Bounds, Budget, Executor, FnProblem};
+//! use tmdopt_algorithms::solver::woa::{Woa, WoaConfig};
+//!
+//! // Sphere in 5 dimensions on [-100, 100]^5.
+//! let sphere = FnProblem::new("sphere", vec![Bounds::new(-100.0, 100.0).unwrap(); 5], |x: &[f64]| {
+//!     Ok(x.iter().map(|v| v * v).sum())
+//! });
+//! let mut woa = Woa::new(WoaConfig { population: 20, ..Default::default() }.check().unwrap());
+//! let budget = Budget { max_iterations: Some(200), ..Default::default() }.check().unwrap();
+//! let result = Executor::new(&sphere, budget, 7).run(&mut woa).unwrap();
+//! assert!(result.best_cost < 1e-10);
+//! assert_eq!(result.evaluations, 20 * 200);
+//! ```
+#![warn(missing_docs)]
+
+pub mod core;
+pub mod solver;
+
+pub use crate::core::budget::{Budget, BudgetLimits, Horizon};
+pub use crate::core::error::{AlgoError, ProblemError, Stop};
+pub use crate::core::evaluator::{Evaluator, TracePoint};
+pub use crate::core::executor::{Executor, RunResult, Termination};
+pub use crate::core::observer::{IterationInfo, Observer};
+pub use crate::core::optimizer::{Context, Optimizer, StepStatus};
+pub use crate::core::problem::{Bounds, FnProblem, Problem};
+pub use crate::core::rng::{rng_from_seed, Rng};

@@ -1,0 +1,81 @@
+//! Uniform random search: the baseline any result must beat.
+//!
+//! Each iteration draws `population` points uniformly in the box and evaluates them as one
+//! batch (in parallel). Initial points given are evaluated in the first batch.
+
+use serde::{Deserialize, Serialize};
+
+use crate::core::error::{AlgoError, Stop};
+use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::solver::{check_count, initial_population};
+
+/// Random-search parameters as written in a config file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RandomConfig {
+    /// Points per iteration. Defaults to 50.
+    pub population: usize,
+}
+
+impl Default for RandomConfig {
+    fn default() -> Self {
+        Self { population: 50 }
+    }
+}
+
+/// Validated random-search parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RandomParams {
+    population: usize,
+}
+
+impl RandomConfig {
+    /// Validates: at least one point per iteration.
+    pub fn check(&self) -> Result<RandomParams, AlgoError> {
+        Ok(RandomParams {
+            population: check_count("population", self.population, 1)?,
+        })
+    }
+}
+
+/// Uniform random search.
+pub struct RandomSearch {
+    params: RandomParams,
+    seeds: Vec<Vec<f64>>,
+    batch: Vec<Vec<f64>>,
+    costs: Vec<f64>,
+}
+
+impl RandomSearch {
+    /// A random search with validated parameters.
+    pub fn new(params: RandomParams) -> Self {
+        Self {
+            params,
+            seeds: Vec::new(),
+            batch: Vec::new(),
+            costs: Vec::new(),
+        }
+    }
+}
+
+impl Optimizer for RandomSearch {
+    fn name(&self) -> &str {
+        "random"
+    }
+
+    fn init(&mut self, _ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
+        self.costs = vec![0.0; self.params.population];
+        Ok(())
+    }
+
+    fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
+        let seeds = std::mem::take(&mut self.seeds);
+        self.batch = initial_population(self.params.population, &seeds, ctx.eval.bounds(), ctx.rng);
+        ctx.eval.evaluate_batch_into(&self.batch, &mut self.costs)?;
+        Ok(StepStatus::Continue)
+    }
+
+    fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
+        self.seeds = points;
+    }
+}

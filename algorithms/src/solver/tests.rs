@@ -1,0 +1,308 @@
+//! Behaviour shared by every optimiser: determinism across thread counts, bounds always
+//! respected, exact budgets, failing objectives handled.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+use proptest::prelude::*;
+
+use crate::solver::{ga, neldermead, pso, random, sa, woa};
+use crate::{Bounds, Budget, Executor, FnProblem, Optimizer, ProblemError, RunResult, Termination};
+
+fn all_optimizers() -> Vec<Box<dyn Optimizer>> {
+    vec![
+        Box::new(woa::Woa::new(woa::WoaConfig::default().check().unwrap())),
+        Box::new(woa::Woa::new(
+            woa::WoaConfig {
+                variant: woa::WoaVariant::PerDimension,
+                ..Default::default()
+            }
+            .check()
+            .unwrap(),
+        )),
+        Box::new(ga::Ga::new(ga::GaConfig::default().check().unwrap())),
+        Box::new(ga::Ga::new(
+            ga::GaConfig {
+                selection: ga::Selection::StochasticUniform,
+                crossover: ga::Crossover::Scattered,
+                mutation: ga::Mutation::Gaussian,
+                ..Default::default()
+            }
+            .check()
+            .unwrap(),
+        )),
+        Box::new(neldermead::NelderMead::new(
+            neldermead::NelderMeadConfig::default().check().unwrap(),
+        )),
+        Box::new(pso::Pso::new(pso::PsoConfig::default().check().unwrap())),
+        Box::new(sa::Sa::new(sa::SaConfig::default().check().unwrap())),
+        Box::new(random::RandomSearch::new(
+            random::RandomConfig::default().check().unwrap(),
+        )),
+    ]
+}
+
+/// A shifted, rotated-ish quadratic with a multimodal ripple: cheap but not trivial.
+fn ripple(dim: usize) -> FnProblem {
+    FnProblem::new(
+        "ripple",
+        vec![Bounds::new(-5.0, 5.0).unwrap(); dim],
+        |x: &[f64]| {
+            Ok(x.iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    let z = v - 0.3 * i as f64;
+                    z * z + 0.5 * (1.0 - (3.0 * z).cos())
+                })
+                .sum())
+        },
+    )
+}
+
+fn run_on(threads: usize, opt: &mut dyn Optimizer, budget: &Budget, seed: u64) -> RunResult {
+    let p = ripple(4);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        Executor::new(&p, budget.check().unwrap(), seed)
+            .run(opt)
+            .unwrap()
+    })
+}
+
+/// Same seed, 1 thread vs 2 threads: bit-identical best point, cost, count and trace.
+#[test]
+fn seeded_runs_are_identical_on_one_and_two_threads() {
+    let budget = Budget {
+        max_evaluations: Some(2_000),
+        ..Default::default()
+    };
+    for (mut a, mut b) in all_optimizers().into_iter().zip(all_optimizers()) {
+        let r1 = run_on(1, a.as_mut(), &budget, 11);
+        let r2 = run_on(2, b.as_mut(), &budget, 11);
+        assert_eq!(r1.best_x, r2.best_x, "{}", a.name());
+        assert_eq!(
+            r1.best_cost.to_bits(),
+            r2.best_cost.to_bits(),
+            "{}",
+            a.name()
+        );
+        assert_eq!(r1.trace, r2.trace, "{}", a.name());
+        assert_eq!(
+            (r1.evaluations, r1.iterations),
+            (r2.evaluations, r2.iterations)
+        );
+        // Different seeds give different runs (a test that could not fail otherwise).
+        let r3 = run_on(1, a.as_mut(), &budget, 12);
+        assert_ne!(r1.best_x, r3.best_x, "{}", a.name());
+    }
+}
+
+/// An evaluation budget is spent exactly: never more, and all of it unless the method
+/// converged for good.
+#[test]
+fn evaluation_budget_is_exact() {
+    for n in [1u64, 7, 333, 1000] {
+        for mut opt in all_optimizers() {
+            let r = run_on(
+                1,
+                opt.as_mut(),
+                &Budget {
+                    max_evaluations: Some(n),
+                    ..Default::default()
+                },
+                3,
+            );
+            assert_eq!(r.evaluations, n, "{} with budget {n}", opt.name());
+            assert_eq!(r.termination, Termination::MaxEvaluations, "{}", opt.name());
+            assert!(r.best_cost.is_finite());
+        }
+    }
+}
+
+#[test]
+fn target_stops_the_run() {
+    for mut opt in all_optimizers() {
+        let budget = Budget {
+            max_evaluations: Some(50_000),
+            target_cost: Some(2.0),
+            ..Default::default()
+        };
+        let r = run_on(2, opt.as_mut(), &budget, 5);
+        assert_eq!(r.termination, Termination::TargetReached, "{}", opt.name());
+        assert!(r.best_cost <= 2.0);
+        assert!(r.evaluations < 50_000);
+    }
+}
+
+/// NaN counts as +inf; an error stops the run with the best point so far reported.
+#[test]
+fn failing_objective_stops_cleanly_and_nan_is_infinite() {
+    let count = Arc::new(std::sync::atomic::AtomicU64::new(0));
+    let c = count.clone();
+    let p = FnProblem::new(
+        "flaky",
+        vec![Bounds::new(-1.0, 1.0).unwrap(); 2],
+        move |x: &[f64]| {
+            let k = c.fetch_add(1, Ordering::SeqCst);
+            if k == 500 {
+                return Err(ProblemError::new("solver diverged"));
+            }
+            if x[0] > 0.5 {
+                return Ok(f64::NAN);
+            }
+            Ok(x[0] * x[0] + x[1] * x[1])
+        },
+    );
+    for mut opt in all_optimizers() {
+        count.store(0, Ordering::SeqCst);
+        let budget = Budget {
+            max_evaluations: Some(5_000),
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let r = Executor::new(&p, budget, 1)
+            .parallel(false)
+            .run(opt.as_mut())
+            .unwrap();
+        assert_eq!(r.termination, Termination::ProblemError, "{}", opt.name());
+        assert_eq!(r.evaluations, 501);
+        assert!(r
+            .error
+            .as_deref()
+            .unwrap()
+            .contains("evaluation 501 failed: solver diverged"));
+        assert!(
+            r.best_cost.is_finite() && r.best_x[0] <= 0.5,
+            "{}: NaN point chosen",
+            opt.name()
+        );
+    }
+}
+
+#[test]
+fn argmin_and_framework_counts_agree() {
+    let mut nm =
+        neldermead::NelderMead::new(neldermead::NelderMeadConfig::default().check().unwrap());
+    let r = run_on(
+        1,
+        &mut nm,
+        &Budget {
+            max_iterations: Some(300),
+            ..Default::default()
+        },
+        2,
+    );
+    assert_eq!(nm.argmin_cost_count(), r.evaluations);
+}
+
+#[test]
+fn woa_needs_a_horizon() {
+    let mut w = woa::Woa::new(woa::WoaConfig::default().check().unwrap());
+    let p = ripple(2);
+    let e = Executor::new(
+        &p,
+        Budget {
+            max_seconds: Some(1.0),
+            ..Default::default()
+        }
+        .check()
+        .unwrap(),
+        0,
+    )
+    .run(&mut w)
+    .unwrap_err();
+    assert!(e.to_string().starts_with("budget: woa"));
+}
+
+#[test]
+fn invalid_parameters_name_the_field() {
+    let e = woa::WoaConfig {
+        population: 0,
+        ..Default::default()
+    }
+    .check()
+    .unwrap_err();
+    assert_eq!(e.to_string(), "population: must be at least 2, got 0");
+    let e = ga::GaConfig {
+        elite: 50,
+        ..Default::default()
+    }
+    .check()
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "elite: must be less than population (50), got 50"
+    );
+    assert!(ga::GaConfig {
+        crossover_rate: f64::NAN,
+        ..Default::default()
+    }
+    .check()
+    .is_err());
+    assert!(sa::SaConfig {
+        step: -1.0,
+        ..Default::default()
+    }
+    .check()
+    .is_err());
+    assert!(pso::PsoConfig {
+        population: 1,
+        ..Default::default()
+    }
+    .check()
+    .is_err());
+    assert!(neldermead::NelderMeadConfig {
+        rho: 0.7,
+        ..Default::default()
+    }
+    .check()
+    .is_err());
+    assert!(random::RandomConfig { population: 0 }.check().is_err());
+}
+
+/// Initial points given to an optimiser are evaluated (classical designs seeding).
+#[test]
+fn initial_points_are_used() {
+    for mut opt in all_optimizers() {
+        opt.set_initial_points(vec![vec![0.0, 0.3, 0.6, 0.9]]);
+        let r = run_on(
+            1,
+            opt.as_mut(),
+            &Budget {
+                max_evaluations: Some(60),
+                ..Default::default()
+            },
+            9,
+        );
+        assert!(r.best_cost <= 1e-12, "{}: {}", opt.name(), r.best_cost);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+    /// Every point any optimiser evaluates lies inside the bounds, for any box and seed.
+    #[test]
+    fn bounds_are_always_respected(lo in -10.0f64..10.0, w in 0.0f64..5.0, seed in 0u64..1000) {
+        let outside = Arc::new(AtomicBool::new(false));
+        let flag = outside.clone();
+        let bounds = vec![Bounds::new(lo, lo + w).unwrap(), Bounds::new(-1.0, 1.0).unwrap(), Bounds::new(lo, lo + 2.0 * w).unwrap()];
+        let b2 = bounds.clone();
+        let p = FnProblem::new("box", bounds, move |x: &[f64]| {
+            if x.iter().zip(&b2).any(|(v, b)| !b.contains(*v)) {
+                flag.store(true, Ordering::SeqCst);
+            }
+            // Optimum outside the box pulls every method against the walls.
+            Ok(x.iter().map(|v| (v - 100.0).powi(2)).sum())
+        });
+        for mut opt in all_optimizers() {
+            let budget = Budget { max_evaluations: Some(600), ..Default::default() }.check().unwrap();
+            let r = Executor::new(&p, budget, seed).run(opt.as_mut()).unwrap();
+            prop_assert!(!outside.load(Ordering::SeqCst), "{} left the box", opt.name());
+            prop_assert_eq!(r.evaluations, 600);
+        }
+    }
+}

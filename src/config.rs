@@ -1,0 +1,118 @@
+//! `tmdopt run` configuration: the TOML file as written (raw), then checked.
+//!
+//! ```toml
+//! seed = 1                  # run seed (default 0)
+//! [problem]
+//! name = "f1"               # see `tmdopt list`
+//! dim = 30                  # problem parameters follow the name
+//! [optimizer]
+//! name = "woa"
+//! population = 30           # optimiser parameters follow the name
+//! [budget]                  # at least one of max_evaluations, max_iterations, max_seconds
+//! max_iterations = 500
+//! ```
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+use tmdopt_algorithms::{Budget, BudgetLimits, Optimizer, Problem};
+
+use crate::error::InputError;
+use crate::registry::{self, Params};
+
+/// A config file as written.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRunConfig {
+    /// Seed of the run's random generator. Defaults to 0.
+    #[serde(default)]
+    pub seed: u64,
+    /// `[problem]`: `name` plus the problem's parameters.
+    pub problem: Params,
+    /// `[optimizer]`: `name` plus the optimiser's parameters.
+    pub optimizer: Params,
+    /// `[budget]`.
+    pub budget: Budget,
+}
+
+/// A validated run: everything built, nothing evaluated yet.
+pub struct RunConfig {
+    /// The file as read (recorded in outputs).
+    pub raw: RawRunConfig,
+    /// Problem name.
+    pub problem_name: String,
+    /// Optimiser name.
+    pub optimizer_name: String,
+    /// The problem.
+    pub problem: Box<dyn Problem>,
+    /// The optimiser.
+    pub optimizer: Box<dyn Optimizer>,
+    /// The budget.
+    pub budget: BudgetLimits,
+}
+
+/// Reads and parses a TOML file into `T`, with one-line errors naming file, line and key.
+pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, InputError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError::new(format!("{}: cannot read config: {e}", path.display())))?;
+    parse_toml(&text, &path.display().to_string())
+}
+
+/// Parses TOML text; `origin` names the source in errors.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    origin: &str,
+) -> Result<T, InputError> {
+    let de = toml::Deserializer::new(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        let line = inner
+            .span()
+            .map(|s| {
+                format!(
+                    ":{}",
+                    text[..s.start.min(text.len())].matches('\n').count() + 1
+                )
+            })
+            .unwrap_or_default();
+        let msg = inner.message().trim().replace('\n', " ");
+        if path == "." || path.is_empty() {
+            InputError::new(format!("{origin}{line}: {msg}"))
+        } else {
+            InputError::new(format!("{origin}{line}: {path}: {msg}"))
+        }
+    })
+}
+
+/// Takes the required `name` key out of a section.
+pub fn take_name(section: &mut Params, what: &str) -> Result<String, InputError> {
+    match section.remove("name") {
+        Some(toml::Value::String(s)) => Ok(s),
+        Some(other) => Err(InputError::new(format!(
+            "{what}.name: expected a string, got {other}"
+        ))),
+        None => Err(InputError::new(format!("{what}.name: missing"))),
+    }
+}
+
+impl RawRunConfig {
+    /// Validates and builds problem, optimiser and budget.
+    pub fn check(self) -> Result<RunConfig, InputError> {
+        let mut problem_params = self.problem.clone();
+        let mut optimizer_params = self.optimizer.clone();
+        let problem_name = take_name(&mut problem_params, "problem")?;
+        let optimizer_name = take_name(&mut optimizer_params, "optimizer")?;
+        let problem = registry::build_problem(&problem_name, &problem_params)?;
+        let optimizer = registry::build_optimizer(&optimizer_name, &optimizer_params)?;
+        let budget = self.budget.check()?;
+        Ok(RunConfig {
+            raw: self,
+            problem_name,
+            optimizer_name,
+            problem,
+            optimizer,
+            budget,
+        })
+    }
+}

@@ -1,0 +1,20 @@
+//! # tmdopt
+//!
+//! The application: CLI, configuration (raw → checked), the registry of optimisers and
+//! problems, and output. It re-exports the library crates:
+//! - [`algorithms`]: the framework (problem/optimiser traits, executor, solvers);
+//! - [`problems`]: test functions and the bridge model.
+#![warn(missing_docs)]
+
+pub mod cli;
+pub mod config;
+pub mod error;
+pub mod output;
+pub mod progress;
+pub mod registry;
+
+pub use tmdopt_algorithms as algorithms;
+pub use tmdopt_problems as problems;
+
+/// The crate version, recorded in every output.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -1,0 +1,241 @@
+//! End-to-end tests of the `tmdopt` binary: outputs, determinism, bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn tmdopt(args: &[&str], threads: Option<usize>) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_tmdopt"));
+    c.args(args).current_dir(env!("CARGO_MANIFEST_DIR"));
+    if let Some(t) = threads {
+        c.env("RAYON_NUM_THREADS", t.to_string());
+    }
+    c.output().expect("binary runs")
+}
+
+fn write_config(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn json_of(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+#[test]
+fn run_prints_the_documented_json_fields() {
+    let out = tmdopt(&["run", "--config", "configs/woa-f1.toml", "--json"], None);
+    let v = json_of(&out);
+    for key in [
+        "optimizer",
+        "problem",
+        "seed",
+        "best_x",
+        "best_cost",
+        "evaluations",
+        "iterations",
+        "wall_s",
+        "termination",
+        "tmdopt_version",
+        "config",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["optimizer"], "woa");
+    assert_eq!(v["problem"], "f1");
+    assert_eq!(v["evaluations"], 15_000);
+    assert_eq!(v["iterations"], 500);
+    assert_eq!(v["termination"], "max-iterations");
+    assert_eq!(v["best_x"].as_array().unwrap().len(), 30);
+    assert!(v["best_cost"].as_f64().unwrap() < 1e-20);
+}
+
+/// Same seed → identical JSON except `wall_s`, with 1 and with 2 rayon threads, for a
+/// population method whose batches go through rayon.
+#[test]
+fn same_seed_same_json_on_one_and_two_threads() {
+    for cfg in [
+        "configs/woa-f1.toml",
+        "configs/pso-f9.toml",
+        "configs/ga-f18.toml",
+    ] {
+        let mut a = json_of(&tmdopt(
+            &["run", "--config", cfg, "--json", "--seed", "5"],
+            Some(1),
+        ));
+        let mut b = json_of(&tmdopt(
+            &["run", "--config", cfg, "--json", "--seed", "5"],
+            Some(2),
+        ));
+        a.as_object_mut().unwrap().remove("wall_s");
+        b.as_object_mut().unwrap().remove("wall_s");
+        assert_eq!(a, b, "{cfg}");
+        assert_eq!(a["seed"], 5);
+    }
+}
+
+#[test]
+fn out_dir_gets_result_and_trace() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tmdopt(
+        &[
+            "run",
+            "--config",
+            "configs/woa-f1.toml",
+            "--out",
+            dir.path().to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(out.status.success());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("result.json")).unwrap())
+            .unwrap();
+    assert_eq!(v["evaluations"], 15_000);
+    let trace = std::fs::read_to_string(dir.path().join("trace.csv")).unwrap();
+    let mut lines = trace.lines();
+    assert_eq!(lines.next(), Some("evaluations,best_cost"));
+    let rows: Vec<(u64, f64)> = lines
+        .map(|l| {
+            let (e, c) = l.split_once(',').unwrap();
+            (e.parse().unwrap(), c.parse().unwrap())
+        })
+        .collect();
+    assert!(rows.len() > 10);
+    assert!(
+        rows.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 > w[1].1),
+        "trace improves monotonically"
+    );
+    assert_eq!(rows.last().unwrap().1, v["best_cost"].as_f64().unwrap());
+}
+
+/// Every shipped config parses, validates and runs.
+#[test]
+fn every_shipped_config_runs() {
+    let mut n = 0;
+    for entry in std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("configs")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+            continue;
+        }
+        let v = json_of(&tmdopt(
+            &["run", "--config", path.to_str().unwrap(), "--json"],
+            None,
+        ));
+        assert!(
+            v["best_cost"].as_f64().unwrap().is_finite(),
+            "{}",
+            path.display()
+        );
+        n += 1;
+    }
+    assert!(n >= 6, "one config per optimiser");
+}
+
+fn assert_input_error(config: &str, expected: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let p = write_config(dir.path(), "c.toml", config);
+    let out = tmdopt(&["run", "--config", p.to_str().unwrap()], None);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
+    assert_eq!(stderr.trim().lines().count(), 1, "one line: {stderr}");
+    assert!(!stderr.contains("panicked"));
+    for e in expected {
+        assert!(stderr.contains(e), "{stderr:?} lacks {e:?}");
+    }
+}
+
+const GOOD: &str = "seed = 1\n[problem]\nname = \"f1\"\n[optimizer]\nname = \"woa\"\n[budget]\nmax_iterations = 5\n";
+
+#[test]
+fn bad_input_is_a_one_line_error_with_exit_code_2() {
+    assert_input_error(
+        &GOOD.replace("\"woa\"", "\"whale\""),
+        &[
+            "optimizer.name",
+            "\"whale\"",
+            "woa, ga, nelder-mead, pso, sa, random",
+        ],
+    );
+    assert_input_error(
+        &GOOD.replace("\"f1\"", "\"f99\""),
+        &["problem.name", "\"f99\"", "f1, f2"],
+    );
+    assert_input_error(
+        &GOOD.replace("name = \"woa\"", "name = \"woa\"\npopulation = 0"),
+        &["optimizer.population", "at least 2, got 0"],
+    );
+    assert_input_error(
+        &GOOD
+            .replace("name = \"ga\"", "")
+            .replace("\"woa\"", "\"ga\"\npopulation = 0"),
+        &["optimizer.population", "got 0"],
+    );
+    assert_input_error(
+        &GOOD.replace("name = \"f1\"", "name = \"f1\"\nbounds = [5.0, -5.0]"),
+        &["problem.bounds", "min 5 > max -5"],
+    );
+    assert_input_error(
+        &GOOD.replace("name = \"woa\"", "name = \"woa\"\npopulaton = 30"),
+        &["optimizer.populaton", "unknown field"],
+    );
+    assert_input_error(
+        &GOOD.replace("seed = 1", "sed = 1"),
+        &[":1:", "unknown field `sed`"],
+    );
+    assert_input_error(
+        &GOOD.replace("max_iterations = 5", "max_iteratons = 5"),
+        &[":7:", "budget.max_iteratons"],
+    );
+    assert_input_error(
+        &GOOD.replace("max_iterations = 5", ""),
+        &["budget", "no limit"],
+    );
+    assert_input_error(
+        &GOOD.replace("max_iterations = 5", "max_evaluations = 0"),
+        &["budget.max_evaluations", "at least 1"],
+    );
+    assert_input_error(
+        &GOOD.replace("max_iterations = 5", "max_seconds = nan"),
+        &["budget.max_seconds", "NaN"],
+    );
+    assert_input_error(
+        &GOOD.replace("name = \"f1\"", "name = \"f16\"\ndim = 5"),
+        &["problem.dim", "fixed dimension 2"],
+    );
+    assert_input_error("this is not toml", &["c.toml:1"]);
+}
+
+#[test]
+fn missing_config_file_is_an_input_error() {
+    let out = tmdopt(&["run", "--config", "no/such/file.toml"], None);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("no/such/file.toml") && stderr.contains("cannot read config"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn list_names_every_optimizer() {
+    let out = tmdopt(&["list"], None);
+    let s = String::from_utf8_lossy(&out.stdout);
+    for o in [
+        "woa",
+        "ga",
+        "nelder-mead",
+        "pso",
+        "sa",
+        "random",
+        "shifted-f13",
+        "goldstein-price",
+    ] {
+        assert!(s.contains(o), "{o}");
+    }
+}
