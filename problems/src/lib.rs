@@ -5,6 +5,7 @@
 //!   shifted F1–F13.
 #![warn(missing_docs)]
 
+pub mod bridge;
 pub mod error;
 pub mod testfns;
 

@@ -1,0 +1,11 @@
+//! The physical model (SPEC.md): beam, vehicle, road, TMDs, coupled time integration,
+//! classical TMD designs. It knows nothing about optimisation.
+
+pub mod beam;
+pub mod classical;
+pub mod road;
+pub mod system;
+pub mod vehicle;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,219 @@
+//! Road roughness: ISO 8608 profiles by harmonic superposition, profiles from tables, and
+//! the smooth road.
+//!
+//! ISO 8608: displacement PSD `G_d(n) = G_d(n₀)·(n/n₀)^(−w)`, `n₀ = 0.1` cycle/m, `w = 2`,
+//! on `n ∈ [0.011, 2.83]` cycle/m. The profile is
+//! `r(x) = Σ_k √(2·G_d(n_k)·Δn)·cos(2π·n_k·x + θ_k)` with `N` equal intervals, `n_k` their
+//! mid-points, `θ_k ~ U(0, 2π)` from a seeded generator. Its variance is
+//! `Σ G_d(n_k)Δn ≈ G_d(n₀)·n₀²·(1/n_min − 1/n_max)` for `w = 2`.
+//!
+//! ## References
+//! - ISO 8608:2016, Mechanical vibration — Road surface profiles — Reporting of measured data.
+//! - M. Agostinacchio, D. Ciampa, S. Olita (2014). The vibrations induced by surface
+//!   irregularities in road pavements – a Matlab approach. *Eur. Transp. Res. Rev.* 6, 267–275.
+
+use rand::{Rng as _, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::ProblemsError;
+
+/// Spatial frequency of the ISO reference (cycle/m).
+pub const N0: f64 = 0.1;
+
+/// Geometric-mean `G_d(n₀)` of an ISO 8608 class (m³), classes A–H.
+pub fn class_gd0(class: char) -> Option<f64> {
+    let k = "ABCDEFGH".find(class.to_ascii_uppercase())?;
+    Some(16e-6 * 4f64.powi(k as i32))
+}
+
+/// Parameters of a generated ISO 8608 profile.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IsoProfile {
+    /// `G_d(n₀)` (m³).
+    pub gd0: f64,
+    /// Waviness exponent w. 2 in the paper.
+    pub waviness: f64,
+    /// Lowest spatial frequency (cycle/m). 0.011 in the paper.
+    pub n_min: f64,
+    /// Highest spatial frequency (cycle/m). 2.83 in the paper.
+    pub n_max: f64,
+    /// Number of harmonics N. 1000 in the paper.
+    pub harmonics: usize,
+    /// Seed of the phases.
+    pub seed: u64,
+}
+
+impl IsoProfile {
+    /// The paper's settings for a class and seed.
+    pub fn class(class: char, seed: u64) -> Result<Self, ProblemsError> {
+        let gd0 = class_gd0(class).ok_or_else(|| {
+            ProblemsError::param("road.class", format!("unknown ISO 8608 class \"{class}\"; known: A, B, C, D, E, F, G, H"))
+        })?;
+        Ok(Self { gd0, waviness: 2.0, n_min: 0.011, n_max: 2.83, harmonics: 1000, seed })
+    }
+
+    /// Expected variance of the profile (m²): `Σ G_d(n_k)·Δn`.
+    pub fn variance(&self) -> f64 {
+        let dn = (self.n_max - self.n_min) / self.harmonics as f64;
+        (0..self.harmonics)
+            .map(|k| {
+                let n = self.n_min + (k as f64 + 0.5) * dn;
+                self.gd0 * (n / N0).powf(-self.waviness) * dn
+            })
+            .sum()
+    }
+
+    /// The profile as harmonics.
+    pub fn generate(&self) -> Result<Road, ProblemsError> {
+        if !(self.gd0.is_finite() && self.gd0 >= 0.0) {
+            return Err(ProblemsError::param("road.gd0", format!("must be a finite number >= 0 (m^3), got {}", self.gd0)));
+        }
+        if !(self.n_min > 0.0 && self.n_max > self.n_min && self.n_max.is_finite()) {
+            return Err(ProblemsError::param("road.n_min", format!("need 0 < n_min < n_max, got {} and {}", self.n_min, self.n_max)));
+        }
+        if self.harmonics == 0 {
+            return Err(ProblemsError::param("road.harmonics", "must be at least 1, got 0"));
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let dn = (self.n_max - self.n_min) / self.harmonics as f64;
+        let mut h = Harmonics::default();
+        for k in 0..self.harmonics {
+            let n = self.n_min + (k as f64 + 0.5) * dn;
+            h.n.push(n);
+            h.amplitude.push((2.0 * self.gd0 * (n / N0).powf(-self.waviness) * dn).sqrt());
+            h.phase.push(rng.random::<f64>() * 2.0 * std::f64::consts::PI);
+        }
+        Ok(Road::Harmonics(h))
+    }
+}
+
+/// A profile as a sum of cosines.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Harmonics {
+    /// Spatial frequencies (cycle/m).
+    pub n: Vec<f64>,
+    /// Amplitudes (m).
+    pub amplitude: Vec<f64>,
+    /// Phases (rad).
+    pub phase: Vec<f64>,
+}
+
+/// A road profile r(x) (m, positive upwards), defined for all x.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Road {
+    /// r = 0.
+    Smooth,
+    /// `r(x) = Σ a_k cos(2π n_k x + θ_k)`.
+    Harmonics(Harmonics),
+    /// Linear interpolation of samples (x ascending); constant beyond the ends.
+    Samples {
+        /// Positions (m), strictly ascending.
+        x: Vec<f64>,
+        /// Elevations (m).
+        z: Vec<f64>,
+    },
+}
+
+impl Road {
+    /// Elevation r(x) (m) and slope dr/dx (-).
+    pub fn at(&self, x: f64) -> (f64, f64) {
+        match self {
+            Road::Smooth => (0.0, 0.0),
+            Road::Harmonics(h) => {
+                let mut r = 0.0;
+                let mut s = 0.0;
+                for k in 0..h.n.len() {
+                    let w = 2.0 * std::f64::consts::PI * h.n[k];
+                    let (sin, cos) = (w * x + h.phase[k]).sin_cos();
+                    r += h.amplitude[k] * cos;
+                    s -= h.amplitude[k] * w * sin;
+                }
+                (r, s)
+            }
+            Road::Samples { x: xs, z } => {
+                if x <= xs[0] {
+                    return (z[0], 0.0);
+                }
+                let last = xs.len() - 1;
+                if x >= xs[last] {
+                    return (z[last], 0.0);
+                }
+                let i = xs.partition_point(|&xi| xi <= x) - 1;
+                let slope = (z[i + 1] - z[i]) / (xs[i + 1] - xs[i]);
+                (z[i] + slope * (x - xs[i]), slope)
+            }
+        }
+    }
+
+    /// Parses a harmonics table: CSV with header `n,amplitude,phase` (cycle/m, m, rad).
+    /// `origin` (a file name) prefixes errors, with the line number.
+    pub fn parse_harmonics_csv(text: &str, origin: &str) -> Result<Road, ProblemsError> {
+        let rows = parse_csv(text, origin, &["n", "amplitude", "phase"])?;
+        let mut h = Harmonics::default();
+        for (line, r) in rows {
+            if r[0] < 0.0 {
+                return Err(ProblemsError::param(origin, format!("line {line}: n must be >= 0, got {}", r[0])));
+            }
+            if r[1] < 0.0 {
+                return Err(ProblemsError::param(origin, format!("line {line}: amplitude must be >= 0, got {}", r[1])));
+            }
+            h.n.push(r[0]);
+            h.amplitude.push(r[1]);
+            h.phase.push(r[2]);
+        }
+        Ok(Road::Harmonics(h))
+    }
+
+    /// Parses a samples table: CSV with header `x,elevation` (m, m), x strictly ascending.
+    pub fn parse_samples_csv(text: &str, origin: &str) -> Result<Road, ProblemsError> {
+        let rows = parse_csv(text, origin, &["x", "elevation"])?;
+        if rows.len() < 2 {
+            return Err(ProblemsError::param(origin, format!("needs at least 2 samples, got {}", rows.len())));
+        }
+        let mut x = Vec::new();
+        let mut z = Vec::new();
+        for (line, r) in rows {
+            if let Some(&prev) = x.last() {
+                if r[0] <= prev {
+                    return Err(ProblemsError::param(origin, format!("line {line}: x must increase, got {} after {prev}", r[0])));
+                }
+            }
+            x.push(r[0]);
+            z.push(r[1]);
+        }
+        Ok(Road::Samples { x, z })
+    }
+}
+
+fn parse_csv(text: &str, origin: &str, header: &[&str]) -> Result<Vec<(usize, Vec<f64>)>, ProblemsError> {
+    let mut rdr = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let got: Vec<String> = rdr
+        .headers()
+        .map_err(|e| ProblemsError::param(origin, format!("line 1: {e}")))?
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    if got != header {
+        return Err(ProblemsError::param(origin, format!("line 1: header must be `{}`, got `{}`", header.join(","), got.join(","))));
+    }
+    let mut rows = Vec::new();
+    for (i, rec) in rdr.records().enumerate() {
+        let line = i + 2;
+        let rec = rec.map_err(|e| ProblemsError::param(origin, format!("line {line}: {e}")))?;
+        let mut vals = Vec::with_capacity(header.len());
+        for (j, cell) in rec.iter().enumerate() {
+            let v: f64 = cell.parse().map_err(|_| {
+                ProblemsError::param(origin, format!("line {line}: {} is not a number: \"{cell}\"", header[j]))
+            })?;
+            if !v.is_finite() {
+                return Err(ProblemsError::param(origin, format!("line {line}: {} must be finite, got {v}", header[j])));
+            }
+            vals.push(v);
+        }
+        rows.push((line, vals));
+    }
+    if rows.is_empty() {
+        return Err(ProblemsError::param(origin, "no data rows"));
+    }
+    Ok(rows)
+}

@@ -1,0 +1,383 @@
+//! The coupled vehicle–bridge–TMD system and its time integration (SPEC §5).
+//!
+//! DOF vector `q = [bridge free DOFs, vehicle DOFs, TMD DOFs]`, `M q̈ + C q̇ + K q = F`.
+//! Tyre i at `x_i(t)` couples the vehicle DOF `s_i` to the surface: with `N_i` the Hermite
+//! shape functions under the tyre and `w_i = e_{s_i} − N_i` (just `e_{s_i}` off the bridge)
+//! the tyre adds `k_i w wᵀ` to K, `c_i w wᵀ` to C and `(k_i r_i + c_i ṙ_i) w` to F; the static
+//! axle load adds `−P_i N_i` while the tyre is on the bridge. Displacements are positive
+//! upwards; deflections are reported positive downwards.
+//!
+//! Newmark average acceleration (γ = 1/2, β = 1/4), equilibrium at `t_{n+1}` with the
+//! matrices of the tyre positions at `t_{n+1}`. This module is the plain dense reference
+//! path (LU of the full effective matrix every step).
+//!
+//! ## References
+//! - N. M. Newmark (1959). A method of computation for structural dynamics. *J. Eng.
+//!   Mech. Div. ASCE* 85(EM3), 67–94.
+//! - Y. B. Yang, J. D. Yau, Y. S. Wu (2004). *Vehicle–Bridge Interaction Dynamics*.
+//!   World Scientific.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::beam::{non_negative, positive, Beam};
+use super::road::Road;
+use super::vehicle::Vehicle;
+use crate::error::ProblemsError;
+
+/// A tuned mass damper hanging from the vertical DOF of a bridge node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tmd {
+    /// 1-based node number.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Stiffness (N/m).
+    pub k: f64,
+    /// Damping (N·s/m).
+    pub c: f64,
+}
+
+/// Everything a crossing needs except the TMDs' stiffness and damping.
+#[derive(Debug, Clone)]
+pub struct Crossing {
+    beam: Beam,
+    vehicle: Vehicle,
+    road: Road,
+    speed: f64,
+    dt: f64,
+    beta: f64,
+    kb: DMatrix<f64>,
+    mb: DMatrix<f64>,
+    steps: usize,
+    /// Position of each axle at each step (m): `x[step][axle]`.
+    x: Vec<Vec<f64>>,
+    /// Road elevation and its rate under each axle at each step (m, m/s).
+    r: Vec<Vec<(f64, f64)>>,
+}
+
+/// Results of one crossing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Time of every stored step (s), from 0.
+    pub time: Vec<f64>,
+    /// Midspan deflection, positive downwards (m).
+    pub midspan: Vec<f64>,
+    /// Midspan acceleration, positive downwards (m/s²).
+    pub midspan_acceleration: Vec<f64>,
+    /// Largest downward deflection of every node, supports included (m).
+    pub node_max: Vec<f64>,
+    /// Contact force of every axle at every step, compression positive (N): `[step][axle]`.
+    pub contact: Vec<Vec<f64>>,
+    /// Stroke of every TMD (its displacement relative to its node) at every step (m).
+    pub stroke: Vec<Vec<f64>>,
+}
+
+impl Response {
+    /// d_max: largest downward midspan deflection (m).
+    pub fn d_max(&self) -> f64 {
+        self.midspan.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+/// Validates TMDs against a beam: node exists and is not a support, mass > 0, k, c >= 0.
+pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ProblemsError> {
+    for (i, t) in tmds.iter().enumerate() {
+        let f = |k: &str| format!("tmd[{i}].{k}");
+        if t.node == 0 || t.node > beam.nodes() {
+            return Err(ProblemsError::param(f("node"), format!("node {} does not exist; nodes are 1..={}", t.node, beam.nodes())));
+        }
+        if beam.is_support(t.node) {
+            return Err(ProblemsError::param(f("node"), format!("node {} is a support and does not move", t.node)));
+        }
+        positive(&f("mass"), t.mass, "kg")?;
+        non_negative(&f("k"), t.k, "N/m")?;
+        non_negative(&f("c"), t.c, "N s/m")?;
+    }
+    Ok(())
+}
+
+/// Newmark average-acceleration constants for a step `dt` (s).
+#[allow(missing_docs)] // the textbook constants a0..a5
+#[derive(Debug, Clone, Copy)]
+pub struct Newmark {
+    pub a0: f64,
+    pub a1: f64,
+    pub a2: f64,
+    pub a3: f64,
+    pub a4: f64,
+    pub a5: f64,
+    pub dt: f64,
+}
+
+impl Newmark {
+    /// γ = 1/2, β = 1/4.
+    pub fn average_acceleration(dt: f64) -> Self {
+        let (gamma, beta) = (0.5, 0.25);
+        Self {
+            a0: 1.0 / (beta * dt * dt),
+            a1: gamma / (beta * dt),
+            a2: 1.0 / (beta * dt),
+            a3: 1.0 / (2.0 * beta) - 1.0,
+            a4: gamma / beta - 1.0,
+            a5: dt / 2.0 * (gamma / beta - 2.0),
+            dt,
+        }
+    }
+}
+
+impl Newmark {
+    /// One dense step of `M ü + C u̇ + K u = f` from (u, v, a) at t_n to t_{n+1}, with the
+    /// matrices and load at t_{n+1}.
+    pub fn step_dense(
+        &self,
+        m: &DMatrix<f64>,
+        c: &DMatrix<f64>,
+        k: &DMatrix<f64>,
+        f: &DVector<f64>,
+        u: &mut DVector<f64>,
+        v: &mut DVector<f64>,
+        a: &mut DVector<f64>,
+    ) -> Option<()> {
+        let khat = k + m * self.a0 + c * self.a1;
+        let fhat = f + m * (&*u * self.a0 + &*v * self.a2 + &*a * self.a3)
+            + c * (&*u * self.a1 + &*v * self.a4 + &*a * self.a5);
+        let un = khat.lu().solve(&fhat)?;
+        let an = (&un - &*u) * self.a0 - &*v * self.a2 - &*a * self.a3;
+        *v += (&*a + &an) * (0.5 * self.dt);
+        *u = un;
+        *a = an;
+        Some(())
+    }
+}
+
+impl Crossing {
+    /// A crossing at `speed` (m/s) with step `dt` (s). The front axle starts at the
+    /// entrance (x = 0); the crossing ends when the rearmost axle reaches x = L.
+    pub fn new(beam: Beam, vehicle: Vehicle, road: Road, speed: f64, dt: f64) -> Result<Self, ProblemsError> {
+        positive("speed", speed, "m/s")?;
+        positive("dt", dt, "s")?;
+        let beta = beam.rayleigh_beta();
+        let (kb, mb) = beam.assemble();
+        let t_end = (beam.span() + vehicle.length()) / speed;
+        let steps = ((t_end / dt) - 1e-9).ceil().max(1.0) as usize;
+        let front = vehicle.front_offset();
+        let mut x = Vec::with_capacity(steps + 1);
+        let mut r = Vec::with_capacity(steps + 1);
+        for n in 0..=steps {
+            let xf = speed * n as f64 * dt;
+            let xs: Vec<f64> = vehicle.axles.iter().map(|a| xf + a.offset - front).collect();
+            r.push(xs.iter().map(|&xi| {
+                let (z, slope) = road.at(xi);
+                (z, slope * speed)
+            }).collect());
+            x.push(xs);
+        }
+        Ok(Self { beam, vehicle, road, speed, dt, beta, kb, mb, steps, x, r })
+    }
+
+    /// The paper case (SPEC): its bridge and truck, `road`, `speed`, Δt = 2 ms.
+    pub fn paper(road: Road, speed: f64) -> Result<Self, ProblemsError> {
+        Self::new(Beam::paper(), Vehicle::paper(), road, speed, 2e-3)
+    }
+
+    /// The beam.
+    pub fn beam(&self) -> &Beam {
+        &self.beam
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// The road.
+    pub fn road(&self) -> &Road {
+        &self.road
+    }
+
+    /// Speed (m/s).
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
+    /// Time step (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Number of time steps.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Coupled DOFs with `n_tmd` TMDs.
+    pub fn dofs(&self, n_tmd: usize) -> usize {
+        self.beam.free_dofs() + self.vehicle.dofs() + n_tmd
+    }
+
+    /// `(w, N)` of axle `i` at `x`: the vehicle DOF (global index) and the bridge shape
+    /// functions (global free index, value) when on the bridge.
+    fn tyre_vectors(&self, x: f64) -> Option<[(Option<usize>, f64); 4]> {
+        (x >= 0.0 && x <= self.beam.span()).then(|| self.beam.shape_at(x))
+    }
+
+    /// Constant matrices (M, C, K) of bridge + vehicle + TMDs, without tyres (dense).
+    pub fn constant_matrices(&self, tmds: &[Tmd]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let nb = self.beam.free_dofs();
+        let nv = self.vehicle.dofs();
+        let n = self.dofs(tmds.len());
+        let mut m = DMatrix::zeros(n, n);
+        let mut c = DMatrix::zeros(n, n);
+        let mut k = DMatrix::zeros(n, n);
+        m.view_mut((0, 0), (nb, nb)).copy_from(&self.mb);
+        k.view_mut((0, 0), (nb, nb)).copy_from(&self.kb);
+        c.view_mut((0, 0), (nb, nb)).copy_from(&(&self.kb * self.beta));
+        m.view_mut((nb, nb), (nv, nv)).copy_from(&self.vehicle.mass);
+        c.view_mut((nb, nb), (nv, nv)).copy_from(&self.vehicle.damping);
+        k.view_mut((nb, nb), (nv, nv)).copy_from(&self.vehicle.stiffness);
+        for (j, t) in tmds.iter().enumerate() {
+            let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
+            let z = nb + nv + j;
+            m[(z, z)] += t.mass;
+            for (mat, s) in [(&mut k, t.k), (&mut c, t.c)] {
+                mat[(d, d)] += s;
+                mat[(z, z)] += s;
+                mat[(d, z)] -= s;
+                mat[(z, d)] -= s;
+            }
+        }
+        (m, c, k)
+    }
+
+    /// Adds the tyre terms at step `n` to C, K and F (and the static loads to F).
+    fn add_tyres(&self, n: usize, c: &mut DMatrix<f64>, k: &mut DMatrix<f64>, f: &mut DVector<f64>) {
+        let nb = self.beam.free_dofs();
+        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            let x = self.x[n][i];
+            let shape = self.tyre_vectors(x);
+            if let Some(sh) = shape {
+                for (d, v) in sh {
+                    if let Some(d) = d {
+                        f[d] -= axle.load * v;
+                    }
+                }
+            }
+            let Some(t) = axle.tyre else { continue };
+            let (r, rdot) = self.r[n][i];
+            // w as (index, value) pairs.
+            let mut w: Vec<(usize, f64)> = vec![(nb + t.dof, 1.0)];
+            if let Some(sh) = shape {
+                w.extend(sh.iter().filter_map(|(d, v)| d.map(|d| (d, -v))));
+            }
+            for &(a, wa) in &w {
+                f[a] += (t.k * r + t.c * rdot) * wa;
+                for &(b, wb) in &w {
+                    k[(a, b)] += t.k * wa * wb;
+                    c[(a, b)] += t.c * wa * wb;
+                }
+            }
+        }
+    }
+
+    /// Simulates the crossing with the given TMDs (dense reference path).
+    pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ProblemsError> {
+        check_tmds(&self.beam, tmds)?;
+        let nb = self.beam.free_dofs();
+        let nv = self.vehicle.dofs();
+        let n = self.dofs(tmds.len());
+        let nm = Newmark::average_acceleration(self.dt);
+        let (m, c0, k0) = self.constant_matrices(tmds);
+        let mid = self.beam.shape_at(self.beam.span() / 2.0);
+        let mut out = Response {
+            time: Vec::with_capacity(self.steps + 1),
+            midspan: Vec::with_capacity(self.steps + 1),
+            midspan_acceleration: Vec::with_capacity(self.steps + 1),
+            node_max: vec![0.0; self.beam.nodes()],
+            contact: Vec::with_capacity(self.steps + 1),
+            stroke: vec![Vec::with_capacity(self.steps + 1); tmds.len()],
+        };
+
+        // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its tyres.
+        let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
+        self.add_tyres(0, &mut c, &mut k, &mut f);
+        let mut u = DVector::zeros(n);
+        if nv > 0 {
+            let kvv = k.view((nb, nb), (nv, nv)).clone_owned();
+            let fv = f.rows(nb, nv).clone_owned();
+            let y = kvv.lu().solve(&fv).ok_or_else(|| ProblemsError::param("vehicle", "vehicle stiffness on the road is singular"))?;
+            u.rows_mut(nb, nv).copy_from(&y);
+        }
+        let mut v = DVector::zeros(n);
+        let rhs = &f - &c * &v - &k * &u;
+        let mut a = solve_mass(&m, &rhs);
+        self.record(&mut out, 0, &u, &a, &mid, tmds, nb, nv);
+
+        for step in 1..=self.steps {
+            c.copy_from(&c0);
+            k.copy_from(&k0);
+            f.fill(0.0);
+            self.add_tyres(step, &mut c, &mut k, &mut f);
+            nm.step_dense(&m, &c, &k, &f, &mut u, &mut v, &mut a)
+                .ok_or_else(|| ProblemsError::param("dt", "effective matrix is singular"))?;
+            self.record(&mut out, step, &u, &a, &mid, tmds, nb, nv);
+        }
+        Ok(out)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn record(&self, out: &mut Response, step: usize, u: &DVector<f64>, a: &DVector<f64>, mid: &[(Option<usize>, f64); 4], tmds: &[Tmd], nb: usize, nv: usize) {
+        let interp = |q: &DVector<f64>| -> f64 { mid.iter().filter_map(|(d, s)| d.map(|d| q[d] * s)).sum() };
+        out.time.push(step as f64 * self.dt);
+        out.midspan.push(-interp(u));
+        out.midspan_acceleration.push(-interp(a));
+        for node in 1..=self.beam.nodes() {
+            if let Some(d) = self.beam.vertical_dof(node) {
+                let down = -u[d];
+                if down > out.node_max[node - 1] {
+                    out.node_max[node - 1] = down;
+                }
+            }
+        }
+        let mut contact = Vec::with_capacity(self.vehicle.axles.len());
+        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            let Some(t) = axle.tyre else {
+                contact.push(axle.load);
+                continue;
+            };
+            let x = self.x[step][i];
+            let ub: f64 = self.tyre_vectors(x).map_or(0.0, |sh| sh.iter().filter_map(|(d, s)| d.map(|d| u[d] * s)).sum());
+            // Elongation only (the damper's share needs velocities; the spring dominates).
+            let (r, _) = self.r[step][i];
+            contact.push(axle.load - t.k * (u[nb + t.dof] - ub - r));
+        }
+        out.contact.push(contact);
+        for (j, t) in tmds.iter().enumerate() {
+            let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
+            out.stroke[j].push(u[nb + nv + j] - u[d]);
+        }
+    }
+
+    /// Quasi-static crossing: the static axle loads at every step's positions, coupled
+    /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
+    /// damping, no roughness. Returns the midspan deflection history (m, downwards).
+    pub fn static_crossing(&self) -> Result<Vec<f64>, ProblemsError> {
+        let nb = self.beam.free_dofs();
+        let n = self.dofs(0);
+        let (_, _, k0) = self.constant_matrices(&[]);
+        let mid = self.beam.shape_at(self.beam.span() / 2.0);
+        let smooth = Self { road: Road::Smooth, r: vec![vec![(0.0, 0.0); self.vehicle.axles.len()]; self.steps + 1], ..self.clone() };
+        let mut out = Vec::with_capacity(self.steps + 1);
+        for step in 0..=self.steps {
+            let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
+            smooth.add_tyres(step, &mut c, &mut k, &mut f);
+            let u = k.lu().solve(&f).ok_or_else(|| ProblemsError::param("vehicle", "static system is singular"))?;
+            out.push(-mid.iter().filter_map(|(d, s)| d.map(|d| u[d] * s)).sum::<f64>());
+        }
+        let _ = nb;
+        Ok(out)
+    }
+}
+
+fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> DVector<f64> {
+    m.clone().cholesky().map(|ch| ch.solve(rhs)).unwrap_or_else(|| DVector::zeros(rhs.len()))
+}

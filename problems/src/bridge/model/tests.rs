@@ -1,0 +1,241 @@
+//! Physical invariants and closed forms. Each test says why its check must hold.
+
+use approx::assert_relative_eq;
+use nalgebra::DVector;
+
+use super::beam::{Beam, BeamConfig};
+use super::classical::{design, Method};
+use super::road::{IsoProfile, Road};
+use super::system::{Crossing, Newmark, Tmd};
+use super::vehicle::{Vehicle, VehicleConfig};
+
+/// SPEC §1 gives the paper's first three frequencies to 5 digits; 0.05% is the acceptance
+/// tolerance (the 5th digit is ±0.005%).
+#[test]
+fn paper_bridge_frequencies() {
+    let b = Beam::paper();
+    let (w, _) = b.modes();
+    let f: Vec<f64> = w.iter().take(3).map(|w| w / (2.0 * std::f64::consts::PI)).collect();
+    for (got, want) in f.iter().zip([10.359, 41.438, 93.235]) {
+        assert_relative_eq!(*got, want, max_relative = 5e-4);
+    }
+    assert_relative_eq!(b.total_mass(), 149_940.0, max_relative = 1e-12);
+}
+
+/// Hermite elements converge to (j²π/2L²)√(EI/m) from above; errors shrink monotonically
+/// with refinement and are below 1e-5 for mode 3 at 64 elements (h⁴ convergence).
+#[test]
+fn frequencies_converge_to_the_analytic_ones() {
+    let mut prev = f64::INFINITY;
+    for ne in [4, 8, 16, 32, 64] {
+        let b = BeamConfig { elements: ne, ..Default::default() }.check().unwrap();
+        let (w, _) = b.modes();
+        let f3 = w[2] / (2.0 * std::f64::consts::PI);
+        let exact = b.analytic_frequency_hz(3);
+        let err = (f3 - exact) / exact;
+        assert!(err > 0.0 && err < prev, "{ne} elements: error {err}");
+        prev = err;
+    }
+    assert!(prev < 1e-5);
+}
+
+/// Cubic Hermite elements are exact for a point load at a node: PL³/48EI to rounding
+/// (1e-6 relative is the acceptance tolerance; we see ~1e-13).
+#[test]
+fn static_midspan_deflection() {
+    let b = Beam::paper();
+    let (k, _) = b.assemble();
+    let p = 100e3;
+    let mut f = DVector::zeros(b.free_dofs());
+    for (d, s) in b.shape_at(b.span() / 2.0) {
+        if let Some(d) = d {
+            f[d] -= p * s;
+        }
+    }
+    let u = k.lu().solve(&f).unwrap();
+    let mid = -u[b.vertical_dof(18).unwrap()];
+    assert_relative_eq!(mid, p * b.span().powi(3) / (48.0 * b.ei()), max_relative = 1e-6);
+}
+
+/// Frýba's series for a constant force P crossing an undamped simply supported beam:
+/// w(L/2, t) = Σ_j 2P/(mL) / (ω_j² − Ω_j²) · [sin Ω_j t − (Ω_j/ω_j) sin ω_j t] · sin(jπ/2),
+/// Ω_j = jπv/L. The FE/Newmark midspan history must match within 1% of the peak
+/// (acceptance); Δt = T₁/400 keeps Newmark's period error below 0.003%.
+#[test]
+fn moving_force_matches_frybas_series() {
+    let beam = BeamConfig { damping_ratio: 0.0, ..Default::default() }.check().unwrap();
+    let p = 100e3;
+    let (l, m) = (beam.span(), beam.mass_per_length());
+    let f1 = beam.analytic_frequency_hz(1);
+    for alpha in [0.1, 0.5, 1.0] {
+        let v = 2.0 * alpha * f1 * l;
+        let dt = 1.0 / f1 / 400.0;
+        let force = VehicleConfig::Force { load: p }.check().unwrap();
+        let sim = Crossing::new(beam.clone(), force, Road::Smooth, v, dt).unwrap();
+        let r = sim.simulate_dense(&[]).unwrap();
+        let analytic = |t: f64| -> f64 {
+            (1..=99)
+                .step_by(2)
+                .map(|j| {
+                    let jf = j as f64;
+                    let wj = 2.0 * std::f64::consts::PI * beam.analytic_frequency_hz(j);
+                    let om = jf * std::f64::consts::PI * v / l;
+                    let s = if (j / 2) % 2 == 0 { 1.0 } else { -1.0 };
+                    s * 2.0 * p / (m * l) / (wj * wj - om * om) * ((om * t).sin() - om / wj * (wj * t).sin())
+                })
+                .sum()
+        };
+        let peak = r.d_max();
+        let worst = r.time.iter().zip(&r.midspan).map(|(t, w)| (w - analytic(*t)).abs()).fold(0.0, f64::max);
+        assert!(worst < 0.01 * peak, "alpha {alpha}: worst {worst:e} vs peak {peak:e}");
+    }
+}
+
+/// VBI-2D's moving sprung-mass verification case (L = 25 m, EI = 3.5e10·1.3901, m = 18 358
+/// kg/m, Mv = 5750 kg, kv = 1595 kN/m, 25 m/s, smooth, undamped): max midspan deflection
+/// 0.4186 mm; 1% is the acceptance tolerance.
+#[test]
+fn moving_sprung_mass_matches_vbi2d() {
+    let beam = BeamConfig {
+        span: 25.0,
+        elements: 50,
+        youngs_modulus: 3.5e10,
+        inertia: 1.3901,
+        area: 1.0,
+        density: 18_358.0,
+        damping_ratio: 0.0,
+    }
+    .check()
+    .unwrap();
+    let car = VehicleConfig::SprungMass { mass: 5750.0, k: 1595e3, c: 0.0 }.check().unwrap();
+    let sim = Crossing::new(beam, car, Road::Smooth, 25.0, 1e-3).unwrap();
+    let d = sim.simulate_dense(&[]).unwrap().d_max();
+    assert_relative_eq!(d * 1e3, 0.4186, max_relative = 0.01);
+}
+
+/// Newmark's average-acceleration rule conserves ½vᵀMv + ½uᵀKu exactly for an undamped
+/// linear system (it is the trapezoidal rule, a symplectic-like energy-preserving scheme);
+/// we allow 1e-9 relative drift over 2000 steps for rounding.
+#[test]
+fn undamped_newmark_conserves_energy() {
+    let beam = BeamConfig { damping_ratio: 0.0, ..Default::default() }.check().unwrap();
+    let mut truck = Vehicle::paper();
+    truck.damping.fill(0.0);
+    let sim = Crossing::new(beam, truck, Road::Smooth, 25.0, 2e-3).unwrap();
+    let tmds = [Tmd { node: 18, mass: 4498.2, k: 1.8e7, c: 0.0 }];
+    let (m, c, k) = sim.constant_matrices(&tmds);
+    assert_eq!(c.norm(), 0.0);
+    let n = m.nrows();
+    let mut u = DVector::from_fn(n, |i, _| ((i as f64) * 0.37).sin() * 1e-3);
+    let mut v = DVector::zeros(n);
+    let mut a = m.clone().lu().solve(&(-(&k * &u))).unwrap();
+    let energy = |u: &DVector<f64>, v: &DVector<f64>| 0.5 * v.dot(&(&m * v)) + 0.5 * u.dot(&(&k * u));
+    let e0 = energy(&u, &v);
+    let nm = Newmark::average_acceleration(2e-3);
+    let f = DVector::zeros(n);
+    for _ in 0..2000 {
+        nm.step_dense(&m, &c, &k, &f, &mut u, &mut v, &mut a).unwrap();
+    }
+    assert_relative_eq!(energy(&u, &v), e0, max_relative = 1e-9);
+}
+
+/// The sample variance of a long generated record equals Σ G_d(n_k)Δn, which for w = 2 is
+/// ≈ G_d(n₀)·n₀²·(1/n_min − 1/n_max); 5% is the acceptance tolerance (a 4000 m record holds
+/// 44 periods of the longest wave, so the sampling error is about 1%).
+#[test]
+fn iso_profile_variance_and_psd() {
+    let iso = IsoProfile::class('C', 7).unwrap();
+    let road = iso.generate().unwrap();
+    let theory = iso.gd0 * super::road::N0.powi(2) * (1.0 / iso.n_min - 1.0 / iso.n_max);
+    assert_relative_eq!(iso.variance(), theory, max_relative = 0.01);
+    let xs: Vec<f64> = (0..40_000).map(|i| i as f64 * 0.1).collect();
+    let z: Vec<f64> = xs.iter().map(|&x| road.at(x).0).collect();
+    let mean = z.iter().sum::<f64>() / z.len() as f64;
+    let var = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
+    assert_relative_eq!(var, theory, max_relative = 0.05);
+    // The PSD follows the class line: each harmonic carries G_d(n_k)·Δn of variance.
+    let Road::Harmonics(h) = &road else { unreachable!() };
+    let dn = (iso.n_max - iso.n_min) / iso.harmonics as f64;
+    for k in [0, 10, 100, 999] {
+        let gd = iso.gd0 * (h.n[k] / 0.1f64).powi(-2);
+        assert_relative_eq!(h.amplitude[k].powi(2) / (2.0 * dn), gd, max_relative = 1e-12);
+    }
+}
+
+/// A harmonics table written with full precision reproduces r(x) bit for bit.
+#[test]
+fn harmonics_file_reproduces_the_profile() {
+    let road = IsoProfile::class('D', 3).unwrap().generate().unwrap();
+    let Road::Harmonics(h) = &road else { unreachable!() };
+    let mut text = String::from("n,amplitude,phase\n");
+    for k in 0..h.n.len() {
+        text.push_str(&format!("{},{},{}\n", h.n[k], h.amplitude[k], h.phase[k]));
+    }
+    let back = Road::parse_harmonics_csv(&text, "road.csv").unwrap();
+    for x in [-3.0, 0.0, 1.234, 17.0, 250.5] {
+        assert_eq!(road.at(x), back.at(x));
+    }
+    let err = |t: &str| Road::parse_harmonics_csv(t, "road.csv").unwrap_err().to_string();
+    assert_eq!(err("n,amp,phase\n0.1,0.01,0\n"), "road.csv: line 1: header must be `n,amplitude,phase`, got `n,amp,phase`");
+    assert_eq!(err("n,amplitude,phase\n0.1,x,0\n"), "road.csv: line 2: amplitude is not a number: \"x\"");
+    assert_eq!(err("n,amplitude,phase\n0.1,0.01,0\n0.2,-0.01,0\n"), "road.csv: line 3: amplitude must be >= 0, got -0.01");
+    assert!(err("n,amplitude,phase\n0.1,0.01\n").starts_with("road.csv: line 2"));
+    let s = Road::parse_samples_csv("x,elevation\n0,0\n1,0.01\n", "s.csv").unwrap();
+    assert_eq!(s.at(0.5), (0.005, 0.01));
+    assert!(Road::parse_samples_csv("x,elevation\n0,0\n0,0.01\n", "s.csv").is_err());
+}
+
+/// Den Hartog and Warburton follow their closed forms; for the paper case (3% of the
+/// bridge mass at midspan) the modal mass of a simply supported beam is M/2.
+#[test]
+fn classical_designs() {
+    let b = Beam::paper();
+    let d = design(&b, Method::DenHartog, 4498.2, 18).unwrap();
+    assert_relative_eq!(d.modal_mass, b.total_mass() / 2.0, max_relative = 1e-3);
+    assert_relative_eq!(d.f, 1.0 / (1.0 + d.mu), max_relative = 1e-12);
+    assert_relative_eq!(d.k, d.mass * (d.omega * d.f).powi(2), max_relative = 1e-12);
+    let w = design(&b, Method::Warburton, 4498.2, 18).unwrap();
+    assert!(w.f < d.f && w.zeta < d.zeta);
+    assert!(design(&b, Method::DenHartog, -1.0, 18).is_err());
+    assert!(design(&b, Method::DenHartog, 100.0, 1).is_err());
+    assert!(design(&b, Method::DenHartog, 100.0, 99).is_err());
+}
+
+/// The paper truck's frequencies are those of SPEC §2's parameters; the paper crossing
+/// (class C, 25 m/s, no TMD) has a DAF above 1 and a static deflection of the right size
+/// (the heaviest static midspan deflection of ~15 t on a 17 m span: about 0.6 mm).
+#[test]
+fn paper_crossing_is_sane() {
+    let truck = Vehicle::paper();
+    let f = truck.frequencies_hz();
+    assert_eq!(f.len(), 5);
+    assert!(f[0] > 1.0 && f[0] < 3.0, "{f:?}");
+    let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();
+    let sim = Crossing::paper(road, 25.0).unwrap();
+    assert_eq!(sim.steps(), 470);
+    let r = sim.simulate_dense(&[]).unwrap();
+    let st = sim.static_crossing().unwrap();
+    let d_static = st.iter().cloned().fold(0.0, f64::max);
+    assert!(d_static > 3e-4 && d_static < 1e-3, "{d_static}");
+    let daf = r.d_max() / d_static;
+    assert!(daf > 1.0 && daf < 4.0, "{daf}");
+    eprintln!("paper crossing: d_static {d_static:e} m, d_max {:e} m, DAF {daf}, truck {f:?}", r.d_max());
+}
+
+#[test]
+fn bad_input_names_the_field() {
+    let e = |c: BeamConfig| c.check().unwrap_err().to_string();
+    assert!(e(BeamConfig { span: -1.0, ..Default::default() }).starts_with("bridge.span: must be a positive"));
+    assert!(e(BeamConfig { youngs_modulus: f64::NAN, ..Default::default() }).starts_with("bridge.youngs_modulus"));
+    assert!(e(BeamConfig { density: 0.0, ..Default::default() }).starts_with("bridge.density"));
+    let v = VehicleConfig::SprungMass { mass: -5.0, k: 1.0, c: 0.0 }.check().unwrap_err();
+    assert!(v.to_string().starts_with("vehicle.mass"));
+    let sim = Crossing::paper(Road::Smooth, 25.0).unwrap();
+    let tmd = |node, mass, k| [Tmd { node, mass, k, c: 0.0 }];
+    assert!(sim.simulate_dense(&tmd(1, 10.0, 1.0)).unwrap_err().to_string().contains("support"));
+    assert!(sim.simulate_dense(&tmd(36, 10.0, 1.0)).unwrap_err().to_string().contains("does not exist"));
+    assert!(sim.simulate_dense(&tmd(18, 0.0, 1.0)).unwrap_err().to_string().starts_with("tmd[0].mass"));
+    assert!(sim.simulate_dense(&tmd(18, 1.0, -1.0)).unwrap_err().to_string().starts_with("tmd[0].k"));
+    assert!(Crossing::paper(Road::Smooth, 0.0).unwrap_err().to_string().starts_with("speed"));
+    assert!(Crossing::new(Beam::paper(), Vehicle::paper(), Road::Smooth, 25.0, -1e-3).unwrap_err().to_string().starts_with("dt"));
+}
