@@ -27,6 +27,10 @@ pub struct Cli {
 pub enum Command {
     /// Run one optimiser on one problem, as a TOML config says.
     Run(RunArgs),
+    /// Simulate one crossing of the bridge (the paper case without arguments).
+    Simulate(crate::simulate::SimulateArgs),
+    /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
+    Design(crate::simulate::DesignArgs),
     /// List the optimisers and problems a config can name.
     List,
 }
@@ -68,6 +72,8 @@ pub fn main() -> i32 {
 fn dispatch(cli: Cli) -> anyhow::Result<i32> {
     match cli.command {
         Command::Run(args) => run(args),
+        Command::Simulate(args) => crate::simulate::simulate(args),
+        Command::Design(args) => crate::simulate::design_cmd(args),
         Command::List => {
             println!("optimizers:");
             for o in registry::optimizers() {

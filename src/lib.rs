@@ -12,6 +12,7 @@ pub mod error;
 pub mod output;
 pub mod progress;
 pub mod registry;
+pub mod simulate;
 
 pub use tmdopt_algorithms as algorithms;
 pub use tmdopt_problems as problems;

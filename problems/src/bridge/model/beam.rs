@@ -49,14 +49,20 @@ impl Default for BeamConfig {
 
 pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Result<f64, ProblemsError> {
     if !v.is_finite() || v <= 0.0 {
-        return Err(ProblemsError::param(field, format!("must be a positive finite number ({unit}), got {v}")));
+        return Err(ProblemsError::param(
+            field,
+            format!("must be a positive finite number ({unit}), got {v}"),
+        ));
     }
     Ok(v)
 }
 
 pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Result<f64, ProblemsError> {
     if !v.is_finite() || v < 0.0 {
-        return Err(ProblemsError::param(field, format!("must be a finite number >= 0 ({unit}), got {v}")));
+        return Err(ProblemsError::param(
+            field,
+            format!("must be a finite number >= 0 ({unit}), got {v}"),
+        ));
     }
     Ok(v)
 }
@@ -72,10 +78,16 @@ impl BeamConfig {
         positive("bridge.density", self.density, "kg/m^3")?;
         non_negative("bridge.damping_ratio", self.damping_ratio, "-")?;
         if self.damping_ratio >= 1.0 {
-            return Err(ProblemsError::param("bridge.damping_ratio", format!("must be below 1, got {}", self.damping_ratio)));
+            return Err(ProblemsError::param(
+                "bridge.damping_ratio",
+                format!("must be below 1, got {}", self.damping_ratio),
+            ));
         }
         if self.elements < 2 {
-            return Err(ProblemsError::param("bridge.elements", format!("must be at least 2, got {}", self.elements)));
+            return Err(ProblemsError::param(
+                "bridge.elements",
+                format!("must be at least 2, got {}", self.elements),
+            ));
         }
         Ok(Beam { c: self.clone() })
     }
@@ -90,7 +102,9 @@ pub struct Beam {
 impl Beam {
     /// The paper's bridge.
     pub fn paper() -> Self {
-        BeamConfig::default().check().expect("paper bridge is valid")
+        BeamConfig::default()
+            .check()
+            .expect("paper bridge is valid")
     }
 
     /// Its parameters.
@@ -181,9 +195,19 @@ impl Beam {
         let m = self.mass_per_length() * l / 420.0;
         [
             [156.0 * m, 22.0 * l * m, 54.0 * m, -13.0 * l * m],
-            [22.0 * l * m, 4.0 * l * l * m, 13.0 * l * m, -3.0 * l * l * m],
+            [
+                22.0 * l * m,
+                4.0 * l * l * m,
+                13.0 * l * m,
+                -3.0 * l * l * m,
+            ],
             [54.0 * m, 13.0 * l * m, 156.0 * m, -22.0 * l * m],
-            [-13.0 * l * m, -3.0 * l * l * m, -22.0 * l * m, 4.0 * l * l * m],
+            [
+                -13.0 * l * m,
+                -3.0 * l * l * m,
+                -22.0 * l * m,
+                4.0 * l * l * m,
+            ],
         ]
     }
 
@@ -254,14 +278,18 @@ impl Beam {
     /// (j²π / 2L²)·√(EI/ρA).
     pub fn analytic_frequency_hz(&self, j: usize) -> f64 {
         let j = j as f64;
-        j * j * std::f64::consts::PI / (2.0 * self.span().powi(2)) * (self.ei() / self.mass_per_length()).sqrt()
+        j * j * std::f64::consts::PI / (2.0 * self.span().powi(2))
+            * (self.ei() / self.mass_per_length()).sqrt()
     }
 }
 
 /// Solves K φ = ω² M φ for symmetric K and symmetric positive definite M; returns ω
 /// (ascending) and M-orthonormal modes.
 pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
-    let l = m.clone().cholesky().expect("mass matrix is positive definite");
+    let l = m
+        .clone()
+        .cholesky()
+        .expect("mass matrix is positive definite");
     let linv = l.l().try_inverse().expect("Cholesky factor is invertible");
     let a = &linv * k * linv.transpose();
     let a = (&a + a.transpose()) * 0.5;

@@ -49,15 +49,29 @@ pub struct Design {
 }
 
 /// Designs a TMD of `mass` (kg) at 1-based `node`.
-pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Design, ProblemsError> {
+pub fn design(
+    beam: &Beam,
+    method: Method,
+    mass: f64,
+    node: usize,
+) -> Result<Design, ProblemsError> {
     positive("mass", mass, "kg")?;
     let d = beam.vertical_dof(node).ok_or_else(|| {
-        ProblemsError::param("node", format!("node {node} must be an interior node in 2..={}", beam.nodes() - 1))
+        ProblemsError::param(
+            "node",
+            format!(
+                "node {node} must be an interior node in 2..={}",
+                beam.nodes() - 1
+            ),
+        )
     })?;
     let (w, phi) = beam.modes();
     let phi_node = phi[(d, 0)];
     if phi_node.abs() < 1e-12 {
-        return Err(ProblemsError::param("node", format!("node {node} does not move in the first mode")));
+        return Err(ProblemsError::param(
+            "node",
+            format!("node {node} does not move in the first mode"),
+        ));
     }
     // φ is mass-normalised (φᵀMφ = 1); scaling it to 1 at the node gives modal mass 1/φ_node².
     let modal_mass = 1.0 / (phi_node * phi_node);
@@ -70,5 +84,15 @@ pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Des
         ),
     };
     let omega = w[0];
-    Ok(Design { node, mass, k: mass * omega * omega * f * f, c: 2.0 * zeta * mass * f * omega, mu, f, zeta, modal_mass, omega })
+    Ok(Design {
+        node,
+        mass,
+        k: mass * omega * omega * f * f,
+        c: 2.0 * zeta * mass * f * omega,
+        mu,
+        f,
+        zeta,
+        modal_mass,
+        omega,
+    })
 }

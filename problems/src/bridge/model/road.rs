@@ -47,9 +47,19 @@ impl IsoProfile {
     /// The paper's settings for a class and seed.
     pub fn class(class: char, seed: u64) -> Result<Self, ProblemsError> {
         let gd0 = class_gd0(class).ok_or_else(|| {
-            ProblemsError::param("road.class", format!("unknown ISO 8608 class \"{class}\"; known: A, B, C, D, E, F, G, H"))
+            ProblemsError::param(
+                "road.class",
+                format!("unknown ISO 8608 class \"{class}\"; known: A, B, C, D, E, F, G, H"),
+            )
         })?;
-        Ok(Self { gd0, waviness: 2.0, n_min: 0.011, n_max: 2.83, harmonics: 1000, seed })
+        Ok(Self {
+            gd0,
+            waviness: 2.0,
+            n_min: 0.011,
+            n_max: 2.83,
+            harmonics: 1000,
+            seed,
+        })
     }
 
     /// Expected variance of the profile (m²): `Σ G_d(n_k)·Δn`.
@@ -66,13 +76,25 @@ impl IsoProfile {
     /// The profile as harmonics.
     pub fn generate(&self) -> Result<Road, ProblemsError> {
         if !(self.gd0.is_finite() && self.gd0 >= 0.0) {
-            return Err(ProblemsError::param("road.gd0", format!("must be a finite number >= 0 (m^3), got {}", self.gd0)));
+            return Err(ProblemsError::param(
+                "road.gd0",
+                format!("must be a finite number >= 0 (m^3), got {}", self.gd0),
+            ));
         }
         if !(self.n_min > 0.0 && self.n_max > self.n_min && self.n_max.is_finite()) {
-            return Err(ProblemsError::param("road.n_min", format!("need 0 < n_min < n_max, got {} and {}", self.n_min, self.n_max)));
+            return Err(ProblemsError::param(
+                "road.n_min",
+                format!(
+                    "need 0 < n_min < n_max, got {} and {}",
+                    self.n_min, self.n_max
+                ),
+            ));
         }
         if self.harmonics == 0 {
-            return Err(ProblemsError::param("road.harmonics", "must be at least 1, got 0"));
+            return Err(ProblemsError::param(
+                "road.harmonics",
+                "must be at least 1, got 0",
+            ));
         }
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let dn = (self.n_max - self.n_min) / self.harmonics as f64;
@@ -80,8 +102,10 @@ impl IsoProfile {
         for k in 0..self.harmonics {
             let n = self.n_min + (k as f64 + 0.5) * dn;
             h.n.push(n);
-            h.amplitude.push((2.0 * self.gd0 * (n / N0).powf(-self.waviness) * dn).sqrt());
-            h.phase.push(rng.random::<f64>() * 2.0 * std::f64::consts::PI);
+            h.amplitude
+                .push((2.0 * self.gd0 * (n / N0).powf(-self.waviness) * dn).sqrt());
+            h.phase
+                .push(rng.random::<f64>() * 2.0 * std::f64::consts::PI);
         }
         Ok(Road::Harmonics(h))
     }
@@ -152,10 +176,16 @@ impl Road {
         let mut h = Harmonics::default();
         for (line, r) in rows {
             if r[0] < 0.0 {
-                return Err(ProblemsError::param(origin, format!("line {line}: n must be >= 0, got {}", r[0])));
+                return Err(ProblemsError::param(
+                    origin,
+                    format!("line {line}: n must be >= 0, got {}", r[0]),
+                ));
             }
             if r[1] < 0.0 {
-                return Err(ProblemsError::param(origin, format!("line {line}: amplitude must be >= 0, got {}", r[1])));
+                return Err(ProblemsError::param(
+                    origin,
+                    format!("line {line}: amplitude must be >= 0, got {}", r[1]),
+                ));
             }
             h.n.push(r[0]);
             h.amplitude.push(r[1]);
@@ -168,14 +198,20 @@ impl Road {
     pub fn parse_samples_csv(text: &str, origin: &str) -> Result<Road, ProblemsError> {
         let rows = parse_csv(text, origin, &["x", "elevation"])?;
         if rows.len() < 2 {
-            return Err(ProblemsError::param(origin, format!("needs at least 2 samples, got {}", rows.len())));
+            return Err(ProblemsError::param(
+                origin,
+                format!("needs at least 2 samples, got {}", rows.len()),
+            ));
         }
         let mut x = Vec::new();
         let mut z = Vec::new();
         for (line, r) in rows {
             if let Some(&prev) = x.last() {
                 if r[0] <= prev {
-                    return Err(ProblemsError::param(origin, format!("line {line}: x must increase, got {} after {prev}", r[0])));
+                    return Err(ProblemsError::param(
+                        origin,
+                        format!("line {line}: x must increase, got {} after {prev}", r[0]),
+                    ));
                 }
             }
             x.push(r[0]);
@@ -185,8 +221,15 @@ impl Road {
     }
 }
 
-fn parse_csv(text: &str, origin: &str, header: &[&str]) -> Result<Vec<(usize, Vec<f64>)>, ProblemsError> {
-    let mut rdr = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+fn parse_csv(
+    text: &str,
+    origin: &str,
+    header: &[&str],
+) -> Result<Vec<(usize, Vec<f64>)>, ProblemsError> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
     let got: Vec<String> = rdr
         .headers()
         .map_err(|e| ProblemsError::param(origin, format!("line 1: {e}")))?
@@ -194,7 +237,14 @@ fn parse_csv(text: &str, origin: &str, header: &[&str]) -> Result<Vec<(usize, Ve
         .map(|s| s.to_string())
         .collect();
     if got != header {
-        return Err(ProblemsError::param(origin, format!("line 1: header must be `{}`, got `{}`", header.join(","), got.join(","))));
+        return Err(ProblemsError::param(
+            origin,
+            format!(
+                "line 1: header must be `{}`, got `{}`",
+                header.join(","),
+                got.join(",")
+            ),
+        ));
     }
     let mut rows = Vec::new();
     for (i, rec) in rdr.records().enumerate() {
@@ -203,10 +253,16 @@ fn parse_csv(text: &str, origin: &str, header: &[&str]) -> Result<Vec<(usize, Ve
         let mut vals = Vec::with_capacity(header.len());
         for (j, cell) in rec.iter().enumerate() {
             let v: f64 = cell.parse().map_err(|_| {
-                ProblemsError::param(origin, format!("line {line}: {} is not a number: \"{cell}\"", header[j]))
+                ProblemsError::param(
+                    origin,
+                    format!("line {line}: {} is not a number: \"{cell}\"", header[j]),
+                )
             })?;
             if !v.is_finite() {
-                return Err(ProblemsError::param(origin, format!("line {line}: {} must be finite, got {v}", header[j])));
+                return Err(ProblemsError::param(
+                    origin,
+                    format!("line {line}: {} must be finite, got {v}", header[j]),
+                ));
             }
             vals.push(v);
         }

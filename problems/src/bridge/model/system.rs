@@ -75,7 +75,10 @@ pub struct Response {
 impl Response {
     /// d_max: largest downward midspan deflection (m).
     pub fn d_max(&self) -> f64 {
-        self.midspan.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        self.midspan
+            .iter()
+            .cloned()
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 }
 
@@ -84,10 +87,20 @@ pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ProblemsError> {
     for (i, t) in tmds.iter().enumerate() {
         let f = |k: &str| format!("tmd[{i}].{k}");
         if t.node == 0 || t.node > beam.nodes() {
-            return Err(ProblemsError::param(f("node"), format!("node {} does not exist; nodes are 1..={}", t.node, beam.nodes())));
+            return Err(ProblemsError::param(
+                f("node"),
+                format!(
+                    "node {} does not exist; nodes are 1..={}",
+                    t.node,
+                    beam.nodes()
+                ),
+            ));
         }
         if beam.is_support(t.node) {
-            return Err(ProblemsError::param(f("node"), format!("node {} is a support and does not move", t.node)));
+            return Err(ProblemsError::param(
+                f("node"),
+                format!("node {} is a support and does not move", t.node),
+            ));
         }
         positive(&f("mass"), t.mass, "kg")?;
         non_negative(&f("k"), t.k, "N/m")?;
@@ -125,27 +138,37 @@ impl Newmark {
     }
 }
 
+/// Displacements, velocities and accelerations of the coupled DOFs at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kinematics {
+    /// Displacements (m, rad).
+    pub u: DVector<f64>,
+    /// Velocities.
+    pub v: DVector<f64>,
+    /// Accelerations.
+    pub a: DVector<f64>,
+}
+
 impl Newmark {
-    /// One dense step of `M ü + C u̇ + K u = f` from (u, v, a) at t_n to t_{n+1}, with the
-    /// matrices and load at t_{n+1}.
+    /// One dense step of `M ü + C u̇ + K u = f` from `s` at t_n to t_{n+1}, with the
+    /// matrices and load at t_{n+1}. `None` if the effective matrix is singular.
     pub fn step_dense(
         &self,
         m: &DMatrix<f64>,
         c: &DMatrix<f64>,
         k: &DMatrix<f64>,
         f: &DVector<f64>,
-        u: &mut DVector<f64>,
-        v: &mut DVector<f64>,
-        a: &mut DVector<f64>,
+        s: &mut Kinematics,
     ) -> Option<()> {
         let khat = k + m * self.a0 + c * self.a1;
-        let fhat = f + m * (&*u * self.a0 + &*v * self.a2 + &*a * self.a3)
-            + c * (&*u * self.a1 + &*v * self.a4 + &*a * self.a5);
+        let fhat = f
+            + m * (&s.u * self.a0 + &s.v * self.a2 + &s.a * self.a3)
+            + c * (&s.u * self.a1 + &s.v * self.a4 + &s.a * self.a5);
         let un = khat.lu().solve(&fhat)?;
-        let an = (&un - &*u) * self.a0 - &*v * self.a2 - &*a * self.a3;
-        *v += (&*a + &an) * (0.5 * self.dt);
-        *u = un;
-        *a = an;
+        let an = (&un - &s.u) * self.a0 - &s.v * self.a2 - &s.a * self.a3;
+        s.v += (&s.a + &an) * (0.5 * self.dt);
+        s.u = un;
+        s.a = an;
         Some(())
     }
 }
@@ -153,7 +176,13 @@ impl Newmark {
 impl Crossing {
     /// A crossing at `speed` (m/s) with step `dt` (s). The front axle starts at the
     /// entrance (x = 0); the crossing ends when the rearmost axle reaches x = L.
-    pub fn new(beam: Beam, vehicle: Vehicle, road: Road, speed: f64, dt: f64) -> Result<Self, ProblemsError> {
+    pub fn new(
+        beam: Beam,
+        vehicle: Vehicle,
+        road: Road,
+        speed: f64,
+        dt: f64,
+    ) -> Result<Self, ProblemsError> {
         positive("speed", speed, "m/s")?;
         positive("dt", dt, "s")?;
         let beta = beam.rayleigh_beta();
@@ -165,14 +194,34 @@ impl Crossing {
         let mut r = Vec::with_capacity(steps + 1);
         for n in 0..=steps {
             let xf = speed * n as f64 * dt;
-            let xs: Vec<f64> = vehicle.axles.iter().map(|a| xf + a.offset - front).collect();
-            r.push(xs.iter().map(|&xi| {
-                let (z, slope) = road.at(xi);
-                (z, slope * speed)
-            }).collect());
+            let xs: Vec<f64> = vehicle
+                .axles
+                .iter()
+                .map(|a| xf + a.offset - front)
+                .collect();
+            r.push(
+                xs.iter()
+                    .map(|&xi| {
+                        let (z, slope) = road.at(xi);
+                        (z, slope * speed)
+                    })
+                    .collect(),
+            );
             x.push(xs);
         }
-        Ok(Self { beam, vehicle, road, speed, dt, beta, kb, mb, steps, x, r })
+        Ok(Self {
+            beam,
+            vehicle,
+            road,
+            speed,
+            dt,
+            beta,
+            kb,
+            mb,
+            steps,
+            x,
+            r,
+        })
     }
 
     /// The paper case (SPEC): its bridge and truck, `road`, `speed`, Δt = 2 ms.
@@ -231,10 +280,13 @@ impl Crossing {
         let mut k = DMatrix::zeros(n, n);
         m.view_mut((0, 0), (nb, nb)).copy_from(&self.mb);
         k.view_mut((0, 0), (nb, nb)).copy_from(&self.kb);
-        c.view_mut((0, 0), (nb, nb)).copy_from(&(&self.kb * self.beta));
+        c.view_mut((0, 0), (nb, nb))
+            .copy_from(&(&self.kb * self.beta));
         m.view_mut((nb, nb), (nv, nv)).copy_from(&self.vehicle.mass);
-        c.view_mut((nb, nb), (nv, nv)).copy_from(&self.vehicle.damping);
-        k.view_mut((nb, nb), (nv, nv)).copy_from(&self.vehicle.stiffness);
+        c.view_mut((nb, nb), (nv, nv))
+            .copy_from(&self.vehicle.damping);
+        k.view_mut((nb, nb), (nv, nv))
+            .copy_from(&self.vehicle.stiffness);
         for (j, t) in tmds.iter().enumerate() {
             let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
             let z = nb + nv + j;
@@ -250,7 +302,13 @@ impl Crossing {
     }
 
     /// Adds the tyre terms at step `n` to C, K and F (and the static loads to F).
-    fn add_tyres(&self, n: usize, c: &mut DMatrix<f64>, k: &mut DMatrix<f64>, f: &mut DVector<f64>) {
+    fn add_tyres(
+        &self,
+        n: usize,
+        c: &mut DMatrix<f64>,
+        k: &mut DMatrix<f64>,
+        f: &mut DVector<f64>,
+    ) {
         let nb = self.beam.free_dofs();
         for (i, axle) in self.vehicle.axles.iter().enumerate() {
             let x = self.x[n][i];
@@ -304,29 +362,41 @@ impl Crossing {
         if nv > 0 {
             let kvv = k.view((nb, nb), (nv, nv)).clone_owned();
             let fv = f.rows(nb, nv).clone_owned();
-            let y = kvv.lu().solve(&fv).ok_or_else(|| ProblemsError::param("vehicle", "vehicle stiffness on the road is singular"))?;
+            let y = kvv.lu().solve(&fv).ok_or_else(|| {
+                ProblemsError::param("vehicle", "vehicle stiffness on the road is singular")
+            })?;
             u.rows_mut(nb, nv).copy_from(&y);
         }
-        let mut v = DVector::zeros(n);
+        let v = DVector::zeros(n);
         let rhs = &f - &c * &v - &k * &u;
-        let mut a = solve_mass(&m, &rhs);
-        self.record(&mut out, 0, &u, &a, &mid, tmds, nb, nv);
+        let a = solve_mass(&m, &rhs);
+        let mut s = Kinematics { u, v, a };
+        self.record(&mut out, 0, &s, &mid, tmds);
 
         for step in 1..=self.steps {
             c.copy_from(&c0);
             k.copy_from(&k0);
             f.fill(0.0);
             self.add_tyres(step, &mut c, &mut k, &mut f);
-            nm.step_dense(&m, &c, &k, &f, &mut u, &mut v, &mut a)
+            nm.step_dense(&m, &c, &k, &f, &mut s)
                 .ok_or_else(|| ProblemsError::param("dt", "effective matrix is singular"))?;
-            self.record(&mut out, step, &u, &a, &mid, tmds, nb, nv);
+            self.record(&mut out, step, &s, &mid, tmds);
         }
         Ok(out)
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn record(&self, out: &mut Response, step: usize, u: &DVector<f64>, a: &DVector<f64>, mid: &[(Option<usize>, f64); 4], tmds: &[Tmd], nb: usize, nv: usize) {
-        let interp = |q: &DVector<f64>| -> f64 { mid.iter().filter_map(|(d, s)| d.map(|d| q[d] * s)).sum() };
+    fn record(
+        &self,
+        out: &mut Response,
+        step: usize,
+        s: &Kinematics,
+        mid: &[(Option<usize>, f64); 4],
+        tmds: &[Tmd],
+    ) {
+        let (u, a) = (&s.u, &s.a);
+        let (nb, nv) = (self.beam.free_dofs(), self.vehicle.dofs());
+        let interp =
+            |q: &DVector<f64>| -> f64 { mid.iter().filter_map(|(d, s)| d.map(|d| q[d] * s)).sum() };
         out.time.push(step as f64 * self.dt);
         out.midspan.push(-interp(u));
         out.midspan_acceleration.push(-interp(a));
@@ -345,7 +415,9 @@ impl Crossing {
                 continue;
             };
             let x = self.x[step][i];
-            let ub: f64 = self.tyre_vectors(x).map_or(0.0, |sh| sh.iter().filter_map(|(d, s)| d.map(|d| u[d] * s)).sum());
+            let ub: f64 = self.tyre_vectors(x).map_or(0.0, |sh| {
+                sh.iter().filter_map(|(d, s)| d.map(|d| u[d] * s)).sum()
+            });
             // Elongation only (the damper's share needs velocities; the spring dominates).
             let (r, _) = self.r[step][i];
             contact.push(axle.load - t.k * (u[nb + t.dof] - ub - r));
@@ -365,13 +437,24 @@ impl Crossing {
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
         let mid = self.beam.shape_at(self.beam.span() / 2.0);
-        let smooth = Self { road: Road::Smooth, r: vec![vec![(0.0, 0.0); self.vehicle.axles.len()]; self.steps + 1], ..self.clone() };
+        let smooth = Self {
+            road: Road::Smooth,
+            r: vec![vec![(0.0, 0.0); self.vehicle.axles.len()]; self.steps + 1],
+            ..self.clone()
+        };
         let mut out = Vec::with_capacity(self.steps + 1);
         for step in 0..=self.steps {
             let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
             smooth.add_tyres(step, &mut c, &mut k, &mut f);
-            let u = k.lu().solve(&f).ok_or_else(|| ProblemsError::param("vehicle", "static system is singular"))?;
-            out.push(-mid.iter().filter_map(|(d, s)| d.map(|d| u[d] * s)).sum::<f64>());
+            let u = k
+                .lu()
+                .solve(&f)
+                .ok_or_else(|| ProblemsError::param("vehicle", "static system is singular"))?;
+            out.push(
+                -mid.iter()
+                    .filter_map(|(d, s)| d.map(|d| u[d] * s))
+                    .sum::<f64>(),
+            );
         }
         let _ = nb;
         Ok(out)
@@ -379,5 +462,8 @@ impl Crossing {
 }
 
 fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> DVector<f64> {
-    m.clone().cholesky().map(|ch| ch.solve(rhs)).unwrap_or_else(|| DVector::zeros(rhs.len()))
+    m.clone()
+        .cholesky()
+        .map(|ch| ch.solve(rhs))
+        .unwrap_or_else(|| DVector::zeros(rhs.len()))
 }

@@ -6,7 +6,7 @@ use nalgebra::DVector;
 use super::beam::{Beam, BeamConfig};
 use super::classical::{design, Method};
 use super::road::{IsoProfile, Road};
-use super::system::{Crossing, Newmark, Tmd};
+use super::system::{Crossing, Kinematics, Newmark, Tmd};
 use super::vehicle::{Vehicle, VehicleConfig};
 
 /// SPEC §1 gives the paper's first three frequencies to 5 digits; 0.05% is the acceptance
@@ -15,7 +15,11 @@ use super::vehicle::{Vehicle, VehicleConfig};
 fn paper_bridge_frequencies() {
     let b = Beam::paper();
     let (w, _) = b.modes();
-    let f: Vec<f64> = w.iter().take(3).map(|w| w / (2.0 * std::f64::consts::PI)).collect();
+    let f: Vec<f64> = w
+        .iter()
+        .take(3)
+        .map(|w| w / (2.0 * std::f64::consts::PI))
+        .collect();
     for (got, want) in f.iter().zip([10.359, 41.438, 93.235]) {
         assert_relative_eq!(*got, want, max_relative = 5e-4);
     }
@@ -28,7 +32,12 @@ fn paper_bridge_frequencies() {
 fn frequencies_converge_to_the_analytic_ones() {
     let mut prev = f64::INFINITY;
     for ne in [4, 8, 16, 32, 64] {
-        let b = BeamConfig { elements: ne, ..Default::default() }.check().unwrap();
+        let b = BeamConfig {
+            elements: ne,
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
         let (w, _) = b.modes();
         let f3 = w[2] / (2.0 * std::f64::consts::PI);
         let exact = b.analytic_frequency_hz(3);
@@ -54,7 +63,11 @@ fn static_midspan_deflection() {
     }
     let u = k.lu().solve(&f).unwrap();
     let mid = -u[b.vertical_dof(18).unwrap()];
-    assert_relative_eq!(mid, p * b.span().powi(3) / (48.0 * b.ei()), max_relative = 1e-6);
+    assert_relative_eq!(
+        mid,
+        p * b.span().powi(3) / (48.0 * b.ei()),
+        max_relative = 1e-6
+    );
 }
 
 /// Frýba's series for a constant force P crossing an undamped simply supported beam:
@@ -63,7 +76,12 @@ fn static_midspan_deflection() {
 /// (acceptance); Δt = T₁/400 keeps Newmark's period error below 0.003%.
 #[test]
 fn moving_force_matches_frybas_series() {
-    let beam = BeamConfig { damping_ratio: 0.0, ..Default::default() }.check().unwrap();
+    let beam = BeamConfig {
+        damping_ratio: 0.0,
+        ..Default::default()
+    }
+    .check()
+    .unwrap();
     let p = 100e3;
     let (l, m) = (beam.span(), beam.mass_per_length());
     let f1 = beam.analytic_frequency_hz(1);
@@ -81,13 +99,22 @@ fn moving_force_matches_frybas_series() {
                     let wj = 2.0 * std::f64::consts::PI * beam.analytic_frequency_hz(j);
                     let om = jf * std::f64::consts::PI * v / l;
                     let s = if (j / 2) % 2 == 0 { 1.0 } else { -1.0 };
-                    s * 2.0 * p / (m * l) / (wj * wj - om * om) * ((om * t).sin() - om / wj * (wj * t).sin())
+                    s * 2.0 * p / (m * l) / (wj * wj - om * om)
+                        * ((om * t).sin() - om / wj * (wj * t).sin())
                 })
                 .sum()
         };
         let peak = r.d_max();
-        let worst = r.time.iter().zip(&r.midspan).map(|(t, w)| (w - analytic(*t)).abs()).fold(0.0, f64::max);
-        assert!(worst < 0.01 * peak, "alpha {alpha}: worst {worst:e} vs peak {peak:e}");
+        let worst = r
+            .time
+            .iter()
+            .zip(&r.midspan)
+            .map(|(t, w)| (w - analytic(*t)).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 0.01 * peak,
+            "alpha {alpha}: worst {worst:e} vs peak {peak:e}"
+        );
     }
 }
 
@@ -107,7 +134,13 @@ fn moving_sprung_mass_matches_vbi2d() {
     }
     .check()
     .unwrap();
-    let car = VehicleConfig::SprungMass { mass: 5750.0, k: 1595e3, c: 0.0 }.check().unwrap();
+    let car = VehicleConfig::SprungMass {
+        mass: 5750.0,
+        k: 1595e3,
+        c: 0.0,
+    }
+    .check()
+    .unwrap();
     let sim = Crossing::new(beam, car, Road::Smooth, 25.0, 1e-3).unwrap();
     let d = sim.simulate_dense(&[]).unwrap().d_max();
     assert_relative_eq!(d * 1e3, 0.4186, max_relative = 0.01);
@@ -118,25 +151,40 @@ fn moving_sprung_mass_matches_vbi2d() {
 /// we allow 1e-9 relative drift over 2000 steps for rounding.
 #[test]
 fn undamped_newmark_conserves_energy() {
-    let beam = BeamConfig { damping_ratio: 0.0, ..Default::default() }.check().unwrap();
+    let beam = BeamConfig {
+        damping_ratio: 0.0,
+        ..Default::default()
+    }
+    .check()
+    .unwrap();
     let mut truck = Vehicle::paper();
     truck.damping.fill(0.0);
     let sim = Crossing::new(beam, truck, Road::Smooth, 25.0, 2e-3).unwrap();
-    let tmds = [Tmd { node: 18, mass: 4498.2, k: 1.8e7, c: 0.0 }];
+    let tmds = [Tmd {
+        node: 18,
+        mass: 4498.2,
+        k: 1.8e7,
+        c: 0.0,
+    }];
     let (m, c, k) = sim.constant_matrices(&tmds);
     assert_eq!(c.norm(), 0.0);
     let n = m.nrows();
-    let mut u = DVector::from_fn(n, |i, _| ((i as f64) * 0.37).sin() * 1e-3);
-    let mut v = DVector::zeros(n);
-    let mut a = m.clone().lu().solve(&(-(&k * &u))).unwrap();
-    let energy = |u: &DVector<f64>, v: &DVector<f64>| 0.5 * v.dot(&(&m * v)) + 0.5 * u.dot(&(&k * u));
-    let e0 = energy(&u, &v);
+    let u = DVector::from_fn(n, |i, _| ((i as f64) * 0.37).sin() * 1e-3);
+    let a = m.clone().lu().solve(&(-(&k * &u))).unwrap();
+    let mut s = Kinematics {
+        u,
+        v: DVector::zeros(n),
+        a,
+    };
+    let energy =
+        |u: &DVector<f64>, v: &DVector<f64>| 0.5 * v.dot(&(&m * v)) + 0.5 * u.dot(&(&k * u));
+    let e0 = energy(&s.u, &s.v);
     let nm = Newmark::average_acceleration(2e-3);
     let f = DVector::zeros(n);
     for _ in 0..2000 {
-        nm.step_dense(&m, &c, &k, &f, &mut u, &mut v, &mut a).unwrap();
+        nm.step_dense(&m, &c, &k, &f, &mut s).unwrap();
     }
-    assert_relative_eq!(energy(&u, &v), e0, max_relative = 1e-9);
+    assert_relative_eq!(energy(&s.u, &s.v), e0, max_relative = 1e-9);
 }
 
 /// The sample variance of a long generated record equals Σ G_d(n_k)Δn, which for w = 2 is
@@ -154,11 +202,17 @@ fn iso_profile_variance_and_psd() {
     let var = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
     assert_relative_eq!(var, theory, max_relative = 0.05);
     // The PSD follows the class line: each harmonic carries G_d(n_k)·Δn of variance.
-    let Road::Harmonics(h) = &road else { unreachable!() };
+    let Road::Harmonics(h) = &road else {
+        unreachable!()
+    };
     let dn = (iso.n_max - iso.n_min) / iso.harmonics as f64;
     for k in [0, 10, 100, 999] {
         let gd = iso.gd0 * (h.n[k] / 0.1f64).powi(-2);
-        assert_relative_eq!(h.amplitude[k].powi(2) / (2.0 * dn), gd, max_relative = 1e-12);
+        assert_relative_eq!(
+            h.amplitude[k].powi(2) / (2.0 * dn),
+            gd,
+            max_relative = 1e-12
+        );
     }
 }
 
@@ -166,7 +220,9 @@ fn iso_profile_variance_and_psd() {
 #[test]
 fn harmonics_file_reproduces_the_profile() {
     let road = IsoProfile::class('D', 3).unwrap().generate().unwrap();
-    let Road::Harmonics(h) = &road else { unreachable!() };
+    let Road::Harmonics(h) = &road else {
+        unreachable!()
+    };
     let mut text = String::from("n,amplitude,phase\n");
     for k in 0..h.n.len() {
         text.push_str(&format!("{},{},{}\n", h.n[k], h.amplitude[k], h.phase[k]));
@@ -175,10 +231,23 @@ fn harmonics_file_reproduces_the_profile() {
     for x in [-3.0, 0.0, 1.234, 17.0, 250.5] {
         assert_eq!(road.at(x), back.at(x));
     }
-    let err = |t: &str| Road::parse_harmonics_csv(t, "road.csv").unwrap_err().to_string();
-    assert_eq!(err("n,amp,phase\n0.1,0.01,0\n"), "road.csv: line 1: header must be `n,amplitude,phase`, got `n,amp,phase`");
-    assert_eq!(err("n,amplitude,phase\n0.1,x,0\n"), "road.csv: line 2: amplitude is not a number: \"x\"");
-    assert_eq!(err("n,amplitude,phase\n0.1,0.01,0\n0.2,-0.01,0\n"), "road.csv: line 3: amplitude must be >= 0, got -0.01");
+    let err = |t: &str| {
+        Road::parse_harmonics_csv(t, "road.csv")
+            .unwrap_err()
+            .to_string()
+    };
+    assert_eq!(
+        err("n,amp,phase\n0.1,0.01,0\n"),
+        "road.csv: line 1: header must be `n,amplitude,phase`, got `n,amp,phase`"
+    );
+    assert_eq!(
+        err("n,amplitude,phase\n0.1,x,0\n"),
+        "road.csv: line 2: amplitude is not a number: \"x\""
+    );
+    assert_eq!(
+        err("n,amplitude,phase\n0.1,0.01,0\n0.2,-0.01,0\n"),
+        "road.csv: line 3: amplitude must be >= 0, got -0.01"
+    );
     assert!(err("n,amplitude,phase\n0.1,0.01\n").starts_with("road.csv: line 2"));
     let s = Road::parse_samples_csv("x,elevation\n0,0\n1,0.01\n", "s.csv").unwrap();
     assert_eq!(s.at(0.5), (0.005, 0.01));
@@ -219,23 +288,75 @@ fn paper_crossing_is_sane() {
     assert!(d_static > 3e-4 && d_static < 1e-3, "{d_static}");
     let daf = r.d_max() / d_static;
     assert!(daf > 1.0 && daf < 4.0, "{daf}");
-    eprintln!("paper crossing: d_static {d_static:e} m, d_max {:e} m, DAF {daf}, truck {f:?}", r.d_max());
+    eprintln!(
+        "paper crossing: d_static {d_static:e} m, d_max {:e} m, DAF {daf}, truck {f:?}",
+        r.d_max()
+    );
 }
 
 #[test]
 fn bad_input_names_the_field() {
     let e = |c: BeamConfig| c.check().unwrap_err().to_string();
-    assert!(e(BeamConfig { span: -1.0, ..Default::default() }).starts_with("bridge.span: must be a positive"));
-    assert!(e(BeamConfig { youngs_modulus: f64::NAN, ..Default::default() }).starts_with("bridge.youngs_modulus"));
-    assert!(e(BeamConfig { density: 0.0, ..Default::default() }).starts_with("bridge.density"));
-    let v = VehicleConfig::SprungMass { mass: -5.0, k: 1.0, c: 0.0 }.check().unwrap_err();
+    assert!(e(BeamConfig {
+        span: -1.0,
+        ..Default::default()
+    })
+    .starts_with("bridge.span: must be a positive"));
+    assert!(e(BeamConfig {
+        youngs_modulus: f64::NAN,
+        ..Default::default()
+    })
+    .starts_with("bridge.youngs_modulus"));
+    assert!(e(BeamConfig {
+        density: 0.0,
+        ..Default::default()
+    })
+    .starts_with("bridge.density"));
+    let v = VehicleConfig::SprungMass {
+        mass: -5.0,
+        k: 1.0,
+        c: 0.0,
+    }
+    .check()
+    .unwrap_err();
     assert!(v.to_string().starts_with("vehicle.mass"));
     let sim = Crossing::paper(Road::Smooth, 25.0).unwrap();
-    let tmd = |node, mass, k| [Tmd { node, mass, k, c: 0.0 }];
-    assert!(sim.simulate_dense(&tmd(1, 10.0, 1.0)).unwrap_err().to_string().contains("support"));
-    assert!(sim.simulate_dense(&tmd(36, 10.0, 1.0)).unwrap_err().to_string().contains("does not exist"));
-    assert!(sim.simulate_dense(&tmd(18, 0.0, 1.0)).unwrap_err().to_string().starts_with("tmd[0].mass"));
-    assert!(sim.simulate_dense(&tmd(18, 1.0, -1.0)).unwrap_err().to_string().starts_with("tmd[0].k"));
-    assert!(Crossing::paper(Road::Smooth, 0.0).unwrap_err().to_string().starts_with("speed"));
-    assert!(Crossing::new(Beam::paper(), Vehicle::paper(), Road::Smooth, 25.0, -1e-3).unwrap_err().to_string().starts_with("dt"));
+    let tmd = |node, mass, k| {
+        [Tmd {
+            node,
+            mass,
+            k,
+            c: 0.0,
+        }]
+    };
+    assert!(sim
+        .simulate_dense(&tmd(1, 10.0, 1.0))
+        .unwrap_err()
+        .to_string()
+        .contains("support"));
+    assert!(sim
+        .simulate_dense(&tmd(36, 10.0, 1.0))
+        .unwrap_err()
+        .to_string()
+        .contains("does not exist"));
+    assert!(sim
+        .simulate_dense(&tmd(18, 0.0, 1.0))
+        .unwrap_err()
+        .to_string()
+        .starts_with("tmd[0].mass"));
+    assert!(sim
+        .simulate_dense(&tmd(18, 1.0, -1.0))
+        .unwrap_err()
+        .to_string()
+        .starts_with("tmd[0].k"));
+    assert!(Crossing::paper(Road::Smooth, 0.0)
+        .unwrap_err()
+        .to_string()
+        .starts_with("speed"));
+    assert!(
+        Crossing::new(Beam::paper(), Vehicle::paper(), Road::Smooth, 25.0, -1e-3)
+            .unwrap_err()
+            .to_string()
+            .starts_with("dt")
+    );
 }

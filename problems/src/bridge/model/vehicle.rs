@@ -153,14 +153,29 @@ impl VehicleConfig {
                 positive("vehicle.sprung_mass", t.sprung_mass, "kg")?;
                 positive("vehicle.pitch_inertia", t.pitch_inertia, "kg m^2")?;
                 for i in 0..3 {
-                    positive(&format!("vehicle.unsprung_mass[{i}]"), t.unsprung_mass[i], "kg")?;
-                    positive(&format!("vehicle.suspension_k[{i}]"), t.suspension_k[i], "N/m")?;
-                    non_negative(&format!("vehicle.suspension_c[{i}]"), t.suspension_c[i], "N s/m")?;
+                    positive(
+                        &format!("vehicle.unsprung_mass[{i}]"),
+                        t.unsprung_mass[i],
+                        "kg",
+                    )?;
+                    positive(
+                        &format!("vehicle.suspension_k[{i}]"),
+                        t.suspension_k[i],
+                        "N/m",
+                    )?;
+                    non_negative(
+                        &format!("vehicle.suspension_c[{i}]"),
+                        t.suspension_c[i],
+                        "N s/m",
+                    )?;
                     positive(&format!("vehicle.tyre_k[{i}]"), t.tyre_k[i], "N/m")?;
                     non_negative(&format!("vehicle.tyre_c[{i}]"), t.tyre_c[i], "N s/m")?;
                     non_negative(&format!("vehicle.load_shares[{i}]"), t.load_shares[i], "-")?;
                     if !t.axle_positions[i].is_finite() {
-                        return Err(ProblemsError::param(format!("vehicle.axle_positions[{i}]"), format!("must be finite, got {}", t.axle_positions[i])));
+                        return Err(ProblemsError::param(
+                            format!("vehicle.axle_positions[{i}]"),
+                            format!("must be finite, got {}", t.axle_positions[i]),
+                        ));
                     }
                 }
                 let mut mass = DMatrix::zeros(5, 5);
@@ -180,19 +195,39 @@ impl VehicleConfig {
                     axles.push(Axle {
                         offset: t.axle_positions[i],
                         load: (t.load_shares[i] * t.sprung_mass + t.unsprung_mass[i]) * G,
-                        tyre: Some(Tyre { dof: 2 + i, k: t.tyre_k[i], c: t.tyre_c[i] }),
+                        tyre: Some(Tyre {
+                            dof: 2 + i,
+                            k: t.tyre_k[i],
+                            c: t.tyre_c[i],
+                        }),
                     });
                 }
-                Ok(Vehicle { kind: "truck", mass, damping: c, stiffness: k, axles })
+                Ok(Vehicle {
+                    kind: "truck",
+                    mass,
+                    damping: c,
+                    stiffness: k,
+                    axles,
+                })
             }
-            VehicleConfig::QuarterCar { sprung_mass, unsprung_mass, suspension_k, suspension_c, tyre_k, tyre_c } => {
+            VehicleConfig::QuarterCar {
+                sprung_mass,
+                unsprung_mass,
+                suspension_k,
+                suspension_c,
+                tyre_k,
+                tyre_c,
+            } => {
                 positive("vehicle.sprung_mass", *sprung_mass, "kg")?;
                 positive("vehicle.unsprung_mass", *unsprung_mass, "kg")?;
                 positive("vehicle.suspension_k", *suspension_k, "N/m")?;
                 non_negative("vehicle.suspension_c", *suspension_c, "N s/m")?;
                 positive("vehicle.tyre_k", *tyre_k, "N/m")?;
                 non_negative("vehicle.tyre_c", *tyre_c, "N s/m")?;
-                let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![*sprung_mass, *unsprung_mass]));
+                let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+                    *sprung_mass,
+                    *unsprung_mass,
+                ]));
                 let mut k = DMatrix::zeros(2, 2);
                 let mut c = DMatrix::zeros(2, 2);
                 outer(&[-1.0, 1.0], *suspension_k, &mut k);
@@ -202,7 +237,15 @@ impl VehicleConfig {
                     mass,
                     damping: c,
                     stiffness: k,
-                    axles: vec![Axle { offset: 0.0, load: (sprung_mass + unsprung_mass) * G, tyre: Some(Tyre { dof: 1, k: *tyre_k, c: *tyre_c }) }],
+                    axles: vec![Axle {
+                        offset: 0.0,
+                        load: (sprung_mass + unsprung_mass) * G,
+                        tyre: Some(Tyre {
+                            dof: 1,
+                            k: *tyre_k,
+                            c: *tyre_c,
+                        }),
+                    }],
                 })
             }
             VehicleConfig::SprungMass { mass, k, c } => {
@@ -214,7 +257,15 @@ impl VehicleConfig {
                     mass: DMatrix::from_element(1, 1, *mass),
                     damping: DMatrix::zeros(1, 1),
                     stiffness: DMatrix::zeros(1, 1),
-                    axles: vec![Axle { offset: 0.0, load: mass * G, tyre: Some(Tyre { dof: 0, k: *k, c: *c }) }],
+                    axles: vec![Axle {
+                        offset: 0.0,
+                        load: mass * G,
+                        tyre: Some(Tyre {
+                            dof: 0,
+                            k: *k,
+                            c: *c,
+                        }),
+                    }],
                 })
             }
             VehicleConfig::Force { load } => {
@@ -224,7 +275,11 @@ impl VehicleConfig {
                     mass: DMatrix::zeros(0, 0),
                     damping: DMatrix::zeros(0, 0),
                     stiffness: DMatrix::zeros(0, 0),
-                    axles: vec![Axle { offset: 0.0, load: *load, tyre: None }],
+                    axles: vec![Axle {
+                        offset: 0.0,
+                        load: *load,
+                        tyre: None,
+                    }],
                 })
             }
         }
@@ -234,7 +289,9 @@ impl VehicleConfig {
 impl Vehicle {
     /// The paper's truck.
     pub fn paper() -> Self {
-        VehicleConfig::default().check().expect("paper truck is valid")
+        VehicleConfig::default()
+            .check()
+            .expect("paper truck is valid")
     }
 
     /// Number of vehicle DOFs.
@@ -244,12 +301,20 @@ impl Vehicle {
 
     /// Offset of the front axle (m).
     pub fn front_offset(&self) -> f64 {
-        self.axles.iter().map(|a| a.offset).fold(f64::NEG_INFINITY, f64::max)
+        self.axles
+            .iter()
+            .map(|a| a.offset)
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// Distance from the front axle to the rearmost axle (m).
     pub fn length(&self) -> f64 {
-        self.front_offset() - self.axles.iter().map(|a| a.offset).fold(f64::INFINITY, f64::min)
+        self.front_offset()
+            - self
+                .axles
+                .iter()
+                .map(|a| a.offset)
+                .fold(f64::INFINITY, f64::min)
     }
 
     /// Stiffness on a rigid road: suspension plus tyres (N/m).

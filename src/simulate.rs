@@ -1,0 +1,367 @@
+//! `tmdopt simulate` and `tmdopt design`: the bridge model from the command line.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+use tmdopt_problems::bridge::model::beam::BeamConfig;
+use tmdopt_problems::bridge::model::classical::{design, Method};
+use tmdopt_problems::bridge::model::road::{IsoProfile, Road};
+use tmdopt_problems::bridge::model::system::{Crossing, Tmd};
+use tmdopt_problems::bridge::model::vehicle::VehicleConfig;
+
+use crate::config::read_toml;
+use crate::error::InputError;
+use crate::output::write_atomic;
+
+/// `[road]` of a simulation config. Defaults: ISO class C, seed 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RoadConfig {
+    /// `smooth`, or an ISO 8608 class `A`..`H`. Defaults to `C`.
+    pub class: String,
+    /// Seed of the random phases. Defaults to 0.
+    pub seed: u64,
+    /// A harmonics table (CSV `n,amplitude,phase`), replacing the generated profile.
+    pub harmonics_file: Option<PathBuf>,
+    /// A samples table (CSV `x,elevation`), replacing the generated profile.
+    pub samples_file: Option<PathBuf>,
+}
+
+impl Default for RoadConfig {
+    fn default() -> Self {
+        Self {
+            class: "C".into(),
+            seed: 0,
+            harmonics_file: None,
+            samples_file: None,
+        }
+    }
+}
+
+/// One `[[tmd]]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TmdConfig {
+    /// 1-based node.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Stiffness (N/m).
+    pub k: f64,
+    /// Damping (N·s/m).
+    pub c: f64,
+}
+
+/// A simulation config; an empty file is the paper case without TMD.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimulateConfig {
+    /// Vehicle speed (m/s). Defaults to 25.
+    pub speed: f64,
+    /// Time step (s). Defaults to 0.002.
+    pub dt: f64,
+    /// `[bridge]`. Defaults to the paper's bridge.
+    pub bridge: BeamConfig,
+    /// `[vehicle]`. Defaults to the paper's truck.
+    pub vehicle: VehicleConfig,
+    /// `[road]`.
+    pub road: RoadConfig,
+    /// `[[tmd]]`. Defaults to none.
+    pub tmd: Vec<TmdConfig>,
+}
+
+impl Default for SimulateConfig {
+    fn default() -> Self {
+        Self {
+            speed: 25.0,
+            dt: 2e-3,
+            bridge: BeamConfig::default(),
+            vehicle: VehicleConfig::default(),
+            road: RoadConfig::default(),
+            tmd: Vec::new(),
+        }
+    }
+}
+
+/// Flags of `tmdopt simulate`.
+#[derive(Debug, clap::Args)]
+pub struct SimulateArgs {
+    /// Simulation config (TOML); without it, the paper case.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Vehicle speed (m/s).
+    #[arg(long)]
+    pub speed: Option<f64>,
+    /// Smooth road.
+    #[arg(long, conflicts_with_all = ["road_class", "road_harmonics"])]
+    pub smooth: bool,
+    /// ISO 8608 class A..H.
+    #[arg(long)]
+    pub road_class: Option<String>,
+    /// Seed of the road's phases.
+    #[arg(long)]
+    pub road_seed: Option<u64>,
+    /// Road from a harmonics table (CSV `n,amplitude,phase`).
+    #[arg(long)]
+    pub road_harmonics: Option<PathBuf>,
+    /// A TMD as NODE:MASS:K:C (kg, N/m, N·s/m); repeatable.
+    #[arg(long, value_name = "NODE:MASS:K:C")]
+    pub tmd: Vec<String>,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write midspan.csv and envelope.csv into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+fn parse_tmd(s: &str) -> Result<TmdConfig, InputError> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let bad = || InputError::new(format!("--tmd: expected NODE:MASS:K:C, got \"{s}\""));
+    if parts.len() != 4 {
+        return Err(bad());
+    }
+    let node = parts[0].parse().map_err(|_| bad())?;
+    let num = |p: &str| p.parse::<f64>().map_err(|_| bad());
+    Ok(TmdConfig {
+        node,
+        mass: num(parts[1])?,
+        k: num(parts[2])?,
+        c: num(parts[3])?,
+    })
+}
+
+fn read_text(path: &Path, what: &str) -> Result<String, InputError> {
+    std::fs::read_to_string(path)
+        .map_err(|e| InputError::new(format!("{what}: {}: cannot read: {e}", path.display())))
+}
+
+/// Builds the road a config asks for (reading tables is I/O, so it happens here).
+pub fn build_road(r: &RoadConfig) -> Result<Road, InputError> {
+    if let Some(p) = &r.harmonics_file {
+        return Ok(Road::parse_harmonics_csv(
+            &read_text(p, "road.harmonics_file")?,
+            &p.display().to_string(),
+        )?);
+    }
+    if let Some(p) = &r.samples_file {
+        return Ok(Road::parse_samples_csv(
+            &read_text(p, "road.samples_file")?,
+            &p.display().to_string(),
+        )?);
+    }
+    if r.class.eq_ignore_ascii_case("smooth") {
+        return Ok(Road::Smooth);
+    }
+    let mut chars = r.class.chars();
+    match (chars.next(), chars.next()) {
+        (Some(c), None) => Ok(IsoProfile::class(c, r.seed)?.generate()?),
+        _ => Err(InputError::new(format!(
+            "road.class: unknown class \"{}\"; known: smooth, A, B, C, D, E, F, G, H",
+            r.class
+        ))),
+    }
+}
+
+/// The JSON of `tmdopt simulate`. Field names are a public contract.
+#[derive(Debug, Serialize)]
+pub struct SimulateReport {
+    /// tmdopt version.
+    pub tmdopt_version: &'static str,
+    /// First five bridge frequencies (Hz).
+    pub bridge_frequencies_hz: Vec<f64>,
+    /// Vehicle frequencies on a rigid road (Hz).
+    pub vehicle_frequencies_hz: Vec<f64>,
+    /// Static crossing: max midspan deflection (mm).
+    pub static_max_mm: f64,
+    /// Dynamic crossing: max downward midspan deflection d_max (mm).
+    pub dynamic_max_mm: f64,
+    /// d_max / d_static.
+    pub daf: f64,
+    /// NBR 7187 limit 1.4 − 0.007·L.
+    pub code_limit_daf: f64,
+    /// Largest |midspan acceleration| (m/s²).
+    pub max_acceleration: f64,
+    /// Largest |stroke| of each TMD (mm).
+    pub tmd_max_stroke_mm: Vec<f64>,
+    /// Time steps.
+    pub steps: usize,
+    /// Coupled DOFs.
+    pub dofs: usize,
+    /// Wall time of the dynamic simulation (s).
+    pub wall_s: f64,
+    /// The config as simulated.
+    pub config: SimulateConfig,
+}
+
+/// Runs `tmdopt simulate`.
+pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
+    let mut cfg: SimulateConfig = match &args.config {
+        Some(p) => read_toml(p)?,
+        None => SimulateConfig::default(),
+    };
+    if let Some(v) = args.speed {
+        cfg.speed = v;
+    }
+    if args.smooth {
+        cfg.road.class = "smooth".into();
+    }
+    if let Some(c) = &args.road_class {
+        cfg.road.class = c.clone();
+    }
+    if let Some(s) = args.road_seed {
+        cfg.road.seed = s;
+    }
+    if let Some(h) = &args.road_harmonics {
+        cfg.road.harmonics_file = Some(h.clone());
+    }
+    for t in &args.tmd {
+        cfg.tmd.push(parse_tmd(t)?);
+    }
+    let beam = cfg.bridge.check().map_err(InputError::from)?;
+    let vehicle = cfg.vehicle.check().map_err(InputError::from)?;
+    let road = build_road(&cfg.road)?;
+    if !(cfg.dt.is_finite() && cfg.dt > 0.0 && cfg.dt < 1.0) {
+        return Err(InputError::new(format!(
+            "dt: must be a positive time step below 1 s, got {}",
+            cfg.dt
+        ))
+        .into());
+    }
+    let sim = Crossing::new(beam.clone(), vehicle.clone(), road, cfg.speed, cfg.dt)
+        .map_err(InputError::from)?;
+    let tmds: Vec<Tmd> = cfg
+        .tmd
+        .iter()
+        .map(|t| Tmd {
+            node: t.node,
+            mass: t.mass,
+            k: t.k,
+            c: t.c,
+        })
+        .collect();
+    tmdopt_problems::bridge::model::system::check_tmds(&beam, &tmds).map_err(InputError::from)?;
+    let start = Instant::now();
+    let resp = sim.simulate_dense(&tmds).map_err(InputError::from)?;
+    let wall_s = start.elapsed().as_secs_f64();
+    let stat = sim.static_crossing().map_err(InputError::from)?;
+    let d_static = stat.iter().cloned().fold(0.0, f64::max);
+    let (w, _) = beam.modes();
+    let report = SimulateReport {
+        tmdopt_version: crate::VERSION,
+        bridge_frequencies_hz: w
+            .iter()
+            .take(5)
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect(),
+        vehicle_frequencies_hz: vehicle.frequencies_hz(),
+        static_max_mm: d_static * 1e3,
+        dynamic_max_mm: resp.d_max() * 1e3,
+        daf: resp.d_max() / d_static,
+        code_limit_daf: 1.4 - 0.007 * beam.span(),
+        max_acceleration: resp
+            .midspan_acceleration
+            .iter()
+            .fold(0.0, |m, a| f64::max(m, a.abs())),
+        tmd_max_stroke_mm: resp
+            .stroke
+            .iter()
+            .map(|s| s.iter().fold(0.0, |m, v| f64::max(m, v.abs())) * 1e3)
+            .collect(),
+        steps: sim.steps(),
+        dofs: sim.dofs(tmds.len()),
+        wall_s,
+        config: cfg,
+    };
+    if let Some(dir) = &args.out {
+        let mut hist = String::from("time_s,dynamic_mm,static_mm,acceleration_m_s2\n");
+        let rows = resp
+            .time
+            .iter()
+            .zip(&resp.midspan)
+            .zip(&stat)
+            .zip(&resp.midspan_acceleration);
+        for (((t, d), st), acc) in rows {
+            hist.push_str(&format!("{t},{},{},{acc}\n", d * 1e3, st * 1e3));
+        }
+        write_atomic(&dir.join("midspan.csv"), hist.as_bytes())?;
+        let mut env = String::from("node,x_m,max_deflection_mm\n");
+        let le = beam.element_length();
+        for (i, d) in resp.node_max.iter().enumerate() {
+            env.push_str(&format!("{},{},{}\n", i + 1, i as f64 * le, d * 1e3));
+        }
+        write_atomic(&dir.join("envelope.csv"), env.as_bytes())?;
+        write_atomic(
+            &dir.join("result.json"),
+            serde_json::to_string_pretty(&report)?.as_bytes(),
+        )?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!(
+            "bridge frequencies  {:.3?} Hz",
+            report.bridge_frequencies_hz
+        );
+        println!(
+            "vehicle frequencies {:.3?} Hz",
+            report.vehicle_frequencies_hz
+        );
+        println!("static max          {:.4} mm", report.static_max_mm);
+        println!("dynamic max         {:.4} mm", report.dynamic_max_mm);
+        println!(
+            "DAF                 {:.3} (NBR 7187 limit {:.3})",
+            report.daf, report.code_limit_daf
+        );
+        println!("steps / dofs        {} / {}", report.steps, report.dofs);
+        println!("wall time           {:.2} ms", wall_s * 1e3);
+    }
+    Ok(0)
+}
+
+/// Flags of `tmdopt design`.
+#[derive(Debug, clap::Args)]
+pub struct DesignArgs {
+    /// `den-hartog` or `warburton`.
+    #[arg(long, default_value = "den-hartog")]
+    pub method: String,
+    /// TMD mass (kg). Defaults to 3% of the bridge mass.
+    #[arg(long)]
+    pub mass: Option<f64>,
+    /// 1-based node. Defaults to midspan.
+    #[arg(long)]
+    pub node: Option<usize>,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `tmdopt design` on the paper's bridge.
+pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
+    let method = match args.method.as_str() {
+        "den-hartog" => Method::DenHartog,
+        "warburton" => Method::Warburton,
+        m => {
+            return Err(InputError::new(format!(
+                "--method: unknown method \"{m}\"; known: den-hartog, warburton"
+            ))
+            .into())
+        }
+    };
+    let beam = BeamConfig::default().check().map_err(InputError::from)?;
+    let mass = args.mass.unwrap_or(0.03 * beam.total_mass());
+    let node = args.node.unwrap_or(beam.nodes() / 2 + 1);
+    let d = design(&beam, method, mass, node).map_err(|e| InputError::new(format!("--{e}")))?;
+    if args.json {
+        let v = serde_json::json!({
+            "method": args.method, "node": d.node, "mass": d.mass, "k": d.k, "c": d.c,
+            "mu": d.mu, "f": d.f, "zeta": d.zeta, "modal_mass": d.modal_mass,
+            "omega": d.omega, "tmdopt_version": crate::VERSION,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("{} TMD at node {}: m = {:.1} kg, k = {:.6e} N/m, c = {:.6e} N s/m (mu = {:.5}, f = {:.5}, zeta = {:.5})", args.method, d.node, d.mass, d.k, d.c, d.mu, d.f, d.zeta);
+    }
+    Ok(0)
+}

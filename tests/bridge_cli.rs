@@ -1,0 +1,126 @@
+//! End-to-end tests of `tmdopt simulate` and `tmdopt design`.
+
+use std::process::{Command, Output};
+
+fn tmdopt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("binary runs")
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = tmdopt(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Without arguments: the paper case (class C, seed 0, no TMD, 25 m/s).
+#[test]
+fn simulate_paper_case_json() {
+    let v = json(&["simulate", "--json"]);
+    let f: Vec<f64> = v["bridge_frequencies_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(f.len(), 5);
+    assert!((f[0] - 10.359).abs() < 0.005);
+    assert_eq!(v["vehicle_frequencies_hz"].as_array().unwrap().len(), 5);
+    assert_eq!(v["steps"], 470);
+    assert_eq!(v["dofs"], 73);
+    assert!((v["code_limit_daf"].as_f64().unwrap() - 1.281).abs() < 1e-12);
+    let (s, d, daf) = (
+        v["static_max_mm"].as_f64().unwrap(),
+        v["dynamic_max_mm"].as_f64().unwrap(),
+        v["daf"].as_f64().unwrap(),
+    );
+    assert!((d / s - daf).abs() < 1e-12 && daf > 1.0);
+    assert!(v["wall_s"].as_f64().unwrap() > 0.0);
+}
+
+/// The Den Hartog TMD of `tmdopt design` lowers the paper crossing's DAF.
+#[test]
+fn den_hartog_design_reduces_the_response() {
+    let d = json(&["design", "--method", "den-hartog", "--json"]);
+    for k in ["node", "mass", "k", "c", "mu", "f", "zeta"] {
+        assert!(d.get(k).is_some(), "{k}");
+    }
+    assert_eq!(d["node"], 18);
+    assert!((d["mass"].as_f64().unwrap() - 4498.2).abs() < 1e-9);
+    let tmd = format!("18:{}:{}:{}", d["mass"], d["k"], d["c"]);
+    let with = json(&["simulate", "--json", "--tmd", &tmd]);
+    let without = json(&["simulate", "--json"]);
+    assert!(with["daf"].as_f64().unwrap() < without["daf"].as_f64().unwrap());
+    assert_eq!(with["dofs"], 74);
+}
+
+#[test]
+fn simulate_out_dir_and_smooth_road() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tmdopt(&[
+        "simulate",
+        "--smooth",
+        "--speed",
+        "13.89",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let hist = std::fs::read_to_string(dir.path().join("midspan.csv")).unwrap();
+    assert!(hist.starts_with("time_s,dynamic_mm,static_mm"));
+    let env = std::fs::read_to_string(dir.path().join("envelope.csv")).unwrap();
+    assert_eq!(env.lines().count(), 36);
+}
+
+#[test]
+fn bad_bridge_input_exits_2_naming_the_field() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["simulate", "--tmd", "1:100:1:1"], "tmd[0].node"),
+        (&["simulate", "--tmd", "99:100:1:1"], "does not exist"),
+        (&["simulate", "--tmd", "18:-5:1:1"], "tmd[0].mass"),
+        (&["simulate", "--tmd", "18:5:1"], "NODE:MASS:K:C"),
+        (&["simulate", "--speed=0"], "speed"),
+        (&["simulate", "--speed=nan"], "speed"),
+        (&["simulate", "--road-class", "Z"], "road.class"),
+        (
+            &["simulate", "--road-harmonics", "no/such.csv"],
+            "no/such.csv",
+        ),
+        (&["design", "--method", "magic"], "den-hartog, warburton"),
+        (&["design", "--mass=-1"], "mass"),
+        (&["design", "--node", "1"], "node"),
+    ];
+    for (args, needle) in cases {
+        let out = tmdopt(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(needle) && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+}
+
+#[test]
+fn simulate_config_file_errors_name_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("s.toml");
+    std::fs::write(&p, "[bridge]\nspan = -17.0\n").unwrap();
+    let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("bridge.span"));
+    std::fs::write(&p, "[bridge]\nspann = 17.0\n").unwrap();
+    let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("spann"));
+    std::fs::write(&p, "dt = 0.0\n").unwrap();
+    let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+}
