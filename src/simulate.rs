@@ -241,7 +241,6 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
             c: t.c,
         })
         .collect();
-    tmdopt_problems::bridge::model::system::check_tmds(&beam, &tmds).map_err(InputError::from)?;
     let start = Instant::now();
     let resp = sim.simulate_dense(&tmds).map_err(InputError::from)?;
     let wall_s = start.elapsed().as_secs_f64();

@@ -66,7 +66,9 @@ pub struct Response {
     pub midspan_acceleration: Vec<f64>,
     /// Largest downward deflection of every node, supports included (m).
     pub node_max: Vec<f64>,
-    /// Contact force of every axle at every step, compression positive (N): `[step][axle]`.
+    /// Contact force of every axle at every step, compression positive (N): the static
+    /// load minus the tyre spring's force (the small tyre-damper share is not included).
+    /// `[step][axle]`.
     pub contact: Vec<Vec<f64>>,
     /// Stroke of every TMD (its displacement relative to its node) at every step (m).
     pub stroke: Vec<Vec<f64>>,
@@ -264,8 +266,8 @@ impl Crossing {
         self.beam.free_dofs() + self.vehicle.dofs() + n_tmd
     }
 
-    /// `(w, N)` of axle `i` at `x`: the vehicle DOF (global index) and the bridge shape
-    /// functions (global free index, value) when on the bridge.
+    /// Bridge shape functions (free index, value) under a tyre at `x` (m), or `None` off
+    /// the bridge.
     fn tyre_vectors(&self, x: f64) -> Option<[(Option<usize>, f64); 4]> {
         (x >= 0.0 && x <= self.beam.span()).then(|| self.beam.shape_at(x))
     }
@@ -301,10 +303,12 @@ impl Crossing {
         (m, c, k)
     }
 
-    /// Adds the tyre terms at step `n` to C, K and F (and the static loads to F).
+    /// Adds the tyre terms at step `n` to C, K and F (and the static loads to F); with
+    /// `rough = false` the road is taken as smooth (static crossing).
     fn add_tyres(
         &self,
         n: usize,
+        rough: bool,
         c: &mut DMatrix<f64>,
         k: &mut DMatrix<f64>,
         f: &mut DVector<f64>,
@@ -321,7 +325,7 @@ impl Crossing {
                 }
             }
             let Some(t) = axle.tyre else { continue };
-            let (r, rdot) = self.r[n][i];
+            let (r, rdot) = if rough { self.r[n][i] } else { (0.0, 0.0) };
             // w as (index, value) pairs.
             let mut w: Vec<(usize, f64)> = vec![(nb + t.dof, 1.0)];
             if let Some(sh) = shape {
@@ -357,7 +361,7 @@ impl Crossing {
 
         // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its tyres.
         let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
-        self.add_tyres(0, &mut c, &mut k, &mut f);
+        self.add_tyres(0, true, &mut c, &mut k, &mut f);
         let mut u = DVector::zeros(n);
         if nv > 0 {
             let kvv = k.view((nb, nb), (nv, nv)).clone_owned();
@@ -377,7 +381,7 @@ impl Crossing {
             c.copy_from(&c0);
             k.copy_from(&k0);
             f.fill(0.0);
-            self.add_tyres(step, &mut c, &mut k, &mut f);
+            self.add_tyres(step, true, &mut c, &mut k, &mut f);
             nm.step_dense(&m, &c, &k, &f, &mut s)
                 .ok_or_else(|| ProblemsError::param("dt", "effective matrix is singular"))?;
             self.record(&mut out, step, &s, &mid, tmds);
@@ -433,19 +437,13 @@ impl Crossing {
     /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
     /// damping, no roughness. Returns the midspan deflection history (m, downwards).
     pub fn static_crossing(&self) -> Result<Vec<f64>, ProblemsError> {
-        let nb = self.beam.free_dofs();
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
         let mid = self.beam.shape_at(self.beam.span() / 2.0);
-        let smooth = Self {
-            road: Road::Smooth,
-            r: vec![vec![(0.0, 0.0); self.vehicle.axles.len()]; self.steps + 1],
-            ..self.clone()
-        };
         let mut out = Vec::with_capacity(self.steps + 1);
         for step in 0..=self.steps {
             let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
-            smooth.add_tyres(step, &mut c, &mut k, &mut f);
+            self.add_tyres(step, false, &mut c, &mut k, &mut f);
             let u = k
                 .lu()
                 .solve(&f)
@@ -456,7 +454,6 @@ impl Crossing {
                     .sum::<f64>(),
             );
         }
-        let _ = nb;
         Ok(out)
     }
 }
