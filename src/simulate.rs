@@ -222,13 +222,6 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     let beam = cfg.bridge.check().map_err(InputError::from)?;
     let vehicle = cfg.vehicle.check().map_err(InputError::from)?;
     let road = build_road(&cfg.road)?;
-    if !(cfg.dt.is_finite() && cfg.dt > 0.0 && cfg.dt < 1.0) {
-        return Err(InputError::new(format!(
-            "dt: must be a positive time step below 1 s, got {}",
-            cfg.dt
-        ))
-        .into());
-    }
     let sim = Crossing::new(beam.clone(), vehicle.clone(), road, cfg.speed, cfg.dt)
         .map_err(InputError::from)?;
     let tmds: Vec<Tmd> = cfg

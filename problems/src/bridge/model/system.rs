@@ -187,6 +187,12 @@ impl Crossing {
     ) -> Result<Self, ProblemsError> {
         positive("speed", speed, "m/s")?;
         positive("dt", dt, "s")?;
+        if dt >= 1.0 {
+            return Err(ProblemsError::param(
+                "dt",
+                format!("must be below 1 s, got {dt}"),
+            ));
+        }
         let beta = beam.rayleigh_beta();
         let (kb, mb) = beam.assemble();
         let t_end = (beam.span() + vehicle.length()) / speed;
@@ -373,7 +379,7 @@ impl Crossing {
         }
         let v = DVector::zeros(n);
         let rhs = &f - &c * &v - &k * &u;
-        let a = solve_mass(&m, &rhs);
+        let a = solve_mass(&m, &rhs)?;
         let mut s = Kinematics { u, v, a };
         self.record(&mut out, 0, &s, &mid, tmds);
 
@@ -458,9 +464,11 @@ impl Crossing {
     }
 }
 
-fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> DVector<f64> {
+/// Initial accelerations `M⁻¹·rhs`; M is positive definite whenever every mass is
+/// positive, which the configs' checks guarantee.
+fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Result<DVector<f64>, ProblemsError> {
     m.clone()
         .cholesky()
         .map(|ch| ch.solve(rhs))
-        .unwrap_or_else(|| DVector::zeros(rhs.len()))
+        .ok_or_else(|| ProblemsError::param("vehicle", "mass matrix is not positive definite"))
 }

@@ -9,6 +9,15 @@ use super::road::{IsoProfile, Road};
 use super::system::{Crossing, Kinematics, Newmark, Tmd};
 use super::vehicle::{Vehicle, VehicleConfig};
 
+fn undamped_paper_beam() -> Beam {
+    BeamConfig {
+        damping_ratio: 0.0,
+        ..Default::default()
+    }
+    .check()
+    .unwrap()
+}
+
 /// SPEC §1 gives the paper's first three frequencies to 5 digits; 0.05% is the acceptance
 /// tolerance (the 5th digit is ±0.005%).
 #[test]
@@ -76,12 +85,7 @@ fn static_midspan_deflection() {
 /// (acceptance); Δt = T₁/400 keeps Newmark's period error below 0.003%.
 #[test]
 fn moving_force_matches_frybas_series() {
-    let beam = BeamConfig {
-        damping_ratio: 0.0,
-        ..Default::default()
-    }
-    .check()
-    .unwrap();
+    let beam = undamped_paper_beam();
     let p = 100e3;
     let (l, m) = (beam.span(), beam.mass_per_length());
     let f1 = beam.analytic_frequency_hz(1);
@@ -151,12 +155,7 @@ fn moving_sprung_mass_matches_vbi2d() {
 /// we allow 1e-9 relative drift over 2000 steps for rounding.
 #[test]
 fn undamped_newmark_conserves_energy() {
-    let beam = BeamConfig {
-        damping_ratio: 0.0,
-        ..Default::default()
-    }
-    .check()
-    .unwrap();
+    let beam = undamped_paper_beam();
     let mut truck = Vehicle::paper();
     truck.damping.fill(0.0);
     let sim = Crossing::new(beam, truck, Road::Smooth, 25.0, 2e-3).unwrap();
