@@ -114,6 +114,9 @@ pub struct SimulateArgs {
     /// Write midspan.csv and envelope.csv into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Use the dense reference integrator (slow; for cross-checking the fast path).
+    #[arg(long)]
+    pub dense: bool,
 }
 
 fn parse_tmd(s: &str) -> Result<TmdConfig, InputError> {
@@ -235,7 +238,12 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         })
         .collect();
     let start = Instant::now();
-    let resp = sim.simulate_dense(&tmds).map_err(InputError::from)?;
+    let resp = if args.dense {
+        sim.simulate_dense(&tmds)
+    } else {
+        sim.simulate(&tmds)
+    }
+    .map_err(InputError::from)?;
     let wall_s = start.elapsed().as_secs_f64();
     let stat = sim.static_crossing().map_err(InputError::from)?;
     let d_static = stat.iter().cloned().fold(0.0, f64::max);

@@ -284,7 +284,7 @@ impl Beam {
 }
 
 /// Solves K φ = ω² M φ for symmetric K and symmetric positive definite M; returns ω
-/// (ascending) and M-orthonormal modes.
+/// (ascending) and M-orthonormal modes, with ω² as the modes' Rayleigh quotients.
 pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
     let l = m
         .clone()
@@ -301,8 +301,12 @@ pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> (DVector<f64>, D
     let mut phi = DMatrix::zeros(n, n);
     let back = linv.transpose();
     for (c, &i) in order.iter().enumerate() {
-        w[c] = eig.eigenvalues[i].max(0.0).sqrt();
         let v = &back * eig.eigenvectors.column(i);
+        // Rayleigh quotient: exact to second order in the mode's error, where the
+        // eigenvalue itself carries an absolute error of ~eps·λ_max (1e-9 relative on
+        // the paper bridge's first mode).
+        let rq = v.dot(&(k * &v)) / v.dot(&(m * &v));
+        w[c] = rq.max(0.0).sqrt();
         phi.set_column(c, &v);
     }
     (w, phi)

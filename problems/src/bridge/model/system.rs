@@ -24,6 +24,8 @@ use super::road::Road;
 use super::vehicle::Vehicle;
 use crate::error::ProblemsError;
 
+mod fast;
+
 /// A tuned mass damper hanging from the vertical DOF of a bridge node.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tmd {
@@ -49,10 +51,25 @@ pub struct Crossing {
     kb: DMatrix<f64>,
     mb: DMatrix<f64>,
     steps: usize,
-    /// Position of each axle at each step (m): `x[step][axle]`.
-    x: Vec<Vec<f64>>,
     /// Road elevation and its rate under each axle at each step (m, m/s).
     r: Vec<Vec<(f64, f64)>>,
+    /// Shape functions under each axle at each step, `[step · axles + axle]`, `None` off
+    /// the bridge; fixed DOFs appear as `(0, 0.0)`.
+    shapes: Vec<Option<Shape>>,
+    /// Shape functions at midspan.
+    mid: Shape,
+    /// Precomputed banded operators of the fast path.
+    fast: fast::FastData,
+}
+
+/// Four (free DOF index, value) pairs; a fixed DOF is `(0, 0.0)`.
+pub(crate) type Shape = [(usize, f64); 4];
+
+fn dense_shape(sh: [(Option<usize>, f64); 4]) -> Shape {
+    sh.map(|(d, v)| match d {
+        Some(d) => (d, v),
+        None => (0, 0.0),
+    })
 }
 
 /// Results of one crossing.
@@ -68,13 +85,25 @@ pub struct Response {
     pub node_max: Vec<f64>,
     /// Contact force of every axle at every step, compression positive (N): the static
     /// load minus the tyre spring's force (the small tyre-damper share is not included).
-    /// `[step][axle]`.
+    /// `[axle][step]`.
     pub contact: Vec<Vec<f64>>,
     /// Stroke of every TMD (its displacement relative to its node) at every step (m).
     pub stroke: Vec<Vec<f64>>,
 }
 
 impl Response {
+    fn with_capacity(steps: usize, nodes: usize, axles: usize, tmds: usize) -> Self {
+        let hist = || Vec::with_capacity(steps + 1);
+        Self {
+            time: hist(),
+            midspan: hist(),
+            midspan_acceleration: hist(),
+            node_max: vec![0.0; nodes],
+            contact: (0..axles).map(|_| hist()).collect(),
+            stroke: (0..tmds).map(|_| hist()).collect(),
+        }
+    }
+
     /// d_max: largest downward midspan deflection (m).
     pub fn d_max(&self) -> f64 {
         self.midspan
@@ -193,8 +222,9 @@ impl Crossing {
                 format!("must be below 1 s, got {dt}"),
             ));
         }
-        let beta = beam.rayleigh_beta();
         let (kb, mb) = beam.assemble();
+        let (omega, phi) = super::beam::generalized_eigen(&kb, &mb);
+        let beta = 2.0 * beam.config().damping_ratio / omega[0];
         let t_end = (beam.span() + vehicle.length()) / speed;
         let steps = ((t_end / dt) - 1e-9).ceil().max(1.0) as usize;
         let front = vehicle.front_offset();
@@ -217,7 +247,20 @@ impl Crossing {
             );
             x.push(xs);
         }
+        let shapes: Vec<Option<Shape>> = x
+            .iter()
+            .flat_map(|xs| {
+                xs.iter().map(|&xi| {
+                    (xi >= 0.0 && xi <= beam.span()).then(|| dense_shape(beam.shape_at(xi)))
+                })
+            })
+            .collect();
+        let mid = dense_shape(beam.shape_at(beam.span() / 2.0));
+        let fast = fast::FastData::new(&omega, &phi, beta, dt, &shapes, &mid, vehicle.axles.len());
         Ok(Self {
+            shapes,
+            mid,
+            fast,
             beam,
             vehicle,
             road,
@@ -227,7 +270,6 @@ impl Crossing {
             kb,
             mb,
             steps,
-            x,
             r,
         })
     }
@@ -270,12 +312,6 @@ impl Crossing {
     /// Coupled DOFs with `n_tmd` TMDs.
     pub fn dofs(&self, n_tmd: usize) -> usize {
         self.beam.free_dofs() + self.vehicle.dofs() + n_tmd
-    }
-
-    /// Bridge shape functions (free index, value) under a tyre at `x` (m), or `None` off
-    /// the bridge.
-    fn tyre_vectors(&self, x: f64) -> Option<[(Option<usize>, f64); 4]> {
-        (x >= 0.0 && x <= self.beam.span()).then(|| self.beam.shape_at(x))
     }
 
     /// Constant matrices (M, C, K) of bridge + vehicle + TMDs, without tyres (dense).
@@ -321,13 +357,10 @@ impl Crossing {
     ) {
         let nb = self.beam.free_dofs();
         for (i, axle) in self.vehicle.axles.iter().enumerate() {
-            let x = self.x[n][i];
-            let shape = self.tyre_vectors(x);
+            let shape = self.shape(n, i);
             if let Some(sh) = shape {
-                for (d, v) in sh {
-                    if let Some(d) = d {
-                        f[d] -= axle.load * v;
-                    }
+                for &(d, v) in sh {
+                    f[d] -= axle.load * v;
                 }
             }
             let Some(t) = axle.tyre else { continue };
@@ -335,7 +368,7 @@ impl Crossing {
             // w as (index, value) pairs.
             let mut w: Vec<(usize, f64)> = vec![(nb + t.dof, 1.0)];
             if let Some(sh) = shape {
-                w.extend(sh.iter().filter_map(|(d, v)| d.map(|d| (d, -v))));
+                w.extend(sh.iter().map(|&(d, v)| (d, -v)));
             }
             for &(a, wa) in &w {
                 f[a] += (t.k * r + t.c * rdot) * wa;
@@ -355,23 +388,21 @@ impl Crossing {
         let n = self.dofs(tmds.len());
         let nm = Newmark::average_acceleration(self.dt);
         let (m, c0, k0) = self.constant_matrices(tmds);
-        let mid = self.beam.shape_at(self.beam.span() / 2.0);
-        let mut out = Response {
-            time: Vec::with_capacity(self.steps + 1),
-            midspan: Vec::with_capacity(self.steps + 1),
-            midspan_acceleration: Vec::with_capacity(self.steps + 1),
-            node_max: vec![0.0; self.beam.nodes()],
-            contact: Vec::with_capacity(self.steps + 1),
-            stroke: vec![Vec::with_capacity(self.steps + 1); tmds.len()],
-        };
+        let mut out = self.empty_response(tmds.len());
 
         // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its tyres.
         let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
         self.add_tyres(0, true, &mut c, &mut k, &mut f);
         let mut u = DVector::zeros(n);
         if nv > 0 {
+            // Static offset: the tyre springs' road forces only (no damper term).
             let kvv = k.view((nb, nb), (nv, nv)).clone_owned();
-            let fv = f.rows(nb, nv).clone_owned();
+            let mut fv = DVector::zeros(nv);
+            for (i, axle) in self.vehicle.axles.iter().enumerate() {
+                if let Some(t) = axle.tyre {
+                    fv[t.dof] += t.k * self.r[0][i].0;
+                }
+            }
             let y = kvv.lu().solve(&fv).ok_or_else(|| {
                 ProblemsError::param("vehicle", "vehicle stiffness on the road is singular")
             })?;
@@ -381,7 +412,7 @@ impl Crossing {
         let rhs = &f - &c * &v - &k * &u;
         let a = solve_mass(&m, &rhs)?;
         let mut s = Kinematics { u, v, a };
-        self.record(&mut out, 0, &s, &mid, tmds);
+        self.record(&mut out, 0, s.u.as_slice(), s.a.as_slice(), tmds);
 
         for step in 1..=self.steps {
             c.copy_from(&c0);
@@ -390,49 +421,48 @@ impl Crossing {
             self.add_tyres(step, true, &mut c, &mut k, &mut f);
             nm.step_dense(&m, &c, &k, &f, &mut s)
                 .ok_or_else(|| ProblemsError::param("dt", "effective matrix is singular"))?;
-            self.record(&mut out, step, &s, &mid, tmds);
+            self.record(&mut out, step, s.u.as_slice(), s.a.as_slice(), tmds);
         }
         Ok(out)
     }
 
-    fn record(
-        &self,
-        out: &mut Response,
-        step: usize,
-        s: &Kinematics,
-        mid: &[(Option<usize>, f64); 4],
-        tmds: &[Tmd],
-    ) {
-        let (u, a) = (&s.u, &s.a);
+    fn empty_response(&self, tmds: usize) -> Response {
+        Response::with_capacity(
+            self.steps,
+            self.beam.nodes(),
+            self.vehicle.axles.len(),
+            tmds,
+        )
+    }
+
+    /// Shape functions under axle `axle` at step `step`, `None` off the bridge.
+    pub(crate) fn shape(&self, step: usize, axle: usize) -> Option<&Shape> {
+        self.shapes[step * self.vehicle.axles.len() + axle].as_ref()
+    }
+
+    /// Appends step `step` of displacements `u` and accelerations `a` (coupled DOFs).
+    fn record(&self, out: &mut Response, step: usize, u: &[f64], a: &[f64], tmds: &[Tmd]) {
         let (nb, nv) = (self.beam.free_dofs(), self.vehicle.dofs());
-        let interp =
-            |q: &DVector<f64>| -> f64 { mid.iter().filter_map(|(d, s)| d.map(|d| q[d] * s)).sum() };
+        let interp = |q: &[f64], sh: &Shape| -> f64 { sh.iter().map(|&(d, s)| q[d] * s).sum() };
         out.time.push(step as f64 * self.dt);
-        out.midspan.push(-interp(u));
-        out.midspan_acceleration.push(-interp(a));
-        for node in 1..=self.beam.nodes() {
-            if let Some(d) = self.beam.vertical_dof(node) {
-                let down = -u[d];
-                if down > out.node_max[node - 1] {
-                    out.node_max[node - 1] = down;
-                }
+        out.midspan.push(-interp(u, &self.mid));
+        out.midspan_acceleration.push(-interp(a, &self.mid));
+        for (node, max) in out.node_max.iter_mut().enumerate() {
+            if let Some(d) = self.beam.vertical_dof(node + 1) {
+                *max = max.max(-u[d]);
             }
         }
-        let mut contact = Vec::with_capacity(self.vehicle.axles.len());
         for (i, axle) in self.vehicle.axles.iter().enumerate() {
-            let Some(t) = axle.tyre else {
-                contact.push(axle.load);
-                continue;
+            let force = match axle.tyre {
+                None => axle.load,
+                Some(t) => {
+                    let ub = self.shape(step, i).map_or(0.0, |sh| interp(u, sh));
+                    let (r, _) = self.r[step][i];
+                    axle.load - t.k * (u[nb + t.dof] - ub - r)
+                }
             };
-            let x = self.x[step][i];
-            let ub: f64 = self.tyre_vectors(x).map_or(0.0, |sh| {
-                sh.iter().filter_map(|(d, s)| d.map(|d| u[d] * s)).sum()
-            });
-            // Elongation only (the damper's share needs velocities; the spring dominates).
-            let (r, _) = self.r[step][i];
-            contact.push(axle.load - t.k * (u[nb + t.dof] - ub - r));
+            out.contact[i].push(force);
         }
-        out.contact.push(contact);
         for (j, t) in tmds.iter().enumerate() {
             let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
             out.stroke[j].push(u[nb + nv + j] - u[d]);
@@ -445,7 +475,6 @@ impl Crossing {
     pub fn static_crossing(&self) -> Result<Vec<f64>, ProblemsError> {
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
-        let mid = self.beam.shape_at(self.beam.span() / 2.0);
         let mut out = Vec::with_capacity(self.steps + 1);
         for step in 0..=self.steps {
             let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
@@ -454,11 +483,7 @@ impl Crossing {
                 .lu()
                 .solve(&f)
                 .ok_or_else(|| ProblemsError::param("vehicle", "static system is singular"))?;
-            out.push(
-                -mid.iter()
-                    .filter_map(|(d, s)| d.map(|d| u[d] * s))
-                    .sum::<f64>(),
-            );
+            out.push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
         }
         Ok(out)
     }

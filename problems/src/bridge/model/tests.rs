@@ -359,3 +359,110 @@ fn bad_input_names_the_field() {
             .starts_with("dt")
     );
 }
+
+/// The fast path (all-mode modal bridge + Woodbury over the connections, acceleration
+/// form) solves the same equations as the dense LU path; the two must agree to 1e-9 of
+/// the peak in every output, for every vehicle kind and 0–3 TMDs. The observed worst case
+/// is 2e-10 (accelerations): the modes of a 68-DOF beam whose frequencies span 10 Hz to
+/// 61 kHz carry rounding of about eps·ω_max²/ω₁² ≈ 1e-10.
+#[test]
+fn fast_path_matches_dense_path() {
+    let rough = IsoProfile::class('C', 0).unwrap().generate().unwrap();
+    let vehicles = [
+        Vehicle::paper(),
+        VehicleConfig::QuarterCar {
+            sprung_mass: 4000.0,
+            unsprung_mass: 400.0,
+            suspension_k: 2e5,
+            suspension_c: 1e4,
+            tyre_k: 1.6e6,
+            tyre_c: 500.0,
+        }
+        .check()
+        .unwrap(),
+        VehicleConfig::SprungMass {
+            mass: 5750.0,
+            k: 1595e3,
+            c: 100.0,
+        }
+        .check()
+        .unwrap(),
+        VehicleConfig::Force { load: 1e5 }.check().unwrap(),
+    ];
+    let tmd_sets: [&[Tmd]; 4] = [
+        &[],
+        &[Tmd {
+            node: 18,
+            mass: 4498.2,
+            k: 1.7e7,
+            c: 8e4,
+        }],
+        &[
+            Tmd {
+                node: 15,
+                mass: 2249.1,
+                k: 8e6,
+                c: 3e4,
+            },
+            Tmd {
+                node: 21,
+                mass: 2249.1,
+                k: 0.0,
+                c: 0.0,
+            },
+        ],
+        &[
+            Tmd {
+                node: 15,
+                mass: 1499.4,
+                k: 5e6,
+                c: 2e4,
+            },
+            Tmd {
+                node: 18,
+                mass: 1499.4,
+                k: 6e6,
+                c: 1e4,
+            },
+            Tmd {
+                node: 21,
+                mass: 1499.4,
+                k: 5.5e6,
+                c: 3e4,
+            },
+        ],
+    ];
+    for vehicle in vehicles {
+        let sim = Crossing::new(Beam::paper(), vehicle, rough.clone(), 25.0, 2e-3).unwrap();
+        for tmds in tmd_sets {
+            let d = sim.simulate_dense(tmds).unwrap();
+            let f = sim.simulate(tmds).unwrap();
+            let close = |a: &[f64], b: &[f64], what: &str| {
+                let peak = a.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
+                let worst = a
+                    .iter()
+                    .zip(b)
+                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                assert!(
+                    worst <= 1e-9 * peak,
+                    "{} with {} TMDs, {what}: {worst:e} vs peak {peak:e}",
+                    sim.vehicle().kind,
+                    tmds.len()
+                );
+            };
+            close(&d.midspan, &f.midspan, "midspan");
+            close(
+                &d.midspan_acceleration,
+                &f.midspan_acceleration,
+                "acceleration",
+            );
+            close(&d.node_max, &f.node_max, "node maxima");
+            for (a, b) in d.contact.iter().zip(&f.contact) {
+                close(a, b, "contact");
+            }
+            for (a, b) in d.stroke.iter().zip(&f.stroke) {
+                close(a, b, "stroke");
+            }
+        }
+    }
+}

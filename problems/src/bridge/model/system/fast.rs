@@ -1,0 +1,596 @@
+//! The fast path of the coupled crossing: the same equations and the same Newmark scheme
+//! as [`Crossing::simulate_dense`], solved by exploiting their structure.
+//!
+//! 1. **Bridge in modal coordinates, all modes kept.** With the mass-normalised modes Φ
+//!    of the bridge alone, `u_b = Φ η` turns M_b, K_b and C_b = βK_b into I, Ω² and βΩ².
+//!    Newmark is invariant under a constant linear change of coordinates, so keeping all
+//!    `nb` modes is exact (no truncation): results agree with the physical dense path to
+//!    rounding.
+//! 2. **Acceleration form.** With `ũ = u + Δt·v + Δt²/4·a`, `ṽ = v + Δt/2·a`, the new
+//!    accelerations solve `A a = F − C ṽ − K ũ`, `A = M + Δt/2·C + Δt²/4·K`.
+//! 3. **Woodbury over the connections.** `A = blockdiag(D, A_y) + Σ_c σ_c w_c w_cᵀ`: D is
+//!    the (diagonal) modal bridge block, A_y the small vehicle + TMD-mass block, and each
+//!    tyre or TMD spring–damper is a rank-one term with `w = (−ψ ; e_y)`, `ψ = Φᵀ g`, g the
+//!    shape functions under the tyre (or the unit vector of the TMD's node),
+//!    `σ = Δt/2·c + Δt²/4·k`. A step costs a few dozen length-`nb` vector operations
+//!    and a connections × connections solve.
+//!
+//! Everything that depends only on the bridge, the vehicle's path and Δt (the ψ of every
+//! tyre at every step, `D⁻¹ψ`, their mutual products) is computed once when the
+//! [`Crossing`] is built; a TMD design changes only the small blocks. Nothing is
+//! allocated inside the time loop. A test checks this path against the dense one to 1e-9.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::{check_tmds, Crossing, Response, Shape, Tmd};
+use crate::error::ProblemsError;
+
+/// Most connections (tyres + TMDs) the fixed-size Woodbury system holds.
+const MAX_CONN: usize = 16;
+
+/// Design-independent data, built once per crossing.
+#[derive(Debug, Clone)]
+pub(crate) struct FastData {
+    nb: usize,
+    /// ω² of every bridge mode.
+    omega2: Vec<f64>,
+    /// 1 / (1 + (Δt/2·β + Δt²/4)·ω²): the inverse modal bridge block.
+    dinv: Vec<f64>,
+    /// Φ row-major: `phi[k·nb + j]` = mode j at free DOF k.
+    phi: Vec<f64>,
+    /// ψ under every axle at every step, `[(step · axles + axle) · nb ..]`, zeros off the bridge.
+    psi: Vec<f64>,
+    /// `D⁻¹ ψ`, same layout.
+    dpsi: Vec<f64>,
+    /// ψ at midspan.
+    psi_mid: Vec<f64>,
+    /// `ψ_iᵀ D⁻¹ ψ_j` of every pair of axles at every step, `[(step · axles + i) · axles + j]`.
+    gaa: Vec<f64>,
+}
+
+impl FastData {
+    pub(crate) fn new(
+        omega: &DVector<f64>,
+        phi: &DMatrix<f64>,
+        beta: f64,
+        dt: f64,
+        shapes: &[Option<Shape>],
+        mid: &Shape,
+        axles: usize,
+    ) -> Self {
+        let nb = omega.len();
+        let omega2: Vec<f64> = omega.iter().map(|w| w * w).collect();
+        let dinv: Vec<f64> = omega2
+            .iter()
+            .map(|w2| 1.0 / (1.0 + (0.5 * dt * beta + 0.25 * dt * dt) * w2))
+            .collect();
+        let phi: Vec<f64> = (0..nb * nb).map(|k| phi[(k / nb, k % nb)]).collect();
+        let mut fd = Self {
+            nb,
+            omega2,
+            dinv,
+            phi,
+            psi: vec![0.0; shapes.len() * nb],
+            dpsi: vec![0.0; shapes.len() * nb],
+            psi_mid: vec![0.0; nb],
+            gaa: vec![0.0; shapes.len() * axles],
+        };
+        for (i, sh) in shapes.iter().enumerate() {
+            if let Some(sh) = sh {
+                let mut psi = vec![0.0; nb];
+                fd.project(sh, &mut psi);
+                for ((dp, d), p) in fd.dpsi[i * nb..(i + 1) * nb]
+                    .iter_mut()
+                    .zip(&fd.dinv)
+                    .zip(&psi)
+                {
+                    *dp = d * p;
+                }
+                fd.psi[i * nb..(i + 1) * nb].copy_from_slice(&psi);
+            }
+        }
+        for (step, g) in fd.gaa.chunks_exact_mut(axles * axles).enumerate() {
+            for i in 0..axles {
+                for j in 0..axles {
+                    let (oi, oj) = ((step * axles + i) * nb, (step * axles + j) * nb);
+                    g[i * axles + j] = dot(&fd.psi[oi..oi + nb], &fd.dpsi[oj..oj + nb]);
+                }
+            }
+        }
+        let mut pm = vec![0.0; nb];
+        fd.project(mid, &mut pm);
+        fd.psi_mid = pm;
+        fd
+    }
+
+    /// `out = Φᵀ g` for a sparse bridge vector g.
+    fn project(&self, g: &Shape, out: &mut [f64]) {
+        out.fill(0.0);
+        for &(d, val) in g {
+            if val != 0.0 {
+                axpy(val, self.row(d), out);
+            }
+        }
+    }
+
+    /// Row `d` of Φ: the modal vector of a unit load at free DOF d.
+    fn row(&self, d: usize) -> &[f64] {
+        &self.phi[d * self.nb..(d + 1) * self.nb]
+    }
+}
+
+/// Dot product with four independent accumulators: a plain left-to-right sum is one long
+/// chain of dependent additions, four times slower and not vectorisable.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
+#[inline]
+fn axpy(s: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += s * xi;
+    }
+}
+
+/// One spring–damper between a "y" DOF (vehicle or TMD, index into the y block) and the
+/// bridge.
+#[derive(Debug, Clone, Copy)]
+struct Conn {
+    y: usize,
+    k: f64,
+    c: f64,
+    sigma: f64,
+    /// Axle index for a tyre, TMD index for a TMD.
+    axle: Option<usize>,
+    tmd: usize,
+}
+
+/// Small dense inverse (row-major) of a symmetric positive definite matrix.
+fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ProblemsError> {
+    let n = a.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let inv = a
+        .clone()
+        .cholesky()
+        .ok_or_else(|| {
+            ProblemsError::param("vehicle", "vehicle/TMD mass block is not positive definite")
+        })?
+        .inverse();
+    Ok((0..n * n).map(|k| inv[(k / n, k % n)]).collect())
+}
+
+fn flat(m: &DMatrix<f64>) -> Vec<f64> {
+    let n = m.ncols();
+    (0..m.nrows() * n).map(|k| m[(k / n, k % n)]).collect()
+}
+
+/// Solves the `r × r` system `h z = b` in place (Gaussian elimination, partial pivoting).
+fn solve_small(h: &mut [[f64; MAX_CONN]; MAX_CONN], b: &mut [f64; MAX_CONN], r: usize) {
+    for col in 0..r {
+        let piv = (col..r)
+            .max_by(|&i, &j| h[i][col].abs().total_cmp(&h[j][col].abs()))
+            .unwrap_or(col);
+        h.swap(col, piv);
+        b.swap(col, piv);
+        let d = 1.0 / h[col][col];
+        let (top, below) = h.split_at_mut(col + 1);
+        let pivot = &top[col];
+        for (i, row) in below[..r - col - 1].iter_mut().enumerate() {
+            let f = row[col] * d;
+            if f != 0.0 {
+                for (x, p) in row[col..r].iter_mut().zip(&pivot[col..r]) {
+                    *x -= f * p;
+                }
+                b[col + 1 + i] -= f * b[col];
+            }
+        }
+    }
+    for row in (0..r).rev() {
+        let mut s = b[row];
+        for k in row + 1..r {
+            s -= h[row][k] * b[k];
+        }
+        b[row] = s / h[row][row];
+    }
+}
+
+/// ψ and D⁻¹ψ of a connection at one step; `None` for a tyre off the bridge.
+type Vectors<'v> = Option<(&'v [f64], &'v [f64])>;
+
+/// The vectors of every connection at `step` (fixed size: no allocation).
+fn step_vectors<'v>(
+    conns: &[Conn],
+    step: usize,
+    f: &impl Fn(&Conn, usize) -> Vectors<'v>,
+) -> [Vectors<'v>; MAX_CONN] {
+    let mut out = [None; MAX_CONN];
+    for (o, c) in out.iter_mut().zip(conns) {
+        *o = f(c, step);
+    }
+    out
+}
+
+/// Newmark predictors `ũ = u + Δt·v + βΔt²·a`, `ṽ = v + γΔt·a` of `[u, v, a]`.
+fn predict(x: &[Vec<f64>; 3], t: &mut [Vec<f64>; 2], dt: f64, hb: f64, hg: f64) {
+    let [u, v, a] = x;
+    let [ut, vt] = t;
+    for ((((ut, vt), u), v), a) in ut.iter_mut().zip(vt.iter_mut()).zip(u).zip(v).zip(a) {
+        *ut = u + dt * v + hb * a;
+        *vt = v + hg * a;
+    }
+}
+
+/// `u = ũ + βΔt²·a`, `v = ṽ + γΔt·a` with the new accelerations in `x[2]`.
+fn correct(x: &mut [Vec<f64>; 3], t: &[Vec<f64>; 2], hb: f64, hg: f64) {
+    let [u, v, a] = x;
+    for ((((u, v), a), ut), vt) in u
+        .iter_mut()
+        .zip(v.iter_mut())
+        .zip(a.iter())
+        .zip(&t[0])
+        .zip(&t[1])
+    {
+        *u = ut + hb * a;
+        *v = vt + hg * a;
+    }
+}
+
+/// State of the modal bridge (η) and the y DOFs, with per-step scratch.
+struct Work {
+    eta: [Vec<f64>; 3],
+    y: [Vec<f64>; 3],
+    eta_t: [Vec<f64>; 2],
+    y_t: [Vec<f64>; 2],
+    rb: Vec<f64>,
+    ry: Vec<f64>,
+}
+
+impl Crossing {
+    /// Simulates the crossing with the given TMDs (fast path; agrees with
+    /// [`Crossing::simulate_dense`] to rounding). With `envelope = false` the per-node
+    /// maxima are skipped (`node_max` is empty), which saves a third of the time when
+    /// only midspan results are needed.
+    pub fn simulate_with(&self, tmds: &[Tmd], envelope: bool) -> Result<Response, ProblemsError> {
+        check_tmds(&self.beam, tmds)?;
+        let fd = &self.fast;
+        let nb = fd.nb;
+        let nv = self.vehicle.dofs();
+        let nt = tmds.len();
+        let ny = nv + nt;
+        let naxles = self.vehicle.axles.len();
+        let dt = self.dt;
+        let (hb, hg) = (0.25 * dt * dt, 0.5 * dt); // β·Δt², γ·Δt
+
+        // y block: vehicle matrices plus the TMD masses.
+        let mut my = DMatrix::zeros(ny, ny);
+        let mut cy = DMatrix::zeros(ny, ny);
+        let mut ky = DMatrix::zeros(ny, ny);
+        my.view_mut((0, 0), (nv, nv)).copy_from(&self.vehicle.mass);
+        cy.view_mut((0, 0), (nv, nv))
+            .copy_from(&self.vehicle.damping);
+        ky.view_mut((0, 0), (nv, nv))
+            .copy_from(&self.vehicle.stiffness);
+        for (j, t) in tmds.iter().enumerate() {
+            my[(nv + j, nv + j)] = t.mass;
+        }
+        let ay_inv = small_inverse(&(&my + &cy * hg + &ky * hb))?;
+        let my_inv = small_inverse(&my)?;
+        let (cy, ky) = (flat(&cy), flat(&ky));
+
+        let mut conns: Vec<Conn> = Vec::with_capacity(naxles + nt);
+        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            if let Some(t) = axle.tyre {
+                conns.push(Conn {
+                    y: t.dof,
+                    k: t.k,
+                    c: t.c,
+                    sigma: hg * t.c + hb * t.k,
+                    axle: Some(i),
+                    tmd: 0,
+                });
+            }
+        }
+        // TMD modal vectors ψ and D⁻¹ψ: fixed for the run.
+        let mut tmd_psi = vec![0.0; nt * nb];
+        let mut tmd_dpsi = vec![0.0; nt * nb];
+        let mut tmd_dof = Vec::with_capacity(nt);
+        for (j, t) in tmds.iter().enumerate() {
+            let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
+            tmd_dof.push(d);
+            tmd_psi[j * nb..(j + 1) * nb].copy_from_slice(fd.row(d));
+            for m in 0..nb {
+                tmd_dpsi[j * nb + m] = fd.dinv[m] * tmd_psi[j * nb + m];
+            }
+            conns.push(Conn {
+                y: nv + j,
+                k: t.k,
+                c: t.c,
+                sigma: hg * t.c + hb * t.k,
+                axle: None,
+                tmd: j,
+            });
+        }
+        let mut gtt = vec![0.0; nt * nt];
+        for i in 0..nt {
+            for j in 0..nt {
+                gtt[i * nt + j] = dot(
+                    &tmd_psi[i * nb..(i + 1) * nb],
+                    &tmd_dpsi[j * nb..(j + 1) * nb],
+                );
+            }
+        }
+        if conns.len() > MAX_CONN {
+            return Err(ProblemsError::param(
+                "tmd",
+                format!("at most {MAX_CONN} tyres + TMDs, got {}", conns.len()),
+            ));
+        }
+        let r = conns.len();
+        // ψ and D⁻¹ψ of a connection at a step; `None` for a tyre off the bridge.
+        let vectors = |c: &Conn, step: usize| -> Option<(&[f64], &[f64])> {
+            match c.axle {
+                Some(i) => {
+                    self.shape(step, i)?;
+                    let o = (step * naxles + i) * nb;
+                    Some((&fd.psi[o..o + nb], &fd.dpsi[o..o + nb]))
+                }
+                None => Some((
+                    &tmd_psi[c.tmd * nb..(c.tmd + 1) * nb],
+                    &tmd_dpsi[c.tmd * nb..(c.tmd + 1) * nb],
+                )),
+            }
+        };
+        let envelope_dofs: Vec<(usize, usize)> = if envelope {
+            (1..=self.beam.nodes())
+                .filter_map(|node| self.beam.vertical_dof(node).map(|d| (node - 1, d)))
+                .collect()
+        } else {
+            Vec::new()
+        };
+
+        let mut out = self.empty_response(nt);
+        if !envelope {
+            out.node_max.clear();
+        }
+        let z0 = || vec![0.0; nb];
+        let y0v = || vec![0.0; ny];
+        let mut w = Work {
+            eta: [z0(), z0(), z0()],
+            y: [y0v(), y0v(), y0v()],
+            eta_t: [z0(), z0()],
+            y_t: [y0v(), y0v()],
+            rb: z0(),
+            ry: y0v(),
+        };
+        let mut h = [[0.0; MAX_CONN]; MAX_CONN];
+        let mut z = [0.0; MAX_CONN];
+
+        // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest.
+        if nv > 0 {
+            let kst = self.vehicle.stiffness_on_rigid_road();
+            let mut f0 = DVector::zeros(nv);
+            for c in conns.iter().filter(|c| c.axle.is_some()) {
+                f0[c.y] += c.k * self.r[0][c.axle.expect("tyre")].0;
+            }
+            let y0 = kst.lu().solve(&f0).ok_or_else(|| {
+                ProblemsError::param("vehicle", "vehicle stiffness on the road is singular")
+            })?;
+            w.y[0][..nv].copy_from_slice(y0.as_slice());
+        }
+        // Initial accelerations from the equation of motion (modal M_b = I).
+        {
+            let (u, v) = (w.eta[0].clone(), w.eta[1].clone());
+            let (uy, vy) = (w.y[0].clone(), w.y[1].clone());
+            let vecs = step_vectors(&conns, 0, &vectors);
+            self.forces(
+                &conns, 0, &u, &v, &uy, &vy, &ky, &cy, &fd.omega2, &vecs, &mut w.rb, &mut w.ry,
+            );
+            w.eta[2].copy_from_slice(&w.rb);
+            for i in 0..ny {
+                w.y[2][i] = (0..ny).map(|j| my_inv[i * ny + j] * w.ry[j]).sum();
+            }
+        }
+        let vecs = step_vectors(&conns, 0, &vectors);
+        self.record_modal(
+            &mut out,
+            0,
+            &w,
+            &conns,
+            &vecs,
+            &tmd_dof,
+            &tmd_psi,
+            &envelope_dofs,
+        );
+
+        for step in 1..=self.steps {
+            let Work {
+                eta,
+                y,
+                eta_t,
+                y_t,
+                rb,
+                ry,
+            } = &mut w;
+            predict(eta, eta_t, dt, hb, hg);
+            predict(y, y_t, dt, hb, hg);
+            let vecs = step_vectors(&conns, step, &vectors);
+            self.forces(
+                &conns, step, &eta_t[0], &eta_t[1], &y_t[0], &y_t[1], &ky, &cy, &fd.omega2, &vecs,
+                rb, ry,
+            );
+            // x0 = B⁻¹ rhs.
+            let (ab, ay) = (&mut eta[2], &mut y[2]);
+            for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
+                *a = r * d;
+            }
+            for i in 0..ny {
+                ay[i] = (0..ny).map(|j| ay_inv[i * ny + j] * ry[j]).sum();
+            }
+            // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab.
+            let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
+            for (ia, ca) in conns.iter().enumerate() {
+                let va = vecs[ia];
+                let mut q = ay[ca.y];
+                if let Some((psi, _)) = va {
+                    q -= dot(psi, ab);
+                }
+                z[ia] = ca.sigma * q;
+                for (ib, cb) in conns.iter().enumerate().skip(ia) {
+                    // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric): tables for tyre–tyre and
+                    // TMD–TMD pairs, one dot product for a tyre–TMD pair.
+                    let bridge = match (va, vecs[ib], ca.axle, cb.axle) {
+                        (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
+                        (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
+                        (Some((psi_a, _)), Some((_, dpsi_b)), _, _) => dot(psi_a, dpsi_b),
+                        _ => 0.0,
+                    };
+                    let g = ay_inv[ca.y * ny + cb.y] + bridge;
+                    h[ia][ib] = ca.sigma * g;
+                    h[ib][ia] = cb.sigma * g;
+                }
+                h[ia][ia] += 1.0;
+            }
+            solve_small(&mut h, &mut z, r);
+            // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
+            for ((ca, &za), va) in conns.iter().zip(&z).zip(&vecs) {
+                if let Some((_, dpsi)) = va {
+                    axpy(za, dpsi, ab);
+                }
+                for (k, ak) in ay.iter_mut().enumerate() {
+                    *ak -= za * ay_inv[k * ny + ca.y];
+                }
+            }
+            correct(eta, eta_t, hb, hg);
+            correct(y, y_t, hb, hg);
+            self.record_modal(
+                &mut out,
+                step,
+                &w,
+                &conns,
+                &vecs,
+                &tmd_dof,
+                &tmd_psi,
+                &envelope_dofs,
+            );
+        }
+        Ok(out)
+    }
+
+    /// Simulates the crossing with every output (fast path).
+    pub fn simulate(&self, tmds: &[Tmd]) -> Result<Response, ProblemsError> {
+        self.simulate_with(tmds, true)
+    }
+
+    /// `rb, ry = F − C v − K u` in modal/y coordinates: the bridge's own modal terms, the
+    /// vehicle suspension, the connection forces `k(r − δ) + c(ṙ − δ̇)` along `w`, and the
+    /// static axle loads on the bridge.
+    #[allow(clippy::too_many_arguments)]
+    fn forces<'v>(
+        &self,
+        conns: &[Conn],
+        step: usize,
+        u: &[f64],
+        v: &[f64],
+        uy: &[f64],
+        vy: &[f64],
+        ky: &[f64],
+        cy: &[f64],
+        omega2: &[f64],
+        vecs: &[Vectors<'v>],
+        rb: &mut [f64],
+        ry: &mut [f64],
+    ) {
+        let beta = self.beta;
+        for (((r, w2), ui), vi) in rb.iter_mut().zip(omega2).zip(u).zip(v) {
+            *r = -w2 * (ui + beta * vi);
+        }
+        let ny = ry.len();
+        for i in 0..ny {
+            let mut s = 0.0;
+            for j in 0..ny {
+                s += ky[i * ny + j] * uy[j] + cy[i * ny + j] * vy[j];
+            }
+            ry[i] = -s;
+        }
+        let nb = rb.len();
+        let naxles = self.vehicle.axles.len();
+        for (c, vc) in conns.iter().zip(vecs) {
+            let (mut d, mut dd) = (uy[c.y], vy[c.y]);
+            if let Some((psi, _)) = vc {
+                d -= dot(psi, u);
+                dd -= dot(psi, v);
+            }
+            let (r, rdot) = c.axle.map_or((0.0, 0.0), |i| self.r[step][i]);
+            let f = c.k * (r - d) + c.c * (rdot - dd);
+            ry[c.y] += f;
+            if let Some((psi, _)) = vc {
+                // Tyre force plus, for a tyre, the static axle load.
+                let load = c.axle.map_or(0.0, |i| self.vehicle.axles[i].load);
+                axpy(-(f + load), psi, rb);
+            }
+        }
+        // Static loads of axles without a tyre (moving forces).
+        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            if axle.tyre.is_none() && self.shape(step, i).is_some() {
+                let o = (step * naxles + i) * nb;
+                axpy(-axle.load, &self.fast.psi[o..o + nb], rb);
+            }
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn record_modal<'v>(
+        &self,
+        out: &mut Response,
+        step: usize,
+        w: &Work,
+        conns: &[Conn],
+        vecs: &[Vectors<'v>],
+        tmd_dof: &[usize],
+        tmd_psi: &[f64],
+        envelope: &[(usize, usize)],
+    ) {
+        let fd = &self.fast;
+        let nb = fd.nb;
+        let (u, a) = (&w.eta[0], &w.eta[2]);
+        out.time.push(step as f64 * self.dt);
+        out.midspan.push(-dot(&fd.psi_mid, u));
+        out.midspan_acceleration.push(-dot(&fd.psi_mid, a));
+        for &(node, d) in envelope {
+            let down = -dot(fd.row(d), u);
+            if down > out.node_max[node] {
+                out.node_max[node] = down;
+            }
+        }
+        let mut next_conn = conns.iter().zip(vecs).filter(|(c, _)| c.axle.is_some());
+        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            let force = match axle.tyre {
+                None => axle.load,
+                Some(t) => {
+                    let (_, vc) = next_conn.next().expect("one connection per tyre");
+                    let ub = vc.map_or(0.0, |(psi, _)| dot(psi, u));
+                    axle.load - t.k * (w.y[0][t.dof] - ub - self.r[step][i].0)
+                }
+            };
+            out.contact[i].push(force);
+        }
+        let nv = self.vehicle.dofs();
+        for (j, _) in tmd_dof.iter().enumerate() {
+            out.stroke[j].push(w.y[0][nv + j] - dot(&tmd_psi[j * nb..(j + 1) * nb], u));
+        }
+    }
+}
