@@ -10,6 +10,7 @@ pub mod cli;
 pub mod config;
 pub mod error;
 pub mod output;
+pub mod plots;
 pub mod progress;
 pub mod registry;
 pub mod simulate;

@@ -7,12 +7,13 @@ use serde::{Deserialize, Serialize};
 use tmdopt_problems::bridge::model::beam::BeamConfig;
 use tmdopt_problems::bridge::model::classical::{design, Method};
 use tmdopt_problems::bridge::model::road::{IsoProfile, Road};
-use tmdopt_problems::bridge::model::system::{Crossing, Tmd};
+use tmdopt_problems::bridge::model::system::{Crossing, Response, Tmd};
 use tmdopt_problems::bridge::model::vehicle::VehicleConfig;
 
 use crate::config::read_toml;
 use crate::error::InputError;
 use crate::output::write_atomic;
+use crate::plots::{line_chart, Chart, Series};
 
 /// `[road]` of a simulation config. Defaults: ISO class C, seed 0.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -296,6 +297,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
             &dir.join("result.json"),
             serde_json::to_string_pretty(&report)?.as_bytes(),
         )?;
+        write_figures(dir, &resp, &stat, beam.element_length())?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -364,4 +366,61 @@ pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
         println!("{} TMD at node {}: m = {:.1} kg, k = {:.6e} N/m, c = {:.6e} N s/m (mu = {:.5}, f = {:.5}, zeta = {:.5})", args.method, d.node, d.mass, d.k, d.c, d.mu, d.f, d.zeta);
     }
     Ok(0)
+}
+
+/// `midspan.svg` (dynamic and static midspan deflection vs time) and `envelope.svg`
+/// (largest deflection of every node).
+fn write_figures(
+    dir: &Path,
+    resp: &Response,
+    stat: &[f64],
+    element_length: f64,
+) -> std::io::Result<()> {
+    let hist = |v: &[f64]| -> Vec<(f64, f64)> {
+        resp.time
+            .iter()
+            .zip(v)
+            .map(|(t, d)| (*t, d * 1e3))
+            .collect()
+    };
+    line_chart(
+        &dir.join("midspan.svg"),
+        &Chart {
+            title: "Midspan deflection",
+            x_label: "time (s)",
+            y_label: "downward deflection (mm)",
+            log_y: false,
+        },
+        &[
+            Series {
+                name: "dynamic",
+                points: hist(&resp.midspan),
+            },
+            Series {
+                name: "static",
+                points: hist(stat),
+            },
+        ],
+        &[],
+    )?;
+    let nodes: Vec<(f64, f64)> = resp
+        .node_max
+        .iter()
+        .enumerate()
+        .map(|(i, d)| (i as f64 * element_length, d * 1e3))
+        .collect();
+    line_chart(
+        &dir.join("envelope.svg"),
+        &Chart {
+            title: "Maximum deflection per node",
+            x_label: "position along the span (m)",
+            y_label: "max downward deflection (mm)",
+            log_y: false,
+        },
+        &[Series {
+            name: "dynamic",
+            points: nodes,
+        }],
+        &[],
+    )
 }

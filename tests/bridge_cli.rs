@@ -43,6 +43,10 @@ fn simulate_paper_case_json() {
     );
     assert!((d / s - daf).abs() < 1e-12 && daf > 1.0);
     assert!(v["wall_s"].as_f64().unwrap() > 0.0);
+    // The dense reference integrator gives the same numbers.
+    let dense = json(&["simulate", "--json", "--dense"]);
+    let rel = (dense["dynamic_max_mm"].as_f64().unwrap() - d).abs() / d;
+    assert!(rel < 1e-9, "{rel}");
 }
 
 /// The Den Hartog TMD of `tmdopt design` lowers the paper crossing's DAF.
@@ -77,6 +81,10 @@ fn simulate_out_dir_and_smooth_road() {
     assert!(hist.starts_with("time_s,dynamic_mm,static_mm"));
     let env = std::fs::read_to_string(dir.path().join("envelope.csv")).unwrap();
     assert_eq!(env.lines().count(), 36);
+    for fig in ["midspan.svg", "envelope.svg"] {
+        let svg = std::fs::read_to_string(dir.path().join(fig)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("polyline"), "{fig}");
+    }
 }
 
 #[test]

@@ -1,0 +1,202 @@
+//! SVG figures (plotters): line charts with any number of series, bands and box plots.
+//! Files are written atomically.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use crate::output::write_atomic;
+
+/// One named polyline.
+pub struct Series<'a> {
+    /// Legend label.
+    pub name: &'a str,
+    /// Points (x, y).
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A shaded band between `lower` and `upper` over the same x values.
+pub struct Band<'a> {
+    /// Legend label.
+    pub name: &'a str,
+    /// (x, lower, upper).
+    pub points: Vec<(f64, f64, f64)>,
+}
+
+/// Chart options.
+pub struct Chart<'a> {
+    /// Title.
+    pub title: &'a str,
+    /// X axis label.
+    pub x_label: &'a str,
+    /// Y axis label.
+    pub y_label: &'a str,
+    /// Logarithmic y axis (only positive values are drawn).
+    pub log_y: bool,
+}
+
+const COLORS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if lo > hi {
+        return None;
+    }
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else {
+        lo.abs().max(1.0) * 0.05
+    };
+    Some((lo - pad, hi + pad))
+}
+
+fn plot_err(e: impl std::fmt::Display) -> std::io::Error {
+    std::io::Error::other(e.to_string())
+}
+
+/// Draws a line chart (with optional bands) into an SVG file.
+pub fn line_chart(
+    path: &Path,
+    chart: &Chart,
+    series: &[Series],
+    bands: &[Band],
+) -> std::io::Result<()> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let ok = |v: &f64| !chart.log_y || *v > 0.0;
+        let xs = series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0))
+            .chain(bands.iter().flat_map(|b| b.points.iter().map(|p| p.0)));
+        let ys = series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .chain(
+                bands
+                    .iter()
+                    .flat_map(|b| b.points.iter().flat_map(|p| [p.1, p.2])),
+            )
+            .filter(ok);
+        let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
+        let mut b = ChartBuilder::on(&root);
+        b.caption(chart.title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(80);
+        if chart.log_y {
+            let (y0, y1) = {
+                let (lo, hi) = ys.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+                if lo.is_finite() && hi > 0.0 {
+                    (lo / 2.0, hi * 2.0)
+                } else {
+                    (1e-3, 1.0)
+                }
+            };
+            let mut c = b
+                .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+                .map_err(plot_err)?;
+            c.configure_mesh()
+                .x_desc(chart.x_label)
+                .y_desc(chart.y_label)
+                .y_label_formatter(&|v| format!("{v:.0e}"))
+                .draw()
+                .map_err(plot_err)?;
+            for (i, band) in bands.iter().enumerate() {
+                let col = COLORS[i % COLORS.len()];
+                let poly: Vec<(f64, f64)> = band
+                    .points
+                    .iter()
+                    .filter(|p| p.1 > 0.0)
+                    .map(|p| (p.0, p.2))
+                    .chain(
+                        band.points
+                            .iter()
+                            .rev()
+                            .filter(|p| p.1 > 0.0)
+                            .map(|p| (p.0, p.1)),
+                    )
+                    .collect();
+                c.draw_series(std::iter::once(Polygon::new(poly, col.mix(0.2))))
+                    .map_err(plot_err)?
+                    .label(band.name)
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.2).filled())
+                    });
+            }
+            for (i, s) in series.iter().enumerate() {
+                let col = COLORS[i % COLORS.len()];
+                c.draw_series(LineSeries::new(
+                    s.points.iter().copied().filter(|p| p.1 > 0.0),
+                    col.stroke_width(2),
+                ))
+                .map_err(plot_err)?
+                .label(s.name)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                });
+            }
+            c.configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(plot_err)?;
+        } else {
+            let (y0, y1) = range(ys).unwrap_or((0.0, 1.0));
+            let mut c = b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?;
+            c.configure_mesh()
+                .x_desc(chart.x_label)
+                .y_desc(chart.y_label)
+                .draw()
+                .map_err(plot_err)?;
+            for (i, band) in bands.iter().enumerate() {
+                let col = COLORS[i % COLORS.len()];
+                let poly: Vec<(f64, f64)> = band
+                    .points
+                    .iter()
+                    .map(|p| (p.0, p.2))
+                    .chain(band.points.iter().rev().map(|p| (p.0, p.1)))
+                    .collect();
+                c.draw_series(std::iter::once(Polygon::new(poly, col.mix(0.2))))
+                    .map_err(plot_err)?
+                    .label(band.name)
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.2).filled())
+                    });
+            }
+            for (i, s) in series.iter().enumerate() {
+                let col = COLORS[i % COLORS.len()];
+                c.draw_series(LineSeries::new(
+                    s.points.iter().copied(),
+                    col.stroke_width(2),
+                ))
+                .map_err(plot_err)?
+                .label(s.name)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                });
+            }
+            c.configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)?;
+    }
+    write_atomic(path, svg.as_bytes())
+}
