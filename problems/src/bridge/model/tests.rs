@@ -466,3 +466,39 @@ fn fast_path_matches_dense_path() {
         }
     }
 }
+
+/// The PSD estimated from a sampled record follows the ISO class line: in three bands the periodogram's power (direct DFT of a 4 km record sampled every 0.1 m)
+/// matches ∫G_d dn = G_d(n₀)·n₀²·(1/n₁ − 1/n₂) within 10% (a band holds 18 to 140
+/// harmonics; leakage across the band edges and the random phases' finite-record
+/// fluctuation are a few per cent).
+#[test]
+fn iso_profile_psd_follows_the_class_line() {
+    let iso = IsoProfile::class('C', 11).unwrap();
+    let road = iso.generate().unwrap();
+    let (dx, n) = (0.1, 40_000usize);
+    let z: Vec<f64> = (0..n).map(|i| road.at(i as f64 * dx).0).collect();
+    let length = dx * n as f64;
+    for (n1, n2) in [(0.05, 0.1), (0.2, 0.4), (1.0, 1.4)] {
+        let (k1, k2) = (
+            (n1 * length).ceil() as usize,
+            (n2 * length).floor() as usize,
+        );
+        let mut power = 0.0;
+        for k in k1..k2 {
+            let w = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+            let (ws, wc) = w.sin_cos();
+            // e^{-iwi} by rotation (rounding drift over 40 000 steps is ~1e-12).
+            let (mut c, mut s) = (1.0, 0.0);
+            let (mut re, mut im) = (0.0, 0.0);
+            for zi in &z {
+                re += zi * c;
+                im -= zi * s;
+                (c, s) = (c * wc - s * ws, s * wc + c * ws);
+            }
+            // One-sided periodogram: variance carried by bin k.
+            power += 2.0 * (re * re + im * im) / (n as f64 * n as f64);
+        }
+        let theory = iso.gd0 * 0.01 * (1.0 / n1 - 1.0 / n2);
+        assert_relative_eq!(power, theory, max_relative = 0.10);
+    }
+}
