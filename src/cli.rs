@@ -31,6 +31,8 @@ pub enum Command {
     Simulate(crate::simulate::SimulateArgs),
     /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
     Design(crate::simulate::DesignArgs),
+    /// Run a whole case study (`paper`) and write its report, figures and results.
+    Study(crate::study::StudyArgs),
     /// List the optimisers and problems a config can name.
     List,
 }
@@ -74,6 +76,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<i32> {
         Command::Run(args) => run(args),
         Command::Simulate(args) => crate::simulate::simulate(args),
         Command::Design(args) => crate::simulate::design_cmd(args),
+        Command::Study(args) => crate::study::study(args),
         Command::List => {
             println!("optimizers:");
             for o in registry::optimizers() {
@@ -112,6 +115,11 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         cfg.problem.dim(),
         cfg.problem.known_optimum(),
         &result,
+        if result.best_x.is_empty() {
+            Vec::new()
+        } else {
+            cfg.problem.metrics(&result.best_x)
+        },
     );
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(dir) = &args.out {

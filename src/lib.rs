@@ -14,6 +14,7 @@ pub mod plots;
 pub mod progress;
 pub mod registry;
 pub mod simulate;
+pub mod study;
 
 pub use tmdopt_algorithms as algorithms;
 pub use tmdopt_problems as problems;

@@ -61,6 +61,10 @@ pub struct RunReport<'a> {
     pub error: Option<&'a str>,
     /// The config as run (with the effective seed).
     pub config: &'a RawRunConfig,
+    /// The problem's named metrics of the best point (bridge-tmd: `dynamic_max_mm`,
+    /// `static_max_mm`, `daf`, `code_limit_daf`, `max_acceleration`, `max_stroke_mm`).
+    #[serde(flatten)]
+    pub metrics: std::collections::BTreeMap<String, f64>,
 }
 
 impl<'a> RunReport<'a> {
@@ -72,6 +76,7 @@ impl<'a> RunReport<'a> {
         dim: usize,
         known_optimum: Option<f64>,
         r: &'a RunResult,
+        metrics: Vec<(String, f64)>,
     ) -> Self {
         Self {
             tmdopt_version: crate::VERSION,
@@ -88,6 +93,7 @@ impl<'a> RunReport<'a> {
             termination: r.termination.as_str(),
             error: r.error.as_deref(),
             config: raw,
+            metrics: metrics.into_iter().collect(),
         }
     }
 }

@@ -115,11 +115,20 @@ pub fn build_optimizer(name: &str, params: &Params) -> Result<Box<dyn Optimizer>
 
 /// Every problem name with a one-line description.
 pub fn problem_names() -> Vec<(String, String)> {
-    testfns::names()
+    let mut v = vec![(
+        "bridge-tmd".to_string(),
+        "TMD design for the vehicle-bridge model (SPEC.md)".to_string(),
+    )];
+    v.extend(testfns::names());
+    v
 }
 
 /// Builds the problem named `name` from its parameters.
 pub fn build_problem(name: &str, params: &Params) -> Result<Box<dyn Problem>, InputError> {
+    if name == "bridge-tmd" {
+        let c: crate::simulate::BridgeTmdConfig = parse_params(params, "problem")?;
+        return Ok(Box::new(c.build()?));
+    }
     if let Some((f, shifted)) = testfns::lookup(name) {
         let c: TestFunctionConfig = parse_params(params, "problem")?;
         return Ok(Box::new(TestFunction::build(f, shifted, &c)?));

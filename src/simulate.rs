@@ -9,6 +9,7 @@ use tmdopt_problems::bridge::model::classical::{design, Method};
 use tmdopt_problems::bridge::model::road::{IsoProfile, Road};
 use tmdopt_problems::bridge::model::system::{Crossing, Response, Tmd};
 use tmdopt_problems::bridge::model::vehicle::VehicleConfig;
+use tmdopt_problems::bridge::objective::{scenario, BridgeTmd, Objective, TmdSpec};
 
 use crate::config::read_toml;
 use crate::error::InputError;
@@ -247,7 +248,8 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     .map_err(InputError::from)?;
     let wall_s = start.elapsed().as_secs_f64();
     let stat = sim.static_crossing().map_err(InputError::from)?;
-    let d_static = stat.iter().cloned().fold(0.0, f64::max);
+    let d_static = stat.d_static();
+    let stat = stat.midspan;
     let (w, _) = beam.modes();
     let report = SimulateReport {
         tmdopt_version: crate::VERSION,
@@ -423,4 +425,104 @@ fn write_figures(
         }],
         &[],
     )
+}
+
+/// One `[[problem.tmd]]` of a `bridge-tmd` problem.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TmdDesignConfig {
+    /// 1-based node.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// `[min, max]` stiffness (N/m).
+    pub k_bounds: [f64; 2],
+    /// `[min, max]` damping (N·s/m).
+    pub c_bounds: [f64; 2],
+}
+
+/// `[problem]` of `name = "bridge-tmd"`. Defaults: the paper case, scenario 1, class C,
+/// road seed 0, 25 m/s, objective `d_max`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BridgeTmdConfig {
+    /// SPEC §4 layout 1, 2 or 3; unset with `[[problem.tmd]]`, else 1.
+    pub scenario: Option<u32>,
+    /// An explicit TMD list instead of a scenario.
+    pub tmd: Vec<TmdDesignConfig>,
+    /// Vehicle speed (m/s). Defaults to 25.
+    pub speed: f64,
+    /// Time step (s). Defaults to 0.002.
+    pub dt: f64,
+    /// `d_max` (mm, default), `daf`, `acceleration` (m/s²) or `stroke-limited`.
+    pub objective: String,
+    /// Stroke limit for `stroke-limited` (m).
+    pub stroke_limit: Option<f64>,
+    /// Penalty weight for `stroke-limited`. Defaults to 100.
+    pub stroke_penalty: f64,
+    /// Put the Den Hartog and Warburton designs in the initial population. Defaults to false.
+    pub seed_classical: bool,
+    /// `[problem.road]`.
+    pub road: RoadConfig,
+    /// `[problem.bridge]`.
+    pub bridge: BeamConfig,
+    /// `[problem.vehicle]`.
+    pub vehicle: VehicleConfig,
+}
+
+impl Default for BridgeTmdConfig {
+    fn default() -> Self {
+        Self {
+            scenario: None,
+            tmd: Vec::new(),
+            speed: 25.0,
+            dt: 2e-3,
+            objective: "d_max".into(),
+            stroke_limit: None,
+            stroke_penalty: 100.0,
+            seed_classical: false,
+            road: RoadConfig::default(),
+            bridge: BeamConfig::default(),
+            vehicle: VehicleConfig::default(),
+        }
+    }
+}
+
+fn prefixed(e: tmdopt_problems::ProblemsError) -> InputError {
+    let s = e.to_string();
+    if s.starts_with("problem.") {
+        InputError::new(s)
+    } else {
+        InputError::new(format!("problem.{s}"))
+    }
+}
+
+impl BridgeTmdConfig {
+    /// Validates and builds the problem (reads road tables).
+    pub fn build(&self) -> Result<BridgeTmd, InputError> {
+        let specs =
+            match (self.scenario, self.tmd.is_empty()) {
+                (Some(_), false) => return Err(InputError::new(
+                    "problem.scenario: give either a scenario or a [[problem.tmd]] list, not both",
+                )),
+                (s, true) => scenario(s.unwrap_or(1)).map_err(prefixed)?,
+                (None, false) => self
+                    .tmd
+                    .iter()
+                    .map(|t| TmdSpec {
+                        node: t.node,
+                        mass: t.mass,
+                        k_bounds: t.k_bounds,
+                        c_bounds: t.c_bounds,
+                    })
+                    .collect(),
+            };
+        let beam = self.bridge.check().map_err(prefixed)?;
+        let vehicle = self.vehicle.check().map_err(prefixed)?;
+        let road = build_road(&self.road).map_err(|e| InputError::new(format!("problem.{e}")))?;
+        let crossing = Crossing::new(beam, vehicle, road, self.speed, self.dt).map_err(prefixed)?;
+        let objective = Objective::parse(&self.objective, self.stroke_limit, self.stroke_penalty)
+            .map_err(prefixed)?;
+        BridgeTmd::new(crossing, specs, objective, self.seed_classical).map_err(prefixed)
+    }
 }

@@ -88,6 +88,19 @@ pub trait Problem: Send + Sync {
     fn known_optimum(&self) -> Option<f64> {
         None
     }
+
+    /// Named quantities of a design for reports (for example `("daf", 1.4)`); the
+    /// default has none.
+    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        let _ = x;
+        Vec::new()
+    }
+
+    /// Points the problem suggests for the initial population (for example classical
+    /// designs); the default suggests none.
+    fn initial_points(&self) -> Vec<Vec<f64>> {
+        Vec::new()
+    }
 }
 
 /// Checks a problem before a run: non-empty, bounds valid.

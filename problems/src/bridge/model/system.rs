@@ -113,6 +113,22 @@ impl Response {
     }
 }
 
+/// The quasi-static crossing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticResponse {
+    /// Midspan deflection at every step, positive downwards (m).
+    pub midspan: Vec<f64>,
+    /// Largest downward deflection of every node (m).
+    pub node_max: Vec<f64>,
+}
+
+impl StaticResponse {
+    /// d_static: the largest midspan deflection (m).
+    pub fn d_static(&self) -> f64 {
+        self.midspan.iter().cloned().fold(0.0, f64::max)
+    }
+}
+
 /// Validates TMDs against a beam: node exists and is not a support, mass > 0, k, c >= 0.
 pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ProblemsError> {
     for (i, t) in tmds.iter().enumerate() {
@@ -471,11 +487,14 @@ impl Crossing {
 
     /// Quasi-static crossing: the static axle loads at every step's positions, coupled
     /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
-    /// damping, no roughness. Returns the midspan deflection history (m, downwards).
-    pub fn static_crossing(&self) -> Result<Vec<f64>, ProblemsError> {
+    /// damping, no roughness.
+    pub fn static_crossing(&self) -> Result<StaticResponse, ProblemsError> {
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
-        let mut out = Vec::with_capacity(self.steps + 1);
+        let mut out = StaticResponse {
+            midspan: Vec::with_capacity(self.steps + 1),
+            node_max: vec![0.0; self.beam.nodes()],
+        };
         for step in 0..=self.steps {
             let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
             self.add_tyres(step, false, &mut c, &mut k, &mut f);
@@ -483,7 +502,13 @@ impl Crossing {
                 .lu()
                 .solve(&f)
                 .ok_or_else(|| ProblemsError::param("vehicle", "static system is singular"))?;
-            out.push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
+            out.midspan
+                .push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
+            for (node, max) in out.node_max.iter_mut().enumerate() {
+                if let Some(d) = self.beam.vertical_dof(node + 1) {
+                    *max = max.max(-u[d]);
+                }
+            }
         }
         Ok(out)
     }

@@ -283,7 +283,8 @@ fn paper_crossing_is_sane() {
     assert_eq!(sim.steps(), 470);
     let r = sim.simulate_dense(&[]).unwrap();
     let st = sim.static_crossing().unwrap();
-    let d_static = st.iter().cloned().fold(0.0, f64::max);
+    let d_static = st.d_static();
+    assert_relative_eq!(st.node_max[17], d_static, max_relative = 1e-12);
     assert!(d_static > 3e-4 && d_static < 1e-3, "{d_static}");
     let daf = r.d_max() / d_static;
     assert!(daf > 1.0 && daf < 4.0, "{daf}");

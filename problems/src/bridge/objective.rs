@@ -1,0 +1,502 @@
+//! The `bridge-tmd` optimisation problem: find the stiffness and damping of every TMD that
+//! minimise the bridge's response to one crossing (SPEC §6).
+//!
+//! Design vector `x = (k₁, c₁, k₂, c₂, …)` (N/m, N·s/m), bounded per TMD. Objectives:
+//! - `d_max` (default): largest downward midspan deflection (mm);
+//! - `daf`: d_max / d_static;
+//! - `acceleration`: largest |midspan acceleration| (m/s²);
+//! - `stroke-limited`: d_max (mm) with a quadratic exterior penalty on the TMD stroke,
+//!   `d_max·(1 + w·v²)`, `v = max(0, s_max/limit − 1)`, s_max the largest |stroke| of any
+//!   TMD; zero inside the limit, smooth at it, and `w` (default 100) makes a 10% excess
+//!   cost 100%.
+//!
+//! The static deflection is computed once (it does not depend on the TMDs). Each
+//! evaluation is one fast crossing without the per-node envelope.
+
+use tmdopt_algorithms::{Bounds, Problem, ProblemError};
+
+use super::model::classical::{design, Method};
+use super::model::system::{check_tmds, Crossing, Response, Tmd};
+use crate::error::ProblemsError;
+
+/// One TMD to design: where it hangs, its mass and the search box of (k, c).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TmdSpec {
+    /// 1-based node.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Stiffness bounds (N/m).
+    pub k_bounds: [f64; 2],
+    /// Damping bounds (N·s/m).
+    pub c_bounds: [f64; 2],
+}
+
+/// The case study's TMD layouts (SPEC §4): 3% of the bridge mass in 1, 2 or 3 TMDs.
+pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ProblemsError> {
+    let t = |node, mass, k: f64, c: f64| TmdSpec {
+        node,
+        mass,
+        k_bounds: [0.0, k],
+        c_bounds: [0.0, c],
+    };
+    match n {
+        1 => Ok(vec![t(18, 4498.2, 3e8, 3e5)]),
+        2 => Ok(vec![
+            t(15, 2249.1, 1.5e8, 1.5e5),
+            t(21, 2249.1, 1.5e8, 1.5e5),
+        ]),
+        3 => Ok(vec![
+            t(15, 1499.4, 1e8, 1e5),
+            t(18, 1499.4, 1e8, 1e5),
+            t(21, 1499.4, 1e8, 1e5),
+        ]),
+        other => Err(ProblemsError::param(
+            "problem.scenario",
+            format!("must be 1, 2 or 3, got {other}"),
+        )),
+    }
+}
+
+/// What to minimise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Objective {
+    /// d_max (mm).
+    MaxDeflection,
+    /// d_max / d_static.
+    Daf,
+    /// max |midspan acceleration| (m/s²).
+    MaxAcceleration,
+    /// d_max (mm) with a stroke penalty.
+    StrokeLimited {
+        /// Stroke limit (m).
+        limit: f64,
+        /// Penalty weight w.
+        weight: f64,
+    },
+}
+
+impl Objective {
+    /// Parses a config name (`d_max`, `daf`, `acceleration`, `stroke-limited`).
+    pub fn parse(
+        name: &str,
+        stroke_limit: Option<f64>,
+        weight: f64,
+    ) -> Result<Self, ProblemsError> {
+        match name {
+            "d_max" => Ok(Self::MaxDeflection),
+            "daf" => Ok(Self::Daf),
+            "acceleration" => Ok(Self::MaxAcceleration),
+            "stroke-limited" => {
+                let limit = stroke_limit.ok_or_else(|| ProblemsError::param("problem.stroke_limit", "required by objective \"stroke-limited\" (m)"))?;
+                if !(limit.is_finite() && limit > 0.0) {
+                    return Err(ProblemsError::param("problem.stroke_limit", format!("must be a positive length (m), got {limit}")));
+                }
+                if !(weight.is_finite() && weight >= 0.0) {
+                    return Err(ProblemsError::param("problem.stroke_penalty", format!("must be >= 0, got {weight}")));
+                }
+                Ok(Self::StrokeLimited { limit, weight })
+            }
+            other => Err(ProblemsError::param(
+                "problem.objective",
+                format!("unknown objective \"{other}\"; known: d_max, daf, acceleration, stroke-limited"),
+            )),
+        }
+    }
+}
+
+/// Summary of one crossing with a design.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Performance {
+    /// d_max (m).
+    pub d_max: f64,
+    /// DAF.
+    pub daf: f64,
+    /// Largest |midspan acceleration| (m/s²).
+    pub max_acceleration: f64,
+    /// Largest |stroke| of any TMD (m); 0 without TMDs.
+    pub max_stroke: f64,
+}
+
+/// The bridge–TMD design problem.
+#[derive(Debug, Clone)]
+pub struct BridgeTmd {
+    crossing: Crossing,
+    tmds: Vec<TmdSpec>,
+    objective: Objective,
+    bounds: Vec<Bounds>,
+    d_static: f64,
+    seed_classical: bool,
+}
+
+impl BridgeTmd {
+    /// Validates the TMDs (node, mass, bounds with `0 <= min <= max`, finite) and computes
+    /// the static crossing once.
+    pub fn new(
+        crossing: Crossing,
+        tmds: Vec<TmdSpec>,
+        objective: Objective,
+        seed_classical: bool,
+    ) -> Result<Self, ProblemsError> {
+        if tmds.is_empty() {
+            return Err(ProblemsError::param(
+                "problem.tmd",
+                "at least one TMD is needed",
+            ));
+        }
+        let mut bounds = Vec::new();
+        for (i, t) in tmds.iter().enumerate() {
+            check_tmds(
+                crossing.beam(),
+                &[Tmd {
+                    node: t.node,
+                    mass: t.mass,
+                    k: 0.0,
+                    c: 0.0,
+                }],
+            )
+            .map_err(|e| match e {
+                ProblemsError::InvalidParameter { field, message } => ProblemsError::param(
+                    field.replacen("tmd[0]", &format!("problem.tmd[{i}]"), 1),
+                    message,
+                ),
+            })?;
+            for (key, [lo, hi]) in [("k_bounds", t.k_bounds), ("c_bounds", t.c_bounds)] {
+                let field = format!("problem.tmd[{i}].{key}");
+                if !(lo.is_finite() && hi.is_finite()) {
+                    return Err(ProblemsError::param(
+                        field,
+                        format!("must be finite, got [{lo}, {hi}]"),
+                    ));
+                }
+                if lo > hi {
+                    return Err(ProblemsError::param(
+                        field,
+                        format!("min {lo:e} > max {hi:e}"),
+                    ));
+                }
+                if lo < 0.0 {
+                    return Err(ProblemsError::param(
+                        field,
+                        format!("min must be >= 0, got {lo:e}"),
+                    ));
+                }
+                bounds.push(Bounds {
+                    lower: lo,
+                    upper: hi,
+                });
+            }
+        }
+        let d_static = crossing.static_crossing()?.d_static();
+        if d_static.is_nan() || d_static <= 0.0 {
+            return Err(ProblemsError::param(
+                "vehicle",
+                "the static crossing does not deflect the bridge",
+            ));
+        }
+        Ok(Self {
+            crossing,
+            tmds,
+            objective,
+            bounds,
+            d_static,
+            seed_classical,
+        })
+    }
+
+    /// The crossing.
+    pub fn crossing(&self) -> &Crossing {
+        &self.crossing
+    }
+
+    /// The TMDs being designed.
+    pub fn tmd_specs(&self) -> &[TmdSpec] {
+        &self.tmds
+    }
+
+    /// Static midspan deflection d_static (m).
+    pub fn d_static(&self) -> f64 {
+        self.d_static
+    }
+
+    /// The TMDs of design `x`.
+    pub fn tmds_at(&self, x: &[f64]) -> Vec<Tmd> {
+        self.tmds
+            .iter()
+            .enumerate()
+            .map(|(i, t)| Tmd {
+                node: t.node,
+                mass: t.mass,
+                k: x[2 * i],
+                c: x[2 * i + 1],
+            })
+            .collect()
+    }
+
+    /// The full response of design `x` (with the per-node envelope).
+    pub fn response(&self, x: &[f64]) -> Result<Response, ProblemsError> {
+        self.crossing.simulate(&self.tmds_at(x))
+    }
+
+    /// Performance of design `x` on this problem's crossing.
+    pub fn performance(&self, x: &[f64]) -> Result<Performance, ProblemsError> {
+        let r = self.crossing.simulate_with(&self.tmds_at(x), false)?;
+        Ok(summarise(&r, self.d_static))
+    }
+
+    /// Each TMD designed by a classical method with its own mass at its own node (the
+    /// method is for a single TMD; for several it is the usual heuristic), clamped into
+    /// the bounds.
+    pub fn classical(&self, method: Method) -> Result<Vec<f64>, ProblemsError> {
+        let mut x = Vec::with_capacity(2 * self.tmds.len());
+        for (i, t) in self.tmds.iter().enumerate() {
+            let d = design(self.crossing.beam(), method, t.mass, t.node)?;
+            x.push(self.bounds[2 * i].clamp(d.k));
+            x.push(self.bounds[2 * i + 1].clamp(d.c));
+        }
+        Ok(x)
+    }
+
+    fn cost(&self, p: &Performance) -> f64 {
+        match self.objective {
+            Objective::MaxDeflection => p.d_max * 1e3,
+            Objective::Daf => p.daf,
+            Objective::MaxAcceleration => p.max_acceleration,
+            Objective::StrokeLimited { limit, weight } => {
+                let v = (p.max_stroke / limit - 1.0).max(0.0);
+                p.d_max * 1e3 * (1.0 + weight * v * v)
+            }
+        }
+    }
+}
+
+/// Performance from a response and the static deflection (m).
+pub fn summarise(r: &Response, d_static: f64) -> Performance {
+    let d_max = r.d_max();
+    Performance {
+        d_max,
+        daf: d_max / d_static,
+        max_acceleration: r
+            .midspan_acceleration
+            .iter()
+            .fold(0.0, |m, a| f64::max(m, a.abs())),
+        max_stroke: r
+            .stroke
+            .iter()
+            .flatten()
+            .fold(0.0, |m, s| f64::max(m, s.abs())),
+    }
+}
+
+impl Problem for BridgeTmd {
+    fn name(&self) -> String {
+        "bridge-tmd".into()
+    }
+
+    fn bounds(&self) -> &[Bounds] {
+        &self.bounds
+    }
+
+    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError> {
+        let p = self
+            .performance(x)
+            .map_err(|e| ProblemError::new(e.to_string()))?;
+        Ok(self.cost(&p))
+    }
+
+    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        match self.performance(x) {
+            Ok(p) => vec![
+                ("dynamic_max_mm".into(), p.d_max * 1e3),
+                ("static_max_mm".into(), self.d_static * 1e3),
+                ("daf".into(), p.daf),
+                (
+                    "code_limit_daf".into(),
+                    1.4 - 0.007 * self.crossing.beam().span(),
+                ),
+                ("max_acceleration".into(), p.max_acceleration),
+                ("max_stroke_mm".into(), p.max_stroke * 1e3),
+            ],
+            Err(_) => Vec::new(),
+        }
+    }
+
+    fn initial_points(&self) -> Vec<Vec<f64>> {
+        if !self.seed_classical {
+            return Vec::new();
+        }
+        [Method::DenHartog, Method::Warburton]
+            .into_iter()
+            .filter_map(|m| self.classical(m).ok())
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bridge::model::road::IsoProfile;
+    use approx::assert_relative_eq;
+    use tmdopt_algorithms::solver::woa::{Woa, WoaConfig};
+    use tmdopt_algorithms::{Budget, Executor, Optimizer};
+
+    fn paper(scen: u32, objective: Objective, seed_classical: bool) -> BridgeTmd {
+        let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();
+        BridgeTmd::new(
+            Crossing::paper(road, 25.0).unwrap(),
+            scenario(scen).unwrap(),
+            objective,
+            seed_classical,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn scenarios_follow_the_spec() {
+        for (n, count, mass, kmax) in [
+            (1, 1, 4498.2, 3e8),
+            (2, 2, 2249.1, 1.5e8),
+            (3, 3, 1499.4, 1e8),
+        ] {
+            let s = scenario(n).unwrap();
+            assert_eq!(s.len(), count);
+            assert_relative_eq!(
+                s.iter().map(|t| t.mass).sum::<f64>(),
+                4498.2,
+                max_relative = 1e-12
+            );
+            assert!(s.iter().all(|t| t.mass == mass
+                && t.k_bounds == [0.0, kmax]
+                && t.c_bounds == [0.0, kmax / 1e3]));
+        }
+        assert_eq!(
+            scenario(4).unwrap_err().to_string(),
+            "problem.scenario: must be 1, 2 or 3, got 4"
+        );
+    }
+
+    /// The objectives are the documented functions of one crossing's performance.
+    #[test]
+    fn objectives() {
+        let x = [1.7e7, 8e4];
+        let d = paper(1, Objective::MaxDeflection, false);
+        let p = d.performance(&x).unwrap();
+        assert_relative_eq!(d.evaluate(&x).unwrap(), p.d_max * 1e3, max_relative = 1e-15);
+        assert_relative_eq!(
+            paper(1, Objective::Daf, false).evaluate(&x).unwrap(),
+            p.d_max / d.d_static(),
+            max_relative = 1e-15
+        );
+        let loose = paper(
+            1,
+            Objective::StrokeLimited {
+                limit: 1.0,
+                weight: 100.0,
+            },
+            false,
+        );
+        assert_relative_eq!(
+            loose.evaluate(&x).unwrap(),
+            p.d_max * 1e3,
+            max_relative = 1e-15
+        );
+        let tight = paper(
+            1,
+            Objective::StrokeLimited {
+                limit: p.max_stroke / 1.1,
+                weight: 100.0,
+            },
+            false,
+        );
+        assert_relative_eq!(
+            tight.evaluate(&x).unwrap(),
+            p.d_max * 1e3 * (1.0 + 100.0 * 0.01),
+            max_relative = 1e-9
+        );
+        let names: Vec<String> = d.metrics(&x).into_iter().map(|(n, _)| n).collect();
+        for n in ["dynamic_max_mm", "static_max_mm", "daf"] {
+            assert!(names.iter().any(|m| m == n));
+        }
+    }
+
+    /// Seeded with the classical designs, a short WOA run ends strictly below both on the
+    /// optimisation profile (the classical designs are not optimal for one crossing).
+    #[test]
+    fn optimised_tmd_beats_the_classical_designs() {
+        let p = paper(1, Objective::MaxDeflection, true);
+        let dh = p
+            .evaluate(&p.classical(Method::DenHartog).unwrap())
+            .unwrap();
+        let wb = p
+            .evaluate(&p.classical(Method::Warburton).unwrap())
+            .unwrap();
+        assert_eq!(p.initial_points().len(), 2);
+        let mut woa = Woa::new(
+            WoaConfig {
+                population: 16,
+                ..Default::default()
+            }
+            .check()
+            .unwrap(),
+        );
+        woa.set_initial_points(p.initial_points());
+        let budget = Budget {
+            max_iterations: Some(25),
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let r = Executor::new(&p, budget, 1).run(&mut woa).unwrap();
+        assert!(
+            r.best_cost < dh.min(wb) - 1e-4,
+            "woa {} vs den hartog {dh}, warburton {wb}",
+            r.best_cost
+        );
+    }
+
+    #[test]
+    fn bad_tmds_name_the_field() {
+        let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();
+        let c = Crossing::paper(road, 25.0).unwrap();
+        let mk = |t: TmdSpec| {
+            BridgeTmd::new(c.clone(), vec![t], Objective::MaxDeflection, false)
+                .unwrap_err()
+                .to_string()
+        };
+        let t = TmdSpec {
+            node: 18,
+            mass: 100.0,
+            k_bounds: [0.0, 1e7],
+            c_bounds: [0.0, 1e4],
+        };
+        assert_eq!(
+            mk(TmdSpec {
+                k_bounds: [5e7, 1e7],
+                ..t
+            }),
+            "problem.tmd[0].k_bounds: min 5e7 > max 1e7"
+        );
+        assert!(mk(TmdSpec { node: 40, ..t })
+            .starts_with("problem.tmd[0].node: node 40 does not exist"));
+        assert!(mk(TmdSpec { node: 35, ..t }).contains("support"));
+        assert!(mk(TmdSpec { mass: -1.0, ..t }).starts_with("problem.tmd[0].mass"));
+        assert!(mk(TmdSpec {
+            c_bounds: [-1.0, 1.0],
+            ..t
+        })
+        .starts_with("problem.tmd[0].c_bounds: min must be >= 0"));
+        assert!(mk(TmdSpec {
+            c_bounds: [0.0, f64::INFINITY],
+            ..t
+        })
+        .contains("finite"));
+        assert!(Objective::parse("stroke-limited", None, 1.0)
+            .unwrap_err()
+            .to_string()
+            .starts_with("problem.stroke_limit"));
+        assert!(Objective::parse("dmax", None, 1.0)
+            .unwrap_err()
+            .to_string()
+            .contains("known: d_max"));
+    }
+}

@@ -1,0 +1,119 @@
+//! End-to-end: `tmdopt run` on the bridge problem and `tmdopt study paper --quick`.
+
+use std::process::{Command, Output};
+
+fn tmdopt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("binary runs")
+}
+
+fn all_finite(v: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+        serde_json::Value::Array(a) => a.iter().all(all_finite),
+        serde_json::Value::Object(o) => o.values().all(all_finite),
+        _ => true,
+    }
+}
+
+/// The quick study writes the report, every figure and the JSON; the JSON's numbers are
+/// finite; the classical designs are those of `tmdopt design`; every optimised design
+/// lowers the DAF below the bridge without TMD on the optimisation profile.
+#[test]
+fn quick_paper_study() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tmdopt(&[
+        "study",
+        "paper",
+        "--quick",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for f in [
+        "report.md",
+        "results.json",
+        "envelope.svg",
+        "midspan.svg",
+        "convergence.svg",
+        "classical.svg",
+    ] {
+        let len = std::fs::metadata(dir.path().join(f))
+            .map(|m| m.len())
+            .unwrap_or(0);
+        assert!(len > 0, "{f} missing or empty");
+    }
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(
+        report.contains("Quick run")
+            && report.contains("Out of sample")
+            && report.contains("1.281")
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("results.json")).unwrap())
+            .unwrap();
+    assert!(all_finite(&v));
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2 + 6 + 3);
+    let design: serde_json::Value =
+        serde_json::from_slice(&tmdopt(&["design", "--json"]).stdout).unwrap();
+    let dh = runs.iter().find(|r| r["design"] == "den-hartog").unwrap();
+    assert_eq!(dh["x"][0].as_f64(), design["k"].as_f64());
+    assert_eq!(dh["x"][1].as_f64(), design["c"].as_f64());
+    let no_tmd = v["baselines"]["90km/h"]["no_tmd_daf"].as_f64().unwrap();
+    for r in runs.iter().filter(|r| r["speed"] == 25.0) {
+        assert!(r["performance"]["daf"].as_f64().unwrap() < no_tmd, "{r}");
+    }
+}
+
+#[test]
+fn run_on_the_bridge_reports_its_metrics() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("c.toml");
+    std::fs::write(&cfg, "[problem]\nname = \"bridge-tmd\"\nscenario = 2\n[optimizer]\nname = \"woa\"\npopulation = 8\n[budget]\nmax_iterations = 4\n").unwrap();
+    let out = tmdopt(&["run", "--config", cfg.to_str().unwrap(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["dim"], 4);
+    assert_eq!(v["evaluations"], 32);
+    for k in ["dynamic_max_mm", "daf", "static_max_mm"] {
+        assert!(v[k].as_f64().unwrap() > 0.0, "{k}");
+    }
+    assert!(
+        (v["best_cost"].as_f64().unwrap() - v["dynamic_max_mm"].as_f64().unwrap()).abs() < 1e-12
+    );
+}
+
+#[test]
+fn bad_bridge_problems_exit_2_naming_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("c.toml");
+    let cases = [
+        ("scenario = 4", "problem.scenario: must be 1, 2 or 3, got 4"),
+        ("[[problem.tmd]]\nnode = 18\nmass = 100.0\nk_bounds = [5e7, 1e7]\nc_bounds = [0.0, 1e4]", "problem.tmd[0].k_bounds: min 5e7 > max 1e7"),
+        ("[[problem.tmd]]\nnode = 99\nmass = 100.0\nk_bounds = [0.0, 1e7]\nc_bounds = [0.0, 1e4]", "problem.tmd[0].node"),
+        ("scenario = 1\n[[problem.tmd]]\nnode = 18\nmass = 100.0\nk_bounds = [0.0, 1e7]\nc_bounds = [0.0, 1e4]", "not both"),
+        ("objective = \"dmax\"", "problem.objective"),
+        ("speed = -1.0", "problem.speed"),
+        ("[problem.road]\nclass = \"X\"", "problem.road.class"),
+        ("[problem.bridge]\nspan = 0.0", "problem.bridge.span"),
+    ];
+    for (body, needle) in cases {
+        std::fs::write(&cfg, format!("[optimizer]\nname = \"woa\"\n[budget]\nmax_iterations = 2\n[problem]\nname = \"bridge-tmd\"\n{body}\n")).unwrap();
+        let out = tmdopt(&["run", "--config", cfg.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{body}: {err}");
+        assert!(err.contains(needle), "{body}: {err}");
+    }
+}
