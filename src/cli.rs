@@ -31,6 +31,8 @@ pub enum Command {
     Simulate(crate::simulate::SimulateArgs),
     /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
     Design(crate::simulate::DesignArgs),
+    /// Benchmark optimisers × problems × runs: runs.csv/jsonl, summary.csv/md, figures.
+    Bench(crate::bench::BenchArgs),
     /// Run a whole case study (`paper`) and write its report, figures and results.
     Study(crate::study::StudyArgs),
     /// List the optimisers and problems a config can name.
@@ -52,6 +54,25 @@ pub struct RunArgs {
     /// Write result.json and trace.csv into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Save the run's state to FILE every `--checkpoint-every` iterations and on Ctrl-C
+    /// (atomically). Supported by woa, ga and random.
+    #[arg(long, value_name = "FILE")]
+    pub checkpoint: Option<PathBuf>,
+    /// Iterations between checkpoints.
+    #[arg(long, default_value_t = 10)]
+    pub checkpoint_every: u64,
+    /// Continue the run saved in FILE (same config and seed); the result is the one of
+    /// the uninterrupted run.
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+}
+
+/// A checkpoint file: the run's config and its [`tmdopt_algorithms::Checkpoint`].
+#[derive(serde::Serialize, serde::Deserialize)]
+struct CheckpointFile {
+    tmdopt_version: String,
+    config: RawRunConfig,
+    checkpoint: tmdopt_algorithms::Checkpoint,
 }
 
 /// Entry point of the binary; returns the process exit code.
@@ -77,6 +98,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<i32> {
         Command::Simulate(args) => crate::simulate::simulate(args),
         Command::Design(args) => crate::simulate::design_cmd(args),
         Command::Study(args) => crate::study::study(args),
+        Command::Bench(args) => crate::bench::bench(args),
         Command::List => {
             println!("optimizers:");
             for o in registry::optimizers() {
@@ -100,14 +122,74 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let mut cfg = raw
         .check()
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    let resume = match &args.resume {
+        None => None,
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                InputError::new(format!("--resume: {}: cannot read: {e}", path.display()))
+            })?;
+            let file: CheckpointFile = serde_json::from_str(&text).map_err(|e| {
+                InputError::new(format!(
+                    "--resume: {}: not a tmdopt checkpoint: {e}",
+                    path.display()
+                ))
+            })?;
+            if serde_json::to_value(&file.config)? != serde_json::to_value(&cfg.raw)? {
+                return Err(InputError::new(format!(
+                    "--resume: {} was written for another config or seed",
+                    path.display()
+                ))
+                .into());
+            }
+            Some(file.checkpoint)
+        }
+    };
+    let interrupted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    if args.checkpoint.is_some() {
+        let flag = interrupted.clone();
+        // A second Ctrl-C while the first is being handled ends the process at once.
+        let _ = ctrlc::set_handler(move || {
+            if flag.swap(true, std::sync::atomic::Ordering::SeqCst) {
+                std::process::exit(130);
+            }
+        });
+    }
+    let mut write_error: Option<String> = None;
+    let ck_path = args.checkpoint.clone();
+    let raw_for_ck = cfg.raw.clone();
+    let mut sink = |c: &tmdopt_algorithms::Checkpoint| {
+        if let Some(path) = &ck_path {
+            let file = CheckpointFile {
+                tmdopt_version: crate::VERSION.into(),
+                config: raw_for_ck.clone(),
+                checkpoint: c.clone(),
+            };
+            let text = serde_json::to_string(&file).expect("checkpoints serialise");
+            if let Err(e) = write_atomic(path, text.as_bytes()) {
+                write_error = Some(format!("writing checkpoint {}: {e}", path.display()));
+            }
+        }
+    };
     let mut progress = ProgressObserver::new(
         &format!("{} on {}", cfg.optimizer_name, cfg.problem_name),
         true,
     );
-    let result = Executor::new(cfg.problem.as_ref(), cfg.budget.clone(), cfg.raw.seed)
-        .observe(&mut progress)
+    let mut exec = Executor::new(cfg.problem.as_ref(), cfg.budget.clone(), cfg.raw.seed)
+        .observe(&mut progress);
+    if args.checkpoint.is_some() {
+        exec = exec
+            .checkpoint_every(args.checkpoint_every, &mut sink)
+            .interrupt_on(&interrupted);
+    }
+    if let Some(ck) = resume {
+        exec = exec.resume_from(ck);
+    }
+    let result = exec
         .run(cfg.optimizer.as_mut())
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    if let Some(e) = write_error {
+        anyhow::bail!(e);
+    }
     let report = RunReport::new(
         &cfg.raw,
         &cfg.problem_name,
@@ -148,13 +230,14 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     if let Some(e) = &result.error {
         eprintln!("error: run stopped: {e} (best result so far reported)");
     }
-    Ok(
-        if result.termination == Termination::ProblemError
-            || result.termination == Termination::OptimizerError
-        {
-            1
-        } else {
-            0
-        },
-    )
+    Ok(match result.termination {
+        Termination::ProblemError | Termination::OptimizerError => 1,
+        Termination::Interrupted => {
+            if let Some(p) = &args.checkpoint {
+                eprintln!("interrupted; continue with: --resume {}", p.display());
+            }
+            130
+        }
+        _ => 0,
+    })
 }

@@ -103,7 +103,7 @@ impl RawRunConfig {
         let mut optimizer_params = self.optimizer.clone();
         let problem_name = take_name(&mut problem_params, "problem")?;
         let optimizer_name = take_name(&mut optimizer_params, "optimizer")?;
-        let problem = registry::build_problem(&problem_name, &problem_params)?;
+        let problem = registry::build_problem(&problem_name, &problem_params, self.seed)?;
         let mut optimizer = registry::build_optimizer(&optimizer_name, &optimizer_params)?;
         optimizer.set_initial_points(problem.initial_points());
         let budget = self.budget.check()?;

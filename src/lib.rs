@@ -6,6 +6,7 @@
 //! - [`problems`]: test functions and the bridge model.
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod cli;
 pub mod config;
 pub mod error;
@@ -13,7 +14,9 @@ pub mod output;
 pub mod plots;
 pub mod progress;
 pub mod registry;
+pub mod robust_study;
 pub mod simulate;
+pub mod stats;
 pub mod study;
 
 pub use tmdopt_algorithms as algorithms;

@@ -15,9 +15,10 @@ pub struct Series<'a> {
     pub points: Vec<(f64, f64)>,
 }
 
-/// A shaded band between `lower` and `upper` over the same x values.
+/// A shaded band between `lower` and `upper` over the same x values, drawn in the colour
+/// of the series with the same index (no legend entry of its own).
 pub struct Band<'a> {
-    /// Legend label.
+    /// Name (for the reader of the code; not drawn).
     pub name: &'a str,
     /// (x, lower, upper).
     pub points: Vec<(f64, f64, f64)>,
@@ -117,6 +118,7 @@ pub fn line_chart(
                 .draw()
                 .map_err(plot_err)?;
             for (i, band) in bands.iter().enumerate() {
+                let _ = band.name;
                 let col = COLORS[i % COLORS.len()];
                 let poly: Vec<(f64, f64)> = band
                     .points
@@ -164,6 +166,7 @@ pub fn line_chart(
                 .draw()
                 .map_err(plot_err)?;
             for (i, band) in bands.iter().enumerate() {
+                let _ = band.name;
                 let col = COLORS[i % COLORS.len()];
                 let poly: Vec<(f64, f64)> = band
                     .points
@@ -195,6 +198,103 @@ pub fn line_chart(
                 .border_style(BLACK)
                 .draw()
                 .map_err(plot_err)?;
+        }
+        root.present().map_err(plot_err)?;
+    }
+    write_atomic(path, svg.as_bytes())
+}
+
+/// Box plot of one sample per named group: box = 25–75%, line = median, whiskers =
+/// min and max. Log y when every value is positive and `chart.log_y` is set.
+pub fn box_chart(path: &Path, chart: &Chart, groups: &[(&str, Vec<f64>)]) -> std::io::Result<()> {
+    let stats: Vec<[f64; 5]> = groups
+        .iter()
+        .map(|(_, v)| {
+            let f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+            [0.0, 0.25, 0.5, 0.75, 1.0].map(|q| crate::stats::quantile(&f, q))
+        })
+        .collect();
+    let finite = stats.iter().flatten().copied().filter(|v| v.is_finite());
+    let log = chart.log_y && stats.iter().flatten().all(|v| !v.is_finite() || *v > 0.0);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let n = groups.len().max(1) as f64;
+        let mut b = ChartBuilder::on(&root);
+        b.caption(chart.title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(80);
+        let names: Vec<String> = groups.iter().map(|g| g.0.to_string()).collect();
+        let xfmt = move |x: &f64| -> String {
+            let i = x.round();
+            if (x - i).abs() < 1e-9 && i >= 0.0 && (i as usize) < names.len() {
+                names[i as usize].clone()
+            } else {
+                String::new()
+            }
+        };
+        macro_rules! draw {
+            ($c:expr) => {{
+                let mut c = $c;
+                c.configure_mesh()
+                    .x_desc(chart.x_label)
+                    .y_desc(chart.y_label)
+                    .x_labels(groups.len() * 2 + 1)
+                    .x_label_formatter(&xfmt)
+                    .disable_x_mesh()
+                    .draw()
+                    .map_err(plot_err)?;
+                for (i, s) in stats.iter().enumerate() {
+                    if s.iter().any(|v| !v.is_finite()) {
+                        continue;
+                    }
+                    let x = i as f64;
+                    let col = COLORS[i % COLORS.len()];
+                    c.draw_series(std::iter::once(Rectangle::new(
+                        [(x - 0.3, s[1]), (x + 0.3, s[3])],
+                        col.mix(0.3).filled(),
+                    )))
+                    .map_err(plot_err)?;
+                    c.draw_series(std::iter::once(Rectangle::new(
+                        [(x - 0.3, s[1]), (x + 0.3, s[3])],
+                        col.stroke_width(1),
+                    )))
+                    .map_err(plot_err)?;
+                    c.draw_series(std::iter::once(PathElement::new(
+                        vec![(x - 0.3, s[2]), (x + 0.3, s[2])],
+                        BLACK.stroke_width(2),
+                    )))
+                    .map_err(plot_err)?;
+                    c.draw_series(std::iter::once(PathElement::new(
+                        vec![(x, s[0]), (x, s[1])],
+                        col.stroke_width(1),
+                    )))
+                    .map_err(plot_err)?;
+                    c.draw_series(std::iter::once(PathElement::new(
+                        vec![(x, s[3]), (x, s[4])],
+                        col.stroke_width(1),
+                    )))
+                    .map_err(plot_err)?;
+                }
+            }};
+        }
+        if log {
+            let (lo, hi) = finite.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+            let (lo, hi) = if lo.is_finite() && hi > 0.0 {
+                (lo / 2.0, hi * 2.0)
+            } else {
+                (1e-3, 1.0)
+            };
+            draw!(b
+                .build_cartesian_2d(-0.5..n - 0.5, (lo..hi).log_scale())
+                .map_err(plot_err)?);
+        } else {
+            let (lo, hi) = range(finite).unwrap_or((0.0, 1.0));
+            draw!(b
+                .build_cartesian_2d(-0.5..n - 0.5, lo..hi)
+                .map_err(plot_err)?);
         }
         root.present().map_err(plot_err)?;
     }

@@ -124,10 +124,16 @@ pub fn problem_names() -> Vec<(String, String)> {
 }
 
 /// Builds the problem named `name` from its parameters.
-pub fn build_problem(name: &str, params: &Params) -> Result<Box<dyn Problem>, InputError> {
+/// `seed` is the run's seed (a robust bridge problem draws its sample from it unless its
+/// config gives `uncertainty.seed`).
+pub fn build_problem(
+    name: &str,
+    params: &Params,
+    seed: u64,
+) -> Result<Box<dyn Problem>, InputError> {
     if name == "bridge-tmd" {
         let c: crate::simulate::BridgeTmdConfig = parse_params(params, "problem")?;
-        return Ok(Box::new(c.build()?));
+        return c.build_problem(seed);
     }
     if let Some((f, shifted)) = testfns::lookup(name) {
         let c: TestFunctionConfig = parse_params(params, "problem")?;

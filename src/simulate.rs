@@ -10,6 +10,9 @@ use tmdopt_problems::bridge::model::road::{IsoProfile, Road};
 use tmdopt_problems::bridge::model::system::{Crossing, Response, Tmd};
 use tmdopt_problems::bridge::model::vehicle::VehicleConfig;
 use tmdopt_problems::bridge::objective::{scenario, BridgeTmd, Objective, TmdSpec};
+use tmdopt_problems::bridge::robust::{
+    Distribution, Nominal, Parameter, RobustBridgeTmd, Statistic, Variable,
+};
 
 use crate::config::read_toml;
 use crate::error::InputError;
@@ -468,6 +471,90 @@ pub struct BridgeTmdConfig {
     pub bridge: BeamConfig,
     /// `[problem.vehicle]`.
     pub vehicle: VehicleConfig,
+    /// `[problem.uncertainty]`: makes the problem robust (a statistic over a random
+    /// sample). Defaults to none (deterministic).
+    pub uncertainty: Option<UncertaintyConfig>,
+}
+
+/// `[problem.uncertainty]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct UncertaintyConfig {
+    /// Sample size S. Defaults to 50.
+    pub samples: usize,
+    /// `mean` (default), `mean+std`, `quantile` or `exceedance`.
+    pub statistic: String,
+    /// κ of `mean+std`. Defaults to 2.
+    pub kappa: f64,
+    /// q of `quantile`. Defaults to 0.95.
+    pub quantile: f64,
+    /// DAF limit of `exceedance`. Defaults to the NBR 7187 limit 1.4 − 0.007·L.
+    pub daf_limit: Option<f64>,
+    /// Seed of the sample. Defaults to the run's seed.
+    pub seed: Option<u64>,
+    /// `[[problem.uncertainty.variable]]`.
+    pub variable: Vec<VariableConfig>,
+}
+
+impl Default for UncertaintyConfig {
+    fn default() -> Self {
+        Self {
+            samples: 50,
+            statistic: "mean".into(),
+            kappa: 2.0,
+            quantile: 0.95,
+            daf_limit: None,
+            seed: None,
+            variable: Vec::new(),
+        }
+    }
+}
+
+/// One random parameter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariableConfig {
+    /// Parameter name (`youngs_modulus`, `density`, `damping_ratio`, `speed` (m/s), `gd0`
+    /// (m³), `sprung_mass`, `unsprung_mass`, `suspension_k`, `tyre_k`, `tmd_detuning`).
+    pub parameter: String,
+    /// `normal` (truncated to positive values), `lognormal` or `uniform`.
+    pub distribution: String,
+    /// Mean of a normal (defaults to the nominal value).
+    pub mean: Option<f64>,
+    /// Coefficient of variation (normal, lognormal).
+    pub cov: Option<f64>,
+    /// Lower end (uniform).
+    pub min: Option<f64>,
+    /// Upper end (uniform).
+    pub max: Option<f64>,
+}
+
+impl VariableConfig {
+    fn check(&self, i: usize) -> Result<Variable, InputError> {
+        let field = format!("problem.uncertainty.variable[{i}]");
+        let parameter =
+            Parameter::parse(&self.parameter, &format!("{field}.parameter")).map_err(prefixed)?;
+        let need = |v: Option<f64>, key: &str| {
+            v.ok_or_else(|| {
+                InputError::new(format!(
+                    "{field}.{key}: required by distribution \"{}\"",
+                    self.distribution
+                ))
+            })
+        };
+        let distribution = match self.distribution.as_str() {
+            "normal" => Distribution::Normal { mean: self.mean, cov: need(self.cov, "cov")? },
+            "lognormal" => Distribution::LogNormal { cov: need(self.cov, "cov")? },
+            "uniform" => Distribution::Uniform { min: need(self.min, "min")?, max: need(self.max, "max")? },
+            d => return Err(InputError::new(format!("{field}.distribution: unknown distribution \"{d}\"; known: normal, lognormal, uniform"))),
+        };
+        let v = Variable {
+            parameter,
+            distribution,
+        };
+        v.check(&field).map_err(prefixed)?;
+        Ok(v)
+    }
 }
 
 impl Default for BridgeTmdConfig {
@@ -484,6 +571,7 @@ impl Default for BridgeTmdConfig {
             road: RoadConfig::default(),
             bridge: BeamConfig::default(),
             vehicle: VehicleConfig::default(),
+            uncertainty: None,
         }
     }
 }
@@ -498,25 +586,95 @@ fn prefixed(e: tmdopt_problems::ProblemsError) -> InputError {
 }
 
 impl BridgeTmdConfig {
+    /// The problem the config asks for: robust when `[problem.uncertainty]` is given
+    /// (its sample drawn from `uncertainty.seed`, else `run_seed`), else deterministic.
+    pub fn build_problem(
+        &self,
+        run_seed: u64,
+    ) -> Result<Box<dyn tmdopt_algorithms::Problem>, InputError> {
+        match &self.uncertainty {
+            None => Ok(Box::new(self.build()?)),
+            Some(u) => Ok(Box::new(self.build_robust(u, run_seed)?)),
+        }
+    }
+
+    /// Validates and builds the robust problem.
+    pub fn build_robust(
+        &self,
+        u: &UncertaintyConfig,
+        run_seed: u64,
+    ) -> Result<RobustBridgeTmd, InputError> {
+        if self.road.harmonics_file.is_some() || self.road.samples_file.is_some() {
+            return Err(InputError::new("problem.road: a robust problem draws its own ISO 8608 profiles; remove harmonics_file / samples_file"));
+        }
+        let road = if self.road.class.eq_ignore_ascii_case("smooth") {
+            IsoProfile {
+                gd0: 0.0,
+                ..IsoProfile::class('A', 0).map_err(prefixed)?
+            }
+        } else {
+            let mut chars = self.road.class.chars();
+            match (chars.next(), chars.next()) {
+                (Some(c), None) => IsoProfile::class(c, self.road.seed).map_err(prefixed)?,
+                _ => return Err(InputError::new(format!("problem.road.class: unknown class \"{}\"; known: smooth, A, B, C, D, E, F, G, H", self.road.class))),
+            }
+        };
+        let variables: Vec<Variable> = u
+            .variable
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v.check(i))
+            .collect::<Result<_, _>>()?;
+        let limit = u.daf_limit.unwrap_or(1.4 - 0.007 * self.bridge.span);
+        let statistic = match u.statistic.as_str() {
+            "mean" => Statistic::Mean,
+            "mean+std" => Statistic::MeanPlusStd(u.kappa),
+            "quantile" => Statistic::Quantile(u.quantile),
+            "exceedance" => Statistic::Exceedance(limit),
+            s => return Err(InputError::new(format!("problem.uncertainty.statistic: unknown statistic \"{s}\"; known: mean, mean+std, quantile, exceedance"))),
+        };
+        let nominal = Nominal {
+            bridge: self.bridge.clone(),
+            vehicle: self.vehicle.clone(),
+            road,
+            speed: self.speed,
+            dt: self.dt,
+        };
+        RobustBridgeTmd::new(
+            &nominal,
+            self.specs()?,
+            &variables,
+            u.samples,
+            statistic,
+            u.seed.unwrap_or(run_seed),
+        )
+        .map_err(prefixed)
+    }
+
+    fn specs(&self) -> Result<Vec<TmdSpec>, InputError> {
+        Ok(match (self.scenario, self.tmd.is_empty()) {
+            (Some(_), false) => {
+                return Err(InputError::new(
+                    "problem.scenario: give either a scenario or a [[problem.tmd]] list, not both",
+                ))
+            }
+            (s, true) => scenario(s.unwrap_or(1)).map_err(prefixed)?,
+            (None, false) => self
+                .tmd
+                .iter()
+                .map(|t| TmdSpec {
+                    node: t.node,
+                    mass: t.mass,
+                    k_bounds: t.k_bounds,
+                    c_bounds: t.c_bounds,
+                })
+                .collect(),
+        })
+    }
+
     /// Validates and builds the problem (reads road tables).
     pub fn build(&self) -> Result<BridgeTmd, InputError> {
-        let specs =
-            match (self.scenario, self.tmd.is_empty()) {
-                (Some(_), false) => return Err(InputError::new(
-                    "problem.scenario: give either a scenario or a [[problem.tmd]] list, not both",
-                )),
-                (s, true) => scenario(s.unwrap_or(1)).map_err(prefixed)?,
-                (None, false) => self
-                    .tmd
-                    .iter()
-                    .map(|t| TmdSpec {
-                        node: t.node,
-                        mass: t.mass,
-                        k_bounds: t.k_bounds,
-                        c_bounds: t.c_bounds,
-                    })
-                    .collect(),
-            };
+        let specs = self.specs()?;
         let beam = self.bridge.check().map_err(prefixed)?;
         let vehicle = self.vehicle.check().map_err(prefixed)?;
         let road = build_road(&self.road).map_err(|e| InputError::new(format!("problem.{e}")))?;

@@ -262,6 +262,12 @@ pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
         .collect();
 
     let limit = 1.4 - 0.007 * fast[0].crossing().beam().span();
+    // The robust case is minutes long: part of the full study, skipped with --quick.
+    let robust = if args.quick {
+        None
+    } else {
+        Some(crate::robust_study::run(&args.out, args.seed)?)
+    };
     let wall = start.elapsed().as_secs_f64();
     let ctx = Ctx {
         b,
@@ -277,6 +283,10 @@ pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
         (&no_tmd_fast, static_fast.d_static()),
         (&no_tmd_slow, static_slow.d_static()),
     );
+    let report = match &robust {
+        Some((section, _)) => format!("{report}\n{section}"),
+        None => format!("{report}\n## Robust design under uncertainty\n\nSkipped in a quick run (`configs/paper-robust.toml` takes minutes).\n"),
+    };
     write_atomic(&args.out.join("report.md"), report.as_bytes())?;
     write_json(
         &args.out,
@@ -285,6 +295,7 @@ pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
         &oos,
         (&no_tmd_fast, static_fast.d_static()),
         (&no_tmd_slow, static_slow.d_static()),
+        robust.map(|r| r.1),
     )?;
     write_figures(&args.out, &rows, &no_tmd_fast, &static_fast)?;
     eprintln!("study written to {} in {:.1} s", args.out.display(), wall);
@@ -423,6 +434,7 @@ fn write_json(
     oos: &[(String, [f64; 6])],
     fast: (&Response, f64),
     slow: (&Response, f64),
+    robust: Option<serde_json::Value>,
 ) -> anyhow::Result<()> {
     let runs: Vec<serde_json::Value> = rows
         .iter()
@@ -448,6 +460,7 @@ fn write_json(
         },
         "runs": runs,
         "out_of_sample": oos,
+        "robust": robust,
     });
     write_atomic(
         &dir.join("results.json"),

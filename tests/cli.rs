@@ -123,6 +123,26 @@ fn every_shipped_config_runs() {
         if path.extension().and_then(|e| e.to_str()) != Some("toml") {
             continue;
         }
+        let file = path.file_name().unwrap().to_str().unwrap();
+        if file.starts_with("bench-") {
+            let out = tmdopt(
+                &[
+                    "bench",
+                    "--config",
+                    path.to_str().unwrap(),
+                    "--out",
+                    "unused",
+                    "--dry-run",
+                ],
+                None,
+            );
+            assert!(
+                out.status.success(),
+                "{file}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            continue;
+        }
         let v = json_of(&tmdopt(
             &["run", "--config", path.to_str().unwrap(), "--json"],
             None,

@@ -28,7 +28,7 @@ pub mod solver;
 pub use crate::core::budget::{Budget, BudgetLimits, Horizon};
 pub use crate::core::error::{AlgoError, ProblemError, Stop};
 pub use crate::core::evaluator::{Evaluator, TracePoint};
-pub use crate::core::executor::{Executor, RunResult, Termination};
+pub use crate::core::executor::{Checkpoint, CheckpointSink, Executor, RunResult, Termination};
 pub use crate::core::observer::{IterationInfo, Observer};
 pub use crate::core::optimizer::{Context, Optimizer, StepStatus};
 pub use crate::core::problem::{Bounds, FnProblem, Problem};

@@ -85,6 +85,20 @@ impl<'p> Evaluator<'p> {
         &self.trace
     }
 
+    /// Restores the counters, best point and trace saved in a checkpoint.
+    pub fn restore(
+        &mut self,
+        evaluations: u64,
+        best_x: Vec<f64>,
+        best_cost: f64,
+        trace: Vec<TracePoint>,
+    ) {
+        self.evaluations = evaluations;
+        self.best_x = best_x;
+        self.best_cost = best_cost;
+        self.trace = trace;
+    }
+
     /// Cost of one point.
     pub fn evaluate(&mut self, x: &[f64]) -> Result<f64, Stop> {
         if self.remaining() == 0 {

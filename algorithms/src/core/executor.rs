@@ -1,5 +1,6 @@
 //! The [`Executor`]: owns the run loop, the budget, the generator and the observers.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -10,7 +11,7 @@ use crate::core::evaluator::{Evaluator, TracePoint};
 use crate::core::observer::{IterationInfo, Observer};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::{check_problem, Problem};
-use crate::core::rng::rng_from_seed;
+use crate::core::rng::{rng_from_seed, Rng};
 
 /// Why a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -31,6 +32,8 @@ pub enum Termination {
     ProblemError,
     /// The optimiser failed; see [`RunResult::error`].
     OptimizerError,
+    /// Stopped by an interrupt (Ctrl-C); resumable from the last checkpoint.
+    Interrupted,
 }
 
 impl Termination {
@@ -44,6 +47,7 @@ impl Termination {
             Termination::Converged => "converged",
             Termination::ProblemError => "problem-error",
             Termination::OptimizerError => "optimizer-error",
+            Termination::Interrupted => "interrupted",
         }
     }
 }
@@ -69,6 +73,35 @@ pub struct RunResult {
     pub trace: Vec<TracePoint>,
 }
 
+/// Everything needed to continue a run exactly where it stopped: taken between two
+/// iterations. Floats of the optimiser state are stored bit-exactly by the optimisers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// Optimiser name.
+    pub optimizer: String,
+    /// Seed of the run.
+    pub seed: u64,
+    /// Completed iterations.
+    pub iterations: u64,
+    /// Evaluations spent.
+    pub evaluations: u64,
+    /// Best point so far.
+    pub best_x: Vec<f64>,
+    /// Its cost (`None`: nothing evaluated yet).
+    pub best_cost: Option<f64>,
+    /// Convergence trace so far.
+    pub trace: Vec<TracePoint>,
+    /// The run's generator, mid-stream.
+    pub rng: Rng,
+    /// The optimiser's own state.
+    pub state: serde_json::Value,
+    /// Wall time spent before the checkpoint (s).
+    pub elapsed_s: f64,
+}
+
+/// Where checkpoints go: called every `every` iterations and on interruption.
+pub type CheckpointSink<'a> = &'a mut dyn FnMut(&Checkpoint);
+
 /// Runs an optimiser on a problem under a budget with a seed.
 pub struct Executor<'a> {
     problem: &'a dyn Problem,
@@ -76,6 +109,9 @@ pub struct Executor<'a> {
     seed: u64,
     parallel: bool,
     observers: Vec<&'a mut dyn Observer>,
+    checkpoints: Option<(u64, CheckpointSink<'a>)>,
+    resume: Option<Checkpoint>,
+    interrupt: Option<&'a AtomicBool>,
 }
 
 impl<'a> Executor<'a> {
@@ -87,7 +123,29 @@ impl<'a> Executor<'a> {
             seed,
             parallel: true,
             observers: Vec::new(),
+            checkpoints: None,
+            resume: None,
+            interrupt: None,
         }
+    }
+
+    /// Hands a [`Checkpoint`] to `sink` every `every` iterations (and when interrupted).
+    pub fn checkpoint_every(mut self, every: u64, sink: CheckpointSink<'a>) -> Self {
+        self.checkpoints = Some((every.max(1), sink));
+        self
+    }
+
+    /// Continues from a checkpoint instead of starting afresh (same problem, optimiser,
+    /// budget and seed): the final result is the one of the uninterrupted run.
+    pub fn resume_from(mut self, checkpoint: Checkpoint) -> Self {
+        self.resume = Some(checkpoint);
+        self
+    }
+
+    /// Stops cleanly (checkpoint, then [`Termination::Interrupted`]) once `flag` is set.
+    pub fn interrupt_on(mut self, flag: &'a AtomicBool) -> Self {
+        self.interrupt = Some(flag);
+        self
     }
 
     /// Evaluate populations in parallel (default) or one point at a time. The result is
@@ -110,18 +168,54 @@ impl<'a> Executor<'a> {
         let horizon = self.budget.horizon();
         optimizer.prepare(self.problem.bounds(), horizon)?;
 
-        let start = Instant::now();
+        if self.checkpoints.is_some() && optimizer.save_state().is_none() {
+            return Err(AlgoError::param(
+                "checkpoint",
+                format!("{} does not support checkpoints", optimizer.name()),
+            ));
+        }
+        let mut start = Instant::now();
         let mut rng = rng_from_seed(self.seed);
         let mut eval = Evaluator::new(self.problem, self.budget.max_evaluations, self.parallel);
         let mut iterations = 0u64;
         let mut error = None;
+        let resumed = self.resume.take();
+        if let Some(ck) = &resumed {
+            if ck.optimizer != optimizer.name() || ck.seed != self.seed {
+                return Err(AlgoError::param(
+                    "checkpoint",
+                    format!(
+                        "was written by {} with seed {}, not {} with seed {}",
+                        ck.optimizer,
+                        ck.seed,
+                        optimizer.name(),
+                        self.seed
+                    ),
+                ));
+            }
+            optimizer.load_state(ck.state.clone())?;
+            rng = ck.rng.clone();
+            eval.restore(
+                ck.evaluations,
+                ck.best_x.clone(),
+                ck.best_cost.unwrap_or(f64::INFINITY),
+                ck.trace.clone(),
+            );
+            iterations = ck.iterations;
+            start = start
+                .checked_sub(std::time::Duration::from_secs_f64(ck.elapsed_s))
+                .unwrap_or(start);
+        }
         let mut ctx = Context {
             eval: &mut eval,
             rng: &mut rng,
             horizon,
         };
 
-        let mut outcome = optimizer.init(&mut ctx).map(|()| StepStatus::Continue);
+        let mut outcome = match resumed {
+            Some(_) => Ok(StepStatus::Continue),
+            None => optimizer.init(&mut ctx).map(|()| StepStatus::Continue),
+        };
         let termination = loop {
             match outcome {
                 Err(Stop::Budget) => break Termination::MaxEvaluations,
@@ -142,12 +236,23 @@ impl<'a> Executor<'a> {
             if let Some(t) = self.limit_reached(ctx.eval, iterations, &start) {
                 break t;
             }
+            if self.interrupt.is_some_and(|f| f.load(Ordering::SeqCst)) {
+                self.save(&*optimizer, &ctx, iterations, &start);
+                break Termination::Interrupted;
+            }
             outcome = optimizer.step(&mut ctx);
             if outcome.is_ok() {
                 iterations += 1;
                 let info = self.info(ctx.eval, iterations, &start);
                 for o in &mut self.observers {
                     o.observe(&info);
+                }
+                if self
+                    .checkpoints
+                    .as_ref()
+                    .is_some_and(|(every, _)| iterations % every == 0)
+                {
+                    self.save(&*optimizer, &ctx, iterations, &start);
                 }
             }
         };
@@ -175,6 +280,34 @@ impl<'a> Executor<'a> {
             error,
             trace: eval.trace().to_vec(),
         })
+    }
+
+    fn save(
+        &mut self,
+        optimizer: &dyn Optimizer,
+        ctx: &Context<'_, '_>,
+        iterations: u64,
+        start: &Instant,
+    ) {
+        let Some((_, sink)) = self.checkpoints.as_mut() else {
+            return;
+        };
+        let Some(state) = optimizer.save_state() else {
+            return;
+        };
+        let best = ctx.eval.best_cost();
+        sink(&Checkpoint {
+            optimizer: optimizer.name().to_string(),
+            seed: self.seed,
+            iterations,
+            evaluations: ctx.eval.evaluations(),
+            best_x: ctx.eval.best_x().to_vec(),
+            best_cost: best.is_finite().then_some(best),
+            trace: ctx.eval.trace().to_vec(),
+            rng: ctx.rng.clone(),
+            state,
+            elapsed_s: start.elapsed().as_secs_f64(),
+        });
     }
 
     fn limit_reached(

@@ -56,4 +56,19 @@ pub trait Optimizer: Send {
     fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
         let _ = points;
     }
+
+    /// The optimiser's state between two iterations, for a checkpoint; `None` if the
+    /// optimiser cannot be checkpointed (the default).
+    fn save_state(&self) -> Option<serde_json::Value> {
+        None
+    }
+
+    /// Restores a state from [`Optimizer::save_state`] (after `prepare`, instead of `init`).
+    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
+        let _ = state;
+        Err(AlgoError::param(
+            "checkpoint",
+            format!("{} does not support checkpoints", self.name()),
+        ))
+    }
 }

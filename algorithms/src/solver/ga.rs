@@ -27,7 +27,9 @@ use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
-use crate::solver::{check_count, check_range, clamp_point, initial_population};
+use crate::solver::{
+    bits, check_count, check_range, clamp_point, initial_population, state_from, unbits,
+};
 
 /// Parent selection.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -344,4 +346,28 @@ impl Optimizer for Ga {
     fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
         self.seeds = points;
     }
+
+    fn save_state(&self) -> Option<serde_json::Value> {
+        let s = GaState {
+            pop: self.pop.iter().map(|p| bits(p)).collect(),
+            cost: bits(&self.cost),
+            evaluated: self.evaluated,
+        };
+        serde_json::to_value(s).ok()
+    }
+
+    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
+        let s: GaState = state_from("ga", state)?;
+        self.pop = s.pop.iter().map(|p| unbits(p)).collect();
+        self.cost = unbits(&s.cost);
+        self.evaluated = s.evaluated;
+        Ok(())
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+struct GaState {
+    pop: Vec<Vec<u64>>,
+    cost: Vec<u64>,
+    evaluated: bool,
 }

@@ -52,6 +52,25 @@ pub(crate) fn initial_population(
     pop
 }
 
+/// Bit-exact encoding of floats for checkpoints (JSON has no inf or NaN).
+pub(crate) fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// Inverse of [`bits`].
+pub(crate) fn unbits(v: &[u64]) -> Vec<f64> {
+    v.iter().map(|b| f64::from_bits(*b)).collect()
+}
+
+/// Reads a checkpoint state into `T`.
+pub(crate) fn state_from<T: serde::de::DeserializeOwned>(
+    name: &str,
+    v: serde_json::Value,
+) -> Result<T, crate::AlgoError> {
+    serde_json::from_value(v)
+        .map_err(|e| crate::AlgoError::param("checkpoint", format!("not a {name} state: {e}")))
+}
+
 /// Validation helper: `value >= min` for a count parameter.
 pub(crate) fn check_count(
     field: &str,

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
-use crate::solver::{check_count, initial_population};
+use crate::solver::{bits, check_count, initial_population, state_from, unbits};
 
 /// Random-search parameters as written in a config file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,5 +77,21 @@ impl Optimizer for RandomSearch {
 
     fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
         self.seeds = points;
+    }
+
+    fn save_state(&self) -> Option<serde_json::Value> {
+        let seeds: Vec<Vec<u64>> = self.seeds.iter().map(|p| bits(p)).collect();
+        Some(serde_json::json!({ "seeds": seeds }))
+    }
+
+    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
+        #[derive(Deserialize)]
+        struct S {
+            seeds: Vec<Vec<u64>>,
+        }
+        let s: S = state_from("random", state)?;
+        self.seeds = s.seeds.iter().map(|p| unbits(p)).collect();
+        self.costs = vec![0.0; self.params.population];
+        Ok(())
     }
 }

@@ -306,3 +306,109 @@ proptest! {
         }
     }
 }
+
+fn checkpointable() -> Vec<Box<dyn Optimizer>> {
+    vec![
+        Box::new(woa::Woa::new(woa::WoaConfig::default().check().unwrap())),
+        Box::new(ga::Ga::new(ga::GaConfig::default().check().unwrap())),
+        Box::new(random::RandomSearch::new(
+            random::RandomConfig::default().check().unwrap(),
+        )),
+    ]
+}
+
+/// Resumed from a checkpoint (written to JSON and read back) a run ends bit-identical
+/// to the uninterrupted one.
+#[test]
+fn resumed_runs_equal_uninterrupted_runs() {
+    let p = ripple(4);
+    let budget = Budget {
+        max_evaluations: Some(3_000),
+        ..Default::default()
+    }
+    .check()
+    .unwrap();
+    for (mut a, mut b) in checkpointable().into_iter().zip(checkpointable()) {
+        let mut saved: Vec<String> = Vec::new();
+        let mut sink = |c: &crate::Checkpoint| saved.push(serde_json::to_string(c).unwrap());
+        let full = Executor::new(&p, budget.clone(), 4)
+            .checkpoint_every(7, &mut sink)
+            .run(a.as_mut())
+            .unwrap();
+        assert!(saved.len() >= 3, "{}", a.name());
+        let mid: crate::Checkpoint = serde_json::from_str(&saved[saved.len() / 2]).unwrap();
+        assert!(mid.iterations > 0 && mid.iterations < full.iterations);
+        let resumed = Executor::new(&p, budget.clone(), 4)
+            .resume_from(mid)
+            .run(b.as_mut())
+            .unwrap();
+        assert_eq!(resumed.best_x, full.best_x, "{}", a.name());
+        assert_eq!(resumed.best_cost.to_bits(), full.best_cost.to_bits());
+        assert_eq!(resumed.trace, full.trace);
+        assert_eq!(
+            (resumed.evaluations, resumed.iterations),
+            (full.evaluations, full.iterations)
+        );
+    }
+}
+
+/// An interrupt stops the run after the current iteration with a checkpoint; resuming
+/// from it gives the uninterrupted result. Optimisers without checkpoints are refused.
+#[test]
+fn interrupted_runs_resume() {
+    struct Interrupter<'f>(&'f AtomicBool, u64);
+    impl crate::Observer for Interrupter<'_> {
+        fn observe(&mut self, info: &crate::IterationInfo) {
+            if info.iteration == self.1 {
+                self.0.store(true, Ordering::SeqCst);
+            }
+        }
+    }
+    let p = ripple(3);
+    let budget = Budget {
+        max_iterations: Some(40),
+        ..Default::default()
+    }
+    .check()
+    .unwrap();
+    let mut w = woa::Woa::new(woa::WoaConfig::default().check().unwrap());
+    let full = Executor::new(&p, budget.clone(), 8).run(&mut w).unwrap();
+    let flag = AtomicBool::new(false);
+    let mut last = None;
+    let mut sink = |c: &crate::Checkpoint| last = Some(c.clone());
+    let mut obs = Interrupter(&flag, 13);
+    let mut w = woa::Woa::new(woa::WoaConfig::default().check().unwrap());
+    let cut = Executor::new(&p, budget.clone(), 8)
+        .observe(&mut obs)
+        .interrupt_on(&flag)
+        .checkpoint_every(1000, &mut sink)
+        .run(&mut w)
+        .unwrap();
+    assert_eq!(cut.termination, Termination::Interrupted);
+    assert_eq!(cut.iterations, 13);
+    let ck = last.expect("a checkpoint on interruption");
+    assert_eq!(ck.iterations, 13);
+    let mut w = woa::Woa::new(woa::WoaConfig::default().check().unwrap());
+    let resumed = Executor::new(&p, budget.clone(), 8)
+        .resume_from(ck.clone())
+        .run(&mut w)
+        .unwrap();
+    assert_eq!(resumed.best_x, full.best_x);
+    assert_eq!(resumed.iterations, 40);
+    // Wrong seed or optimiser: refused.
+    let mut w = woa::Woa::new(woa::WoaConfig::default().check().unwrap());
+    assert!(Executor::new(&p, budget.clone(), 9)
+        .resume_from(ck)
+        .run(&mut w)
+        .is_err());
+    let mut pso = pso::Pso::new(pso::PsoConfig::default().check().unwrap());
+    let mut sink = |_: &crate::Checkpoint| {};
+    let e = Executor::new(&p, budget, 8)
+        .checkpoint_every(5, &mut sink)
+        .run(&mut pso)
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "checkpoint: pso does not support checkpoints"
+    );
+}

@@ -37,7 +37,9 @@ use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
-use crate::solver::{check_count, check_range, clamp_point, initial_population};
+use crate::solver::{
+    bits, check_count, check_range, clamp_point, initial_population, state_from, unbits,
+};
 
 /// Which form of the update to use.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -224,4 +226,34 @@ impl Optimizer for Woa {
     fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
         self.seeds = points;
     }
+
+    fn save_state(&self) -> Option<serde_json::Value> {
+        let s = WoaState {
+            positions: self.positions.iter().map(|p| bits(p)).collect(),
+            fitness: bits(&self.fitness),
+            leader_pos: bits(&self.leader_pos),
+            leader_score: self.leader_score.to_bits(),
+            t: self.t,
+        };
+        serde_json::to_value(s).ok()
+    }
+
+    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
+        let s: WoaState = state_from("woa", state)?;
+        self.positions = s.positions.iter().map(|p| unbits(p)).collect();
+        self.fitness = unbits(&s.fitness);
+        self.leader_pos = unbits(&s.leader_pos);
+        self.leader_score = f64::from_bits(s.leader_score);
+        self.t = s.t;
+        Ok(())
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+struct WoaState {
+    positions: Vec<Vec<u64>>,
+    fitness: Vec<u64>,
+    leader_pos: Vec<u64>,
+    leader_score: u64,
+    t: u64,
 }

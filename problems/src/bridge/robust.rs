@@ -1,0 +1,528 @@
+//! Robust TMD design under uncertainty (SPEC §6): the objective is a statistic of d_max
+//! over a sample of random bridges, vehicles, speeds and roads.
+//!
+//! **Common random numbers.** The sample (S bridges, vehicles, speeds and road profiles)
+//! is drawn once from the problem's seed when the problem is built, and every candidate
+//! design is evaluated on the same S crossings, so designs are compared on equal terms
+//! and a run is reproducible. Building a crossing is the expensive part (modes, road
+//! inputs, static crossing), so it is done once per sample, in parallel; an evaluation is
+//! then S fast crossings.
+//!
+//! **Distributions.** `normal` (mean = nominal unless given, coefficient of variation
+//! `cov`), truncated to physical values by redrawing any sample ≤ 0 (at most 1000 draws,
+//! then an error); `lognormal` with median = nominal and `cov` of the underlying normal's
+//! scale (σ = √ln(1 + cov²)); `uniform(min, max)`. For the truck's multi-valued
+//! parameters (unsprung masses, suspension and tyre stiffnesses) one factor scales all
+//! axles together. `tmd_detuning` is a factor on every TMD's stiffness (nominal 1).
+//! Fresh road phases are drawn for every sample.
+//!
+//! ## References
+//! - R. Y. Rubinstein, D. P. Kroese (2016). *Simulation and the Monte Carlo Method*,
+//!   3rd ed., §5.2 (common random numbers). Wiley.
+
+use rand::{Rng as _, RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution as _, Normal};
+use rayon::prelude::*;
+use tmdopt_algorithms::{Bounds, Problem, ProblemError};
+
+use super::model::beam::BeamConfig;
+use super::model::road::IsoProfile;
+use super::model::system::{Crossing, Tmd};
+use super::model::vehicle::VehicleConfig;
+use super::objective::TmdSpec;
+use crate::error::ProblemsError;
+
+/// A model parameter that can be random.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parameter {
+    /// Young's modulus E (Pa).
+    YoungsModulus,
+    /// Density ρ (kg/m³).
+    Density,
+    /// Damping ratio ζ₁.
+    DampingRatio,
+    /// Vehicle speed (m/s).
+    Speed,
+    /// Road roughness G_d(n₀) (m³).
+    Gd0,
+    /// Truck sprung mass (kg).
+    SprungMass,
+    /// Truck unsprung masses (factor on all axles).
+    UnsprungMass,
+    /// Truck suspension stiffnesses (factor on all axles).
+    SuspensionK,
+    /// Truck tyre stiffnesses (factor on all axles).
+    TyreK,
+    /// Factor on every TMD's stiffness.
+    TmdDetuning,
+}
+
+/// Every parameter name a config may use.
+pub const PARAMETER_NAMES: [&str; 10] = [
+    "youngs_modulus",
+    "density",
+    "damping_ratio",
+    "speed",
+    "gd0",
+    "sprung_mass",
+    "unsprung_mass",
+    "suspension_k",
+    "tyre_k",
+    "tmd_detuning",
+];
+
+impl Parameter {
+    /// Parses a config name.
+    pub fn parse(name: &str, field: &str) -> Result<Self, ProblemsError> {
+        use Parameter::*;
+        let all = [
+            YoungsModulus,
+            Density,
+            DampingRatio,
+            Speed,
+            Gd0,
+            SprungMass,
+            UnsprungMass,
+            SuspensionK,
+            TyreK,
+            TmdDetuning,
+        ];
+        PARAMETER_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| all[i])
+            .ok_or_else(|| {
+                ProblemsError::param(
+                    field,
+                    format!(
+                        "unknown parameter \"{name}\"; known: {}",
+                        PARAMETER_NAMES.join(", ")
+                    ),
+                )
+            })
+    }
+}
+
+/// A distribution of one parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Distribution {
+    /// Normal truncated to positive values; `mean` defaults to the nominal value.
+    Normal {
+        /// Mean (defaults to nominal).
+        mean: Option<f64>,
+        /// Coefficient of variation.
+        cov: f64,
+    },
+    /// Lognormal with median = nominal.
+    LogNormal {
+        /// Coefficient of variation of the scale.
+        cov: f64,
+    },
+    /// Uniform on [min, max].
+    Uniform {
+        /// Lower end.
+        min: f64,
+        /// Upper end.
+        max: f64,
+    },
+}
+
+/// A random parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    /// Which parameter.
+    pub parameter: Parameter,
+    /// Its distribution.
+    pub distribution: Distribution,
+}
+
+impl Variable {
+    /// Validates ranges (`cov >= 0` and finite, `min <= max`); `field` names it in errors.
+    pub fn check(&self, field: &str) -> Result<(), ProblemsError> {
+        match self.distribution {
+            Distribution::Normal { cov, mean } => {
+                if !(cov.is_finite() && cov >= 0.0) {
+                    return Err(ProblemsError::param(
+                        format!("{field}.cov"),
+                        format!("must be a finite number >= 0, got {cov}"),
+                    ));
+                }
+                if let Some(m) = mean {
+                    if !(m.is_finite() && m > 0.0) {
+                        return Err(ProblemsError::param(
+                            format!("{field}.mean"),
+                            format!("must be positive, got {m}"),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            Distribution::LogNormal { cov } => {
+                if !(cov.is_finite() && cov >= 0.0) {
+                    return Err(ProblemsError::param(
+                        format!("{field}.cov"),
+                        format!("must be a finite number >= 0, got {cov}"),
+                    ));
+                }
+                Ok(())
+            }
+            Distribution::Uniform { min, max } => {
+                if !(min.is_finite() && max.is_finite()) {
+                    return Err(ProblemsError::param(
+                        format!("{field}.min"),
+                        format!("min and max must be finite, got [{min}, {max}]"),
+                    ));
+                }
+                if min > max {
+                    return Err(ProblemsError::param(
+                        format!("{field}.min"),
+                        format!("min {min} > max {max}"),
+                    ));
+                }
+                if min <= 0.0 {
+                    return Err(ProblemsError::param(
+                        format!("{field}.min"),
+                        format!("must be positive (physical values), got {min}"),
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+
+    fn draw(&self, nominal: f64, rng: &mut ChaCha8Rng) -> Result<f64, ProblemsError> {
+        match self.distribution {
+            Distribution::Normal { mean, cov } => {
+                let m = mean.unwrap_or(nominal);
+                let n = Normal::new(m, (cov * m).abs())
+                    .map_err(|e| ProblemsError::param("uncertainty", e.to_string()))?;
+                for _ in 0..1000 {
+                    let v = n.sample(rng);
+                    if v > 0.0 {
+                        return Ok(v);
+                    }
+                }
+                Err(ProblemsError::param(
+                    "uncertainty",
+                    "1000 draws of a truncated normal were all <= 0; lower its cov",
+                ))
+            }
+            Distribution::LogNormal { cov } => {
+                let s = (1.0 + cov * cov).ln().sqrt();
+                let z: f64 = rand_distr::StandardNormal.sample(rng);
+                Ok(nominal * (s * z).exp())
+            }
+            Distribution::Uniform { min, max } => Ok(min + (max - min) * rng.random::<f64>()),
+        }
+    }
+}
+
+/// The statistic of d_max over the sample that is minimised.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Statistic {
+    /// Mean of d_max (mm) (SPEC §6).
+    Mean,
+    /// Mean + κ·std of d_max (mm).
+    MeanPlusStd(f64),
+    /// Quantile q of d_max (mm).
+    Quantile(f64),
+    /// Share of samples whose DAF exceeds the limit.
+    Exceedance(f64),
+}
+
+/// The nominal model the sample scatters around.
+#[derive(Debug, Clone)]
+pub struct Nominal {
+    /// Bridge.
+    pub bridge: BeamConfig,
+    /// Vehicle (only the truck has vehicle parameters to scatter).
+    pub vehicle: VehicleConfig,
+    /// ISO road (its seed is replaced by a fresh one per sample).
+    pub road: IsoProfile,
+    /// Speed (m/s).
+    pub speed: f64,
+    /// Time step (s).
+    pub dt: f64,
+}
+
+/// One member of the sample.
+#[derive(Debug, Clone)]
+struct Member {
+    crossing: Crossing,
+    d_static: f64,
+    detuning: f64,
+}
+
+/// Summary of a design over a sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampleStats {
+    /// d_max of every member (m).
+    pub d_max: Vec<f64>,
+    /// DAF of every member.
+    pub daf: Vec<f64>,
+}
+
+/// The robust bridge–TMD problem.
+#[derive(Debug, Clone)]
+pub struct RobustBridgeTmd {
+    tmds: Vec<TmdSpec>,
+    bounds: Vec<Bounds>,
+    members: Vec<Member>,
+    statistic: Statistic,
+}
+
+fn truck(
+    vehicle: &mut VehicleConfig,
+) -> Result<&mut super::model::vehicle::TruckConfig, ProblemsError> {
+    match vehicle {
+        VehicleConfig::Truck(t) => Ok(t),
+        _ => Err(ProblemsError::param(
+            "problem.uncertainty",
+            "vehicle parameters can be random only for the truck",
+        )),
+    }
+}
+
+/// Draws a sample of `n` crossings around `nominal` from `seed` (the same seed gives the
+/// same sample). Crossings are built in parallel after all draws.
+pub fn draw_sample(
+    nominal: &Nominal,
+    variables: &[Variable],
+    n: usize,
+    seed: u64,
+) -> Result<Vec<(Crossing, f64)>, ProblemsError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut plans = Vec::with_capacity(n);
+    for _ in 0..n {
+        let (mut bridge, mut vehicle, mut road, mut speed, mut detuning) = (
+            nominal.bridge.clone(),
+            nominal.vehicle.clone(),
+            nominal.road.clone(),
+            nominal.speed,
+            1.0,
+        );
+        for v in variables {
+            use Parameter::*;
+            match v.parameter {
+                YoungsModulus => bridge.youngs_modulus = v.draw(bridge.youngs_modulus, &mut rng)?,
+                Density => bridge.density = v.draw(bridge.density, &mut rng)?,
+                DampingRatio => {
+                    bridge.damping_ratio = v.draw(bridge.damping_ratio, &mut rng)?.min(0.99)
+                }
+                Speed => speed = v.draw(speed, &mut rng)?,
+                Gd0 => road.gd0 = v.draw(road.gd0, &mut rng)?,
+                SprungMass => {
+                    let t = truck(&mut vehicle)?;
+                    t.sprung_mass = v.draw(t.sprung_mass, &mut rng)?;
+                }
+                UnsprungMass => {
+                    let f = v.draw(1.0, &mut rng)?;
+                    truck(&mut vehicle)?
+                        .unsprung_mass
+                        .iter_mut()
+                        .for_each(|m| *m *= f);
+                }
+                SuspensionK => {
+                    let f = v.draw(1.0, &mut rng)?;
+                    truck(&mut vehicle)?
+                        .suspension_k
+                        .iter_mut()
+                        .for_each(|k| *k *= f);
+                }
+                TyreK => {
+                    let f = v.draw(1.0, &mut rng)?;
+                    truck(&mut vehicle)?.tyre_k.iter_mut().for_each(|k| *k *= f);
+                }
+                TmdDetuning => detuning = v.draw(1.0, &mut rng)?,
+            }
+        }
+        road.seed = rng.next_u64();
+        plans.push((bridge, vehicle, road, speed, detuning));
+    }
+    plans
+        .into_par_iter()
+        .map(|(bridge, vehicle, road, speed, detuning)| {
+            let c = Crossing::new(
+                bridge.check()?,
+                vehicle.check()?,
+                road.generate()?,
+                speed,
+                nominal.dt,
+            )?;
+            Ok((c, detuning))
+        })
+        .collect()
+}
+
+impl RobustBridgeTmd {
+    /// Builds the problem: validates the TMDs and variables, draws the sample, builds its
+    /// crossings and static crossings.
+    pub fn new(
+        nominal: &Nominal,
+        tmds: Vec<TmdSpec>,
+        variables: &[Variable],
+        samples: usize,
+        statistic: Statistic,
+        seed: u64,
+    ) -> Result<Self, ProblemsError> {
+        if samples == 0 {
+            return Err(ProblemsError::param(
+                "problem.uncertainty.samples",
+                "must be at least 1, got 0",
+            ));
+        }
+        match statistic {
+            Statistic::Quantile(q) if !(0.0..=1.0).contains(&q) => {
+                return Err(ProblemsError::param(
+                    "problem.uncertainty.quantile",
+                    format!("must be in [0, 1], got {q}"),
+                ))
+            }
+            Statistic::MeanPlusStd(k) if !k.is_finite() => {
+                return Err(ProblemsError::param(
+                    "problem.uncertainty.kappa",
+                    format!("must be finite, got {k}"),
+                ))
+            }
+            _ => {}
+        }
+        for (i, v) in variables.iter().enumerate() {
+            v.check(&format!("problem.uncertainty.variable[{i}]"))?;
+        }
+        // The nominal problem validates the TMDs and bounds once.
+        let nominal_crossing = Crossing::new(
+            nominal.bridge.check()?,
+            nominal.vehicle.check()?,
+            nominal.road.generate()?,
+            nominal.speed,
+            nominal.dt,
+        )?;
+        let nominal_problem = super::objective::BridgeTmd::new(
+            nominal_crossing,
+            tmds.clone(),
+            super::objective::Objective::MaxDeflection,
+            false,
+        )?;
+        let bounds = nominal_problem.bounds().to_vec();
+        let members = draw_sample(nominal, variables, samples, seed)?
+            .into_par_iter()
+            .map(|(crossing, detuning)| {
+                let d_static = crossing.static_crossing()?.d_static();
+                Ok(Member {
+                    crossing,
+                    d_static,
+                    detuning,
+                })
+            })
+            .collect::<Result<Vec<_>, ProblemsError>>()?;
+        Ok(Self {
+            tmds,
+            bounds,
+            members,
+            statistic,
+        })
+    }
+
+    /// Sample size S.
+    pub fn samples(&self) -> usize {
+        self.members.len()
+    }
+
+    /// The TMDs being designed.
+    pub fn tmd_specs(&self) -> &[TmdSpec] {
+        &self.tmds
+    }
+
+    /// d_max and DAF of design `x` (`None`: no TMD at all) on every member.
+    pub fn sample_stats(&self, x: Option<&[f64]>) -> Result<SampleStats, ProblemsError> {
+        let mut out = SampleStats {
+            d_max: Vec::with_capacity(self.members.len()),
+            daf: Vec::with_capacity(self.members.len()),
+        };
+        for m in &self.members {
+            let tmds: Vec<Tmd> = match x {
+                Some(x) => self
+                    .tmds
+                    .iter()
+                    .enumerate()
+                    .map(|(i, t)| Tmd {
+                        node: t.node,
+                        mass: t.mass,
+                        k: x[2 * i] * m.detuning,
+                        c: x[2 * i + 1],
+                    })
+                    .collect(),
+                None => Vec::new(),
+            };
+            let d = m.crossing.simulate_with(&tmds, false)?.d_max();
+            out.d_max.push(d);
+            out.daf.push(d / m.d_static);
+        }
+        Ok(out)
+    }
+
+    fn statistic_of(&self, s: &SampleStats) -> f64 {
+        let n = s.d_max.len() as f64;
+        let mean = s.d_max.iter().sum::<f64>() / n;
+        match self.statistic {
+            Statistic::Mean => mean * 1e3,
+            Statistic::MeanPlusStd(k) => {
+                let var =
+                    s.d_max.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+                (mean + k * var.sqrt()) * 1e3
+            }
+            Statistic::Quantile(q) => {
+                let mut v = s.d_max.clone();
+                v.sort_by(f64::total_cmp);
+                let pos = q * (v.len() - 1) as f64;
+                let (i, f) = (pos.floor() as usize, pos.fract());
+                let x = if i + 1 < v.len() {
+                    v[i] + f * (v[i + 1] - v[i])
+                } else {
+                    v[i]
+                };
+                x * 1e3
+            }
+            Statistic::Exceedance(limit) => s.daf.iter().filter(|d| **d > limit).count() as f64 / n,
+        }
+    }
+}
+
+impl Problem for RobustBridgeTmd {
+    fn name(&self) -> String {
+        "bridge-tmd-robust".into()
+    }
+
+    fn bounds(&self) -> &[Bounds] {
+        &self.bounds
+    }
+
+    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError> {
+        let s = self
+            .sample_stats(Some(x))
+            .map_err(|e| ProblemError::new(e.to_string()))?;
+        Ok(self.statistic_of(&s))
+    }
+
+    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        let Ok(s) = self.sample_stats(Some(x)) else {
+            return Vec::new();
+        };
+        let n = s.d_max.len() as f64;
+        let mean = s.d_max.iter().sum::<f64>() / n;
+        let std =
+            (s.d_max.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt();
+        let limit = 1.4 - 0.007 * self.members[0].crossing.beam().span();
+        vec![
+            ("samples".into(), n),
+            ("mean_dynamic_max_mm".into(), mean * 1e3),
+            ("std_dynamic_max_mm".into(), std * 1e3),
+            ("mean_daf".into(), s.daf.iter().sum::<f64>() / n),
+            (
+                "share_daf_above_limit".into(),
+                s.daf.iter().filter(|d| **d > limit).count() as f64 / n,
+            ),
+        ]
+    }
+}

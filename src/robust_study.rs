@@ -1,0 +1,182 @@
+//! The robust part of `tmdopt study paper` (SPEC §6): the robust design of
+//! `configs/paper-robust.toml`, the deterministic optimum of the same TMD layout, and the
+//! bridge without TMD, compared on a fresh validation sample.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use serde_json::json;
+use tmdopt_algorithms::{Budget, Executor, RunResult};
+
+use crate::config::{parse_toml, RawRunConfig};
+use crate::error::InputError;
+use crate::plots::{line_chart, Chart, Series};
+use crate::progress::ProgressObserver;
+use crate::registry::{build_optimizer, parse_params};
+use crate::simulate::BridgeTmdConfig;
+use crate::stats::{mean_std, quantile};
+
+/// The shipped robust case, compiled in so that the study runs from any folder.
+pub const PAPER_ROBUST: &str = include_str!("../configs/paper-robust.toml");
+
+/// Size of the validation sample and its seed (disjoint from the optimisation sample's).
+const VALIDATION: usize = 200;
+const VALIDATION_SEED: u64 = 0x5EED_F7A1;
+
+/// Distribution summary of one design on the validation sample.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Distribution {
+    /// Design name.
+    pub design: String,
+    /// mean, std, 5%, 50%, 95% of d_max (mm).
+    pub d_max_mm: [f64; 5],
+    /// mean, std, 5%, 50%, 95% of DAF.
+    pub daf: [f64; 5],
+    /// Share of samples with DAF above the code limit.
+    pub share_above_limit: f64,
+    /// Sorted d_max (mm), for the CDF figure.
+    #[serde(skip)]
+    pub sorted_d_max_mm: Vec<f64>,
+}
+
+fn describe(design: &str, d: &[f64], daf: &[f64], limit: f64) -> Distribution {
+    let five = |v: &[f64]| {
+        let (m, s) = mean_std(v);
+        [m, s, quantile(v, 0.05), quantile(v, 0.5), quantile(v, 0.95)]
+    };
+    let mm: Vec<f64> = d.iter().map(|x| x * 1e3).collect();
+    let mut sorted = mm.clone();
+    sorted.sort_by(f64::total_cmp);
+    Distribution {
+        design: design.into(),
+        d_max_mm: five(&mm),
+        daf: five(daf),
+        share_above_limit: daf.iter().filter(|x| **x > limit).count() as f64 / daf.len() as f64,
+        sorted_d_max_mm: sorted,
+    }
+}
+
+fn woa(
+    problem: &dyn tmdopt_algorithms::Problem,
+    population: usize,
+    iterations: u64,
+    seed: u64,
+    label: &str,
+) -> anyhow::Result<RunResult> {
+    let mut params = toml::Table::new();
+    params.insert("population".into(), toml::Value::Integer(population as i64));
+    let mut opt = build_optimizer("woa", &params)?;
+    let budget = Budget {
+        max_iterations: Some(iterations),
+        ..Default::default()
+    }
+    .check()?;
+    let mut bar = ProgressObserver::new(label, true);
+    let r = Executor::new(problem, budget, seed)
+        .observe(&mut bar)
+        .run(opt.as_mut())?;
+    if let Some(e) = &r.error {
+        anyhow::bail!("{label}: {e}");
+    }
+    Ok(r)
+}
+
+/// Runs the robust case; returns the report section and its JSON, and writes
+/// `robust_cdf.svg`.
+pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)> {
+    let mut raw: RawRunConfig = parse_toml(PAPER_ROBUST, "configs/paper-robust.toml")?;
+    raw.seed = seed;
+    let mut params = raw.problem.clone();
+    params.remove("name");
+    let cfg: BridgeTmdConfig = parse_params(&params, "problem")?;
+    let u = cfg
+        .uncertainty
+        .clone()
+        .ok_or_else(|| InputError::new("configs/paper-robust.toml: no [problem.uncertainty]"))?;
+    let population = raw
+        .optimizer
+        .get("population")
+        .and_then(|v| v.as_integer())
+        .unwrap_or(100) as usize;
+    let iterations = raw.budget.max_iterations.unwrap_or(200);
+
+    let robust = cfg.build_robust(&u, seed)?;
+    let r_rob = woa(&robust, population, iterations, seed, "robust woa")?;
+    // The deterministic optimum of the same layout: nominal bridge, one road, 90 km/h.
+    let det_problem = BridgeTmdConfig {
+        uncertainty: None,
+        ..cfg.clone()
+    }
+    .build()?;
+    let r_det = woa(&det_problem, population, 300, seed, "deterministic woa")?;
+
+    let validation = cfg.build_robust(
+        &crate::simulate::UncertaintyConfig {
+            samples: VALIDATION,
+            seed: Some(VALIDATION_SEED),
+            ..u.clone()
+        },
+        seed,
+    )?;
+    let limit = 1.4 - 0.007 * cfg.bridge.span;
+    let mut dists = Vec::new();
+    for (name, x) in [
+        ("robust", Some(r_rob.best_x.as_slice())),
+        ("deterministic", Some(r_det.best_x.as_slice())),
+        ("no TMD", None),
+    ] {
+        let s = validation.sample_stats(x)?;
+        dists.push(describe(name, &s.d_max, &s.daf, limit));
+    }
+
+    let series: Vec<Series> = dists
+        .iter()
+        .map(|d| Series {
+            name: &d.design,
+            points: d
+                .sorted_d_max_mm
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (*v, (i + 1) as f64 / d.sorted_d_max_mm.len() as f64))
+                .collect(),
+        })
+        .collect();
+    line_chart(
+        &dir.join("robust_cdf.svg"),
+        &Chart {
+            title: "d_max on the validation sample (CDF)",
+            x_label: "d_max (mm)",
+            y_label: "share of samples ≤ d_max",
+            log_y: false,
+        },
+        &series,
+        &[],
+    )?;
+
+    let mut s = String::new();
+    let _ = writeln!(s, "## Robust design under uncertainty\n");
+    let _ = writeln!(s, "`configs/paper-robust.toml`: three TMDs of 4498.2 kg at nodes 15, 18, 21; E, ρ ~ N(CoV 10%), ζ₁ ~ N(CoV 20%), speed ~ U(50, 90) km/h, G_d(n₀) ~ N(256e-6 m³, CoV 20%), fresh road phases per sample; objective: mean d_max over S = {} samples (common random numbers); WOA {} × {} = {} evaluations ({} crossings) in {:.1} s. The deterministic optimum of the same layout (nominal bridge, road seed 0, 90 km/h, WOA {} × 300) took {:.1} s.\n", robust.samples(), population, iterations, r_rob.evaluations, r_rob.evaluations as usize * robust.samples(), r_rob.wall_s, population, r_det.wall_s);
+    let fmt_x = |x: &[f64]| {
+        x.chunks(2)
+            .map(|kc| format!("k {:.0} kN/m, c {:.2} kN·s/m", kc[0] / 1e3, kc[1] / 1e3))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    let _ = writeln!(s, "- robust design: {}", fmt_x(&r_rob.best_x));
+    let _ = writeln!(s, "- deterministic design: {}\n", fmt_x(&r_det.best_x));
+    let _ = writeln!(s, "Validation on {VALIDATION} fresh samples (seed {VALIDATION_SEED}, not used in either optimisation):\n");
+    let _ = writeln!(s, "| design | d_max mean (mm) | std | 5% | 50% | 95% | DAF mean | std | 5% | 50% | 95% | share DAF > {limit:.3} |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for d in &dists {
+        let (a, b) = (d.d_max_mm, d.daf);
+        let _ = writeln!(s, "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1}% |", d.design, a[0], a[1], a[2], a[3], a[4], b[0], b[1], b[2], b[3], b[4], d.share_above_limit * 100.0);
+    }
+    let _ = writeln!(s, "\nFigure: [robust_cdf.svg](robust_cdf.svg), the distribution of d_max of the three designs.");
+    let v = json!({
+        "samples": robust.samples(), "population": population, "iterations": iterations,
+        "robust": {"x": r_rob.best_x, "objective_mm": r_rob.best_cost, "evaluations": r_rob.evaluations, "wall_s": r_rob.wall_s},
+        "deterministic": {"x": r_det.best_x, "evaluations": r_det.evaluations, "wall_s": r_det.wall_s},
+        "validation": {"samples": VALIDATION, "seed": VALIDATION_SEED, "designs": dists},
+    });
+    Ok((s, v))
+}

@@ -1,0 +1,210 @@
+//! End-to-end tests of `tmdopt bench`: outputs, interrupted and resumed benches, bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn tmdopt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("binary runs")
+}
+
+const CONFIG: &str = r#"
+master_seed = 7
+runs = 6
+reference = "woa"
+[budget]
+max_evaluations = 600
+[[problem]]
+names = ["f1", "f16"]
+dim = 0
+[[problem]]
+name = "f9"
+label = "rastrigin-5"
+dim = 5
+[[optimizer]]
+name = "woa"
+population = 10
+[[optimizer]]
+name = "woa"
+label = "woa-big"
+population = 40
+[[optimizer]]
+name = "random"
+"#;
+
+fn config(dir: &Path, text: &str) -> String {
+    let p = dir.join("bench.toml");
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+fn run_bench(cfg: &str, out: &Path, resume: bool) {
+    let mut args = vec!["bench", "--config", cfg, "--out", out.to_str().unwrap()];
+    if resume {
+        args.push("--resume");
+    }
+    let o = tmdopt(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// Summary columns that do not depend on timing.
+fn timeless_summary(dir: &Path) -> Vec<Vec<String>> {
+    let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+    let mut rdr = csv::Reader::from_reader(text.as_bytes());
+    let h = rdr.headers().unwrap().clone();
+    let keep: Vec<usize> = (0..h.len())
+        .filter(|&i| !["median_wall_s", "time_per_eval_us"].contains(&&h[i]))
+        .collect();
+    rdr.records()
+        .map(|r| {
+            keep.iter()
+                .map(|&i| r.as_ref().unwrap()[i].to_string())
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn bench_writes_every_output() {
+    let dir = tempfile::tempdir().unwrap();
+    // f16 has a fixed dimension: dim = 0 would be invalid for f1, so use a clean config.
+    let cfg = config(dir.path(), &CONFIG.replace("dim = 0\n", ""));
+    let out = dir.path().join("out");
+    run_bench(&cfg, &out, false);
+    for f in [
+        "runs.csv",
+        "runs.jsonl",
+        "summary.csv",
+        "summary.md",
+        "bench-config.json",
+        "convergence_f1.svg",
+        "final_f16.svg",
+        "convergence_rastrigin-5.svg",
+    ] {
+        assert!(
+            std::fs::metadata(out.join(f))
+                .map(|m| m.len() > 0)
+                .unwrap_or(false),
+            "{f}"
+        );
+    }
+    let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    assert_eq!(runs.lines().count(), 1 + 3 * 3 * 6);
+    let rows = timeless_summary(&out);
+    assert_eq!(rows.len(), 9);
+    let f1_woa = &rows[0];
+    assert_eq!(
+        (f1_woa[0].as_str(), f1_woa[1].as_str(), f1_woa[2].as_str()),
+        ("f1", "woa", "6")
+    );
+    assert_eq!(f1_woa.last().unwrap(), "reference");
+    let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(md.contains("| f16 | random |") && md.contains("better") || md.contains("worse"));
+}
+
+/// Kill a bench halfway (simulated: keep half of runs.jsonl and a line cut in the middle),
+/// resume it: the kept runs are not repeated and the summary equals the uninterrupted
+/// bench's (timing columns aside).
+#[test]
+fn resumed_bench_equals_uninterrupted_bench() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = config(dir.path(), &CONFIG.replace("dim = 0\n", ""));
+    let full = dir.path().join("full");
+    run_bench(&cfg, &full, false);
+
+    let part = dir.path().join("part");
+    run_bench(&cfg, &part, false);
+    let jsonl = std::fs::read_to_string(part.join("runs.jsonl")).unwrap();
+    let lines: Vec<&str> = jsonl.lines().collect();
+    let kept = &lines[..lines.len() / 2];
+    let cut = &lines[lines.len() / 2][..40];
+    std::fs::write(
+        part.join("runs.jsonl"),
+        format!("{}\n{cut}", kept.join("\n")),
+    )
+    .unwrap();
+    std::fs::remove_file(part.join("summary.csv")).unwrap();
+
+    run_bench(&cfg, &part, true);
+    let after = std::fs::read_to_string(part.join("runs.jsonl")).unwrap();
+    let after: Vec<&str> = after.lines().collect();
+    assert_eq!(after.len(), lines.len());
+    // The first half is byte for byte what was kept (same wall times: not re-run).
+    assert_eq!(&after[..kept.len()], kept);
+    assert_eq!(timeless_summary(&part), timeless_summary(&full));
+}
+
+#[test]
+fn resume_refuses_another_config() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = config(dir.path(), &CONFIG.replace("dim = 0\n", ""));
+    let out = dir.path().join("out");
+    run_bench(&cfg, &out, false);
+    let cfg = config(
+        dir.path(),
+        &CONFIG
+            .replace("dim = 0\n", "")
+            .replace("runs = 6", "runs = 7"),
+    );
+    let o = tmdopt(&[
+        "bench",
+        "--config",
+        &cfg,
+        "--out",
+        out.to_str().unwrap(),
+        "--resume",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("another config"));
+}
+
+#[test]
+fn bad_bench_configs_exit_2_naming_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = CONFIG.replace("dim = 0\n", "");
+    let empty_opt = "optimizer = []\n".to_string() + base.split("[[optimizer]]").next().unwrap();
+    let cases = [
+        (empty_opt, "optimizer: the list is empty"),
+        (
+            base.replace("runs = 6", "runs = 0"),
+            "runs: must be at least 1, got 0",
+        ),
+        (
+            base.replace("label = \"woa-big\"", "label = \"woa\""),
+            "optimizer[1].label: \"woa\" is used twice",
+        ),
+        (
+            base.replace("name = \"f9\"", "name = \"f99\""),
+            "problem[1]: problem.name: unknown problem \"f99\"",
+        ),
+        (
+            base.replace("reference = \"woa\"", "reference = \"whale\""),
+            "reference: \"whale\"",
+        ),
+        (
+            base.replace("names = [\"f1\", \"f16\"]", "names = [\"f1\", \"f1\"]"),
+            "\"f1\" is used twice",
+        ),
+        (
+            base.replace("population = 40", "population = 0"),
+            "optimizer[1]: optimizer.population",
+        ),
+    ];
+    for (text, needle) in cases {
+        assert!(text != base, "{needle}: the case changes the config");
+        let cfg = config(dir.path(), &text);
+        let o = tmdopt(&[
+            "bench",
+            "--config",
+            &cfg,
+            "--out",
+            dir.path().join("o").to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{needle}: {err}");
+        assert!(err.contains(needle), "{needle}: {err}");
+    }
+}

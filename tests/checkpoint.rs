@@ -1,0 +1,128 @@
+//! Ctrl-C and `--resume` through the binary: an interrupted run saves a checkpoint, exits
+//! 130, and resumes to exactly the result of an uninterrupted run.
+
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+const CONFIG: &str = "seed = 3\n[problem]\nname = \"bridge-tmd\"\nscenario = 2\n[optimizer]\nname = \"woa\"\npopulation = 20\n[budget]\nmax_iterations = 600\n";
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_tmdopt"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+fn strip(mut v: serde_json::Value) -> serde_json::Value {
+    v.as_object_mut().unwrap().remove("wall_s");
+    v
+}
+
+#[test]
+fn interrupt_then_resume_gives_the_uninterrupted_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("c.toml");
+    std::fs::write(&cfg, CONFIG).unwrap();
+    let cfg = cfg.to_str().unwrap();
+    let ck = dir.path().join("ck.json");
+    let ck = ck.to_str().unwrap();
+
+    let full = bin()
+        .args(["run", "--config", cfg, "--json"])
+        .output()
+        .unwrap();
+    assert!(full.status.success());
+    let full: serde_json::Value = serde_json::from_slice(&full.stdout).unwrap();
+
+    let child = bin()
+        .args([
+            "run",
+            "--config",
+            cfg,
+            "--json",
+            "--checkpoint",
+            ck,
+            "--checkpoint-every",
+            "25",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(400));
+    let _ = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status();
+    let cut = child.wait_with_output().unwrap();
+    let cut_json: serde_json::Value = serde_json::from_slice(&cut.stdout).unwrap();
+    if cut.status.code() == Some(0) {
+        // The machine finished before the signal: nothing was interrupted; the periodic
+        // checkpoints still resume to the same result.
+        assert_eq!(strip(cut_json.clone()), strip(full.clone()));
+    } else {
+        assert_eq!(
+            cut.status.code(),
+            Some(130),
+            "{}",
+            String::from_utf8_lossy(&cut.stderr)
+        );
+        assert_eq!(cut_json["termination"], "interrupted");
+        assert!(String::from_utf8_lossy(&cut.stderr).contains("--resume"));
+    }
+    let resumed = bin()
+        .args(["run", "--config", cfg, "--json", "--resume", ck])
+        .output()
+        .unwrap();
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    let resumed: serde_json::Value = serde_json::from_slice(&resumed.stdout).unwrap();
+    assert_eq!(strip(resumed), strip(full));
+}
+
+#[test]
+fn resume_checks_its_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("c.toml");
+    std::fs::write(&cfg, CONFIG.replace("600", "30")).unwrap();
+    let cfg = cfg.to_str().unwrap();
+    let ck = dir.path().join("ck.json");
+    let ck = ck.to_str().unwrap();
+    let o = bin()
+        .args([
+            "run",
+            "--config",
+            cfg,
+            "--checkpoint",
+            ck,
+            "--checkpoint-every",
+            "10",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let o = bin()
+        .args(["run", "--config", cfg, "--seed", "4", "--resume", ck])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("another config or seed"));
+    let o = bin()
+        .args(["run", "--config", cfg, "--resume", "no/such/ck.json"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let pso = dir.path().join("p.toml");
+    std::fs::write(
+        &pso,
+        CONFIG.replace("\"woa\"", "\"pso\"").replace("600", "5"),
+    )
+    .unwrap();
+    let o = bin()
+        .args(["run", "--config", pso.to_str().unwrap(), "--checkpoint", ck])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("pso does not support checkpoints"));
+}
