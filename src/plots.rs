@@ -18,7 +18,7 @@ pub struct Series<'a> {
 /// A shaded band between `lower` and `upper` over the same x values, drawn in the colour
 /// of the series with the same index (no legend entry of its own).
 pub struct Band<'a> {
-    /// Name (for the reader of the code; not drawn).
+    /// What the band shows (documentation only; it has no legend entry).
     pub name: &'a str,
     /// (x, lower, upper).
     pub points: Vec<(f64, f64, f64)>,
@@ -75,129 +75,89 @@ pub fn line_chart(
     series: &[Series],
     bands: &[Band],
 ) -> std::io::Result<()> {
+    // On a log axis only positive values can be drawn.
+    let keep = |y: f64| !chart.log_y || y > 0.0;
+    let xs = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0))
+        .chain(bands.iter().flat_map(|b| b.points.iter().map(|p| p.0)));
+    let ys: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .chain(
+            bands
+                .iter()
+                .flat_map(|b| b.points.iter().flat_map(|p| [p.1, p.2])),
+        )
+        .filter(|y| keep(*y))
+        .collect();
+    let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let ok = |v: &f64| !chart.log_y || *v > 0.0;
-        let xs = series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.0))
-            .chain(bands.iter().flat_map(|b| b.points.iter().map(|p| p.0)));
-        let ys = series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.1))
-            .chain(
-                bands
-                    .iter()
-                    .flat_map(|b| b.points.iter().flat_map(|p| [p.1, p.2])),
-            )
-            .filter(ok);
-        let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
         let mut b = ChartBuilder::on(&root);
         b.caption(chart.title, ("sans-serif", 22))
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(80);
-        if chart.log_y {
-            let (y0, y1) = {
-                let (lo, hi) = ys.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
-                if lo.is_finite() && hi > 0.0 {
-                    (lo / 2.0, hi * 2.0)
-                } else {
-                    (1e-3, 1.0)
+        macro_rules! draw {
+            ($c:expr) => {{
+                let mut c = $c;
+                c.configure_mesh()
+                    .x_desc(chart.x_label)
+                    .y_desc(chart.y_label)
+                    .draw()
+                    .map_err(plot_err)?;
+                for (i, band) in bands.iter().enumerate() {
+                    let col = COLORS[i % COLORS.len()];
+                    let upper = band.points.iter().filter(|p| keep(p.1)).map(|p| (p.0, p.2));
+                    let lower = band
+                        .points
+                        .iter()
+                        .rev()
+                        .filter(|p| keep(p.1))
+                        .map(|p| (p.0, p.1));
+                    c.draw_series(std::iter::once(Polygon::new(
+                        upper.chain(lower).collect::<Vec<_>>(),
+                        col.mix(0.2),
+                    )))
+                    .map_err(plot_err)?;
                 }
+                for (i, s) in series.iter().enumerate() {
+                    let col = COLORS[i % COLORS.len()];
+                    c.draw_series(LineSeries::new(
+                        s.points.iter().copied().filter(|p| keep(p.1)),
+                        col.stroke_width(2),
+                    ))
+                    .map_err(plot_err)?
+                    .label(s.name)
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                    });
+                }
+                c.configure_series_labels()
+                    .background_style(WHITE.mix(0.8))
+                    .border_style(BLACK)
+                    .draw()
+                    .map_err(plot_err)?;
+            }};
+        }
+        if chart.log_y {
+            let (lo, hi) = ys
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+            let (y0, y1) = if lo.is_finite() && hi > 0.0 {
+                (lo / 2.0, hi * 2.0)
+            } else {
+                (1e-3, 1.0)
             };
-            let mut c = b
+            draw!(b
                 .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
-                .map_err(plot_err)?;
-            c.configure_mesh()
-                .x_desc(chart.x_label)
-                .y_desc(chart.y_label)
-                .y_label_formatter(&|v| format!("{v:.0e}"))
-                .draw()
-                .map_err(plot_err)?;
-            for (i, band) in bands.iter().enumerate() {
-                let _ = band.name;
-                let col = COLORS[i % COLORS.len()];
-                let poly: Vec<(f64, f64)> = band
-                    .points
-                    .iter()
-                    .filter(|p| p.1 > 0.0)
-                    .map(|p| (p.0, p.2))
-                    .chain(
-                        band.points
-                            .iter()
-                            .rev()
-                            .filter(|p| p.1 > 0.0)
-                            .map(|p| (p.0, p.1)),
-                    )
-                    .collect();
-                c.draw_series(std::iter::once(Polygon::new(poly, col.mix(0.2))))
-                    .map_err(plot_err)?
-                    .label(band.name)
-                    .legend(move |(x, y)| {
-                        Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.2).filled())
-                    });
-            }
-            for (i, s) in series.iter().enumerate() {
-                let col = COLORS[i % COLORS.len()];
-                c.draw_series(LineSeries::new(
-                    s.points.iter().copied().filter(|p| p.1 > 0.0),
-                    col.stroke_width(2),
-                ))
-                .map_err(plot_err)?
-                .label(s.name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
-                });
-            }
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(plot_err)?;
+                .map_err(plot_err)?);
         } else {
-            let (y0, y1) = range(ys).unwrap_or((0.0, 1.0));
-            let mut c = b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?;
-            c.configure_mesh()
-                .x_desc(chart.x_label)
-                .y_desc(chart.y_label)
-                .draw()
-                .map_err(plot_err)?;
-            for (i, band) in bands.iter().enumerate() {
-                let _ = band.name;
-                let col = COLORS[i % COLORS.len()];
-                let poly: Vec<(f64, f64)> = band
-                    .points
-                    .iter()
-                    .map(|p| (p.0, p.2))
-                    .chain(band.points.iter().rev().map(|p| (p.0, p.1)))
-                    .collect();
-                c.draw_series(std::iter::once(Polygon::new(poly, col.mix(0.2))))
-                    .map_err(plot_err)?
-                    .label(band.name)
-                    .legend(move |(x, y)| {
-                        Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.2).filled())
-                    });
-            }
-            for (i, s) in series.iter().enumerate() {
-                let col = COLORS[i % COLORS.len()];
-                c.draw_series(LineSeries::new(
-                    s.points.iter().copied(),
-                    col.stroke_width(2),
-                ))
-                .map_err(plot_err)?
-                .label(s.name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
-                });
-            }
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(plot_err)?;
+            let (y0, y1) = range(ys.into_iter()).unwrap_or((0.0, 1.0));
+            draw!(b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?);
         }
         root.present().map_err(plot_err)?;
     }

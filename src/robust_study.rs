@@ -6,15 +6,14 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use serde_json::json;
-use tmdopt_algorithms::{Budget, Executor, RunResult};
 
 use crate::config::{parse_toml, RawRunConfig};
 use crate::error::InputError;
 use crate::plots::{line_chart, Chart, Series};
-use crate::progress::ProgressObserver;
-use crate::registry::{build_optimizer, parse_params};
+use crate::registry::parse_params;
 use crate::simulate::BridgeTmdConfig;
 use crate::stats::{mean_std, quantile};
+use crate::study::optimise;
 
 /// The shipped robust case, compiled in so that the study runs from any folder.
 pub const PAPER_ROBUST: &str = include_str!("../configs/paper-robust.toml");
@@ -56,31 +55,6 @@ fn describe(design: &str, d: &[f64], daf: &[f64], limit: f64) -> Distribution {
     }
 }
 
-fn woa(
-    problem: &dyn tmdopt_algorithms::Problem,
-    population: usize,
-    iterations: u64,
-    seed: u64,
-    label: &str,
-) -> anyhow::Result<RunResult> {
-    let mut params = toml::Table::new();
-    params.insert("population".into(), toml::Value::Integer(population as i64));
-    let mut opt = build_optimizer("woa", &params)?;
-    let budget = Budget {
-        max_iterations: Some(iterations),
-        ..Default::default()
-    }
-    .check()?;
-    let mut bar = ProgressObserver::new(label, true);
-    let r = Executor::new(problem, budget, seed)
-        .observe(&mut bar)
-        .run(opt.as_mut())?;
-    if let Some(e) = &r.error {
-        anyhow::bail!("{label}: {e}");
-    }
-    Ok(r)
-}
-
 /// Runs the robust case; returns the report section and its JSON, and writes
 /// `robust_cdf.svg`.
 pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)> {
@@ -101,14 +75,21 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)>
     let iterations = raw.budget.max_iterations.unwrap_or(200);
 
     let robust = cfg.build_robust(&u, seed)?;
-    let r_rob = woa(&robust, population, iterations, seed, "robust woa")?;
+    let r_rob = optimise(&robust, "woa", population, iterations, seed, "robust woa")?;
     // The deterministic optimum of the same layout: nominal bridge, one road, 90 km/h.
     let det_problem = BridgeTmdConfig {
         uncertainty: None,
         ..cfg.clone()
     }
     .build()?;
-    let r_det = woa(&det_problem, population, 300, seed, "deterministic woa")?;
+    let r_det = optimise(
+        &det_problem,
+        "woa",
+        population,
+        300,
+        seed,
+        "deterministic woa",
+    )?;
 
     let validation = cfg.build_robust(
         &crate::simulate::UncertaintyConfig {

@@ -79,21 +79,21 @@ fn problem(scenario: u32, speed: f64, road_seed: u64) -> Result<BridgeTmd, Input
     .build()
 }
 
-fn optimise(
-    p: &BridgeTmd,
+/// One optimisation run with `population` agents and `iterations` iterations, with a
+/// progress bar; a failed evaluation is an error.
+pub(crate) fn optimise(
+    p: &dyn tmdopt_algorithms::Problem,
     optimizer: &str,
-    b: Budgets,
+    population: usize,
+    iterations: u64,
     seed: u64,
     label: &str,
 ) -> anyhow::Result<RunResult> {
     let mut params = toml::Table::new();
-    params.insert(
-        "population".into(),
-        toml::Value::Integer(b.population as i64),
-    );
+    params.insert("population".into(), toml::Value::Integer(population as i64));
     let mut opt = build_optimizer(optimizer, &params)?;
     let budget = Budget {
-        max_iterations: Some(b.iterations),
+        max_iterations: Some(iterations),
         ..Default::default()
     }
     .check()?;
@@ -187,7 +187,7 @@ pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
     for (i, p) in fast.iter().enumerate() {
         for opt in ["woa", "ga"] {
             let label = format!("S{} {opt} 90 km/h", i + 1);
-            let r = optimise(p, opt, b, args.seed, &label)?;
+            let r = optimise(p, opt, b.population, b.iterations, args.seed, &label)?;
             rows.push(row(
                 p,
                 &format!("scenario {}", i + 1),
@@ -199,7 +199,7 @@ pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
     }
     for (i, p) in slow.iter().enumerate() {
         let label = format!("S{} woa 50 km/h", i + 1);
-        let r = optimise(p, "woa", b, args.seed, &label)?;
+        let r = optimise(p, "woa", b.population, b.iterations, args.seed, &label)?;
         rows.push(row(
             p,
             &format!("scenario {}", i + 1),
