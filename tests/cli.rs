@@ -124,6 +124,10 @@ fn every_shipped_config_runs() {
             continue;
         }
         let file = path.file_name().unwrap().to_str().unwrap();
+        if file == "paper-robust.toml" {
+            // A million crossings (minutes): tests/robust.rs runs it with a small sample.
+            continue;
+        }
         if file.starts_with("bench-") {
             let out = tmdopt(
                 &[
