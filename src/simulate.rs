@@ -492,6 +492,8 @@ pub struct UncertaintyConfig {
     pub daf_limit: Option<f64>,
     /// Seed of the sample. Defaults to the run's seed.
     pub seed: Option<u64>,
+    /// Draw a fresh sample before every iteration. Defaults to false (one sample per run).
+    pub refresh: bool,
     /// `[[problem.uncertainty.variable]]`.
     pub variable: Vec<VariableConfig>,
 }
@@ -505,6 +507,7 @@ impl Default for UncertaintyConfig {
             quantile: 0.95,
             daf_limit: None,
             seed: None,
+            refresh: false,
             variable: Vec::new(),
         }
     }
@@ -640,15 +643,21 @@ impl BridgeTmdConfig {
             speed: self.speed,
             dt: self.dt,
         };
-        RobustBridgeTmd::new(
+        let seed = u.seed.unwrap_or(run_seed);
+        let p = RobustBridgeTmd::new(
             &nominal,
             self.specs()?,
             &variables,
             u.samples,
             statistic,
-            u.seed.unwrap_or(run_seed),
+            seed,
         )
-        .map_err(prefixed)
+        .map_err(prefixed)?;
+        Ok(if u.refresh {
+            p.with_refresh(&nominal, &variables, seed)
+        } else {
+            p
+        })
     }
 
     fn specs(&self) -> Result<Vec<TmdSpec>, InputError> {

@@ -85,3 +85,23 @@ fn bad_uncertainty_input_names_the_field() {
         assert!(err.contains(needle), "{needle}: {err}");
     }
 }
+
+/// `refresh = true` draws a new sample every iteration: still reproducible on 1 and 2
+/// threads, and a different run from the fixed-sample one.
+#[test]
+fn refreshed_samples_are_reproducible() {
+    let text = small_robust().replace(
+        "statistic = \"mean\"",
+        "statistic = \"mean\"\nrefresh = true",
+    );
+    let parse = |o: std::process::Output| {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v.as_object_mut().unwrap().remove("wall_s");
+        v.as_object_mut().unwrap().remove("config");
+        v
+    };
+    let a = parse(run(&text, "1"));
+    assert_eq!(a, parse(run(&text, "2")));
+    assert_ne!(a["best_x"], parse(run(&small_robust(), "2"))["best_x"]);
+}

@@ -240,7 +240,13 @@ impl<'a> Executor<'a> {
                 self.save(&*optimizer, &ctx, iterations, &start);
                 break Termination::Interrupted;
             }
-            outcome = optimizer.step(&mut ctx);
+            outcome = match self.problem.start_iteration(iterations) {
+                Ok(()) => optimizer.step(&mut ctx),
+                Err(error) => Err(Stop::Problem {
+                    evaluation: ctx.eval.evaluations(),
+                    error,
+                }),
+            };
             if outcome.is_ok() {
                 iterations += 1;
                 let info = self.info(ctx.eval, iterations, &start);

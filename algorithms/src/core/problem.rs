@@ -96,6 +96,15 @@ pub trait Problem: Send + Sync {
         Vec::new()
     }
 
+    /// Called by the executor before every iteration (`iteration` = iterations completed
+    /// so far), outside any parallel section. A problem whose objective changes with the
+    /// iteration (a Monte Carlo sample refreshed every iteration) updates itself here; the
+    /// default does nothing.
+    fn start_iteration(&self, iteration: u64) -> Result<(), ProblemError> {
+        let _ = iteration;
+        Ok(())
+    }
+
     /// Points the problem suggests for the initial population (for example classical
     /// designs); the default suggests none.
     fn initial_points(&self) -> Vec<Vec<f64>> {

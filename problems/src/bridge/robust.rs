@@ -8,6 +8,10 @@
 //! inputs, static crossing), so it is done once per sample, in parallel; an evaluation is
 //! then S fast crossings.
 //!
+//! With `refresh`, a new sample is drawn before every iteration instead (still one sample
+//! for all candidates of an iteration), which trades reproducible comparisons across
+//! iterations for less over-fitting to one sample.
+//!
 //! **Distributions.** `normal` (mean = nominal unless given, coefficient of variation
 //! `cov`), truncated to physical values by redrawing any sample ≤ 0 (at most 1000 draws,
 //! then an error); `lognormal` with median = nominal and `cov` of the underlying normal's
@@ -19,6 +23,8 @@
 //! ## References
 //! - R. Y. Rubinstein, D. P. Kroese (2016). *Simulation and the Monte Carlo Method*,
 //!   3rd ed., §5.2 (common random numbers). Wiley.
+
+use std::sync::{Arc, RwLock};
 
 use rand::{Rng as _, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -263,13 +269,43 @@ pub struct SampleStats {
     pub daf: Vec<f64>,
 }
 
-/// The robust bridge–TMD problem.
+/// How to redraw the sample every iteration (`refresh = true`).
 #[derive(Debug, Clone)]
+struct Refresh {
+    nominal: Nominal,
+    variables: Vec<Variable>,
+    samples: usize,
+    seed: u64,
+}
+
+/// The robust bridge–TMD problem.
+#[derive(Debug)]
 pub struct RobustBridgeTmd {
     tmds: Vec<TmdSpec>,
     bounds: Vec<Bounds>,
-    members: Vec<Member>,
+    members: RwLock<Arc<Vec<Member>>>,
     statistic: Statistic,
+    refresh: Option<Refresh>,
+}
+
+/// Builds the members (crossings and their static deflections) of a sample.
+fn build_members(
+    nominal: &Nominal,
+    variables: &[Variable],
+    samples: usize,
+    seed: u64,
+) -> Result<Vec<Member>, ProblemsError> {
+    draw_sample(nominal, variables, samples, seed)?
+        .into_par_iter()
+        .map(|(crossing, detuning)| {
+            let d_static = crossing.static_crossing()?.d_static();
+            Ok(Member {
+                crossing,
+                d_static,
+                detuning,
+            })
+        })
+        .collect()
 }
 
 fn truck(
@@ -405,28 +441,40 @@ impl RobustBridgeTmd {
             false,
         )?;
         let bounds = nominal_problem.bounds().to_vec();
-        let members = draw_sample(nominal, variables, samples, seed)?
-            .into_par_iter()
-            .map(|(crossing, detuning)| {
-                let d_static = crossing.static_crossing()?.d_static();
-                Ok(Member {
-                    crossing,
-                    d_static,
-                    detuning,
-                })
-            })
-            .collect::<Result<Vec<_>, ProblemsError>>()?;
+        let members = build_members(nominal, variables, samples, seed)?;
         Ok(Self {
             tmds,
             bounds,
-            members,
+            members: RwLock::new(Arc::new(members)),
             statistic,
+            refresh: None,
         })
+    }
+
+    /// Draws a fresh sample before every iteration after the first (seed derived from the
+    /// problem's seed and the iteration), instead of keeping one sample for the run. Every
+    /// candidate of an iteration still sees the same sample.
+    pub fn with_refresh(mut self, nominal: &Nominal, variables: &[Variable], seed: u64) -> Self {
+        let samples = self.samples();
+        self.refresh = Some(Refresh {
+            nominal: nominal.clone(),
+            variables: variables.to_vec(),
+            samples,
+            seed,
+        });
+        self
+    }
+
+    fn current(&self) -> Arc<Vec<Member>> {
+        self.members
+            .read()
+            .map(|m| Arc::clone(&m))
+            .unwrap_or_else(|e| Arc::clone(&e.into_inner()))
     }
 
     /// Sample size S.
     pub fn samples(&self) -> usize {
-        self.members.len()
+        self.current().len()
     }
 
     /// The TMDs being designed.
@@ -436,30 +484,36 @@ impl RobustBridgeTmd {
 
     /// d_max and DAF of design `x` (`None`: no TMD at all) on every member.
     pub fn sample_stats(&self, x: Option<&[f64]>) -> Result<SampleStats, ProblemsError> {
+        let members = self.current();
         let mut out = SampleStats {
-            d_max: Vec::with_capacity(self.members.len()),
-            daf: Vec::with_capacity(self.members.len()),
+            d_max: Vec::with_capacity(members.len()),
+            daf: Vec::with_capacity(members.len()),
         };
-        for m in &self.members {
-            let tmds: Vec<Tmd> = match x {
-                Some(x) => self
-                    .tmds
-                    .iter()
-                    .enumerate()
-                    .map(|(i, t)| Tmd {
-                        node: t.node,
-                        mass: t.mass,
-                        k: x[2 * i] * m.detuning,
-                        c: x[2 * i + 1],
-                    })
-                    .collect(),
-                None => Vec::new(),
-            };
-            let d = m.crossing.simulate_with(&tmds, false)?.d_max();
+        for m in members.iter() {
+            let d = self.d_max_on(m, x)?;
             out.d_max.push(d);
             out.daf.push(d / m.d_static);
         }
         Ok(out)
+    }
+
+    /// d_max (m) of design `x` (`None`: no TMD) on one member.
+    fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ProblemsError> {
+        let tmds: Vec<Tmd> = match x {
+            Some(x) => self
+                .tmds
+                .iter()
+                .enumerate()
+                .map(|(i, t)| Tmd {
+                    node: t.node,
+                    mass: t.mass,
+                    k: x[2 * i] * m.detuning,
+                    c: x[2 * i + 1],
+                })
+                .collect(),
+            None => Vec::new(),
+        };
+        m.crossing.d_max(&tmds)
     }
 
     fn statistic_of(&self, s: &SampleStats) -> f64 {
@@ -505,6 +559,59 @@ impl Problem for RobustBridgeTmd {
         Ok(self.statistic_of(&s))
     }
 
+    /// Samples in the outer, parallel loop and candidates in the inner one: a member's
+    /// precomputed crossing data (megabytes) stays in cache while every candidate of the
+    /// population runs over it, instead of streaming all S members from memory for each
+    /// candidate. Each (candidate, member) result is the same as in [`Problem::evaluate`],
+    /// and the statistics are gathered in member order, so the costs are identical.
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, ProblemError>]) {
+        let members = self.current();
+        let per_member: Vec<Vec<Result<f64, ProblemsError>>> = members
+            .par_iter()
+            .map(|m| xs.iter().map(|x| self.d_max_on(m, Some(x))).collect())
+            .collect();
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut s = SampleStats {
+                d_max: Vec::with_capacity(members.len()),
+                daf: Vec::with_capacity(members.len()),
+            };
+            let mut failed = None;
+            for (m, results) in members.iter().zip(&per_member) {
+                match &results[i] {
+                    Ok(d) => {
+                        s.d_max.push(*d);
+                        s.daf.push(d / m.d_static);
+                    }
+                    Err(e) => {
+                        failed = Some(ProblemError::new(e.to_string()));
+                        break;
+                    }
+                }
+            }
+            *o = match failed {
+                Some(e) => Err(e),
+                None => Ok(self.statistic_of(&s)),
+            };
+        }
+    }
+
+    fn start_iteration(&self, iteration: u64) -> Result<(), ProblemError> {
+        let Some(r) = &self.refresh else {
+            return Ok(());
+        };
+        if iteration == 0 {
+            return Ok(());
+        }
+        let seed = r.seed ^ iteration.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let fresh = build_members(&r.nominal, &r.variables, r.samples, seed)
+            .map_err(|e| ProblemError::new(e.to_string()))?;
+        match self.members.write() {
+            Ok(mut m) => *m = Arc::new(fresh),
+            Err(e) => *e.into_inner() = Arc::new(fresh),
+        }
+        Ok(())
+    }
+
     fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
         let Ok(s) = self.sample_stats(Some(x)) else {
             return Vec::new();
@@ -513,7 +620,7 @@ impl Problem for RobustBridgeTmd {
         let mean = s.d_max.iter().sum::<f64>() / n;
         let std =
             (s.d_max.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt();
-        let limit = 1.4 - 0.007 * self.members[0].crossing.beam().span();
+        let limit = 1.4 - 0.007 * self.current()[0].crossing.beam().span();
         vec![
             ("samples".into(), n),
             ("mean_dynamic_max_mm".into(), mean * 1e3),

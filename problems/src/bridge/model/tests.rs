@@ -452,6 +452,11 @@ fn fast_path_matches_dense_path() {
                 );
             };
             close(&d.midspan, &f.midspan, "midspan");
+            assert_eq!(
+                sim.d_max(tmds).unwrap().to_bits(),
+                f.d_max().to_bits(),
+                "d_max-only path"
+            );
             close(
                 &d.midspan_acceleration,
                 &f.midspan_acceleration,

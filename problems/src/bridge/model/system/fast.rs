@@ -46,6 +46,9 @@ pub(crate) struct FastData {
     psi_mid: Vec<f64>,
     /// `ψ_iᵀ D⁻¹ ψ_j` of every pair of axles at every step, `[(step · axles + i) · axles + j]`.
     gaa: Vec<f64>,
+    /// `Φ D⁻¹ ψ` under every axle at every step: entry d is the Woodbury coupling of the
+    /// tyre with a TMD at free DOF d, `[(step · axles + axle) · nb + d]`.
+    gad: Vec<f64>,
 }
 
 impl FastData {
@@ -74,6 +77,7 @@ impl FastData {
             dpsi: vec![0.0; shapes.len() * nb],
             psi_mid: vec![0.0; nb],
             gaa: vec![0.0; shapes.len() * axles],
+            gad: vec![0.0; shapes.len() * nb],
         };
         for (i, sh) in shapes.iter().enumerate() {
             if let Some(sh) = sh {
@@ -87,6 +91,14 @@ impl FastData {
                     *dp = d * p;
                 }
                 fd.psi[i * nb..(i + 1) * nb].copy_from_slice(&psi);
+            }
+        }
+        for (i, sh) in shapes.iter().enumerate() {
+            if sh.is_some() {
+                let dpsi = &fd.dpsi[i * nb..(i + 1) * nb];
+                for d in 0..nb {
+                    fd.gad[i * nb + d] = dot(&fd.phi[d * nb..(d + 1) * nb], dpsi);
+                }
             }
         }
         for (step, g) in fd.gaa.chunks_exact_mut(axles * axles).enumerate() {
@@ -151,7 +163,8 @@ struct Conn {
     y: usize,
     k: f64,
     c: f64,
-    sigma: f64,
+    /// √σ, σ = Δt/2·c + Δt²/4·k ≥ 0.
+    sqrt_sigma: f64,
     /// Axle index for a tyre, TMD index for a TMD.
     axle: Option<usize>,
     tmd: usize,
@@ -178,33 +191,35 @@ fn flat(m: &DMatrix<f64>) -> Vec<f64> {
     (0..m.nrows() * n).map(|k| m[(k / n, k % n)]).collect()
 }
 
-/// Solves the `r × r` system `h z = b` in place (Gaussian elimination, partial pivoting).
-fn solve_small(h: &mut [[f64; MAX_CONN]; MAX_CONN], b: &mut [f64; MAX_CONN], r: usize) {
-    for col in 0..r {
-        let piv = (col..r)
-            .max_by(|&i, &j| h[i][col].abs().total_cmp(&h[j][col].abs()))
-            .unwrap_or(col);
-        h.swap(col, piv);
-        b.swap(col, piv);
-        let d = 1.0 / h[col][col];
-        let (top, below) = h.split_at_mut(col + 1);
-        let pivot = &top[col];
-        for (i, row) in below[..r - col - 1].iter_mut().enumerate() {
-            let f = row[col] * d;
-            if f != 0.0 {
-                for (x, p) in row[col..r].iter_mut().zip(&pivot[col..r]) {
-                    *x -= f * p;
-                }
-                b[col + 1 + i] -= f * b[col];
-            }
+/// Solves the `r × r` symmetric positive definite system `h y = b` in place by Cholesky
+/// (`h = I + S G S` with G a Gram matrix: its eigenvalues are ≥ 1, so no pivoting is
+/// needed and the factorisation cannot break down).
+fn solve_spd_small(h: &mut [[f64; MAX_CONN]; MAX_CONN], b: &mut [f64; MAX_CONN], r: usize) {
+    for j in 0..r {
+        let d = (h[j][j] - h[j][..j].iter().map(|x| x * x).sum::<f64>()).sqrt();
+        h[j][j] = d;
+        for i in j + 1..r {
+            let s = h[i][j]
+                - h[i][..j]
+                    .iter()
+                    .zip(&h[j][..j])
+                    .map(|(a, c)| a * c)
+                    .sum::<f64>();
+            h[i][j] = s / d;
         }
     }
-    for row in (0..r).rev() {
-        let mut s = b[row];
-        for k in row + 1..r {
-            s -= h[row][k] * b[k];
-        }
-        b[row] = s / h[row][row];
+    for i in 0..r {
+        let s = b[i]
+            - h[i][..i]
+                .iter()
+                .zip(&b[..i])
+                .map(|(a, c)| a * c)
+                .sum::<f64>();
+        b[i] = s / h[i][i];
+    }
+    for i in (0..r).rev() {
+        let s = b[i] - (i + 1..r).map(|k| h[k][i] * b[k]).sum::<f64>();
+        b[i] = s / h[i][i];
     }
 }
 
@@ -265,6 +280,23 @@ impl Crossing {
     /// maxima are skipped (`node_max` is empty), which saves a third of the time when
     /// only midspan results are needed.
     pub fn simulate_with(&self, tmds: &[Tmd], envelope: bool) -> Result<Response, ProblemsError> {
+        self.simulate_fast(tmds, envelope, true)
+    }
+
+    /// d_max (m) only: the crossing records nothing but the midspan deflection (about 15%
+    /// faster than [`Crossing::simulate_with`]; same value).
+    pub fn d_max(&self, tmds: &[Tmd]) -> Result<f64, ProblemsError> {
+        Ok(self.simulate_fast(tmds, false, false)?.d_max())
+    }
+
+    /// The fast crossing; `details = false` skips accelerations, contact forces and
+    /// strokes (their vectors stay empty).
+    fn simulate_fast(
+        &self,
+        tmds: &[Tmd],
+        envelope: bool,
+        details: bool,
+    ) -> Result<Response, ProblemsError> {
         check_tmds(&self.beam, tmds)?;
         let fd = &self.fast;
         let nb = fd.nb;
@@ -298,7 +330,7 @@ impl Crossing {
                     y: t.dof,
                     k: t.k,
                     c: t.c,
-                    sigma: hg * t.c + hb * t.k,
+                    sqrt_sigma: (hg * t.c + hb * t.k).sqrt(),
                     axle: Some(i),
                     tmd: 0,
                 });
@@ -319,7 +351,7 @@ impl Crossing {
                 y: nv + j,
                 k: t.k,
                 c: t.c,
-                sigma: hg * t.c + hb * t.k,
+                sqrt_sigma: (hg * t.c + hb * t.k).sqrt(),
                 axle: None,
                 tmd: j,
             });
@@ -414,6 +446,7 @@ impl Crossing {
             &tmd_dof,
             &tmd_psi,
             &envelope_dofs,
+            details,
         );
 
         for step in 1..=self.steps {
@@ -448,23 +481,31 @@ impl Crossing {
                 if let Some((psi, _)) = va {
                     q -= dot(psi, ab);
                 }
-                z[ia] = ca.sigma * q;
+                // Symmetric form: with s = √σ, (I + S G S) y = S q and z = S y.
+                z[ia] = ca.sqrt_sigma * q;
                 for (ib, cb) in conns.iter().enumerate().skip(ia) {
-                    // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric): tables for tyre–tyre and
-                    // TMD–TMD pairs, one dot product for a tyre–TMD pair.
+                    // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric), all from tables: tyre–tyre
+                    // and tyre–TMD per step, TMD–TMD per run.
+                    let tyre_tmd = |axle: usize, tmd: usize| {
+                        fd.gad[(step * naxles + axle) * nb + tmd_dof[tmd]]
+                    };
                     let bridge = match (va, vecs[ib], ca.axle, cb.axle) {
                         (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
                         (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
-                        (Some((psi_a, _)), Some((_, dpsi_b)), _, _) => dot(psi_a, dpsi_b),
+                        (Some(_), Some(_), Some(i), None) => tyre_tmd(i, cb.tmd),
+                        (Some(_), Some(_), None, Some(j)) => tyre_tmd(j, ca.tmd),
                         _ => 0.0,
                     };
-                    let g = ay_inv[ca.y * ny + cb.y] + bridge;
-                    h[ia][ib] = ca.sigma * g;
-                    h[ib][ia] = cb.sigma * g;
+                    let g = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + bridge) * cb.sqrt_sigma;
+                    h[ia][ib] = g;
+                    h[ib][ia] = g;
                 }
                 h[ia][ia] += 1.0;
             }
-            solve_small(&mut h, &mut z, r);
+            solve_spd_small(&mut h, &mut z, r);
+            for (za, c) in z.iter_mut().zip(&conns) {
+                *za *= c.sqrt_sigma;
+            }
             // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
             for ((ca, &za), va) in conns.iter().zip(&z).zip(&vecs) {
                 if let Some((_, dpsi)) = va {
@@ -485,6 +526,7 @@ impl Crossing {
                 &tmd_dof,
                 &tmd_psi,
                 &envelope_dofs,
+                details,
             );
         }
         Ok(out)
@@ -563,19 +605,23 @@ impl Crossing {
         tmd_dof: &[usize],
         tmd_psi: &[f64],
         envelope: &[(usize, usize)],
+        details: bool,
     ) {
         let fd = &self.fast;
         let nb = fd.nb;
         let (u, a) = (&w.eta[0], &w.eta[2]);
         out.time.push(step as f64 * self.dt);
         out.midspan.push(-dot(&fd.psi_mid, u));
-        out.midspan_acceleration.push(-dot(&fd.psi_mid, a));
         for &(node, d) in envelope {
             let down = -dot(fd.row(d), u);
             if down > out.node_max[node] {
                 out.node_max[node] = down;
             }
         }
+        if !details {
+            return;
+        }
+        out.midspan_acceleration.push(-dot(&fd.psi_mid, a));
         let mut next_conn = conns.iter().zip(vecs).filter(|(c, _)| c.axle.is_some());
         for (i, axle) in self.vehicle.axles.iter().enumerate() {
             let force = match axle.tyre {
