@@ -64,47 +64,32 @@ pub enum Parameter {
     TmdDetuning,
 }
 
-/// Every parameter name a config may use.
-pub const PARAMETER_NAMES: [&str; 10] = [
-    "youngs_modulus",
-    "density",
-    "damping_ratio",
-    "speed",
-    "gd0",
-    "sprung_mass",
-    "unsprung_mass",
-    "suspension_k",
-    "tyre_k",
-    "tmd_detuning",
+/// Every parameter a config may name, with its name.
+pub const PARAMETERS: [(&str, Parameter); 10] = [
+    ("youngs_modulus", Parameter::YoungsModulus),
+    ("density", Parameter::Density),
+    ("damping_ratio", Parameter::DampingRatio),
+    ("speed", Parameter::Speed),
+    ("gd0", Parameter::Gd0),
+    ("sprung_mass", Parameter::SprungMass),
+    ("unsprung_mass", Parameter::UnsprungMass),
+    ("suspension_k", Parameter::SuspensionK),
+    ("tyre_k", Parameter::TyreK),
+    ("tmd_detuning", Parameter::TmdDetuning),
 ];
 
 impl Parameter {
-    /// Parses a config name.
+    /// Parses a config name; `field` names it in errors.
     pub fn parse(name: &str, field: &str) -> Result<Self, ProblemsError> {
-        use Parameter::*;
-        let all = [
-            YoungsModulus,
-            Density,
-            DampingRatio,
-            Speed,
-            Gd0,
-            SprungMass,
-            UnsprungMass,
-            SuspensionK,
-            TyreK,
-            TmdDetuning,
-        ];
-        PARAMETER_NAMES
+        PARAMETERS
             .iter()
-            .position(|n| *n == name)
-            .map(|i| all[i])
+            .find(|(n, _)| *n == name)
+            .map(|(_, p)| *p)
             .ok_or_else(|| {
+                let known: Vec<&str> = PARAMETERS.iter().map(|(n, _)| *n).collect();
                 ProblemsError::param(
                     field,
-                    format!(
-                        "unknown parameter \"{name}\"; known: {}",
-                        PARAMETER_NAMES.join(", ")
-                    ),
+                    format!("unknown parameter \"{name}\"; known: {}", known.join(", ")),
                 )
             })
     }
