@@ -6,6 +6,7 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 use tmdopt::algorithms::solver::ga::{Ga, GaConfig};
 use tmdopt::algorithms::solver::woa::{Woa, WoaConfig};
+use tmdopt::algorithms::OptimizerConfig;
 use tmdopt::algorithms::{Budget, Executor, Problem};
 use tmdopt::problems::testfns::{Function, TestFunction};
 

@@ -30,7 +30,7 @@ pub enum Command {
     /// Simulate one crossing of the bridge (the paper case without arguments).
     Simulate(crate::simulate::SimulateArgs),
     /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
-    Design(crate::simulate::DesignArgs),
+    Design(crate::design::DesignArgs),
     /// Benchmark optimisers × problems × runs: runs.csv/jsonl, summary.csv/md, figures.
     Bench(crate::bench::BenchArgs),
     /// Run a whole case study (`paper`) and write its report, figures and results.
@@ -55,7 +55,8 @@ pub struct RunArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Save the run's state to FILE every `--checkpoint-every` iterations and on Ctrl-C
-    /// (atomically). Supported by woa, ga and random.
+    /// (atomically). Every optimiser of `tmdopt list` supports it unless it says
+    /// "no checkpoints".
     #[arg(long, value_name = "FILE")]
     pub checkpoint: Option<PathBuf>,
     /// Iterations between checkpoints.
@@ -96,18 +97,11 @@ fn dispatch(cli: Cli) -> anyhow::Result<i32> {
     match cli.command {
         Command::Run(args) => run(args),
         Command::Simulate(args) => crate::simulate::simulate(args),
-        Command::Design(args) => crate::simulate::design_cmd(args),
+        Command::Design(args) => crate::design::design_cmd(args),
         Command::Study(args) => crate::study::study(args),
         Command::Bench(args) => crate::bench::bench(args),
         Command::List => {
-            println!("optimizers:");
-            for o in registry::optimizers() {
-                println!("  {:<14} {}", o.name, o.summary);
-            }
-            println!("problems:");
-            for (n, d) in registry::problem_names() {
-                println!("  {n:<24} {d}");
-            }
+            print!("{}", registry::list());
             Ok(0)
         }
     }
@@ -207,7 +201,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     if let Some(dir) = &args.out {
         write_atomic(&dir.join("result.json"), json.as_bytes())
             .with_context(|| format!("writing {}", dir.join("result.json").display()))?;
-        write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace))
+        write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)
             .with_context(|| format!("writing {}", dir.join("trace.csv").display()))?;
     }
     if args.json {

@@ -103,10 +103,15 @@ impl RawRunConfig {
         let mut optimizer_params = self.optimizer.clone();
         let problem_name = take_name(&mut problem_params, "problem")?;
         let optimizer_name = take_name(&mut optimizer_params, "optimizer")?;
-        let problem = registry::build_problem(&problem_name, &problem_params, self.seed)?;
-        let mut optimizer = registry::build_optimizer(&optimizer_name, &optimizer_params)?;
+        let problem =
+            registry::build_problem(&problem_name, &problem_params, self.seed, "problem")?;
+        let mut optimizer =
+            registry::build_optimizer(&optimizer_name, &optimizer_params, "optimizer")?;
         optimizer.set_initial_points(problem.initial_points());
-        let budget = self.budget.check()?;
+        let budget = self
+            .budget
+            .check()
+            .map_err(|e| InputError::algo("budget", e))?;
         Ok(RunConfig {
             raw: self,
             problem_name,

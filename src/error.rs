@@ -12,6 +12,17 @@ impl InputError {
     pub fn new(message: impl Into<String>) -> Self {
         Self(message.into())
     }
+
+    /// An algorithm configuration error under `section` (`budget`, `optimizer`).
+    pub fn algo(section: &str, e: tmdopt_algorithms::AlgoError) -> Self {
+        Self(e.under(section).to_string())
+    }
+
+    /// A problem configuration error under `section` (`problem`, or `""` for a
+    /// simulation file whose root is the crossing).
+    pub fn problem(section: &str, e: tmdopt_problems::ConfigError) -> Self {
+        Self(e.under(section).to_string())
+    }
 }
 
 impl From<tmdopt_algorithms::AlgoError> for InputError {
@@ -20,8 +31,8 @@ impl From<tmdopt_algorithms::AlgoError> for InputError {
     }
 }
 
-impl From<tmdopt_problems::ProblemsError> for InputError {
-    fn from(e: tmdopt_problems::ProblemsError) -> Self {
+impl From<tmdopt_problems::ConfigError> for InputError {
+    fn from(e: tmdopt_problems::ConfigError) -> Self {
         Self(e.to_string())
     }
 }

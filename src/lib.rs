@@ -1,7 +1,7 @@
 //! # tmdopt
 //!
-//! The application: CLI, configuration (raw → checked), the registry of optimisers and
-//! problems, and output. It re-exports the library crates:
+//! The application: CLI, configuration (raw → checked), names → optimisers and problems
+//! (over the library crates' catalogues), and output. It re-exports the library crates:
 //! - [`algorithms`]: the framework (problem/optimiser traits, executor, solvers);
 //! - [`problems`]: test functions and the bridge model.
 #![warn(missing_docs)]
@@ -9,14 +9,13 @@
 pub mod bench;
 pub mod cli;
 pub mod config;
+pub mod design;
 pub mod error;
 pub mod output;
 pub mod plots;
 pub mod progress;
 pub mod registry;
-pub mod robust_study;
 pub mod simulate;
-pub mod stats;
 pub mod study;
 
 pub use tmdopt_algorithms as algorithms;

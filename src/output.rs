@@ -29,7 +29,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     std::fs::rename(&tmp, path)
 }
 
-/// The JSON document of one `tmdopt run`. Field names are a public contract.
+/// An error writing `path`, naming it: `cannot write DIR/report.md: ...`.
+pub fn write_error(path: &Path, e: std::io::Error) -> anyhow::Error {
+    anyhow::anyhow!("cannot write {}: {e}", path.display())
+}
+
+/// The JSON document of one `tmdopt run`. Field names are a public contract: the run's
+/// [`RunResult`] (`best_x`, `best_cost`, `evaluations`, `iterations`, `wall_s`,
+/// `termination`, `error`, `trace`) with what identifies the run around it.
 #[derive(Debug, Serialize)]
 pub struct RunReport<'a> {
     /// tmdopt version.
@@ -42,23 +49,11 @@ pub struct RunReport<'a> {
     pub dim: usize,
     /// Run seed.
     pub seed: u64,
-    /// Best point.
-    pub best_x: &'a [f64],
-    /// Best cost (`null` when nothing was evaluated).
-    pub best_cost: Option<f64>,
     /// Known optimum of the problem, if any.
     pub known_optimum: Option<f64>,
-    /// Evaluations spent.
-    pub evaluations: u64,
-    /// Iterations completed.
-    pub iterations: u64,
-    /// Wall time (s).
-    pub wall_s: f64,
-    /// Why the run ended (`max-evaluations`, `max-iterations`, `target-reached`,
-    /// `max-seconds`, `converged`, `problem-error`, `optimizer-error`).
-    pub termination: &'static str,
-    /// Error message for `problem-error` / `optimizer-error`.
-    pub error: Option<&'a str>,
+    /// What the run produced.
+    #[serde(flatten)]
+    pub result: &'a RunResult,
     /// The config as run (with the effective seed).
     pub config: &'a RawRunConfig,
     /// The problem's named metrics of the best point (bridge-tmd: `dynamic_max_mm`,
@@ -75,7 +70,7 @@ impl<'a> RunReport<'a> {
         optimizer: &'a str,
         dim: usize,
         known_optimum: Option<f64>,
-        r: &'a RunResult,
+        result: &'a RunResult,
         metrics: Vec<(String, f64)>,
     ) -> Self {
         Self {
@@ -84,28 +79,51 @@ impl<'a> RunReport<'a> {
             problem,
             dim,
             seed: raw.seed,
-            best_x: &r.best_x,
-            best_cost: r.best_cost.is_finite().then_some(r.best_cost),
             known_optimum,
-            evaluations: r.evaluations,
-            iterations: r.iterations,
-            wall_s: r.wall_s,
-            termination: r.termination.as_str(),
-            error: r.error.as_deref(),
+            result,
             config: raw,
             metrics: metrics.into_iter().collect(),
         }
     }
 }
 
-/// The convergence trace as CSV: `evaluations,best_cost`, one row per improvement.
-pub fn trace_csv(trace: &[TracePoint]) -> Vec<u8> {
+/// Rows as CSV bytes, with a header from the row type's field names.
+pub fn csv_bytes<T: Serialize>(rows: &[T]) -> std::io::Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(["evaluations", "best_cost"])
-        .expect("in-memory write");
-    for p in trace {
-        w.write_record([p.evaluations.to_string(), format!("{:e}", p.best_cost)])
-            .expect("in-memory write");
+    for r in rows {
+        w.serialize(r).map_err(std::io::Error::other)?;
     }
-    w.into_inner().expect("in-memory write")
+    w.into_inner()
+        .map_err(|e| std::io::Error::other(e.to_string()))
+}
+
+/// A Markdown table: a header row, the separator, then the rows.
+pub fn markdown_table<S: AsRef<str>>(header: &[&str], rows: &[Vec<S>]) -> String {
+    let mut s = format!(
+        "| {} |\n|{}\n",
+        header.join(" | "),
+        "---|".repeat(header.len())
+    );
+    for r in rows {
+        let cells: Vec<&str> = r.iter().map(|c| c.as_ref()).collect();
+        s.push_str(&format!("| {} |\n", cells.join(" | ")));
+    }
+    s
+}
+
+/// The convergence trace as CSV: `evaluations,best_cost`, one row per improvement.
+pub fn trace_csv(trace: &[TracePoint]) -> std::io::Result<Vec<u8>> {
+    #[derive(Serialize)]
+    struct Row {
+        evaluations: u64,
+        best_cost: String,
+    }
+    let rows: Vec<Row> = trace
+        .iter()
+        .map(|p| Row {
+            evaluations: p.evaluations,
+            best_cost: format!("{:e}", p.best_cost),
+        })
+        .collect();
+    csv_bytes(&rows)
 }

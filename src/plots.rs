@@ -171,7 +171,7 @@ pub fn box_chart(path: &Path, chart: &Chart, groups: &[(&str, Vec<f64>)]) -> std
         .iter()
         .map(|(_, v)| {
             let f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
-            [0.0, 0.25, 0.5, 0.75, 1.0].map(|q| crate::stats::quantile(&f, q))
+            [0.0, 0.25, 0.5, 0.75, 1.0].map(|q| tmdopt_algorithms::stats::quantile(&f, q))
         })
         .collect();
     let finite = stats.iter().flatten().copied().filter(|v| v.is_finite());

@@ -3,6 +3,20 @@
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use tmdopt_algorithms::{IterationInfo, Observer};
 
+/// A bar counting `total` things (`unit`: "runs", "crossings") on standard error, hidden
+/// when standard error is no terminal: the one style of every counting bar.
+pub fn count_bar(label: &str, total: u64, unit: &str) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template(&format!(
+            "{{prefix}} [{{elapsed_precise}}] {{wide_bar}} {{pos}}/{{len}} {unit} ({{eta}} left)"
+        ))
+        .expect("valid template"),
+    );
+    bar.set_prefix(label.to_string());
+    bar
+}
+
 /// Progress of one run, by iterations when their number is known, else by evaluations.
 pub struct ProgressObserver {
     bar: ProgressBar,

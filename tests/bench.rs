@@ -1,15 +1,9 @@
 //! End-to-end tests of `tmdopt bench`: outputs, interrupted and resumed benches, bad input.
 
 use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn tmdopt(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
+use common::tmdopt;
 
 const CONFIG: &str = r#"
 master_seed = 7
@@ -178,7 +172,7 @@ fn bad_bench_configs_exit_2_naming_the_field() {
         ),
         (
             base.replace("name = \"f9\"", "name = \"f99\""),
-            "problem[1]: problem.name: unknown problem \"f99\"",
+            "problem[1].name: unknown problem \"f99\"",
         ),
         (
             base.replace("reference = \"woa\"", "reference = \"whale\""),
@@ -190,7 +184,7 @@ fn bad_bench_configs_exit_2_naming_the_field() {
         ),
         (
             base.replace("population = 40", "population = 0"),
-            "optimizer[1]: optimizer.population",
+            "optimizer[1].population: must be at least 2, got 0",
         ),
     ];
     for (text, needle) in cases {

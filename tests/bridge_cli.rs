@@ -1,14 +1,8 @@
 //! End-to-end tests of `tmdopt simulate` and `tmdopt design`.
 
-use std::process::{Command, Output};
+mod common;
 
-fn tmdopt(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
+use common::tmdopt;
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = tmdopt(args);

@@ -6,11 +6,9 @@ use std::time::Duration;
 
 const CONFIG: &str = "seed = 3\n[problem]\nname = \"bridge-tmd\"\nscenario = 2\n[optimizer]\nname = \"woa\"\npopulation = 20\n[budget]\nmax_iterations = 600\n";
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_tmdopt"));
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
-}
+mod common;
+
+use common::command as bin;
 
 fn strip(mut v: serde_json::Value) -> serde_json::Value {
     v.as_object_mut().unwrap().remove("wall_s");
@@ -123,6 +121,7 @@ fn resume_checks_its_input() {
         .args(["run", "--config", pso.to_str().unwrap(), "--checkpoint", ck])
         .output()
         .unwrap();
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("pso does not support checkpoints"));
+    // Every optimiser checkpoints now, the argmin-based ones too.
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::path::Path::new(ck).exists());
 }

@@ -1,11 +1,13 @@
 //! End-to-end tests of the `tmdopt` binary: outputs, determinism, bad input.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use std::process::Output;
 
 fn tmdopt(args: &[&str], threads: Option<usize>) -> Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_tmdopt"));
-    c.args(args).current_dir(env!("CARGO_MANIFEST_DIR"));
+    let mut c = common::command();
+    c.args(args);
     if let Some(t) = threads {
         c.env("RAYON_NUM_THREADS", t.to_string());
     }
@@ -261,5 +263,33 @@ fn list_names_every_optimizer() {
         "goldstein-price",
     ] {
         assert!(s.contains(o), "{o}");
+    }
+}
+
+/// The README's parameter table has a row for every optimiser of the catalogue, and
+/// `tmdopt list` names every optimiser and problem of the catalogues.
+#[test]
+fn readme_and_list_follow_the_catalogues() {
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let list = String::from_utf8_lossy(&tmdopt(&["list"], None).stdout).to_string();
+    for e in tmdopt::algorithms::solver::CATALOGUE {
+        assert!(
+            readme.contains(&format!("| `{}` |", e.name)),
+            "README lacks {}",
+            e.name
+        );
+        assert!(
+            list.contains(&format!("  {} ", e.name)),
+            "list lacks {}",
+            e.name
+        );
+    }
+    for p in tmdopt::problems::catalogue::catalogue() {
+        assert!(
+            list.contains(&format!("  {} ", p.name)),
+            "list lacks {}",
+            p.name
+        );
     }
 }

@@ -8,7 +8,7 @@ fn final_costs(opt: &str, f: Function, budget: Budget, seeds: std::ops::Range<u6
     let p = TestFunction::new(f);
     seeds
         .map(|seed| {
-            let mut o = build_optimizer(opt, &toml::Table::new()).unwrap();
+            let mut o = build_optimizer(opt, &toml::Table::new(), "optimizer").unwrap();
             Executor::new(&p, budget.check().unwrap(), seed)
                 .run(o.as_mut())
                 .unwrap()
@@ -17,15 +17,20 @@ fn final_costs(opt: &str, f: Function, budget: Budget, seeds: std::ops::Range<u6
         .collect()
 }
 
-/// Every optimiser except random search reaches F16 (−1.0316) and F18 (3) within 1e-3 on
-/// at least 9 of 10 seeds with 10 000 evaluations. 1e-3 is the acceptance tolerance.
+/// Every optimiser of the catalogue except the random-search baseline reaches F16
+/// (−1.0316) and F18 (3) within 1e-3 on at least 9 of 10 seeds with 10 000 evaluations
+/// (its defaults). 1e-3 is the acceptance tolerance.
 #[test]
 fn every_optimizer_solves_f16_and_f18() {
     let budget = Budget {
         max_evaluations: Some(10_000),
         ..Default::default()
     };
-    for opt in ["woa", "ga", "nelder-mead", "pso", "sa"] {
+    let opts = tmdopt_algorithms::solver::CATALOGUE
+        .iter()
+        .map(|e| e.name)
+        .filter(|n| *n != "random");
+    for opt in opts {
         for f in [Function::F16, Function::F18] {
             let opt_value = TestFunction::new(f).known_optimum().unwrap();
             let costs = final_costs(opt, f, budget.clone(), 0..10);

@@ -1,7 +1,7 @@
 //! Robust bridge problems through the binary: reproducible on 1 and 2 threads, and bad
 //! uncertainty input named by field.
 
-use std::process::Command;
+mod common;
 
 fn small_robust() -> String {
     std::fs::read_to_string(concat!(
@@ -18,7 +18,7 @@ fn run(cfg_text: &str, threads: &str) -> std::process::Output {
     let dir = tempfile::tempdir().unwrap();
     let cfg = dir.path().join("r.toml");
     std::fs::write(&cfg, cfg_text).unwrap();
-    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
+    common::command()
         .args(["run", "--config", cfg.to_str().unwrap(), "--json"])
         .env("RAYON_NUM_THREADS", threads)
         .output()

@@ -1,14 +1,8 @@
 //! End-to-end: `tmdopt run` on the bridge problem and `tmdopt study paper --quick`.
 
-use std::process::{Command, Output};
+mod common;
 
-fn tmdopt(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tmdopt"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
+use common::tmdopt;
 
 fn all_finite(v: &serde_json::Value) -> bool {
     match v {

@@ -7,7 +7,7 @@
 //! The crate knows no concrete problem; problems live in `tmdopt-problems`.
 //!
 //! ```
-//! use tmdopt_algorithms::{Bounds, Budget, Executor, FnProblem};
+//! use tmdopt_algorithms::{Bounds, Budget, Executor, FnProblem, OptimizerConfig};
 //! use tmdopt_algorithms::solver::woa::{Woa, WoaConfig};
 //!
 //! // Sphere in 5 dimensions on [-100, 100]^5.
@@ -24,12 +24,14 @@
 
 pub mod core;
 pub mod solver;
+pub mod stats;
 
 pub use crate::core::budget::{Budget, BudgetLimits, Horizon};
-pub use crate::core::error::{AlgoError, ProblemError, Stop};
+pub use crate::core::error::{AlgoError, EvalError, Stop};
 pub use crate::core::evaluator::{Evaluator, TracePoint};
 pub use crate::core::executor::{Checkpoint, CheckpointSink, Executor, RunResult, Termination};
 pub use crate::core::observer::{IterationInfo, Observer};
-pub use crate::core::optimizer::{Context, Optimizer, StepStatus};
+pub use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
 pub use crate::core::problem::{Bounds, FnProblem, Problem};
 pub use crate::core::rng::{rng_from_seed, Rng};
+pub use crate::solver::{OptimizerConfig, OptimizerEntry};

@@ -1,12 +1,19 @@
 //! # tmdopt-problems
 //!
-//! Problems for the tmdopt framework:
+//! Problems for the tmdopt framework, each listed in the [`catalogue`]:
 //! - [`testfns`]: the 23 classical benchmark functions F1–F23 of the WOA paper, and
-//!   shifted F1–F13.
+//!   shifted F1–F13;
+//! - [`bridge`]: the vehicle–pavement–bridge–TMD model of SPEC.md (`bridge-tmd`,
+//!   deterministic or robust), with its config schema in [`bridge::config`].
+//!
+//! Configuration errors are [`ConfigError`]s whose field paths are relative to the
+//! problem's section; evaluation failures are the framework's
+//! [`tmdopt_algorithms::EvalError`].
 #![warn(missing_docs)]
 
 pub mod bridge;
+pub mod catalogue;
 pub mod error;
 pub mod testfns;
 
-pub use error::ProblemsError;
+pub use error::ConfigError;

@@ -43,32 +43,34 @@ impl Budget {
     /// assert!(Budget { max_evaluations: Some(0), ..Default::default() }.check().is_err());
     /// assert!(Budget { max_evaluations: Some(100), ..Default::default() }.check().is_ok());
     /// ```
+    ///
+    /// Field paths in errors are relative to `[budget]` (`max_evaluations`).
     pub fn check(&self) -> Result<BudgetLimits, AlgoError> {
         if self.max_evaluations.is_none()
             && self.max_iterations.is_none()
             && self.max_seconds.is_none()
         {
             return Err(AlgoError::param(
-                "budget",
+                "",
                 "no limit set; give at least one of max_evaluations, max_iterations, max_seconds",
             ));
         }
         if self.max_evaluations == Some(0) {
             return Err(AlgoError::param(
-                "budget.max_evaluations",
+                "max_evaluations",
                 "must be at least 1, got 0",
             ));
         }
         if self.max_iterations == Some(0) {
             return Err(AlgoError::param(
-                "budget.max_iterations",
+                "max_iterations",
                 "must be at least 1, got 0",
             ));
         }
         if let Some(s) = self.max_seconds {
             if !(s.is_finite() && s > 0.0) {
                 return Err(AlgoError::param(
-                    "budget.max_seconds",
+                    "max_seconds",
                     format!("must be a positive finite number, got {s}"),
                 ));
             }
@@ -76,7 +78,7 @@ impl Budget {
         if let Some(t) = self.target_cost {
             if !t.is_finite() {
                 return Err(AlgoError::param(
-                    "budget.target_cost",
+                    "target_cost",
                     format!("must be finite, got {t}"),
                 ));
             }

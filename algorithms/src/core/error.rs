@@ -2,15 +2,17 @@
 
 use thiserror::Error;
 
-/// Why one evaluation of a problem failed (for example a simulation that diverged).
+/// Why one evaluation of a problem failed at run time (for example a simulation that
+/// diverged). Not a configuration error: those are [`AlgoError`] here and the problem
+/// crate's own configuration error type.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[error("{message}")]
-pub struct ProblemError {
+pub struct EvalError {
     /// Human-readable reason.
     pub message: String,
 }
 
-impl ProblemError {
+impl EvalError {
     /// A new error with a message.
     pub fn new(message: impl Into<String>) -> Self {
         Self {
@@ -33,7 +35,7 @@ pub enum Stop {
         /// 1-based index of the failed evaluation in the run.
         evaluation: u64,
         /// The problem's error.
-        error: ProblemError,
+        error: EvalError,
     },
     /// The optimiser itself failed (an argmin solver's error); a bug or an unusable
     /// parameter combination, reported rather than panicking.
@@ -42,13 +44,18 @@ pub enum Stop {
 }
 
 /// Errors in parameters and set-up, detected before a run starts.
+///
+/// Field paths are relative to the section that was checked (`population`, not
+/// `optimizer.population`); the caller puts its section in front with
+/// [`AlgoError::under`].
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum AlgoError {
-    /// A parameter is out of its valid range. `field` is the parameter's name.
-    #[error("{field}: {message}")]
+    /// A parameter is out of its valid range. `field` is the parameter's path relative to
+    /// its section (empty: the section itself).
+    #[error("{}{message}", field_prefix(field))]
     InvalidParameter {
-        /// Parameter name as it appears in a config file (e.g. `population`).
+        /// Parameter path as it appears in a config file (e.g. `population`).
         field: String,
         /// What is wrong and what would be right.
         message: String,
@@ -58,7 +65,38 @@ pub enum AlgoError {
     InvalidProblem(String),
 }
 
+fn field_prefix(field: &str) -> String {
+    if field.is_empty() {
+        String::new()
+    } else {
+        format!("{field}: ")
+    }
+}
+
+/// `section.field`, `section[0]`, or either alone when the other is empty.
+pub fn join_path(section: &str, field: &str) -> String {
+    match (section.is_empty(), field.is_empty()) {
+        (true, _) => field.to_string(),
+        (_, true) => section.to_string(),
+        _ if field.starts_with('[') => format!("{section}{field}"),
+        _ => format!("{section}.{field}"),
+    }
+}
+
 impl AlgoError {
+    /// The same error with `section` put in front of its field path
+    /// (`population` under `optimizer` is `optimizer.population`). Errors that are not
+    /// about a field are unchanged.
+    pub fn under(self, section: &str) -> Self {
+        match self {
+            AlgoError::InvalidParameter { field, message } => AlgoError::InvalidParameter {
+                field: join_path(section, &field),
+                message,
+            },
+            other => other,
+        }
+    }
+
     /// Shorthand for [`AlgoError::InvalidParameter`].
     pub fn param(field: impl Into<String>, message: impl Into<String>) -> Self {
         Self::InvalidParameter {
@@ -67,3 +105,7 @@ impl AlgoError {
         }
     }
 }
+
+/// The former name of [`EvalError`].
+#[deprecated(note = "renamed to EvalError (an evaluation failure)")]
+pub type ProblemError = EvalError;

@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::core::error::{ProblemError, Stop};
+use crate::core::error::{EvalError, Stop};
 use crate::core::problem::{Bounds, Problem};
 
 /// One point of the convergence trace: the best cost after `evaluations` evaluations.
@@ -30,7 +30,7 @@ pub struct Evaluator<'p> {
     best_x: Vec<f64>,
     best_cost: f64,
     trace: Vec<TracePoint>,
-    results: Vec<Result<f64, ProblemError>>,
+    results: Vec<Result<f64, EvalError>>,
 }
 
 impl<'p> Evaluator<'p> {
@@ -155,7 +155,7 @@ impl<'p> Evaluator<'p> {
         Ok(())
     }
 
-    fn record(&mut self, x: &[f64], r: Result<f64, ProblemError>) -> Result<f64, Stop> {
+    fn record(&mut self, x: &[f64], r: Result<f64, EvalError>) -> Result<f64, Stop> {
         self.evaluations += 1;
         let cost = match r {
             Ok(c) if c.is_nan() => f64::INFINITY,
@@ -191,7 +191,7 @@ mod tests {
             vec![Bounds::new(-1.0, 1.0).unwrap()],
             |x: &[f64]| {
                 if x[0] > 0.9 {
-                    Err(ProblemError::new("diverged"))
+                    Err(EvalError::new("diverged"))
                 } else if x[0] < -0.9 {
                     Ok(f64::NAN)
                 } else {

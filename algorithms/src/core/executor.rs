@@ -9,7 +9,7 @@ use crate::core::budget::BudgetLimits;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::evaluator::{Evaluator, TracePoint};
 use crate::core::observer::{IterationInfo, Observer};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
 use crate::core::problem::{check_problem, Problem};
 use crate::core::rng::{rng_from_seed, Rng};
 
@@ -52,12 +52,14 @@ impl Termination {
     }
 }
 
-/// Everything a run produced.
+/// Everything a run produced. Serialised (run reports, bench records) with `best_cost`
+/// `null` when nothing was evaluated.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {
     /// Best point evaluated (empty if nothing was evaluated).
     pub best_x: Vec<f64>,
-    /// Its cost (`+inf` if nothing was evaluated).
+    /// Its cost (`+inf` if nothing was evaluated; `null` in JSON).
+    #[serde(with = "finite_or_null")]
     pub best_cost: f64,
     /// Evaluations spent, as counted by the [`Evaluator`].
     pub evaluations: u64,
@@ -93,8 +95,8 @@ pub struct Checkpoint {
     pub trace: Vec<TracePoint>,
     /// The run's generator, mid-stream.
     pub rng: Rng,
-    /// The optimiser's own state.
-    pub state: serde_json::Value,
+    /// The optimiser's own state (bit-exact, see [`OptimizerState`]).
+    pub state: OptimizerState,
     /// Wall time spent before the checkpoint (s).
     pub elapsed_s: f64,
 }
@@ -168,11 +170,9 @@ impl<'a> Executor<'a> {
         let horizon = self.budget.horizon();
         optimizer.prepare(self.problem.bounds(), horizon)?;
 
-        if self.checkpoints.is_some() && optimizer.save_state().is_none() {
-            return Err(AlgoError::param(
-                "checkpoint",
-                format!("{} does not support checkpoints", optimizer.name()),
-            ));
+        if self.checkpoints.is_some() {
+            // Refuses now, not at the first checkpoint, an optimiser without checkpoints.
+            optimizer.save_state()?;
         }
         let mut start = Instant::now();
         let mut rng = rng_from_seed(self.seed);
@@ -193,7 +193,7 @@ impl<'a> Executor<'a> {
                     ),
                 ));
             }
-            optimizer.load_state(ck.state.clone())?;
+            optimizer.load_state(&ck.state)?;
             rng = ck.rng.clone();
             eval.restore(
                 ck.evaluations,
@@ -298,7 +298,9 @@ impl<'a> Executor<'a> {
         let Some((_, sink)) = self.checkpoints.as_mut() else {
             return;
         };
-        let Some(state) = optimizer.save_state() else {
+        // Encoding a state that was encodable at the start cannot fail; should it, the
+        // run goes on without this checkpoint rather than stopping.
+        let Ok(state) = optimizer.save_state() else {
             return;
         };
         let best = ctx.eval.best_cost();
@@ -349,5 +351,18 @@ impl<'a> Executor<'a> {
             max_iterations: self.budget.horizon().max_iterations,
             max_evaluations: self.budget.max_evaluations,
         }
+    }
+}
+
+/// `+inf` (nothing evaluated) as JSON `null` and back; finite values unchanged.
+mod finite_or_null {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+        v.is_finite().then_some(*v).serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
     }
 }

@@ -1,5 +1,9 @@
 //! The [`Optimizer`] trait: one iteration per call, driven by the [`crate::Executor`].
 
+use base64::Engine as _;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
 use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::evaluator::Evaluator;
@@ -57,18 +61,71 @@ pub trait Optimizer: Send {
         let _ = points;
     }
 
-    /// The optimiser's state between two iterations, for a checkpoint; `None` if the
-    /// optimiser cannot be checkpointed (the default).
-    fn save_state(&self) -> Option<serde_json::Value> {
-        None
+    /// The optimiser's state between two iterations, for a checkpoint (see
+    /// [`OptimizerState::encode`]). The default refuses: an optimiser that cannot be
+    /// checkpointed says so in its catalogue entry.
+    fn save_state(&self) -> Result<OptimizerState, AlgoError> {
+        Err(no_checkpoints(self.name()))
     }
 
     /// Restores a state from [`Optimizer::save_state`] (after `prepare`, instead of `init`).
-    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
+    fn load_state(&mut self, state: &OptimizerState) -> Result<(), AlgoError> {
         let _ = state;
-        Err(AlgoError::param(
-            "checkpoint",
-            format!("{} does not support checkpoints", self.name()),
-        ))
+        Err(no_checkpoints(self.name()))
+    }
+}
+
+fn no_checkpoints(name: &str) -> AlgoError {
+    AlgoError::param("checkpoint", format!("{name} does not support checkpoints"))
+}
+
+/// An optimiser's state, encoded bit-exactly for a checkpoint.
+///
+/// The state type derives `Serialize`/`Deserialize` (argmin's solvers do so through its
+/// `serde1` feature) and is encoded as MessagePack, which stores every `f64` as its 8
+/// IEEE bytes: infinities, NaN payloads and the last bit survive, which JSON numbers do
+/// not (`+inf` has no JSON form). In a checkpoint file the bytes appear as one base64
+/// string.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub struct OptimizerState(Vec<u8>);
+
+impl OptimizerState {
+    /// Encodes a state.
+    ///
+    /// ```
+    /// use tmdopt_algorithms::OptimizerState;
+    /// let s = OptimizerState::encode(&vec![f64::INFINITY, -0.0, 0.1 + 0.2]).unwrap();
+    /// let back: Vec<f64> = s.decode("example").unwrap();
+    /// assert_eq!(back[0], f64::INFINITY);
+    /// assert_eq!(back[1].to_bits(), (-0.0f64).to_bits());
+    /// assert_eq!(back[2].to_bits(), (0.1f64 + 0.2).to_bits());
+    /// ```
+    pub fn encode<T: Serialize>(state: &T) -> Result<Self, AlgoError> {
+        rmp_serde::to_vec_named(state)
+            .map(Self)
+            .map_err(|e| AlgoError::param("checkpoint", format!("cannot encode the state: {e}")))
+    }
+
+    /// Decodes a state written by [`OptimizerState::encode`]; `optimizer` names the
+    /// expected writer in the error.
+    pub fn decode<T: DeserializeOwned>(&self, optimizer: &str) -> Result<T, AlgoError> {
+        rmp_serde::from_slice(&self.0)
+            .map_err(|e| AlgoError::param("checkpoint", format!("not a {optimizer} state: {e}")))
+    }
+}
+
+impl From<OptimizerState> for String {
+    fn from(s: OptimizerState) -> String {
+        base64::engine::general_purpose::STANDARD.encode(&s.0)
+    }
+}
+
+impl TryFrom<String> for OptimizerState {
+    type Error = base64::DecodeError;
+    fn try_from(s: String) -> Result<Self, Self::Error> {
+        base64::engine::general_purpose::STANDARD
+            .decode(s.as_bytes())
+            .map(Self)
     }
 }

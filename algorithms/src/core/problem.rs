@@ -3,7 +3,7 @@
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::core::error::{AlgoError, ProblemError};
+use crate::core::error::{AlgoError, EvalError};
 
 /// Closed interval `[lower, upper]` of one design variable. Always finite, `lower <= upper`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -73,12 +73,12 @@ pub trait Problem: Send + Sync {
 
     /// Cost of `x` (lower is better). `x` lies within [`Problem::bounds`].
     /// A NaN is treated by the framework as `+inf`; an `Err` stops the run.
-    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError>;
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError>;
 
     /// Costs of many points, written to `out` (same length as `xs`). The default runs
     /// [`Problem::evaluate`] in parallel with rayon; results are independent of the
     /// thread count because each point is evaluated on its own.
-    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, ProblemError>]) {
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         xs.par_iter()
             .zip(out.par_iter_mut())
             .for_each(|(x, o)| *o = self.evaluate(x));
@@ -100,7 +100,7 @@ pub trait Problem: Send + Sync {
     /// so far), outside any parallel section. A problem whose objective changes with the
     /// iteration (a Monte Carlo sample refreshed every iteration) updates itself here; the
     /// default does nothing.
-    fn start_iteration(&self, iteration: u64) -> Result<(), ProblemError> {
+    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
         let _ = iteration;
         Ok(())
     }
@@ -128,7 +128,7 @@ pub(crate) fn check_problem(problem: &dyn Problem) -> Result<(), AlgoError> {
     Ok(())
 }
 
-type CostFn = dyn Fn(&[f64]) -> Result<f64, ProblemError> + Send + Sync;
+type CostFn = dyn Fn(&[f64]) -> Result<f64, EvalError> + Send + Sync;
 
 /// A problem from a closure; handy in tests, examples and for quick experiments.
 pub struct FnProblem {
@@ -143,7 +143,7 @@ impl FnProblem {
     pub fn new(
         name: impl Into<String>,
         bounds: Vec<Bounds>,
-        f: impl Fn(&[f64]) -> Result<f64, ProblemError> + Send + Sync + 'static,
+        f: impl Fn(&[f64]) -> Result<f64, EvalError> + Send + Sync + 'static,
     ) -> Self {
         Self {
             name: name.into(),
@@ -167,7 +167,7 @@ impl Problem for FnProblem {
     fn bounds(&self) -> &[Bounds] {
         &self.bounds
     }
-    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError> {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         (self.f)(x)
     }
     fn known_optimum(&self) -> Option<f64> {

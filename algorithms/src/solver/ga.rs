@@ -27,9 +27,7 @@ use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
-use crate::solver::{
-    bits, check_count, check_range, clamp_point, initial_population, state_from, unbits,
-};
+use crate::solver::{check_count, check_range, clamp_point, initial_population, OptimizerConfig};
 
 /// Parent selection.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -116,10 +114,12 @@ impl Default for GaConfig {
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaParams(GaConfig);
 
-impl GaConfig {
+impl OptimizerConfig for GaConfig {
+    type Params = GaParams;
+
     /// Validates: `population >= 2`, `elite < population`, rates in [0, 1],
     /// positive distribution indices.
-    pub fn check(&self) -> Result<GaParams, AlgoError> {
+    fn check(&self) -> Result<GaParams, AlgoError> {
         check_count("population", self.population, 2)?;
         if self.elite >= self.population {
             return Err(AlgoError::param(
@@ -140,14 +140,25 @@ impl GaConfig {
         check_range("mutation_sigma", self.mutation_sigma, 0.0, 10.0)?;
         Ok(GaParams(self.clone()))
     }
+
+    fn build(params: GaParams) -> Box<dyn Optimizer> {
+        Box::new(Ga::new(params))
+    }
 }
 
 /// The real-coded GA.
 pub struct Ga {
     params: GaParams,
     seeds: Vec<Vec<f64>>,
+    state: GaState,
+}
+
+/// The population between two generations (all of a checkpoint).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+struct GaState {
     pop: Vec<Vec<f64>>,
     cost: Vec<f64>,
+    /// Whether `cost` holds the costs of `pop` (false before the first generation).
     evaluated: bool,
 }
 
@@ -157,29 +168,31 @@ impl Ga {
         Self {
             params,
             seeds: Vec::new(),
-            pop: Vec::new(),
-            cost: Vec::new(),
-            evaluated: false,
+            state: GaState::default(),
         }
     }
 
     /// Indices of the population sorted by cost (ties by index, NaN-free: costs are never NaN).
     fn ranking(&self) -> Vec<usize> {
-        let mut idx: Vec<usize> = (0..self.pop.len()).collect();
-        idx.sort_by(|&a, &b| self.cost[a].total_cmp(&self.cost[b]).then(a.cmp(&b)));
+        let mut idx: Vec<usize> = (0..self.state.pop.len()).collect();
+        idx.sort_by(|&a, &b| {
+            self.state.cost[a]
+                .total_cmp(&self.state.cost[b])
+                .then(a.cmp(&b))
+        });
         idx
     }
 
     fn select(&self, n: usize, ranking: &[usize], rng: &mut Rng) -> Vec<usize> {
         let p = &self.params.0;
-        let len = self.pop.len();
+        let len = self.state.pop.len();
         match p.selection {
             Selection::Tournament => (0..n)
                 .map(|_| {
                     let mut best = rng.random_range(0..len);
                     for _ in 1..p.tournament_size {
                         let c = rng.random_range(0..len);
-                        if self.cost[c] < self.cost[best] {
+                        if self.state.cost[c] < self.state.cost[best] {
                             best = c;
                         }
                     }
@@ -299,28 +312,34 @@ impl Optimizer for Ga {
 
     fn init(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
         let bounds = ctx.eval.bounds().to_vec();
-        self.pop = initial_population(self.params.0.population, &self.seeds, &bounds, ctx.rng);
-        self.cost = vec![f64::INFINITY; self.pop.len()];
-        self.evaluated = false;
+        self.state.pop =
+            initial_population(self.params.0.population, &self.seeds, &bounds, ctx.rng);
+        self.state.cost = vec![f64::INFINITY; self.state.pop.len()];
+        self.state.evaluated = false;
         Ok(())
     }
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
-        if !self.evaluated {
-            ctx.eval.evaluate_batch_into(&self.pop, &mut self.cost)?;
-            self.evaluated = true;
+        if !self.state.evaluated {
+            let s = &mut self.state;
+            ctx.eval.evaluate_batch_into(&s.pop, &mut s.cost)?;
+            self.state.evaluated = true;
             return Ok(StepStatus::Continue);
         }
         let bounds = ctx.eval.bounds().to_vec();
-        let n = self.pop.len();
+        let n = self.state.pop.len();
         let elite = self.params.0.elite;
         let n_children = n - elite;
         let ranking = self.ranking();
         let parents = self.select(n_children + n_children % 2, &ranking, ctx.rng);
         let mut children = Vec::with_capacity(n_children + 1);
         for pair in parents.chunks(2) {
-            let (mut c1, mut c2) =
-                self.crossover(&self.pop[pair[0]], &self.pop[pair[1]], &bounds, ctx.rng);
+            let (mut c1, mut c2) = self.crossover(
+                &self.state.pop[pair[0]],
+                &self.state.pop[pair[1]],
+                &bounds,
+                ctx.rng,
+            );
             self.mutate(&mut c1, &bounds, ctx.rng);
             self.mutate(&mut c2, &bounds, ctx.rng);
             children.push(c1);
@@ -332,42 +351,16 @@ impl Optimizer for Ga {
         let mut next = Vec::with_capacity(n);
         let mut next_cost = Vec::with_capacity(n);
         for &i in &ranking[..elite] {
-            next.push(self.pop[i].clone());
-            next_cost.push(self.cost[i]);
+            next.push(self.state.pop[i].clone());
+            next_cost.push(self.state.cost[i]);
         }
         next.extend(children);
         next_cost.extend(child_cost);
-        self.pop = next;
-        self.cost = next_cost;
+        self.state.pop = next;
+        self.state.cost = next_cost;
         outcome?;
         Ok(StepStatus::Continue)
     }
 
-    fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
-        self.seeds = points;
-    }
-
-    fn save_state(&self) -> Option<serde_json::Value> {
-        let s = GaState {
-            pop: self.pop.iter().map(|p| bits(p)).collect(),
-            cost: bits(&self.cost),
-            evaluated: self.evaluated,
-        };
-        serde_json::to_value(s).ok()
-    }
-
-    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
-        let s: GaState = state_from("ga", state)?;
-        self.pop = s.pop.iter().map(|p| unbits(p)).collect();
-        self.cost = unbits(&s.cost);
-        self.evaluated = s.evaluated;
-        Ok(())
-    }
-}
-
-#[derive(Serialize, Deserialize)]
-struct GaState {
-    pop: Vec<Vec<u64>>,
-    cost: Vec<u64>,
-    evaluated: bool,
+    state_in_field!(state);
 }

@@ -1,5 +1,39 @@
-//! The optimisers. Each has a raw `...Config` (serde, documented defaults) whose
-//! `check()` gives validated parameters, and a type implementing [`crate::Optimizer`].
+//! The optimisers and their catalogue.
+//!
+//! Each optimiser is a module with a raw `...Config` (serde, `deny_unknown_fields`,
+//! documented defaults) implementing [`OptimizerConfig`] — `check()` gives validated
+//! parameters, `build()` the optimiser — and one entry in [`CATALOGUE`]. Everything
+//! that lists, names or builds optimisers (the CLI's `list`, configs, "unknown name"
+//! errors, the README table, the tests that loop over optimisers) reads the catalogue.
+//!
+//! ```
+//! use tmdopt_algorithms::solver;
+//! let entry = solver::find("WOA").unwrap(); // names are case-insensitive
+//! assert_eq!(entry.name, "woa");
+//! let woa = entry.build(&serde_json::json!({"population": 20})).unwrap();
+//! assert_eq!(woa.name(), "woa");
+//! let e = entry.build(&serde_json::json!({"population": 0})).err().unwrap();
+//! assert_eq!(e.to_string(), "population: must be at least 2, got 0");
+//! ```
+
+/// The checkpoint methods of an optimiser whose whole state between iterations is the
+/// serialisable field `$field`, and whose initial points go to the field `seeds`.
+macro_rules! state_in_field {
+    ($field:ident) => {
+        fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
+            self.seeds = points;
+        }
+
+        fn save_state(&self) -> Result<$crate::OptimizerState, $crate::AlgoError> {
+            $crate::OptimizerState::encode(&self.$field)
+        }
+
+        fn load_state(&mut self, state: &$crate::OptimizerState) -> Result<(), $crate::AlgoError> {
+            self.$field = state.decode(self.name())?;
+            Ok(())
+        }
+    };
+}
 
 pub mod argmin_adapter;
 pub mod ga;
@@ -10,9 +44,142 @@ pub mod sa;
 pub mod woa;
 
 use rand::Rng as _;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 
+use crate::core::error::AlgoError;
+use crate::core::optimizer::Optimizer;
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
+
+/// An optimiser's parameters as written in a config file (linfa's raw → checked → built).
+///
+/// `Default` is the documented default of every parameter; an empty section means it.
+pub trait OptimizerConfig: Default + Serialize + DeserializeOwned {
+    /// Validated parameters: the only way to build the optimiser.
+    type Params;
+    /// Validates; errors name the field relative to the section (`population`).
+    fn check(&self) -> Result<Self::Params, AlgoError>;
+    /// The optimiser, from validated parameters.
+    fn build(params: Self::Params) -> Box<dyn Optimizer>;
+}
+
+/// One optimiser of the catalogue.
+#[derive(Debug, Clone, Copy)]
+pub struct OptimizerEntry {
+    /// Name in configs and outputs (lower case).
+    pub name: &'static str,
+    /// Other accepted names.
+    pub aliases: &'static [&'static str],
+    /// One line for `tmdopt list` and the README.
+    pub summary: &'static str,
+    /// Whether `--checkpoint` / `--resume` work (bit-exact resume).
+    pub checkpoints: bool,
+    build: fn(&serde_json::Value) -> Result<Box<dyn Optimizer>, AlgoError>,
+    defaults: fn() -> serde_json::Value,
+}
+
+impl OptimizerEntry {
+    /// An entry for the optimiser configured by `C`.
+    pub const fn new<C: OptimizerConfig>(
+        name: &'static str,
+        aliases: &'static [&'static str],
+        summary: &'static str,
+        checkpoints: bool,
+    ) -> Self {
+        Self {
+            name,
+            aliases,
+            summary,
+            checkpoints,
+            build: build_from::<C>,
+            defaults: defaults_of::<C>,
+        }
+    }
+
+    /// Builds the optimiser from its parameter table (without `name`); errors name the
+    /// field relative to the table.
+    pub fn build(&self, params: &serde_json::Value) -> Result<Box<dyn Optimizer>, AlgoError> {
+        (self.build)(params)
+    }
+
+    /// Every parameter with its default value.
+    pub fn defaults(&self) -> serde_json::Value {
+        (self.defaults)()
+    }
+
+    /// Whether `name` names this entry (case-insensitive, aliases included).
+    pub fn is_named(&self, name: &str) -> bool {
+        self.name.eq_ignore_ascii_case(name)
+            || self.aliases.iter().any(|a| a.eq_ignore_ascii_case(name))
+    }
+}
+
+/// Deserialises a parameter table into `T`, naming the offending key relative to the
+/// table (serde's own message otherwise: unknown field, wrong type).
+pub fn params_from<T: DeserializeOwned>(params: &serde_json::Value) -> Result<T, AlgoError> {
+    serde_path_to_error::deserialize(params).map_err(|e| {
+        let path = e.path().to_string();
+        let message = e.into_inner().to_string();
+        AlgoError::param(if path == "." { String::new() } else { path }, message)
+    })
+}
+
+fn build_from<C: OptimizerConfig>(
+    params: &serde_json::Value,
+) -> Result<Box<dyn Optimizer>, AlgoError> {
+    let config: C = params_from(params)?;
+    Ok(C::build(config.check()?))
+}
+
+fn defaults_of<C: OptimizerConfig>() -> serde_json::Value {
+    serde_json::to_value(C::default()).unwrap_or_default()
+}
+
+/// Every optimiser, in the order `tmdopt list` shows them. A new optimiser is its module
+/// and one line here.
+pub static CATALOGUE: &[OptimizerEntry] = &[
+    OptimizerEntry::new::<woa::WoaConfig>(
+        "woa",
+        &[],
+        "whale optimization algorithm (Mirjalili's reference code)",
+        true,
+    ),
+    OptimizerEntry::new::<ga::GaConfig>(
+        "ga",
+        &[],
+        "real-coded genetic algorithm (tournament, SBX, polynomial mutation, elitism)",
+        true,
+    ),
+    OptimizerEntry::new::<neldermead::NelderMeadConfig>(
+        "nelder-mead",
+        &["nm", "neldermead"],
+        "Nelder-Mead simplex with random restarts (argmin)",
+        true,
+    ),
+    OptimizerEntry::new::<pso::PsoConfig>("pso", &[], "particle swarm optimisation (argmin)", true),
+    OptimizerEntry::new::<sa::SaConfig>("sa", &[], "simulated annealing (argmin)", true),
+    OptimizerEntry::new::<random::RandomConfig>(
+        "random",
+        &["random-search"],
+        "uniform random search (baseline)",
+        true,
+    ),
+];
+
+/// The catalogue entry called `name` (case-insensitive, aliases included).
+pub fn find(name: &str) -> Option<&'static OptimizerEntry> {
+    CATALOGUE.iter().find(|e| e.is_named(name))
+}
+
+/// The catalogue's names, comma-separated, for "unknown name; known: …" messages.
+pub fn known_names() -> String {
+    CATALOGUE
+        .iter()
+        .map(|e| e.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 /// A point drawn uniformly in the box.
 pub(crate) fn uniform_point(bounds: &[Bounds], rng: &mut Rng) -> Vec<f64> {
@@ -50,25 +217,6 @@ pub(crate) fn initial_population(
         pop.push(uniform_point(bounds, rng));
     }
     pop
-}
-
-/// Bit-exact encoding of floats for checkpoints (JSON has no inf or NaN).
-pub(crate) fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
-
-/// Inverse of [`bits`].
-pub(crate) fn unbits(v: &[u64]) -> Vec<f64> {
-    v.iter().map(|b| f64::from_bits(*b)).collect()
-}
-
-/// Reads a checkpoint state into `T`.
-pub(crate) fn state_from<T: serde::de::DeserializeOwned>(
-    name: &str,
-    v: serde_json::Value,
-) -> Result<T, crate::AlgoError> {
-    serde_json::from_value(v)
-        .map_err(|e| crate::AlgoError::param("checkpoint", format!("not a {name} state: {e}")))
 }
 
 /// Validation helper: `value >= min` for a count parameter.

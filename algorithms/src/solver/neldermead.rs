@@ -20,7 +20,7 @@ use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::solver::argmin_adapter::{with_argmin, ArgminCost};
-use crate::solver::{check_range, uniform_point};
+use crate::solver::{check_range, uniform_point, OptimizerConfig};
 
 /// Nelder–Mead parameters as written in a config file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -64,10 +64,12 @@ impl Default for NelderMeadConfig {
 #[derive(Debug, Clone, PartialEq)]
 pub struct NelderMeadParams(NelderMeadConfig);
 
-impl NelderMeadConfig {
+impl OptimizerConfig for NelderMeadConfig {
+    type Params = NelderMeadParams;
+
     /// Validates the coefficients (argmin's ranges: `alpha > 0`, `gamma > 1`,
     /// `0 < rho <= 0.5`, `0 < sigma < 1`) and the step.
-    pub fn check(&self) -> Result<NelderMeadParams, AlgoError> {
+    fn check(&self) -> Result<NelderMeadParams, AlgoError> {
         check_range("initial_step", self.initial_step, 1e-12, 1.0)?;
         check_range("sd_tolerance", self.sd_tolerance, 0.0, f64::MAX)?;
         check_range("alpha", self.alpha, 1e-12, f64::MAX)?;
@@ -75,6 +77,10 @@ impl NelderMeadConfig {
         check_range("rho", self.rho, 1e-12, 0.5)?;
         check_range("sigma", self.sigma, 1e-12, 1.0 - 1e-12)?;
         Ok(NelderMeadParams(self.clone()))
+    }
+
+    fn build(params: NelderMeadParams) -> Box<dyn Optimizer> {
+        Box::new(NelderMead::new(params))
     }
 }
 
@@ -84,10 +90,21 @@ type NmState = IterState<Vec<f64>, (), (), (), (), f64>;
 pub struct NelderMead {
     params: NelderMeadParams,
     seeds: Vec<Vec<f64>>,
-    solver: Option<(ArgminNm<Vec<f64>, f64>, NmState)>,
-    best: f64,
-    since_best: usize,
     stall_limit: usize,
+    state: NmRun,
+}
+
+/// What changes between iterations (all of a checkpoint): argmin's solver and state
+/// (serialisable through argmin's `serde1` feature) and the restart bookkeeping.
+#[derive(Serialize, Deserialize)]
+struct NmRun {
+    /// The current simplex; `None` between a convergence and the restart.
+    solver: Option<(ArgminNm<Vec<f64>, f64>, NmState)>,
+    /// Best cost of the current simplex.
+    best: f64,
+    /// Iterations since `best` improved.
+    since_best: usize,
+    /// Cost evaluations as counted by argmin.
     argmin_count: u64,
 }
 
@@ -97,17 +114,19 @@ impl NelderMead {
         Self {
             params,
             seeds: Vec::new(),
-            solver: None,
-            best: f64::INFINITY,
-            since_best: 0,
             stall_limit: 0,
-            argmin_count: 0,
+            state: NmRun {
+                solver: None,
+                best: f64::INFINITY,
+                since_best: 0,
+                argmin_count: 0,
+            },
         }
     }
 
     /// Cost evaluations as counted by argmin (for cross-checking the framework's count).
     pub fn argmin_cost_count(&self) -> u64 {
-        self.argmin_count
+        self.state.argmin_count
     }
 
     fn simplex(&self, x0: Vec<f64>, bounds: &[Bounds]) -> Vec<Vec<f64>> {
@@ -138,10 +157,12 @@ impl NelderMead {
         let (state, n) = with_argmin(ctx, None, |problem| {
             solver.init(problem, NmState::new()).map(|(s, _)| s)
         })?;
-        self.argmin_count += n;
-        self.solver = Some((solver, state));
-        self.best = f64::INFINITY;
-        self.since_best = 0;
+        self.state = NmRun {
+            solver: Some((solver, state)),
+            best: f64::INFINITY,
+            since_best: 0,
+            argmin_count: self.state.argmin_count + n,
+        };
         Ok(())
     }
 }
@@ -160,7 +181,7 @@ impl Optimizer for NelderMead {
     }
 
     fn init(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
-        self.solver = None;
+        self.state.solver = None;
         let bounds = ctx.eval.bounds().to_vec();
         let x0 = match self.seeds.first() {
             Some(s) => {
@@ -175,40 +196,38 @@ impl Optimizer for NelderMead {
     }
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
-        if self.solver.is_none() {
+        if self.state.solver.is_none() {
             let x0 = uniform_point(ctx.eval.bounds(), ctx.rng);
             self.start(ctx, x0)?;
         }
-        let (mut solver, state) = self.solver.take().expect("solver started above");
+        let (mut solver, state) = self.state.solver.take().expect("solver started above");
         let (mut state, n) = with_argmin(ctx, None, |problem| {
             solver.next_iter(problem, state).map(|(s, _)| s)
         })?;
-        self.argmin_count += n;
+        self.state.argmin_count += n;
         state.increment_iter();
         let cost = state.get_cost();
-        if cost < self.best {
-            self.best = cost;
-            self.since_best = 0;
+        if cost < self.state.best {
+            self.state.best = cost;
+            self.state.since_best = 0;
         } else {
-            self.since_best += 1;
+            self.state.since_best += 1;
         }
         let converged = <ArgminNm<Vec<f64>, f64> as Solver<ArgminCost<'_, '_>, NmState>>::terminate(
             &mut solver,
             &state,
         )
-        .terminated() || self.since_best >= self.stall_limit;
+        .terminated() || self.state.since_best >= self.stall_limit;
         if converged {
             if !self.params.0.restarts {
                 return Ok(StepStatus::Converged);
             }
-            // Leave `self.solver` empty: the next step restarts.
+            // Leave the solver empty: the next step restarts.
             return Ok(StepStatus::Continue);
         }
-        self.solver = Some((solver, state));
+        self.state.solver = Some((solver, state));
         Ok(StepStatus::Continue)
     }
 
-    fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
-        self.seeds = points;
-    }
+    state_in_field!(state);
 }

@@ -19,7 +19,7 @@ use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::rng::Rng;
 use crate::solver::argmin_adapter::with_argmin;
-use crate::solver::{check_count, check_range, initial_population};
+use crate::solver::{check_count, check_range, initial_population, OptimizerConfig};
 
 /// PSO parameters as written in a config file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -50,14 +50,20 @@ impl Default for PsoConfig {
 #[derive(Debug, Clone, PartialEq)]
 pub struct PsoParams(PsoConfig);
 
-impl PsoConfig {
+impl OptimizerConfig for PsoConfig {
+    type Params = PsoParams;
+
     /// Validates: at least 2 particles, factors finite and non-negative.
-    pub fn check(&self) -> Result<PsoParams, AlgoError> {
+    fn check(&self) -> Result<PsoParams, AlgoError> {
         check_count("population", self.population, 2)?;
         check_range("inertia", self.inertia, 0.0, 10.0)?;
         check_range("cognitive", self.cognitive, 0.0, 10.0)?;
         check_range("social", self.social, 0.0, 10.0)?;
         Ok(PsoParams(self.clone()))
+    }
+
+    fn build(params: PsoParams) -> Box<dyn Optimizer> {
+        Box::new(Pso::new(params))
     }
 }
 
@@ -133,7 +139,5 @@ impl Optimizer for Pso {
         Ok(StepStatus::Continue)
     }
 
-    fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
-        self.seeds = points;
-    }
+    state_in_field!(solver);
 }

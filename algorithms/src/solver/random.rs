@@ -6,8 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
-use crate::solver::{bits, check_count, initial_population, state_from, unbits};
+use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
+use crate::solver::{check_count, initial_population, OptimizerConfig};
 
 /// Random-search parameters as written in a config file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -29,12 +29,18 @@ pub struct RandomParams {
     population: usize,
 }
 
-impl RandomConfig {
+impl OptimizerConfig for RandomConfig {
+    type Params = RandomParams;
+
     /// Validates: at least one point per iteration.
-    pub fn check(&self) -> Result<RandomParams, AlgoError> {
+    fn check(&self) -> Result<RandomParams, AlgoError> {
         Ok(RandomParams {
             population: check_count("population", self.population, 1)?,
         })
+    }
+
+    fn build(params: RandomParams) -> Box<dyn Optimizer> {
+        Box::new(RandomSearch::new(params))
     }
 }
 
@@ -79,18 +85,13 @@ impl Optimizer for RandomSearch {
         self.seeds = points;
     }
 
-    fn save_state(&self) -> Option<serde_json::Value> {
-        let seeds: Vec<Vec<u64>> = self.seeds.iter().map(|p| bits(p)).collect();
-        Some(serde_json::json!({ "seeds": seeds }))
+    /// The state is the initial points not yet evaluated (the batch is redrawn).
+    fn save_state(&self) -> Result<OptimizerState, AlgoError> {
+        OptimizerState::encode(&self.seeds)
     }
 
-    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
-        #[derive(Deserialize)]
-        struct S {
-            seeds: Vec<Vec<u64>>,
-        }
-        let s: S = state_from("random", state)?;
-        self.seeds = s.seeds.iter().map(|p| unbits(p)).collect();
+    fn load_state(&mut self, state: &OptimizerState) -> Result<(), AlgoError> {
+        self.seeds = state.decode("random")?;
         self.costs = vec![0.0; self.params.population];
         Ok(())
     }

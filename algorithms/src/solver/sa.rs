@@ -26,7 +26,7 @@ use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
 use crate::solver::argmin_adapter::with_argmin;
-use crate::solver::{check_count, check_range, clamp_point, uniform_point};
+use crate::solver::{check_count, check_range, clamp_point, uniform_point, OptimizerConfig};
 
 /// Cooling schedule.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -76,10 +76,12 @@ impl Default for SaConfig {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SaParams(SaConfig);
 
-impl SaConfig {
+impl OptimizerConfig for SaConfig {
+    type Params = SaParams;
+
     /// Validates ranges: `probe >= 1` (or an explicit temperature), `0 < step <= 1`,
     /// `0 < final_temperature_ratio < 1`, a positive temperature.
-    pub fn check(&self) -> Result<SaParams, AlgoError> {
+    fn check(&self) -> Result<SaParams, AlgoError> {
         if let Some(t) = self.initial_temperature {
             check_range("initial_temperature", t, f64::MIN_POSITIVE, f64::MAX)?;
         } else {
@@ -94,6 +96,10 @@ impl SaConfig {
         )?;
         Ok(SaParams(self.clone()))
     }
+
+    fn build(params: SaParams) -> Box<dyn Optimizer> {
+        Box::new(Sa::new(params))
+    }
 }
 
 type SaState = IterState<Vec<f64>, (), (), (), (), f64>;
@@ -102,7 +108,15 @@ type SaState = IterState<Vec<f64>, (), (), (), (), f64>;
 pub struct Sa {
     params: SaParams,
     seeds: Vec<Vec<f64>>,
+    /// Geometric cooling factor fitted to the budget (from `prepare`).
     factor: f64,
+    state: SaRun,
+}
+
+/// What changes between iterations (all of a checkpoint): the initial temperature found
+/// by the probe, argmin's solver (with its generator) and state (argmin's `serde1`).
+#[derive(Serialize, Deserialize)]
+struct SaRun {
     t0: f64,
     solver: Option<(SimulatedAnnealing<f64, Rng>, SaState)>,
 }
@@ -114,8 +128,10 @@ impl Sa {
             params,
             seeds: Vec::new(),
             factor: 1.0,
-            t0: 1.0,
-            solver: None,
+            state: SaRun {
+                t0: 1.0,
+                solver: None,
+            },
         }
     }
 }
@@ -177,7 +193,7 @@ impl Optimizer for Sa {
                 }
             }
         };
-        self.t0 = t0;
+        self.state.t0 = t0;
         let (x0, c0) = match self.seeds.first() {
             Some(s) => {
                 let mut x = s.clone();
@@ -202,22 +218,21 @@ impl Optimizer for Sa {
         let (state, _) = with_argmin(ctx, Some((t0, p.step)), |problem| {
             solver.init(problem, state).map(|(s, _)| s)
         })?;
-        self.solver = Some((solver, state));
+        self.state.solver = Some((solver, state));
         Ok(())
     }
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
-        let (mut solver, state) = self.solver.take().expect("init runs before step");
-        let (mut state, _) = with_argmin(ctx, Some((self.t0, self.params.0.step)), |problem| {
-            solver.next_iter(problem, state).map(|(s, _)| s)
-        })?;
+        let (mut solver, state) = self.state.solver.take().expect("init runs before step");
+        let (mut state, _) =
+            with_argmin(ctx, Some((self.state.t0, self.params.0.step)), |problem| {
+                solver.next_iter(problem, state).map(|(s, _)| s)
+            })?;
         state.update();
         state.increment_iter();
-        self.solver = Some((solver, state));
+        self.state.solver = Some((solver, state));
         Ok(StepStatus::Continue)
     }
 
-    fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
-        self.seeds = points;
-    }
+    state_in_field!(state);
 }

@@ -6,40 +6,27 @@ use std::sync::Arc;
 
 use proptest::prelude::*;
 
-use crate::solver::{ga, neldermead, pso, random, sa, woa};
-use crate::{Bounds, Budget, Executor, FnProblem, Optimizer, ProblemError, RunResult, Termination};
+use crate::solver::{self, ga, neldermead, pso, random, sa, woa};
+use crate::OptimizerConfig;
+use crate::{Bounds, Budget, EvalError, Executor, FnProblem, Optimizer, RunResult, Termination};
 
+/// Every catalogue entry with its defaults, plus the non-default variants worth testing
+/// on their own. A new optimiser is picked up from the catalogue.
 fn all_optimizers() -> Vec<Box<dyn Optimizer>> {
-    vec![
-        Box::new(woa::Woa::new(woa::WoaConfig::default().check().unwrap())),
-        Box::new(woa::Woa::new(
-            woa::WoaConfig {
-                variant: woa::WoaVariant::PerDimension,
-                ..Default::default()
-            }
-            .check()
-            .unwrap(),
-        )),
-        Box::new(ga::Ga::new(ga::GaConfig::default().check().unwrap())),
-        Box::new(ga::Ga::new(
-            ga::GaConfig {
-                selection: ga::Selection::StochasticUniform,
-                crossover: ga::Crossover::Scattered,
-                mutation: ga::Mutation::Gaussian,
-                ..Default::default()
-            }
-            .check()
-            .unwrap(),
-        )),
-        Box::new(neldermead::NelderMead::new(
-            neldermead::NelderMeadConfig::default().check().unwrap(),
-        )),
-        Box::new(pso::Pso::new(pso::PsoConfig::default().check().unwrap())),
-        Box::new(sa::Sa::new(sa::SaConfig::default().check().unwrap())),
-        Box::new(random::RandomSearch::new(
-            random::RandomConfig::default().check().unwrap(),
-        )),
-    ]
+    let mut all: Vec<Box<dyn Optimizer>> = solver::CATALOGUE
+        .iter()
+        .map(|e| e.build(&serde_json::json!({})).unwrap())
+        .collect();
+    for (name, params) in [
+        ("woa", serde_json::json!({"variant": "per-dimension"})),
+        (
+            "ga",
+            serde_json::json!({"selection": "stochastic-uniform", "crossover": "scattered", "mutation": "gaussian"}),
+        ),
+    ] {
+        all.push(solver::find(name).unwrap().build(&params).unwrap());
+    }
+    all
 }
 
 /// A shifted, rotated-ish quadratic with a multimodal ripple: cheap but not trivial.
@@ -148,7 +135,7 @@ fn failing_objective_stops_cleanly_and_nan_is_infinite() {
         move |x: &[f64]| {
             let k = c.fetch_add(1, Ordering::SeqCst);
             if k == 500 {
-                return Err(ProblemError::new("solver diverged"));
+                return Err(EvalError::new("solver diverged"));
             }
             if x[0] > 0.5 {
                 return Ok(f64::NAN);
@@ -307,14 +294,20 @@ proptest! {
     }
 }
 
+/// The optimisers whose catalogue entry says they checkpoint (every built-in one).
 fn checkpointable() -> Vec<Box<dyn Optimizer>> {
-    vec![
-        Box::new(woa::Woa::new(woa::WoaConfig::default().check().unwrap())),
-        Box::new(ga::Ga::new(ga::GaConfig::default().check().unwrap())),
-        Box::new(random::RandomSearch::new(
-            random::RandomConfig::default().check().unwrap(),
-        )),
-    ]
+    all_optimizers()
+        .into_iter()
+        .filter(|o| solver::find(o.name()).unwrap().checkpoints)
+        .collect()
+}
+
+#[test]
+fn every_built_in_optimizer_checkpoints() {
+    for e in solver::CATALOGUE {
+        assert!(e.checkpoints, "{}", e.name);
+    }
+    assert_eq!(checkpointable().len(), all_optimizers().len());
 }
 
 /// Resumed from a checkpoint (written to JSON and read back) a run ends bit-identical
@@ -401,14 +394,196 @@ fn interrupted_runs_resume() {
         .resume_from(ck)
         .run(&mut w)
         .is_err());
-    let mut pso = pso::Pso::new(pso::PsoConfig::default().check().unwrap());
+    // An optimiser without checkpoints is refused before anything is evaluated.
+    struct NoCheckpoints(woa::Woa);
+    impl Optimizer for NoCheckpoints {
+        fn name(&self) -> &str {
+            "no-checkpoints"
+        }
+        fn prepare(
+            &mut self,
+            bounds: &[Bounds],
+            horizon: crate::Horizon,
+        ) -> Result<(), crate::AlgoError> {
+            self.0.prepare(bounds, horizon)
+        }
+        fn init(&mut self, ctx: &mut crate::Context<'_, '_>) -> Result<(), crate::Stop> {
+            self.0.init(ctx)
+        }
+        fn step(
+            &mut self,
+            ctx: &mut crate::Context<'_, '_>,
+        ) -> Result<crate::StepStatus, crate::Stop> {
+            self.0.step(ctx)
+        }
+    }
+    let mut o = NoCheckpoints(woa::Woa::new(woa::WoaConfig::default().check().unwrap()));
     let mut sink = |_: &crate::Checkpoint| {};
     let e = Executor::new(&p, budget, 8)
         .checkpoint_every(5, &mut sink)
-        .run(&mut pso)
+        .run(&mut o)
         .unwrap_err();
     assert_eq!(
         e.to_string(),
-        "checkpoint: pso does not support checkpoints"
+        "checkpoint: no-checkpoints does not support checkpoints"
     );
+}
+
+/// Names and aliases are unique (case-insensitively) and every entry builds from an empty
+/// table, i.e. from its documented defaults; defaults round-trip through `build`.
+#[test]
+fn catalogue_is_consistent() {
+    let mut seen = std::collections::HashSet::new();
+    for e in solver::CATALOGUE {
+        assert_eq!(e.name, e.name.to_ascii_lowercase());
+        for n in std::iter::once(e.name).chain(e.aliases.iter().copied()) {
+            assert!(seen.insert(n.to_ascii_lowercase()), "{n} twice");
+            assert_eq!(solver::find(&n.to_ascii_uppercase()).unwrap().name, e.name);
+        }
+        let o = e.build(&e.defaults()).unwrap();
+        assert_eq!(o.name(), e.name);
+        assert!(!e.summary.is_empty());
+    }
+    assert!(solver::find("whale").is_none());
+}
+
+/// A parameter table is checked like a config section: unknown keys, wrong types and out
+/// of range values name the key relative to the table.
+#[test]
+fn entry_errors_name_the_key() {
+    let woa = solver::find("woa").unwrap();
+    let e = woa
+        .build(&serde_json::json!({"populaton": 3}))
+        .err()
+        .unwrap();
+    assert!(
+        e.to_string()
+            .starts_with("populaton: unknown field `populaton`"),
+        "{e}"
+    );
+    let e = woa
+        .build(&serde_json::json!({"population": "many"}))
+        .err()
+        .unwrap();
+    assert!(e.to_string().starts_with("population: invalid type"), "{e}");
+    let e = woa
+        .build(&serde_json::json!({"variant": "spiral"}))
+        .err()
+        .unwrap();
+    assert!(
+        e.to_string()
+            .starts_with("variant: unknown variant `spiral`"),
+        "{e}"
+    );
+    assert_eq!(
+        e.under("optimizer[1]").to_string().split(':').next(),
+        Some("optimizer[1].variant")
+    );
+}
+
+/// What a new optimiser costs: its module (here, this test) and one catalogue entry.
+/// A throw-away optimiser (uniform points around the best, shrinking) goes through the
+/// same generic entry as the shipped ones: built from a parameter table with errors
+/// naming the key, deterministic across thread counts, exact budget, bit-exact resume.
+#[test]
+fn a_new_optimizer_is_one_entry() {
+    use rand::Rng as _;
+    use serde::{Deserialize, Serialize};
+
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields, default)]
+    struct ShrinkConfig {
+        population: usize,
+    }
+    impl Default for ShrinkConfig {
+        fn default() -> Self {
+            Self { population: 8 }
+        }
+    }
+    impl OptimizerConfig for ShrinkConfig {
+        type Params = usize;
+        fn check(&self) -> Result<usize, crate::AlgoError> {
+            solver::check_count("population", self.population, 1)
+        }
+        fn build(population: usize) -> Box<dyn Optimizer> {
+            Box::new(Shrink {
+                population,
+                seeds: Vec::new(),
+                state: (Vec::new(), 1.0),
+            })
+        }
+    }
+    struct Shrink {
+        population: usize,
+        seeds: Vec<Vec<f64>>,
+        /// Centre and radius (fraction of the box).
+        state: (Vec<f64>, f64),
+    }
+    impl Optimizer for Shrink {
+        fn name(&self) -> &str {
+            "shrink"
+        }
+        fn init(&mut self, ctx: &mut crate::Context<'_, '_>) -> Result<(), crate::Stop> {
+            self.state = (solver::uniform_point(ctx.eval.bounds(), ctx.rng), 1.0);
+            Ok(())
+        }
+        fn step(
+            &mut self,
+            ctx: &mut crate::Context<'_, '_>,
+        ) -> Result<crate::StepStatus, crate::Stop> {
+            let bounds = ctx.eval.bounds().to_vec();
+            let (centre, r) = &mut self.state;
+            let xs: Vec<Vec<f64>> = (0..self.population)
+                .map(|_| {
+                    let mut x: Vec<f64> = centre
+                        .iter()
+                        .zip(&bounds)
+                        .map(|(c, b)| c + *r * b.width() * (ctx.rng.random::<f64>() - 0.5))
+                        .collect();
+                    solver::clamp_point(&mut x, &bounds);
+                    x
+                })
+                .collect();
+            let mut costs = vec![f64::INFINITY; xs.len()];
+            let outcome = ctx.eval.evaluate_batch_into(&xs, &mut costs);
+            *r *= 0.95;
+            *centre = ctx.eval.best_x().to_vec();
+            outcome.map(|()| crate::StepStatus::Continue)
+        }
+        state_in_field!(state);
+    }
+
+    let entry = solver::OptimizerEntry::new::<ShrinkConfig>("shrink", &[], "test", true);
+    let e = entry.build(&serde_json::json!({"popul": 3})).err().unwrap();
+    assert!(e.to_string().starts_with("popul: unknown field"), "{e}");
+    let budget = Budget {
+        max_evaluations: Some(1_001),
+        ..Default::default()
+    };
+    let params = serde_json::json!({"population": 6});
+    let r1 = run_on(1, entry.build(&params).unwrap().as_mut(), &budget, 3);
+    let r2 = run_on(2, entry.build(&params).unwrap().as_mut(), &budget, 3);
+    assert_eq!(
+        r1,
+        RunResult {
+            wall_s: r1.wall_s,
+            ..r2.clone()
+        }
+    );
+    assert_eq!(r1.evaluations, 1_001);
+    // Resume from the middle equals the uninterrupted run.
+    let p = ripple(4);
+    let mut saved = Vec::new();
+    let mut sink = |c: &crate::Checkpoint| saved.push(serde_json::to_string(c).unwrap());
+    let full = Executor::new(&p, budget.check().unwrap(), 3)
+        .checkpoint_every(20, &mut sink)
+        .run(entry.build(&params).unwrap().as_mut())
+        .unwrap();
+    let mid: crate::Checkpoint = serde_json::from_str(&saved[saved.len() / 2]).unwrap();
+    let resumed = Executor::new(&p, budget.check().unwrap(), 3)
+        .resume_from(mid)
+        .run(entry.build(&params).unwrap().as_mut())
+        .unwrap();
+    assert_eq!(resumed.best_x, full.best_x);
+    assert_eq!(resumed.trace, full.trace);
 }

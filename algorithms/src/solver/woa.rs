@@ -37,9 +37,7 @@ use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
-use crate::solver::{
-    bits, check_count, check_range, clamp_point, initial_population, state_from, unbits,
-};
+use crate::solver::{check_count, check_range, clamp_point, initial_population, OptimizerConfig};
 
 /// Which form of the update to use.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -82,15 +80,21 @@ pub struct WoaParams {
     spiral_b: f64,
 }
 
-impl WoaConfig {
+impl OptimizerConfig for WoaConfig {
+    type Params = WoaParams;
+
     /// Validates: at least 2 whales (the search phase picks a random other whale),
     /// a finite `spiral_b`.
-    pub fn check(&self) -> Result<WoaParams, AlgoError> {
+    fn check(&self) -> Result<WoaParams, AlgoError> {
         Ok(WoaParams {
             population: check_count("population", self.population, 2)?,
             variant: self.variant,
             spiral_b: check_range("spiral_b", self.spiral_b, -100.0, 100.0)?,
         })
+    }
+
+    fn build(params: WoaParams) -> Box<dyn Optimizer> {
+        Box::new(Woa::new(params))
     }
 }
 
@@ -98,12 +102,19 @@ impl WoaConfig {
 pub struct Woa {
     params: WoaParams,
     seeds: Vec<Vec<f64>>,
+    state: WoaState,
+    max_iter: u64,
+}
+
+/// What changes from one WOA iteration to the next (all of a checkpoint).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+struct WoaState {
     positions: Vec<Vec<f64>>,
     fitness: Vec<f64>,
     leader_pos: Vec<f64>,
     leader_score: f64,
+    /// Iterations done.
     t: u64,
-    max_iter: u64,
 }
 
 impl Woa {
@@ -112,41 +123,40 @@ impl Woa {
         Self {
             params,
             seeds: Vec::new(),
-            positions: Vec::new(),
-            fitness: Vec::new(),
-            leader_pos: Vec::new(),
-            leader_score: f64::INFINITY,
-            t: 0,
+            state: WoaState {
+                leader_score: f64::INFINITY,
+                ..WoaState::default()
+            },
             max_iter: 0,
         }
     }
 
     /// Current leader (best whale) and its score.
     pub fn leader(&self) -> (&[f64], f64) {
-        (&self.leader_pos, self.leader_score)
+        (&self.state.leader_pos, self.state.leader_score)
     }
 
     fn evaluate_and_lead(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
         let bounds = ctx.eval.bounds().to_vec();
-        for x in &mut self.positions {
+        let s = &mut self.state;
+        for x in &mut s.positions {
             clamp_point(x, &bounds);
         }
-        let outcome = ctx
-            .eval
-            .evaluate_batch_into(&self.positions, &mut self.fitness);
-        for (x, &f) in self.positions.iter().zip(&self.fitness) {
-            if f < self.leader_score {
-                self.leader_score = f;
-                self.leader_pos.clone_from(x);
+        let outcome = ctx.eval.evaluate_batch_into(&s.positions, &mut s.fitness);
+        for (x, &f) in s.positions.iter().zip(&s.fitness) {
+            if f < s.leader_score {
+                s.leader_score = f;
+                s.leader_pos.clone_from(x);
             }
         }
         outcome
     }
 
     fn move_whales(&mut self, ctx: &mut Context<'_, '_>) {
-        let n = self.positions.len();
-        let dim = self.leader_pos.len();
-        let t = self.t as f64;
+        let s = &mut self.state;
+        let n = s.positions.len();
+        let dim = s.leader_pos.len();
+        let t = s.t as f64;
         let tmax = self.max_iter as f64;
         let a = 2.0 - t * (2.0 / tmax);
         let a2 = -1.0 + t * (-1.0 / tmax);
@@ -161,7 +171,7 @@ impl Woa {
             let p: f64 = rng.random();
             let spiral = (b * l).exp() * (l * 2.0 * std::f64::consts::PI).cos();
             for j in 0..dim {
-                let x_ij = self.positions[i][j];
+                let x_ij = s.positions[i][j];
                 let new = if p < 0.5 {
                     let (aj, cj) = match self.params.variant {
                         WoaVariant::Reference => (big_a, big_c),
@@ -173,18 +183,18 @@ impl Woa {
                     };
                     if aj.abs() >= 1.0 {
                         let k = ((n as f64) * rng.random::<f64>()).floor() as usize;
-                        let x_rand = self.positions[k.min(n - 1)][j];
+                        let x_rand = s.positions[k.min(n - 1)][j];
                         let d = (cj * x_rand - x_ij).abs();
                         x_rand - aj * d
                     } else {
-                        let d = (cj * self.leader_pos[j] - x_ij).abs();
-                        self.leader_pos[j] - aj * d
+                        let d = (cj * s.leader_pos[j] - x_ij).abs();
+                        s.leader_pos[j] - aj * d
                     }
                 } else {
-                    let d = (self.leader_pos[j] - x_ij).abs();
-                    d * spiral + self.leader_pos[j]
+                    let d = (s.leader_pos[j] - x_ij).abs();
+                    d * spiral + s.leader_pos[j]
                 };
-                self.positions[i][j] = new;
+                s.positions[i][j] = new;
             }
         }
     }
@@ -208,52 +218,22 @@ impl Optimizer for Woa {
 
     fn init(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
         let bounds = ctx.eval.bounds().to_vec();
-        self.positions = initial_population(self.params.population, &self.seeds, &bounds, ctx.rng);
-        self.fitness = vec![f64::INFINITY; self.params.population];
-        self.leader_pos = vec![0.0; bounds.len()];
-        self.leader_score = f64::INFINITY;
-        self.t = 0;
+        self.state = WoaState {
+            positions: initial_population(self.params.population, &self.seeds, &bounds, ctx.rng),
+            fitness: vec![f64::INFINITY; self.params.population],
+            leader_pos: vec![0.0; bounds.len()],
+            leader_score: f64::INFINITY,
+            t: 0,
+        };
         Ok(())
     }
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         self.evaluate_and_lead(ctx)?;
         self.move_whales(ctx);
-        self.t += 1;
+        self.state.t += 1;
         Ok(StepStatus::Continue)
     }
 
-    fn set_initial_points(&mut self, points: Vec<Vec<f64>>) {
-        self.seeds = points;
-    }
-
-    fn save_state(&self) -> Option<serde_json::Value> {
-        let s = WoaState {
-            positions: self.positions.iter().map(|p| bits(p)).collect(),
-            fitness: bits(&self.fitness),
-            leader_pos: bits(&self.leader_pos),
-            leader_score: self.leader_score.to_bits(),
-            t: self.t,
-        };
-        serde_json::to_value(s).ok()
-    }
-
-    fn load_state(&mut self, state: serde_json::Value) -> Result<(), AlgoError> {
-        let s: WoaState = state_from("woa", state)?;
-        self.positions = s.positions.iter().map(|p| unbits(p)).collect();
-        self.fitness = unbits(&s.fitness);
-        self.leader_pos = unbits(&s.leader_pos);
-        self.leader_score = f64::from_bits(s.leader_score);
-        self.t = s.t;
-        Ok(())
-    }
-}
-
-#[derive(Serialize, Deserialize)]
-struct WoaState {
-    positions: Vec<Vec<u64>>,
-    fitness: Vec<u64>,
-    leader_pos: Vec<u64>,
-    leader_score: u64,
-    t: u64,
+    state_in_field!(state);
 }

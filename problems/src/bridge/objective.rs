@@ -13,11 +13,11 @@
 //! The static deflection is computed once (it does not depend on the TMDs). Each
 //! evaluation is one fast crossing without the per-node envelope.
 
-use tmdopt_algorithms::{Bounds, Problem, ProblemError};
+use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::classical::{design, Method};
-use super::model::system::{check_tmds, Crossing, Response, Tmd};
-use crate::error::ProblemsError;
+use super::model::system::{check_tmd, Crossing, Response, Tmd};
+use crate::error::ConfigError;
 
 /// One TMD to design: where it hangs, its mass and the search box of (k, c).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,7 +33,7 @@ pub struct TmdSpec {
 }
 
 /// The case study's TMD layouts (SPEC §4): 3% of the bridge mass in 1, 2 or 3 TMDs.
-pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ProblemsError> {
+pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ConfigError> {
     let t = |node, mass, k: f64, c: f64| TmdSpec {
         node,
         mass,
@@ -51,8 +51,8 @@ pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ProblemsError> {
             t(18, 1499.4, 1e8, 1e5),
             t(21, 1499.4, 1e8, 1e5),
         ]),
-        other => Err(ProblemsError::param(
-            "problem.scenario",
+        other => Err(ConfigError::param(
+            "scenario",
             format!("must be 1, 2 or 3, got {other}"),
         )),
     }
@@ -74,35 +74,6 @@ pub enum Objective {
         /// Penalty weight w.
         weight: f64,
     },
-}
-
-impl Objective {
-    /// Parses a config name (`d_max`, `daf`, `acceleration`, `stroke-limited`).
-    pub fn parse(
-        name: &str,
-        stroke_limit: Option<f64>,
-        weight: f64,
-    ) -> Result<Self, ProblemsError> {
-        match name {
-            "d_max" => Ok(Self::MaxDeflection),
-            "daf" => Ok(Self::Daf),
-            "acceleration" => Ok(Self::MaxAcceleration),
-            "stroke-limited" => {
-                let limit = stroke_limit.ok_or_else(|| ProblemsError::param("problem.stroke_limit", "required by objective \"stroke-limited\" (m)"))?;
-                if !(limit.is_finite() && limit > 0.0) {
-                    return Err(ProblemsError::param("problem.stroke_limit", format!("must be a positive length (m), got {limit}")));
-                }
-                if !(weight.is_finite() && weight >= 0.0) {
-                    return Err(ProblemsError::param("problem.stroke_penalty", format!("must be >= 0, got {weight}")));
-                }
-                Ok(Self::StrokeLimited { limit, weight })
-            }
-            other => Err(ProblemsError::param(
-                "problem.objective",
-                format!("unknown objective \"{other}\"; known: d_max, daf, acceleration, stroke-limited"),
-            )),
-        }
-    }
 }
 
 /// Summary of one crossing with a design.
@@ -137,46 +108,36 @@ impl BridgeTmd {
         tmds: Vec<TmdSpec>,
         objective: Objective,
         seed_classical: bool,
-    ) -> Result<Self, ProblemsError> {
+    ) -> Result<Self, ConfigError> {
         if tmds.is_empty() {
-            return Err(ProblemsError::param(
-                "problem.tmd",
-                "at least one TMD is needed",
-            ));
+            return Err(ConfigError::param("tmd", "at least one TMD is needed"));
         }
         let mut bounds = Vec::new();
         for (i, t) in tmds.iter().enumerate() {
-            check_tmds(
-                crossing.beam(),
-                &[Tmd {
-                    node: t.node,
-                    mass: t.mass,
-                    k: 0.0,
-                    c: 0.0,
-                }],
-            )
-            .map_err(|e| match e {
-                ProblemsError::InvalidParameter { field, message } => ProblemsError::param(
-                    field.replacen("tmd[0]", &format!("problem.tmd[{i}]"), 1),
-                    message,
-                ),
-            })?;
+            let field = format!("tmd[{i}]");
+            let tmd = Tmd {
+                node: t.node,
+                mass: t.mass,
+                k: 0.0,
+                c: 0.0,
+            };
+            check_tmd(crossing.beam(), &tmd).map_err(|e| e.under(&field))?;
             for (key, [lo, hi]) in [("k_bounds", t.k_bounds), ("c_bounds", t.c_bounds)] {
-                let field = format!("problem.tmd[{i}].{key}");
+                let field = format!("{field}.{key}");
                 if !(lo.is_finite() && hi.is_finite()) {
-                    return Err(ProblemsError::param(
+                    return Err(ConfigError::param(
                         field,
                         format!("must be finite, got [{lo}, {hi}]"),
                     ));
                 }
                 if lo > hi {
-                    return Err(ProblemsError::param(
+                    return Err(ConfigError::param(
                         field,
                         format!("min {lo:e} > max {hi:e}"),
                     ));
                 }
                 if lo < 0.0 {
-                    return Err(ProblemsError::param(
+                    return Err(ConfigError::param(
                         field,
                         format!("min must be >= 0, got {lo:e}"),
                     ));
@@ -189,7 +150,7 @@ impl BridgeTmd {
         }
         let d_static = crossing.static_crossing()?.d_static();
         if d_static.is_nan() || d_static <= 0.0 {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "vehicle",
                 "the static crossing does not deflect the bridge",
             ));
@@ -234,12 +195,12 @@ impl BridgeTmd {
     }
 
     /// The full response of design `x` (with the per-node envelope).
-    pub fn response(&self, x: &[f64]) -> Result<Response, ProblemsError> {
+    pub fn response(&self, x: &[f64]) -> Result<Response, ConfigError> {
         self.crossing.simulate(&self.tmds_at(x))
     }
 
     /// Performance of design `x` on this problem's crossing.
-    pub fn performance(&self, x: &[f64]) -> Result<Performance, ProblemsError> {
+    pub fn performance(&self, x: &[f64]) -> Result<Performance, ConfigError> {
         let r = self.crossing.simulate_with(&self.tmds_at(x), false)?;
         Ok(summarise(&r, self.d_static))
     }
@@ -247,7 +208,7 @@ impl BridgeTmd {
     /// Each TMD designed by a classical method with its own mass at its own node (the
     /// method is for a single TMD; for several it is the usual heuristic), clamped into
     /// the bounds.
-    pub fn classical(&self, method: Method) -> Result<Vec<f64>, ProblemsError> {
+    pub fn classical(&self, method: Method) -> Result<Vec<f64>, ConfigError> {
         let mut x = Vec::with_capacity(2 * self.tmds.len());
         for (i, t) in self.tmds.iter().enumerate() {
             let d = design(self.crossing.beam(), method, t.mass, t.node)?;
@@ -297,10 +258,10 @@ impl Problem for BridgeTmd {
         &self.bounds
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError> {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         let p = self
             .performance(x)
-            .map_err(|e| ProblemError::new(e.to_string()))?;
+            .map_err(|e| EvalError::new(e.to_string()))?;
         Ok(self.cost(&p))
     }
 
@@ -312,7 +273,7 @@ impl Problem for BridgeTmd {
                 ("daf".into(), p.daf),
                 (
                     "code_limit_daf".into(),
-                    1.4 - 0.007 * self.crossing.beam().span(),
+                    super::config::code_limit_daf(self.crossing.beam().span()),
                 ),
                 ("max_acceleration".into(), p.max_acceleration),
                 ("max_stroke_mm".into(), p.max_stroke * 1e3),
@@ -338,6 +299,7 @@ mod tests {
     use crate::bridge::model::road::IsoProfile;
     use approx::assert_relative_eq;
     use tmdopt_algorithms::solver::woa::{Woa, WoaConfig};
+    use tmdopt_algorithms::OptimizerConfig;
     use tmdopt_algorithms::{Budget, Executor, Optimizer};
 
     fn paper(scen: u32, objective: Objective, seed_classical: bool) -> BridgeTmd {
@@ -371,7 +333,7 @@ mod tests {
         }
         assert_eq!(
             scenario(4).unwrap_err().to_string(),
-            "problem.scenario: must be 1, 2 or 3, got 4"
+            "scenario: must be 1, 2 or 3, got 4"
         );
     }
 
@@ -474,29 +436,20 @@ mod tests {
                 k_bounds: [5e7, 1e7],
                 ..t
             }),
-            "problem.tmd[0].k_bounds: min 5e7 > max 1e7"
+            "tmd[0].k_bounds: min 5e7 > max 1e7"
         );
-        assert!(mk(TmdSpec { node: 40, ..t })
-            .starts_with("problem.tmd[0].node: node 40 does not exist"));
+        assert!(mk(TmdSpec { node: 40, ..t }).starts_with("tmd[0].node: node 40 does not exist"));
         assert!(mk(TmdSpec { node: 35, ..t }).contains("support"));
-        assert!(mk(TmdSpec { mass: -1.0, ..t }).starts_with("problem.tmd[0].mass"));
+        assert!(mk(TmdSpec { mass: -1.0, ..t }).starts_with("tmd[0].mass"));
         assert!(mk(TmdSpec {
             c_bounds: [-1.0, 1.0],
             ..t
         })
-        .starts_with("problem.tmd[0].c_bounds: min must be >= 0"));
+        .starts_with("tmd[0].c_bounds: min must be >= 0"));
         assert!(mk(TmdSpec {
             c_bounds: [0.0, f64::INFINITY],
             ..t
         })
         .contains("finite"));
-        assert!(Objective::parse("stroke-limited", None, 1.0)
-            .unwrap_err()
-            .to_string()
-            .starts_with("problem.stroke_limit"));
-        assert!(Objective::parse("dmax", None, 1.0)
-            .unwrap_err()
-            .to_string()
-            .contains("known: d_max"));
     }
 }

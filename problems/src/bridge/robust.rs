@@ -30,17 +30,20 @@ use rand::{Rng as _, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution as _, Normal};
 use rayon::prelude::*;
-use tmdopt_algorithms::{Bounds, Problem, ProblemError};
+use tmdopt_algorithms::stats::{mean_std, quantile};
+use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::beam::BeamConfig;
 use super::model::road::IsoProfile;
 use super::model::system::{Crossing, Tmd};
 use super::model::vehicle::VehicleConfig;
 use super::objective::TmdSpec;
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
-/// A model parameter that can be random.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// A model parameter that can be random; in configs by its snake-case name
+/// (`youngs_modulus`, `gd0`, `tmd_detuning`, ...).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", try_from = "String")]
 pub enum Parameter {
     /// Young's modulus E (Pa).
     YoungsModulus,
@@ -64,33 +67,40 @@ pub enum Parameter {
     TmdDetuning,
 }
 
-/// Every parameter a config may name, with its name.
-pub const PARAMETERS: [(&str, Parameter); 10] = [
-    ("youngs_modulus", Parameter::YoungsModulus),
-    ("density", Parameter::Density),
-    ("damping_ratio", Parameter::DampingRatio),
-    ("speed", Parameter::Speed),
-    ("gd0", Parameter::Gd0),
-    ("sprung_mass", Parameter::SprungMass),
-    ("unsprung_mass", Parameter::UnsprungMass),
-    ("suspension_k", Parameter::SuspensionK),
-    ("tyre_k", Parameter::TyreK),
-    ("tmd_detuning", Parameter::TmdDetuning),
-];
-
 impl Parameter {
-    /// Parses a config name; `field` names it in errors.
-    pub fn parse(name: &str, field: &str) -> Result<Self, ProblemsError> {
-        PARAMETERS
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, p)| *p)
+    /// Every parameter.
+    pub const ALL: [Parameter; 10] = [
+        Parameter::YoungsModulus,
+        Parameter::Density,
+        Parameter::DampingRatio,
+        Parameter::Speed,
+        Parameter::Gd0,
+        Parameter::SprungMass,
+        Parameter::UnsprungMass,
+        Parameter::SuspensionK,
+        Parameter::TyreK,
+        Parameter::TmdDetuning,
+    ];
+
+    /// The config name (`youngs_modulus`, ...), from the serde names.
+    pub fn name(self) -> String {
+        serde_json::to_value(self)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default()
+    }
+}
+
+impl TryFrom<String> for Parameter {
+    type Error = String;
+    /// From the config name; the error lists every name.
+    fn try_from(name: String) -> Result<Self, String> {
+        Parameter::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
             .ok_or_else(|| {
-                let known: Vec<&str> = PARAMETERS.iter().map(|(n, _)| *n).collect();
-                ProblemsError::param(
-                    field,
-                    format!("unknown parameter \"{name}\"; known: {}", known.join(", ")),
-                )
+                let known: Vec<String> = Parameter::ALL.iter().map(|p| p.name()).collect();
+                format!("unknown parameter \"{name}\"; known: {}", known.join(", "))
             })
     }
 }
@@ -129,20 +139,21 @@ pub struct Variable {
 }
 
 impl Variable {
-    /// Validates ranges (`cov >= 0` and finite, `min <= max`); `field` names it in errors.
-    pub fn check(&self, field: &str) -> Result<(), ProblemsError> {
+    /// Validates ranges (`cov >= 0` and finite, `min <= max`); errors name `cov`, `mean`
+    /// or `min` relative to the variable's table.
+    pub fn check(&self) -> Result<(), ConfigError> {
         match self.distribution {
             Distribution::Normal { cov, mean } => {
                 if !(cov.is_finite() && cov >= 0.0) {
-                    return Err(ProblemsError::param(
-                        format!("{field}.cov"),
+                    return Err(ConfigError::param(
+                        "cov",
                         format!("must be a finite number >= 0, got {cov}"),
                     ));
                 }
                 if let Some(m) = mean {
                     if !(m.is_finite() && m > 0.0) {
-                        return Err(ProblemsError::param(
-                            format!("{field}.mean"),
+                        return Err(ConfigError::param(
+                            "mean",
                             format!("must be positive, got {m}"),
                         ));
                     }
@@ -151,8 +162,8 @@ impl Variable {
             }
             Distribution::LogNormal { cov } => {
                 if !(cov.is_finite() && cov >= 0.0) {
-                    return Err(ProblemsError::param(
-                        format!("{field}.cov"),
+                    return Err(ConfigError::param(
+                        "cov",
                         format!("must be a finite number >= 0, got {cov}"),
                     ));
                 }
@@ -160,20 +171,17 @@ impl Variable {
             }
             Distribution::Uniform { min, max } => {
                 if !(min.is_finite() && max.is_finite()) {
-                    return Err(ProblemsError::param(
-                        format!("{field}.min"),
+                    return Err(ConfigError::param(
+                        "min",
                         format!("min and max must be finite, got [{min}, {max}]"),
                     ));
                 }
                 if min > max {
-                    return Err(ProblemsError::param(
-                        format!("{field}.min"),
-                        format!("min {min} > max {max}"),
-                    ));
+                    return Err(ConfigError::param("min", format!("min {min} > max {max}")));
                 }
                 if min <= 0.0 {
-                    return Err(ProblemsError::param(
-                        format!("{field}.min"),
+                    return Err(ConfigError::param(
+                        "min",
                         format!("must be positive (physical values), got {min}"),
                     ));
                 }
@@ -182,19 +190,19 @@ impl Variable {
         }
     }
 
-    fn draw(&self, nominal: f64, rng: &mut ChaCha8Rng) -> Result<f64, ProblemsError> {
+    fn draw(&self, nominal: f64, rng: &mut ChaCha8Rng) -> Result<f64, ConfigError> {
         match self.distribution {
             Distribution::Normal { mean, cov } => {
                 let m = mean.unwrap_or(nominal);
                 let n = Normal::new(m, (cov * m).abs())
-                    .map_err(|e| ProblemsError::param("uncertainty", e.to_string()))?;
+                    .map_err(|e| ConfigError::param("uncertainty", e.to_string()))?;
                 for _ in 0..1000 {
                     let v = n.sample(rng);
                     if v > 0.0 {
                         return Ok(v);
                     }
                 }
-                Err(ProblemsError::param(
+                Err(ConfigError::param(
                     "uncertainty",
                     "1000 draws of a truncated normal were all <= 0; lower its cov",
                 ))
@@ -279,7 +287,7 @@ fn build_members(
     variables: &[Variable],
     samples: usize,
     seed: u64,
-) -> Result<Vec<Member>, ProblemsError> {
+) -> Result<Vec<Member>, ConfigError> {
     draw_sample(nominal, variables, samples, seed)?
         .into_par_iter()
         .map(|(crossing, detuning)| {
@@ -295,11 +303,11 @@ fn build_members(
 
 fn truck(
     vehicle: &mut VehicleConfig,
-) -> Result<&mut super::model::vehicle::TruckConfig, ProblemsError> {
+) -> Result<&mut super::model::vehicle::TruckConfig, ConfigError> {
     match vehicle {
         VehicleConfig::Truck(t) => Ok(t),
-        _ => Err(ProblemsError::param(
-            "problem.uncertainty",
+        _ => Err(ConfigError::param(
+            "uncertainty",
             "vehicle parameters can be random only for the truck",
         )),
     }
@@ -312,7 +320,7 @@ pub fn draw_sample(
     variables: &[Variable],
     n: usize,
     seed: u64,
-) -> Result<Vec<(Crossing, f64)>, ProblemsError> {
+) -> Result<Vec<(Crossing, f64)>, ConfigError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut plans = Vec::with_capacity(n);
     for _ in 0..n {
@@ -386,30 +394,31 @@ impl RobustBridgeTmd {
         samples: usize,
         statistic: Statistic,
         seed: u64,
-    ) -> Result<Self, ProblemsError> {
+    ) -> Result<Self, ConfigError> {
         if samples == 0 {
-            return Err(ProblemsError::param(
-                "problem.uncertainty.samples",
+            return Err(ConfigError::param(
+                "uncertainty.samples",
                 "must be at least 1, got 0",
             ));
         }
         match statistic {
             Statistic::Quantile(q) if !(0.0..=1.0).contains(&q) => {
-                return Err(ProblemsError::param(
-                    "problem.uncertainty.quantile",
+                return Err(ConfigError::param(
+                    "uncertainty.quantile",
                     format!("must be in [0, 1], got {q}"),
                 ))
             }
             Statistic::MeanPlusStd(k) if !k.is_finite() => {
-                return Err(ProblemsError::param(
-                    "problem.uncertainty.kappa",
+                return Err(ConfigError::param(
+                    "uncertainty.kappa",
                     format!("must be finite, got {k}"),
                 ))
             }
             _ => {}
         }
         for (i, v) in variables.iter().enumerate() {
-            v.check(&format!("problem.uncertainty.variable[{i}]"))?;
+            v.check()
+                .map_err(|e| e.under(&format!("uncertainty.variable[{i}]")))?;
         }
         // The nominal problem validates the TMDs and bounds once.
         let nominal_crossing = Crossing::new(
@@ -468,7 +477,7 @@ impl RobustBridgeTmd {
     }
 
     /// d_max and DAF of design `x` (`None`: no TMD at all) on every member.
-    pub fn sample_stats(&self, x: Option<&[f64]>) -> Result<SampleStats, ProblemsError> {
+    pub fn sample_stats(&self, x: Option<&[f64]>) -> Result<SampleStats, ConfigError> {
         let members = self.current();
         let mut out = SampleStats {
             d_max: Vec::with_capacity(members.len()),
@@ -483,7 +492,7 @@ impl RobustBridgeTmd {
     }
 
     /// d_max (m) of design `x` (`None`: no TMD) on one member.
-    fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ProblemsError> {
+    fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ConfigError> {
         let tmds: Vec<Tmd> = match x {
             Some(x) => self
                 .tmds
@@ -502,45 +511,32 @@ impl RobustBridgeTmd {
     }
 
     fn statistic_of(&self, s: &SampleStats) -> f64 {
-        let n = s.d_max.len() as f64;
-        let mean = s.d_max.iter().sum::<f64>() / n;
+        let (mean, std) = mean_std(&s.d_max);
         match self.statistic {
             Statistic::Mean => mean * 1e3,
-            Statistic::MeanPlusStd(k) => {
-                let var =
-                    s.d_max.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-                (mean + k * var.sqrt()) * 1e3
+            Statistic::MeanPlusStd(k) => (mean + k * std) * 1e3,
+            Statistic::Quantile(q) => quantile(&s.d_max, q) * 1e3,
+            Statistic::Exceedance(limit) => {
+                s.daf.iter().filter(|d| **d > limit).count() as f64 / s.daf.len() as f64
             }
-            Statistic::Quantile(q) => {
-                let mut v = s.d_max.clone();
-                v.sort_by(f64::total_cmp);
-                let pos = q * (v.len() - 1) as f64;
-                let (i, f) = (pos.floor() as usize, pos.fract());
-                let x = if i + 1 < v.len() {
-                    v[i] + f * (v[i + 1] - v[i])
-                } else {
-                    v[i]
-                };
-                x * 1e3
-            }
-            Statistic::Exceedance(limit) => s.daf.iter().filter(|d| **d > limit).count() as f64 / n,
         }
     }
 }
 
 impl Problem for RobustBridgeTmd {
+    /// The name the user wrote: a robust problem is a `bridge-tmd` with uncertainty.
     fn name(&self) -> String {
-        "bridge-tmd-robust".into()
+        "bridge-tmd".into()
     }
 
     fn bounds(&self) -> &[Bounds] {
         &self.bounds
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError> {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         let s = self
             .sample_stats(Some(x))
-            .map_err(|e| ProblemError::new(e.to_string()))?;
+            .map_err(|e| EvalError::new(e.to_string()))?;
         Ok(self.statistic_of(&s))
     }
 
@@ -549,9 +545,9 @@ impl Problem for RobustBridgeTmd {
     /// population runs over it, instead of streaming all S members from memory for each
     /// candidate. Each (candidate, member) result is the same as in [`Problem::evaluate`],
     /// and the statistics are gathered in member order, so the costs are identical.
-    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, ProblemError>]) {
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         let members = self.current();
-        let per_member: Vec<Vec<Result<f64, ProblemsError>>> = members
+        let per_member: Vec<Vec<Result<f64, ConfigError>>> = members
             .par_iter()
             .map(|m| xs.iter().map(|x| self.d_max_on(m, Some(x))).collect())
             .collect();
@@ -568,7 +564,7 @@ impl Problem for RobustBridgeTmd {
                         s.daf.push(d / m.d_static);
                     }
                     Err(e) => {
-                        failed = Some(ProblemError::new(e.to_string()));
+                        failed = Some(EvalError::new(e.to_string()));
                         break;
                     }
                 }
@@ -580,7 +576,7 @@ impl Problem for RobustBridgeTmd {
         }
     }
 
-    fn start_iteration(&self, iteration: u64) -> Result<(), ProblemError> {
+    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
         let Some(r) = &self.refresh else {
             return Ok(());
         };
@@ -589,7 +585,7 @@ impl Problem for RobustBridgeTmd {
         }
         let seed = r.seed ^ iteration.wrapping_mul(0x9E37_79B9_7F4A_7C15);
         let fresh = build_members(&r.nominal, &r.variables, r.samples, seed)
-            .map_err(|e| ProblemError::new(e.to_string()))?;
+            .map_err(|e| EvalError::new(e.to_string()))?;
         match self.members.write() {
             Ok(mut m) => *m = Arc::new(fresh),
             Err(e) => *e.into_inner() = Arc::new(fresh),
@@ -602,10 +598,8 @@ impl Problem for RobustBridgeTmd {
             return Vec::new();
         };
         let n = s.d_max.len() as f64;
-        let mean = s.d_max.iter().sum::<f64>() / n;
-        let std =
-            (s.d_max.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt();
-        let limit = 1.4 - 0.007 * self.current()[0].crossing.beam().span();
+        let (mean, std) = mean_std(&s.d_max);
+        let limit = super::config::code_limit_daf(self.current()[0].crossing.beam().span());
         vec![
             ("samples".into(), n),
             ("mean_dynamic_max_mm".into(), mean * 1e3),

@@ -33,9 +33,9 @@ mod functions;
 use rand::{Rng as _, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use tmdopt_algorithms::{Bounds, Problem, ProblemError};
+use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 pub use functions::Function;
 
 /// Parameters of a test-function problem as written in `[problem]`.
@@ -64,43 +64,6 @@ pub struct TestFunction {
     noise_seed: u64,
 }
 
-/// Every registry name with a one-line description: `f1`..`f23`, `shifted-f1`..`shifted-f13`
-/// and readable aliases.
-pub fn names() -> Vec<(String, String)> {
-    let mut out = Vec::new();
-    for f in Function::ALL {
-        out.push((f.id().to_string(), f.title().to_string()));
-        out.push((f.alias().to_string(), format!("= {}", f.id())));
-    }
-    for f in Function::ALL.iter().filter(|f| f.is_scalable()) {
-        out.push((
-            format!("shifted-{}", f.id()),
-            format!("{} with the optimum moved", f.title()),
-        ));
-        out.push((
-            format!("shifted-{}", f.alias()),
-            format!("= shifted-{}", f.id()),
-        ));
-    }
-    out
-}
-
-/// Resolves a registry name to a function and whether it is shifted.
-pub fn lookup(name: &str) -> Option<(Function, bool)> {
-    let (base, shifted) = match name.strip_prefix("shifted-") {
-        Some(rest) => (rest, true),
-        None => (name, false),
-    };
-    let f = Function::ALL
-        .iter()
-        .copied()
-        .find(|f| f.id() == base || f.alias() == base)?;
-    if shifted && !f.is_scalable() {
-        return None;
-    }
-    Some((f, shifted))
-}
-
 impl TestFunction {
     /// The unshifted function in its default dimension.
     pub fn new(function: Function) -> Self {
@@ -113,43 +76,35 @@ impl TestFunction {
         function: Function,
         shifted: bool,
         config: &TestFunctionConfig,
-    ) -> Result<Self, ProblemsError> {
+    ) -> Result<Self, ConfigError> {
         let dim = match (function.fixed_dim(), config.dim) {
             (Some(d), None) => d,
             (Some(d), Some(g)) if g == d => d,
             (Some(d), Some(g)) => {
-                return Err(ProblemsError::param(
-                    "problem.dim",
+                return Err(ConfigError::param(
+                    "dim",
                     format!("{} has fixed dimension {d}, got {g}", function.id()),
                 ))
             }
             (None, None) => 30,
-            (None, Some(0)) => {
-                return Err(ProblemsError::param(
-                    "problem.dim",
-                    "must be at least 1, got 0",
-                ))
-            }
+            (None, Some(0)) => return Err(ConfigError::param("dim", "must be at least 1, got 0")),
             (None, Some(g)) => g,
         };
         if function == Function::F5 && dim < 2 {
-            return Err(ProblemsError::param(
-                "problem.dim",
+            return Err(ConfigError::param(
+                "dim",
                 format!("f5 (rosenbrock) needs at least 2 dimensions, got {dim}"),
             ));
         }
         let custom = match config.bounds {
             Some([lo, hi]) if !(lo.is_finite() && hi.is_finite()) => {
-                return Err(ProblemsError::param(
-                    "problem.bounds",
+                return Err(ConfigError::param(
+                    "bounds",
                     format!("must be finite, got [{lo}, {hi}]"),
                 ))
             }
             Some([lo, hi]) if lo > hi => {
-                return Err(ProblemsError::param(
-                    "problem.bounds",
-                    format!("min {lo} > max {hi}"),
-                ))
+                return Err(ConfigError::param("bounds", format!("min {lo} > max {hi}")))
             }
             Some([lo, hi]) => Some(Bounds {
                 lower: lo,
@@ -169,8 +124,8 @@ impl TestFunction {
             })
             .collect();
         if shifted && !function.is_scalable() {
-            return Err(ProblemsError::param(
-                "problem.name",
+            return Err(ConfigError::param(
+                "name",
                 format!("only f1..f13 have shifted versions, not {}", function.id()),
             ));
         }
@@ -237,13 +192,13 @@ impl Problem for TestFunction {
         &self.bounds
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<f64, ProblemError> {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         Ok(self.value(x))
     }
 
     /// Sequential: a test function costs well under a microsecond, far less than
     /// handing work to rayon's threads (harnesses parallelise across runs instead).
-    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, ProblemError>]) {
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         for (x, o) in xs.iter().zip(out.iter_mut()) {
             *o = Ok(self.value(x));
         }

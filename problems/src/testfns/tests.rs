@@ -72,18 +72,20 @@ fn random_points_never_beat_the_optimum() {
     }
 }
 
+/// Names resolve through the catalogue to the right function, shifted or not.
 #[test]
-fn names_resolve_and_list_every_function() {
-    assert_eq!(lookup("f1"), Some((Function::F1, false)));
-    assert_eq!(lookup("sphere"), Some((Function::F1, false)));
-    assert_eq!(lookup("shifted-rastrigin"), Some((Function::F9, true)));
-    assert_eq!(lookup("shifted-f16"), None);
-    assert_eq!(lookup("whale"), None);
-    let names = names();
-    assert_eq!(names.len(), 23 * 2 + 13 * 2);
-    for (n, _) in &names {
-        assert!(lookup(n).is_some(), "{n}");
-    }
+fn names_resolve_through_the_catalogue() {
+    use crate::catalogue::{find, BuildContext, NoFiles};
+    let ctx = BuildContext {
+        seed: 0,
+        files: &NoFiles,
+    };
+    let name = |n: &str| find(n).map(|e| e.build(&serde_json::json!({}), &ctx).unwrap().name());
+    assert_eq!(name("f1").as_deref(), Some("f1"));
+    assert_eq!(name("sphere").as_deref(), Some("f1"));
+    assert_eq!(name("shifted-rastrigin").as_deref(), Some("shifted-f9"));
+    assert_eq!(name("shifted-f16"), None);
+    assert_eq!(name("whale"), None);
 }
 
 #[test]
@@ -99,10 +101,7 @@ fn dimension_rules() {
         10
     );
     let e = TestFunction::build(Function::F16, false, &c(Some(5))).unwrap_err();
-    assert_eq!(
-        e.to_string(),
-        "problem.dim: f16 has fixed dimension 2, got 5"
-    );
+    assert_eq!(e.to_string(), "dim: f16 has fixed dimension 2, got 5");
     assert!(TestFunction::build(Function::F1, false, &c(Some(0))).is_err());
     assert!(TestFunction::build(Function::F5, false, &c(Some(1))).is_err());
 }

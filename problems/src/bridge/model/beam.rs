@@ -11,7 +11,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
 /// Beam parameters as written in a config (`[bridge]`). Defaults: the paper's bridge.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -47,9 +47,9 @@ impl Default for BeamConfig {
     }
 }
 
-pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Result<f64, ProblemsError> {
+pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Result<f64, ConfigError> {
     if !v.is_finite() || v <= 0.0 {
-        return Err(ProblemsError::param(
+        return Err(ConfigError::param(
             field,
             format!("must be a positive finite number ({unit}), got {v}"),
         ));
@@ -57,9 +57,9 @@ pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Result<f64, ProblemsE
     Ok(v)
 }
 
-pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Result<f64, ProblemsError> {
+pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Result<f64, ConfigError> {
     if !v.is_finite() || v < 0.0 {
-        return Err(ProblemsError::param(
+        return Err(ConfigError::param(
             field,
             format!("must be a finite number >= 0 ({unit}), got {v}"),
         ));
@@ -70,7 +70,7 @@ pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Result<f64, Probl
 impl BeamConfig {
     /// Validates every field (positive span, section and material; at least 2 elements;
     /// damping ratio in [0, 1)).
-    pub fn check(&self) -> Result<Beam, ProblemsError> {
+    pub fn check(&self) -> Result<Beam, ConfigError> {
         positive("bridge.span", self.span, "m")?;
         positive("bridge.youngs_modulus", self.youngs_modulus, "Pa")?;
         positive("bridge.inertia", self.inertia, "m^4")?;
@@ -78,13 +78,13 @@ impl BeamConfig {
         positive("bridge.density", self.density, "kg/m^3")?;
         non_negative("bridge.damping_ratio", self.damping_ratio, "-")?;
         if self.damping_ratio >= 1.0 {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "bridge.damping_ratio",
                 format!("must be below 1, got {}", self.damping_ratio),
             ));
         }
         if self.elements < 2 {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "bridge.elements",
                 format!("must be at least 2, got {}", self.elements),
             ));

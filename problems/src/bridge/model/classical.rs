@@ -14,7 +14,7 @@
 //!   dampers. *Engineering Structures* 20(3), 193–204.
 
 use super::beam::{positive, Beam};
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
 /// A classical design method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,15 +49,10 @@ pub struct Design {
 }
 
 /// Designs a TMD of `mass` (kg) at 1-based `node`.
-pub fn design(
-    beam: &Beam,
-    method: Method,
-    mass: f64,
-    node: usize,
-) -> Result<Design, ProblemsError> {
+pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Design, ConfigError> {
     positive("mass", mass, "kg")?;
     let d = beam.vertical_dof(node).ok_or_else(|| {
-        ProblemsError::param(
+        ConfigError::param(
             "node",
             format!(
                 "node {node} must be an interior node in 2..={}",
@@ -68,7 +63,7 @@ pub fn design(
     let (w, phi) = beam.modes();
     let phi_node = phi[(d, 0)];
     if phi_node.abs() < 1e-12 {
-        return Err(ProblemsError::param(
+        return Err(ConfigError::param(
             "node",
             format!("node {node} does not move in the first mode"),
         ));

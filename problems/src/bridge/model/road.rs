@@ -15,7 +15,7 @@
 use rand::{Rng as _, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
 /// Spatial frequency of the ISO reference (cycle/m).
 pub const N0: f64 = 0.1;
@@ -45,9 +45,9 @@ pub struct IsoProfile {
 
 impl IsoProfile {
     /// The paper's settings for a class and seed.
-    pub fn class(class: char, seed: u64) -> Result<Self, ProblemsError> {
+    pub fn class(class: char, seed: u64) -> Result<Self, ConfigError> {
         let gd0 = class_gd0(class).ok_or_else(|| {
-            ProblemsError::param(
+            ConfigError::param(
                 "road.class",
                 format!("unknown ISO 8608 class \"{class}\"; known: A, B, C, D, E, F, G, H"),
             )
@@ -74,15 +74,15 @@ impl IsoProfile {
     }
 
     /// The profile as harmonics.
-    pub fn generate(&self) -> Result<Road, ProblemsError> {
+    pub fn generate(&self) -> Result<Road, ConfigError> {
         if !(self.gd0.is_finite() && self.gd0 >= 0.0) {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "road.gd0",
                 format!("must be a finite number >= 0 (m^3), got {}", self.gd0),
             ));
         }
         if !(self.n_min > 0.0 && self.n_max > self.n_min && self.n_max.is_finite()) {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "road.n_min",
                 format!(
                     "need 0 < n_min < n_max, got {} and {}",
@@ -91,7 +91,7 @@ impl IsoProfile {
             ));
         }
         if self.harmonics == 0 {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "road.harmonics",
                 "must be at least 1, got 0",
             ));
@@ -171,18 +171,18 @@ impl Road {
 
     /// Parses a harmonics table: CSV with header `n,amplitude,phase` (cycle/m, m, rad).
     /// `origin` (a file name) prefixes errors, with the line number.
-    pub fn parse_harmonics_csv(text: &str, origin: &str) -> Result<Road, ProblemsError> {
+    pub fn parse_harmonics_csv(text: &str, origin: &str) -> Result<Road, ConfigError> {
         let rows = parse_csv(text, origin, &["n", "amplitude", "phase"])?;
         let mut h = Harmonics::default();
         for (line, r) in rows {
             if r[0] < 0.0 {
-                return Err(ProblemsError::param(
+                return Err(ConfigError::param(
                     origin,
                     format!("line {line}: n must be >= 0, got {}", r[0]),
                 ));
             }
             if r[1] < 0.0 {
-                return Err(ProblemsError::param(
+                return Err(ConfigError::param(
                     origin,
                     format!("line {line}: amplitude must be >= 0, got {}", r[1]),
                 ));
@@ -195,10 +195,10 @@ impl Road {
     }
 
     /// Parses a samples table: CSV with header `x,elevation` (m, m), x strictly ascending.
-    pub fn parse_samples_csv(text: &str, origin: &str) -> Result<Road, ProblemsError> {
+    pub fn parse_samples_csv(text: &str, origin: &str) -> Result<Road, ConfigError> {
         let rows = parse_csv(text, origin, &["x", "elevation"])?;
         if rows.len() < 2 {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 origin,
                 format!("needs at least 2 samples, got {}", rows.len()),
             ));
@@ -208,7 +208,7 @@ impl Road {
         for (line, r) in rows {
             if let Some(&prev) = x.last() {
                 if r[0] <= prev {
-                    return Err(ProblemsError::param(
+                    return Err(ConfigError::param(
                         origin,
                         format!("line {line}: x must increase, got {} after {prev}", r[0]),
                     ));
@@ -225,19 +225,19 @@ fn parse_csv(
     text: &str,
     origin: &str,
     header: &[&str],
-) -> Result<Vec<(usize, Vec<f64>)>, ProblemsError> {
+) -> Result<Vec<(usize, Vec<f64>)>, ConfigError> {
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(true)
         .trim(csv::Trim::All)
         .from_reader(text.as_bytes());
     let got: Vec<String> = rdr
         .headers()
-        .map_err(|e| ProblemsError::param(origin, format!("line 1: {e}")))?
+        .map_err(|e| ConfigError::param(origin, format!("line 1: {e}")))?
         .iter()
         .map(|s| s.to_string())
         .collect();
     if got != header {
-        return Err(ProblemsError::param(
+        return Err(ConfigError::param(
             origin,
             format!(
                 "line 1: header must be `{}`, got `{}`",
@@ -249,17 +249,17 @@ fn parse_csv(
     let mut rows = Vec::new();
     for (i, rec) in rdr.records().enumerate() {
         let line = i + 2;
-        let rec = rec.map_err(|e| ProblemsError::param(origin, format!("line {line}: {e}")))?;
+        let rec = rec.map_err(|e| ConfigError::param(origin, format!("line {line}: {e}")))?;
         let mut vals = Vec::with_capacity(header.len());
         for (j, cell) in rec.iter().enumerate() {
             let v: f64 = cell.parse().map_err(|_| {
-                ProblemsError::param(
+                ConfigError::param(
                     origin,
                     format!("line {line}: {} is not a number: \"{cell}\"", header[j]),
                 )
             })?;
             if !v.is_finite() {
-                return Err(ProblemsError::param(
+                return Err(ConfigError::param(
                     origin,
                     format!("line {line}: {} must be finite, got {v}", header[j]),
                 ));
@@ -269,7 +269,7 @@ fn parse_csv(
         rows.push((line, vals));
     }
     if rows.is_empty() {
-        return Err(ProblemsError::param(origin, "no data rows"));
+        return Err(ConfigError::param(origin, "no data rows"));
     }
     Ok(rows)
 }

@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, DVector};
 use super::beam::{non_negative, positive, Beam};
 use super::road::Road;
 use super::vehicle::Vehicle;
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
 mod fast;
 
@@ -130,29 +130,35 @@ impl StaticResponse {
 }
 
 /// Validates TMDs against a beam: node exists and is not a support, mass > 0, k, c >= 0.
-pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ProblemsError> {
+/// Errors name `tmd[i].field`.
+pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ConfigError> {
     for (i, t) in tmds.iter().enumerate() {
-        let f = |k: &str| format!("tmd[{i}].{k}");
-        if t.node == 0 || t.node > beam.nodes() {
-            return Err(ProblemsError::param(
-                f("node"),
-                format!(
-                    "node {} does not exist; nodes are 1..={}",
-                    t.node,
-                    beam.nodes()
-                ),
-            ));
-        }
-        if beam.is_support(t.node) {
-            return Err(ProblemsError::param(
-                f("node"),
-                format!("node {} is a support and does not move", t.node),
-            ));
-        }
-        positive(&f("mass"), t.mass, "kg")?;
-        non_negative(&f("k"), t.k, "N/m")?;
-        non_negative(&f("c"), t.c, "N s/m")?;
+        check_tmd(beam, t).map_err(|e| e.under(&format!("tmd[{i}]")))?;
     }
+    Ok(())
+}
+
+/// Validates one TMD against a beam; errors name the field (`node`, `mass`, `k`, `c`).
+pub fn check_tmd(beam: &Beam, t: &Tmd) -> Result<(), ConfigError> {
+    if t.node == 0 || t.node > beam.nodes() {
+        return Err(ConfigError::param(
+            "node",
+            format!(
+                "node {} does not exist; nodes are 1..={}",
+                t.node,
+                beam.nodes()
+            ),
+        ));
+    }
+    if beam.is_support(t.node) {
+        return Err(ConfigError::param(
+            "node",
+            format!("node {} is a support and does not move", t.node),
+        ));
+    }
+    positive("mass", t.mass, "kg")?;
+    non_negative("k", t.k, "N/m")?;
+    non_negative("c", t.c, "N s/m")?;
     Ok(())
 }
 
@@ -229,11 +235,11 @@ impl Crossing {
         road: Road,
         speed: f64,
         dt: f64,
-    ) -> Result<Self, ProblemsError> {
+    ) -> Result<Self, ConfigError> {
         positive("speed", speed, "m/s")?;
         positive("dt", dt, "s")?;
         if dt >= 1.0 {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "dt",
                 format!("must be below 1 s, got {dt}"),
             ));
@@ -291,7 +297,7 @@ impl Crossing {
     }
 
     /// The paper case (SPEC): its bridge and truck, `road`, `speed`, Δt = 2 ms.
-    pub fn paper(road: Road, speed: f64) -> Result<Self, ProblemsError> {
+    pub fn paper(road: Road, speed: f64) -> Result<Self, ConfigError> {
         Self::new(Beam::paper(), Vehicle::paper(), road, speed, 2e-3)
     }
 
@@ -397,7 +403,7 @@ impl Crossing {
     }
 
     /// Simulates the crossing with the given TMDs (dense reference path).
-    pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ProblemsError> {
+    pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ConfigError> {
         check_tmds(&self.beam, tmds)?;
         let nb = self.beam.free_dofs();
         let nv = self.vehicle.dofs();
@@ -420,7 +426,7 @@ impl Crossing {
                 }
             }
             let y = kvv.lu().solve(&fv).ok_or_else(|| {
-                ProblemsError::param("vehicle", "vehicle stiffness on the road is singular")
+                ConfigError::param("vehicle", "vehicle stiffness on the road is singular")
             })?;
             u.rows_mut(nb, nv).copy_from(&y);
         }
@@ -436,7 +442,7 @@ impl Crossing {
             f.fill(0.0);
             self.add_tyres(step, true, &mut c, &mut k, &mut f);
             nm.step_dense(&m, &c, &k, &f, &mut s)
-                .ok_or_else(|| ProblemsError::param("dt", "effective matrix is singular"))?;
+                .ok_or_else(|| ConfigError::param("dt", "effective matrix is singular"))?;
             self.record(&mut out, step, s.u.as_slice(), s.a.as_slice(), tmds);
         }
         Ok(out)
@@ -488,7 +494,7 @@ impl Crossing {
     /// Quasi-static crossing: the static axle loads at every step's positions, coupled
     /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
     /// damping, no roughness.
-    pub fn static_crossing(&self) -> Result<StaticResponse, ProblemsError> {
+    pub fn static_crossing(&self) -> Result<StaticResponse, ConfigError> {
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
         let mut out = StaticResponse {
@@ -501,7 +507,7 @@ impl Crossing {
             let u = k
                 .lu()
                 .solve(&f)
-                .ok_or_else(|| ProblemsError::param("vehicle", "static system is singular"))?;
+                .ok_or_else(|| ConfigError::param("vehicle", "static system is singular"))?;
             out.midspan
                 .push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
             for (node, max) in out.node_max.iter_mut().enumerate() {
@@ -516,9 +522,9 @@ impl Crossing {
 
 /// Initial accelerations `M⁻¹·rhs`; M is positive definite whenever every mass is
 /// positive, which the configs' checks guarantee.
-fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Result<DVector<f64>, ProblemsError> {
+fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Result<DVector<f64>, ConfigError> {
     m.clone()
         .cholesky()
         .map(|ch| ch.solve(rhs))
-        .ok_or_else(|| ProblemsError::param("vehicle", "mass matrix is not positive definite"))
+        .ok_or_else(|| ConfigError::param("vehicle", "mass matrix is not positive definite"))
 }

@@ -8,7 +8,7 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use super::beam::{non_negative, positive};
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
 /// Gravity (m/s²), as in the source.
 pub const G: f64 = 9.81;
@@ -147,7 +147,7 @@ fn outer(g: &[f64], s: f64, m: &mut DMatrix<f64>) {
 
 impl VehicleConfig {
     /// Validates (positive masses and stiffnesses, non-negative damping) and builds the vehicle.
-    pub fn check(&self) -> Result<Vehicle, ProblemsError> {
+    pub fn check(&self) -> Result<Vehicle, ConfigError> {
         match self {
             VehicleConfig::Truck(t) => {
                 positive("vehicle.sprung_mass", t.sprung_mass, "kg")?;
@@ -172,7 +172,7 @@ impl VehicleConfig {
                     non_negative(&format!("vehicle.tyre_c[{i}]"), t.tyre_c[i], "N s/m")?;
                     non_negative(&format!("vehicle.load_shares[{i}]"), t.load_shares[i], "-")?;
                     if !t.axle_positions[i].is_finite() {
-                        return Err(ProblemsError::param(
+                        return Err(ConfigError::param(
                             format!("vehicle.axle_positions[{i}]"),
                             format!("must be finite, got {}", t.axle_positions[i]),
                         ));

@@ -23,7 +23,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::{check_tmds, Crossing, Response, Shape, Tmd};
-use crate::error::ProblemsError;
+use crate::error::ConfigError;
 
 /// Most connections (tyres + TMDs) the fixed-size Woodbury system holds.
 const MAX_CONN: usize = 16;
@@ -171,7 +171,7 @@ struct Conn {
 }
 
 /// Small dense inverse (row-major) of a symmetric positive definite matrix.
-fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ProblemsError> {
+fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ConfigError> {
     let n = a.nrows();
     if n == 0 {
         return Ok(Vec::new());
@@ -180,7 +180,7 @@ fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ProblemsError> {
         .clone()
         .cholesky()
         .ok_or_else(|| {
-            ProblemsError::param("vehicle", "vehicle/TMD mass block is not positive definite")
+            ConfigError::param("vehicle", "vehicle/TMD mass block is not positive definite")
         })?
         .inverse();
     Ok((0..n * n).map(|k| inv[(k / n, k % n)]).collect())
@@ -226,19 +226,6 @@ fn solve_spd_small(h: &mut [[f64; MAX_CONN]; MAX_CONN], b: &mut [f64; MAX_CONN],
 /// ψ and D⁻¹ψ of a connection at one step; `None` for a tyre off the bridge.
 type Vectors<'v> = Option<(&'v [f64], &'v [f64])>;
 
-/// The vectors of every connection at `step` (fixed size: no allocation).
-fn step_vectors<'v>(
-    conns: &[Conn],
-    step: usize,
-    f: &impl Fn(&Conn, usize) -> Vectors<'v>,
-) -> [Vectors<'v>; MAX_CONN] {
-    let mut out = [None; MAX_CONN];
-    for (o, c) in out.iter_mut().zip(conns) {
-        *o = f(c, step);
-    }
-    out
-}
-
 /// Newmark predictors `ũ = u + Δt·v + βΔt²·a`, `ṽ = v + γΔt·a` of `[u, v, a]`.
 fn predict(x: &[Vec<f64>; 3], t: &mut [Vec<f64>; 2], dt: f64, hb: f64, hg: f64) {
     let [u, v, a] = x;
@@ -264,7 +251,9 @@ fn correct(x: &mut [Vec<f64>; 3], t: &[Vec<f64>; 2], hb: f64, hg: f64) {
     }
 }
 
-/// State of the modal bridge (η) and the y DOFs, with per-step scratch.
+/// Per-step mutable buffers: the state of the modal bridge (η) and the y DOFs, their
+/// predictors, the right-hand sides and the Woodbury system. Allocated once, before the
+/// time loop.
 struct Work {
     eta: [Vec<f64>; 3],
     y: [Vec<f64>; 3],
@@ -272,6 +261,11 @@ struct Work {
     y_t: [Vec<f64>; 2],
     rb: Vec<f64>,
     ry: Vec<f64>,
+    /// The Woodbury matrix `I + S G S` (dimensionless), then its Cholesky factor.
+    h: [[f64; MAX_CONN]; MAX_CONN],
+    /// The Woodbury right-hand side `S q` (√kg·m/s²), solved in place for y, then scaled
+    /// to `z = S y` (N).
+    z: [f64; MAX_CONN],
 }
 
 impl Crossing {
@@ -279,13 +273,13 @@ impl Crossing {
     /// [`Crossing::simulate_dense`] to rounding). With `envelope = false` the per-node
     /// maxima are skipped (`node_max` is empty), which saves a third of the time when
     /// only midspan results are needed.
-    pub fn simulate_with(&self, tmds: &[Tmd], envelope: bool) -> Result<Response, ProblemsError> {
+    pub fn simulate_with(&self, tmds: &[Tmd], envelope: bool) -> Result<Response, ConfigError> {
         self.simulate_fast(tmds, envelope, true)
     }
 
     /// d_max (m) only: the crossing records nothing but the midspan deflection (about 15%
     /// faster than [`Crossing::simulate_with`]; same value).
-    pub fn d_max(&self, tmds: &[Tmd]) -> Result<f64, ProblemsError> {
+    pub fn d_max(&self, tmds: &[Tmd]) -> Result<f64, ConfigError> {
         Ok(self.simulate_fast(tmds, false, false)?.d_max())
     }
 
@@ -296,26 +290,216 @@ impl Crossing {
         tmds: &[Tmd],
         envelope: bool,
         details: bool,
-    ) -> Result<Response, ProblemsError> {
+    ) -> Result<Response, ConfigError> {
         check_tmds(&self.beam, tmds)?;
+        let setup = DesignSetup::new(self, tmds, envelope, details)?;
         let fd = &self.fast;
+        let (nb, nv, nt, ny, naxles) = (setup.nb, setup.nv, setup.nt, setup.ny, setup.naxles);
+        let (dt, hb, hg) = (setup.dt, setup.hb, setup.hg);
+        let (conns, my_inv, ay_inv) = (&setup.conns, &setup.my_inv, &setup.ay_inv);
+        let (tmd_dof, gtt) = (&setup.tmd_dof, &setup.gtt);
+        let r = conns.len();
+
+        let mut out = self.empty_response(nt);
+        if !envelope {
+            out.node_max.clear();
+        }
+        let z0 = || vec![0.0; nb];
+        let y0v = || vec![0.0; ny];
+        let mut w = Work {
+            eta: [z0(), z0(), z0()],
+            y: [y0v(), y0v(), y0v()],
+            eta_t: [z0(), z0()],
+            y_t: [y0v(), y0v()],
+            rb: z0(),
+            ry: y0v(),
+            h: [[0.0; MAX_CONN]; MAX_CONN],
+            z: [0.0; MAX_CONN],
+        };
+
+        // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest.
+        if nv > 0 {
+            let kst = self.vehicle.stiffness_on_rigid_road();
+            let mut f0 = DVector::zeros(nv);
+            for c in conns.iter().filter(|c| c.axle.is_some()) {
+                f0[c.y] += c.k * self.r[0][c.axle.expect("tyre")].0;
+            }
+            let y0 = kst.lu().solve(&f0).ok_or_else(|| {
+                ConfigError::param("vehicle", "vehicle stiffness on the road is singular")
+            })?;
+            w.y[0][..nv].copy_from_slice(y0.as_slice());
+        }
+        // Initial accelerations from the equation of motion (modal M_b = I).
+        {
+            let Work { eta, y, rb, ry, .. } = &mut w;
+            setup.forces(&setup.at(0), (&eta[0], &eta[1]), (&y[0], &y[1]), rb, ry);
+            eta[2].copy_from_slice(rb);
+            for i in 0..ny {
+                y[2][i] = (0..ny).map(|j| my_inv[i * ny + j] * ry[j]).sum();
+            }
+        }
+        setup.record_modal(&mut out, &setup.at(0), &w);
+
+        for step in 1..=self.steps {
+            let Work {
+                eta,
+                y,
+                eta_t,
+                y_t,
+                rb,
+                ry,
+                h,
+                z,
+            } = &mut w;
+            predict(eta, eta_t, dt, hb, hg);
+            predict(y, y_t, dt, hb, hg);
+            let at = setup.at(step);
+            setup.forces(&at, (&eta_t[0], &eta_t[1]), (&y_t[0], &y_t[1]), rb, ry);
+            // x0 = B⁻¹ rhs.
+            let (ab, ay) = (&mut eta[2], &mut y[2]);
+            for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
+                *a = r * d;
+            }
+            for i in 0..ny {
+                ay[i] = (0..ny).map(|j| ay_inv[i * ny + j] * ry[j]).sum();
+            }
+            // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab.
+            let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
+            for (ia, ca) in conns.iter().enumerate() {
+                let va = at.vecs[ia];
+                let mut q = ay[ca.y];
+                if let Some((psi, _)) = va {
+                    q -= dot(psi, ab);
+                }
+                // Symmetric form: with s = √σ, (I + S G S) y = S q and z = S y.
+                z[ia] = ca.sqrt_sigma * q;
+                for (ib, cb) in conns.iter().enumerate().skip(ia) {
+                    // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric), all from tables: tyre–tyre
+                    // and tyre–TMD per step, TMD–TMD per run.
+                    let tyre_tmd = |axle: usize, tmd: usize| {
+                        fd.gad[(step * naxles + axle) * nb + tmd_dof[tmd]]
+                    };
+                    let bridge = match (va, at.vecs[ib], ca.axle, cb.axle) {
+                        (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
+                        (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
+                        (Some(_), Some(_), Some(i), None) => tyre_tmd(i, cb.tmd),
+                        (Some(_), Some(_), None, Some(j)) => tyre_tmd(j, ca.tmd),
+                        _ => 0.0,
+                    };
+                    let g = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + bridge) * cb.sqrt_sigma;
+                    h[ia][ib] = g;
+                    h[ib][ia] = g;
+                }
+                h[ia][ia] += 1.0;
+            }
+            solve_spd_small(h, z, r);
+            for (za, c) in z.iter_mut().zip(conns) {
+                *za *= c.sqrt_sigma;
+            }
+            // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
+            for ((ca, &za), va) in conns.iter().zip(z.iter()).zip(&at.vecs) {
+                if let Some((_, dpsi)) = va {
+                    axpy(za, dpsi, ab);
+                }
+                for (k, ak) in ay.iter_mut().enumerate() {
+                    *ak -= za * ay_inv[k * ny + ca.y];
+                }
+            }
+            correct(eta, eta_t, hb, hg);
+            correct(y, y_t, hb, hg);
+            setup.record_modal(&mut out, &at, &w);
+        }
+        Ok(out)
+    }
+
+    /// Simulates the crossing with every output (fast path).
+    pub fn simulate(&self, tmds: &[Tmd]) -> Result<Response, ConfigError> {
+        self.simulate_with(tmds, true)
+    }
+}
+
+/// The vectors of every connection at one step.
+struct StepVectors<'v> {
+    /// Step index (the step's time is `step · Δt`).
+    step: usize,
+    /// ψ and D⁻¹ψ of every connection, in the order of [`DesignSetup::conns`] (1/√kg).
+    vecs: [Vectors<'v>; MAX_CONN],
+}
+
+/// Everything fixed for one crossing with one TMD design: the y block, the connections,
+/// the TMDs' modal vectors and the Δt constants. Built once per run, before the time loop.
+struct DesignSetup<'c> {
+    /// The crossing: bridge, vehicle, road under the axles and the design-independent
+    /// tables of [`FastData`].
+    crossing: &'c Crossing,
+    /// Bridge modes (all of them: one per free bridge DOF).
+    nb: usize,
+    /// Vehicle DOFs.
+    nv: usize,
+    /// TMDs.
+    nt: usize,
+    /// Size of the y block, `nv + nt`.
+    ny: usize,
+    /// Axles, tyred or not.
+    naxles: usize,
+    /// Time step Δt (s).
+    dt: f64,
+    /// β·Δt² = Δt²/4 (s²).
+    hb: f64,
+    /// γ·Δt = Δt/2 (s).
+    hg: f64,
+    /// The connections: tyres in axle order, then TMDs in TMD order; at most [`MAX_CONN`].
+    conns: Vec<Conn>,
+    /// Stiffness of the y block, row-major `ny × ny` (N/m).
+    ky: Vec<f64>,
+    /// Damping of the y block, row-major `ny × ny` (N·s/m).
+    cy: Vec<f64>,
+    /// Inverse mass of the y block, row-major `ny × ny` (1/kg).
+    my_inv: Vec<f64>,
+    /// Inverse of `A_y = M_y + γΔt·C_y + βΔt²·K_y`, row-major `ny × ny` (1/kg).
+    ay_inv: Vec<f64>,
+    /// Free bridge DOF of every TMD's node.
+    tmd_dof: Vec<usize>,
+    /// ψ = Φᵀ e_d of every TMD, `[tmd · nb ..]` (1/√kg).
+    tmd_psi: Vec<f64>,
+    /// D⁻¹ψ of every TMD, same layout (1/√kg).
+    tmd_dpsi: Vec<f64>,
+    /// `ψ_iᵀ D⁻¹ ψ_j` of every pair of TMDs, `[i · nt + j]` (1/kg).
+    gtt: Vec<f64>,
+    /// `(node − 1, free DOF)` of every node whose largest deflection is recorded; empty
+    /// without the envelope.
+    envelope_dofs: Vec<(usize, usize)>,
+    /// Whether accelerations, contact forces and strokes are recorded.
+    details: bool,
+}
+
+impl<'c> DesignSetup<'c> {
+    /// Builds the setup of `crossing` with `tmds` (already checked against the beam).
+    fn new(
+        crossing: &'c Crossing,
+        tmds: &[Tmd],
+        envelope: bool,
+        details: bool,
+    ) -> Result<Self, ConfigError> {
+        let fd = &crossing.fast;
         let nb = fd.nb;
-        let nv = self.vehicle.dofs();
+        let nv = crossing.vehicle.dofs();
         let nt = tmds.len();
         let ny = nv + nt;
-        let naxles = self.vehicle.axles.len();
-        let dt = self.dt;
+        let naxles = crossing.vehicle.axles.len();
+        let dt = crossing.dt;
         let (hb, hg) = (0.25 * dt * dt, 0.5 * dt); // β·Δt², γ·Δt
 
         // y block: vehicle matrices plus the TMD masses.
         let mut my = DMatrix::zeros(ny, ny);
         let mut cy = DMatrix::zeros(ny, ny);
         let mut ky = DMatrix::zeros(ny, ny);
-        my.view_mut((0, 0), (nv, nv)).copy_from(&self.vehicle.mass);
+        my.view_mut((0, 0), (nv, nv))
+            .copy_from(&crossing.vehicle.mass);
         cy.view_mut((0, 0), (nv, nv))
-            .copy_from(&self.vehicle.damping);
+            .copy_from(&crossing.vehicle.damping);
         ky.view_mut((0, 0), (nv, nv))
-            .copy_from(&self.vehicle.stiffness);
+            .copy_from(&crossing.vehicle.stiffness);
         for (j, t) in tmds.iter().enumerate() {
             my[(nv + j, nv + j)] = t.mass;
         }
@@ -324,7 +508,7 @@ impl Crossing {
         let (cy, ky) = (flat(&cy), flat(&ky));
 
         let mut conns: Vec<Conn> = Vec::with_capacity(naxles + nt);
-        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+        for (i, axle) in crossing.vehicle.axles.iter().enumerate() {
             if let Some(t) = axle.tyre {
                 conns.push(Conn {
                     y: t.dof,
@@ -341,7 +525,10 @@ impl Crossing {
         let mut tmd_dpsi = vec![0.0; nt * nb];
         let mut tmd_dof = Vec::with_capacity(nt);
         for (j, t) in tmds.iter().enumerate() {
-            let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
+            let d = crossing
+                .beam
+                .vertical_dof(t.node)
+                .expect("checked TMD node");
             tmd_dof.push(d);
             tmd_psi[j * nb..(j + 1) * nb].copy_from_slice(fd.row(d));
             for m in 0..nb {
@@ -366,200 +553,87 @@ impl Crossing {
             }
         }
         if conns.len() > MAX_CONN {
-            return Err(ProblemsError::param(
+            return Err(ConfigError::param(
                 "tmd",
                 format!("at most {MAX_CONN} tyres + TMDs, got {}", conns.len()),
             ));
         }
-        let r = conns.len();
-        // ψ and D⁻¹ψ of a connection at a step; `None` for a tyre off the bridge.
-        let vectors = |c: &Conn, step: usize| -> Option<(&[f64], &[f64])> {
-            match c.axle {
-                Some(i) => {
-                    self.shape(step, i)?;
-                    let o = (step * naxles + i) * nb;
-                    Some((&fd.psi[o..o + nb], &fd.dpsi[o..o + nb]))
-                }
-                None => Some((
-                    &tmd_psi[c.tmd * nb..(c.tmd + 1) * nb],
-                    &tmd_dpsi[c.tmd * nb..(c.tmd + 1) * nb],
-                )),
-            }
-        };
         let envelope_dofs: Vec<(usize, usize)> = if envelope {
-            (1..=self.beam.nodes())
-                .filter_map(|node| self.beam.vertical_dof(node).map(|d| (node - 1, d)))
+            (1..=crossing.beam.nodes())
+                .filter_map(|node| crossing.beam.vertical_dof(node).map(|d| (node - 1, d)))
                 .collect()
         } else {
             Vec::new()
         };
-
-        let mut out = self.empty_response(nt);
-        if !envelope {
-            out.node_max.clear();
-        }
-        let z0 = || vec![0.0; nb];
-        let y0v = || vec![0.0; ny];
-        let mut w = Work {
-            eta: [z0(), z0(), z0()],
-            y: [y0v(), y0v(), y0v()],
-            eta_t: [z0(), z0()],
-            y_t: [y0v(), y0v()],
-            rb: z0(),
-            ry: y0v(),
-        };
-        let mut h = [[0.0; MAX_CONN]; MAX_CONN];
-        let mut z = [0.0; MAX_CONN];
-
-        // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest.
-        if nv > 0 {
-            let kst = self.vehicle.stiffness_on_rigid_road();
-            let mut f0 = DVector::zeros(nv);
-            for c in conns.iter().filter(|c| c.axle.is_some()) {
-                f0[c.y] += c.k * self.r[0][c.axle.expect("tyre")].0;
-            }
-            let y0 = kst.lu().solve(&f0).ok_or_else(|| {
-                ProblemsError::param("vehicle", "vehicle stiffness on the road is singular")
-            })?;
-            w.y[0][..nv].copy_from_slice(y0.as_slice());
-        }
-        // Initial accelerations from the equation of motion (modal M_b = I).
-        {
-            let (u, v) = (w.eta[0].clone(), w.eta[1].clone());
-            let (uy, vy) = (w.y[0].clone(), w.y[1].clone());
-            let vecs = step_vectors(&conns, 0, &vectors);
-            self.forces(
-                &conns, 0, &u, &v, &uy, &vy, &ky, &cy, &fd.omega2, &vecs, &mut w.rb, &mut w.ry,
-            );
-            w.eta[2].copy_from_slice(&w.rb);
-            for i in 0..ny {
-                w.y[2][i] = (0..ny).map(|j| my_inv[i * ny + j] * w.ry[j]).sum();
-            }
-        }
-        let vecs = step_vectors(&conns, 0, &vectors);
-        self.record_modal(
-            &mut out,
-            0,
-            &w,
-            &conns,
-            &vecs,
-            &tmd_dof,
-            &tmd_psi,
-            &envelope_dofs,
+        Ok(Self {
+            crossing,
+            nb,
+            nv,
+            nt,
+            ny,
+            naxles,
+            dt,
+            hb,
+            hg,
+            conns,
+            ky,
+            cy,
+            my_inv,
+            ay_inv,
+            tmd_dof,
+            tmd_psi,
+            tmd_dpsi,
+            gtt,
+            envelope_dofs,
             details,
-        );
+        })
+    }
 
-        for step in 1..=self.steps {
-            let Work {
-                eta,
-                y,
-                eta_t,
-                y_t,
-                rb,
-                ry,
-            } = &mut w;
-            predict(eta, eta_t, dt, hb, hg);
-            predict(y, y_t, dt, hb, hg);
-            let vecs = step_vectors(&conns, step, &vectors);
-            self.forces(
-                &conns, step, &eta_t[0], &eta_t[1], &y_t[0], &y_t[1], &ky, &cy, &fd.omega2, &vecs,
-                rb, ry,
-            );
-            // x0 = B⁻¹ rhs.
-            let (ab, ay) = (&mut eta[2], &mut y[2]);
-            for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
-                *a = r * d;
+    /// ψ and D⁻¹ψ of a connection at a step; `None` for a tyre off the bridge.
+    fn vectors(&self, c: &Conn, step: usize) -> Vectors<'_> {
+        let nb = self.nb;
+        match c.axle {
+            Some(i) => {
+                self.crossing.shape(step, i)?;
+                let fd = &self.crossing.fast;
+                let o = (step * self.naxles + i) * nb;
+                Some((&fd.psi[o..o + nb], &fd.dpsi[o..o + nb]))
             }
-            for i in 0..ny {
-                ay[i] = (0..ny).map(|j| ay_inv[i * ny + j] * ry[j]).sum();
-            }
-            // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab.
-            let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
-            for (ia, ca) in conns.iter().enumerate() {
-                let va = vecs[ia];
-                let mut q = ay[ca.y];
-                if let Some((psi, _)) = va {
-                    q -= dot(psi, ab);
-                }
-                // Symmetric form: with s = √σ, (I + S G S) y = S q and z = S y.
-                z[ia] = ca.sqrt_sigma * q;
-                for (ib, cb) in conns.iter().enumerate().skip(ia) {
-                    // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric), all from tables: tyre–tyre
-                    // and tyre–TMD per step, TMD–TMD per run.
-                    let tyre_tmd = |axle: usize, tmd: usize| {
-                        fd.gad[(step * naxles + axle) * nb + tmd_dof[tmd]]
-                    };
-                    let bridge = match (va, vecs[ib], ca.axle, cb.axle) {
-                        (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
-                        (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
-                        (Some(_), Some(_), Some(i), None) => tyre_tmd(i, cb.tmd),
-                        (Some(_), Some(_), None, Some(j)) => tyre_tmd(j, ca.tmd),
-                        _ => 0.0,
-                    };
-                    let g = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + bridge) * cb.sqrt_sigma;
-                    h[ia][ib] = g;
-                    h[ib][ia] = g;
-                }
-                h[ia][ia] += 1.0;
-            }
-            solve_spd_small(&mut h, &mut z, r);
-            for (za, c) in z.iter_mut().zip(&conns) {
-                *za *= c.sqrt_sigma;
-            }
-            // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
-            for ((ca, &za), va) in conns.iter().zip(&z).zip(&vecs) {
-                if let Some((_, dpsi)) = va {
-                    axpy(za, dpsi, ab);
-                }
-                for (k, ak) in ay.iter_mut().enumerate() {
-                    *ak -= za * ay_inv[k * ny + ca.y];
-                }
-            }
-            correct(eta, eta_t, hb, hg);
-            correct(y, y_t, hb, hg);
-            self.record_modal(
-                &mut out,
-                step,
-                &w,
-                &conns,
-                &vecs,
-                &tmd_dof,
-                &tmd_psi,
-                &envelope_dofs,
-                details,
-            );
+            None => Some((
+                &self.tmd_psi[c.tmd * nb..(c.tmd + 1) * nb],
+                &self.tmd_dpsi[c.tmd * nb..(c.tmd + 1) * nb],
+            )),
         }
-        Ok(out)
     }
 
-    /// Simulates the crossing with every output (fast path).
-    pub fn simulate(&self, tmds: &[Tmd]) -> Result<Response, ProblemsError> {
-        self.simulate_with(tmds, true)
+    /// The vectors of every connection at `step` (fixed size: no allocation).
+    fn at(&self, step: usize) -> StepVectors<'_> {
+        let mut vecs = [None; MAX_CONN];
+        for (o, c) in vecs.iter_mut().zip(&self.conns) {
+            *o = self.vectors(c, step);
+        }
+        StepVectors { step, vecs }
     }
 
-    /// `rb, ry = F − C v − K u` in modal/y coordinates: the bridge's own modal terms, the
-    /// vehicle suspension, the connection forces `k(r − δ) + c(ṙ − δ̇)` along `w`, and the
-    /// static axle loads on the bridge.
-    #[allow(clippy::too_many_arguments)]
-    fn forces<'v>(
+    /// `rb, ry = F − C v − K u` in modal/y coordinates at `(u, v)` (bridge, modal) and
+    /// `(uy, vy)` (y DOFs): the bridge's own modal terms, the vehicle suspension, the
+    /// connection forces `k(r − δ) + c(ṙ − δ̇)` along `w`, and the static axle loads on the
+    /// bridge.
+    fn forces(
         &self,
-        conns: &[Conn],
-        step: usize,
-        u: &[f64],
-        v: &[f64],
-        uy: &[f64],
-        vy: &[f64],
-        ky: &[f64],
-        cy: &[f64],
-        omega2: &[f64],
-        vecs: &[Vectors<'v>],
+        at: &StepVectors<'_>,
+        (u, v): (&[f64], &[f64]),
+        (uy, vy): (&[f64], &[f64]),
         rb: &mut [f64],
         ry: &mut [f64],
     ) {
-        let beta = self.beta;
-        for (((r, w2), ui), vi) in rb.iter_mut().zip(omega2).zip(u).zip(v) {
+        let cr = self.crossing;
+        let step = at.step;
+        let beta = cr.beta;
+        for (((r, w2), ui), vi) in rb.iter_mut().zip(&cr.fast.omega2).zip(u).zip(v) {
             *r = -w2 * (ui + beta * vi);
         }
+        let (ky, cy) = (&self.ky, &self.cy);
         let ny = ry.len();
         for i in 0..ny {
             let mut s = 0.0;
@@ -569,74 +643,69 @@ impl Crossing {
             ry[i] = -s;
         }
         let nb = rb.len();
-        let naxles = self.vehicle.axles.len();
-        for (c, vc) in conns.iter().zip(vecs) {
+        let naxles = cr.vehicle.axles.len();
+        for (c, vc) in self.conns.iter().zip(&at.vecs) {
             let (mut d, mut dd) = (uy[c.y], vy[c.y]);
             if let Some((psi, _)) = vc {
                 d -= dot(psi, u);
                 dd -= dot(psi, v);
             }
-            let (r, rdot) = c.axle.map_or((0.0, 0.0), |i| self.r[step][i]);
+            let (r, rdot) = c.axle.map_or((0.0, 0.0), |i| cr.r[step][i]);
             let f = c.k * (r - d) + c.c * (rdot - dd);
             ry[c.y] += f;
             if let Some((psi, _)) = vc {
                 // Tyre force plus, for a tyre, the static axle load.
-                let load = c.axle.map_or(0.0, |i| self.vehicle.axles[i].load);
+                let load = c.axle.map_or(0.0, |i| cr.vehicle.axles[i].load);
                 axpy(-(f + load), psi, rb);
             }
         }
         // Static loads of axles without a tyre (moving forces).
-        for (i, axle) in self.vehicle.axles.iter().enumerate() {
-            if axle.tyre.is_none() && self.shape(step, i).is_some() {
+        for (i, axle) in cr.vehicle.axles.iter().enumerate() {
+            if axle.tyre.is_none() && cr.shape(step, i).is_some() {
                 let o = (step * naxles + i) * nb;
-                axpy(-axle.load, &self.fast.psi[o..o + nb], rb);
+                axpy(-axle.load, &cr.fast.psi[o..o + nb], rb);
             }
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn record_modal<'v>(
-        &self,
-        out: &mut Response,
-        step: usize,
-        w: &Work,
-        conns: &[Conn],
-        vecs: &[Vectors<'v>],
-        tmd_dof: &[usize],
-        tmd_psi: &[f64],
-        envelope: &[(usize, usize)],
-        details: bool,
-    ) {
-        let fd = &self.fast;
+    /// Appends the state `w` at `at.step` to `out`.
+    fn record_modal(&self, out: &mut Response, at: &StepVectors<'_>, w: &Work) {
+        let cr = self.crossing;
+        let step = at.step;
+        let fd = &cr.fast;
         let nb = fd.nb;
         let (u, a) = (&w.eta[0], &w.eta[2]);
-        out.time.push(step as f64 * self.dt);
+        out.time.push(step as f64 * cr.dt);
         out.midspan.push(-dot(&fd.psi_mid, u));
-        for &(node, d) in envelope {
+        for &(node, d) in &self.envelope_dofs {
             let down = -dot(fd.row(d), u);
             if down > out.node_max[node] {
                 out.node_max[node] = down;
             }
         }
-        if !details {
+        if !self.details {
             return;
         }
         out.midspan_acceleration.push(-dot(&fd.psi_mid, a));
-        let mut next_conn = conns.iter().zip(vecs).filter(|(c, _)| c.axle.is_some());
-        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+        let mut next_conn = self
+            .conns
+            .iter()
+            .zip(&at.vecs)
+            .filter(|(c, _)| c.axle.is_some());
+        for (i, axle) in cr.vehicle.axles.iter().enumerate() {
             let force = match axle.tyre {
                 None => axle.load,
                 Some(t) => {
                     let (_, vc) = next_conn.next().expect("one connection per tyre");
                     let ub = vc.map_or(0.0, |(psi, _)| dot(psi, u));
-                    axle.load - t.k * (w.y[0][t.dof] - ub - self.r[step][i].0)
+                    axle.load - t.k * (w.y[0][t.dof] - ub - cr.r[step][i].0)
                 }
             };
             out.contact[i].push(force);
         }
-        let nv = self.vehicle.dofs();
-        for (j, _) in tmd_dof.iter().enumerate() {
-            out.stroke[j].push(w.y[0][nv + j] - dot(&tmd_psi[j * nb..(j + 1) * nb], u));
+        let nv = cr.vehicle.dofs();
+        for (j, _) in self.tmd_dof.iter().enumerate() {
+            out.stroke[j].push(w.y[0][nv + j] - dot(&self.tmd_psi[j * nb..(j + 1) * nb], u));
         }
     }
 }

@@ -5,18 +5,19 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use serde_json::json;
+use serde::Serialize;
+use tmdopt_algorithms::stats::{mean_std, quantile};
+use tmdopt_problems::bridge::config::{code_limit_daf, BridgeTmdConfig, UncertaintyConfig};
+use tmdopt_problems::catalogue::params_from;
 
+use super::optimise;
 use crate::config::{parse_toml, RawRunConfig};
 use crate::error::InputError;
 use crate::plots::{line_chart, Chart, Series};
-use crate::registry::parse_params;
-use crate::simulate::BridgeTmdConfig;
-use crate::stats::{mean_std, quantile};
-use crate::study::optimise;
+use crate::registry::DiskFiles;
 
 /// The shipped robust case, compiled in so that the study runs from any folder.
-pub const PAPER_ROBUST: &str = include_str!("../configs/paper-robust.toml");
+pub const PAPER_ROBUST: &str = include_str!("../../configs/paper-robust.toml");
 
 /// Size of the validation sample and its seed (disjoint from the optimisation sample's).
 const VALIDATION: usize = 200;
@@ -57,12 +58,13 @@ fn describe(design: &str, d: &[f64], daf: &[f64], limit: f64) -> Distribution {
 
 /// Runs the robust case; returns the report section and its JSON, and writes
 /// `robust_cdf.svg`.
-pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)> {
+pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
     let mut raw: RawRunConfig = parse_toml(PAPER_ROBUST, "configs/paper-robust.toml")?;
     raw.seed = seed;
     let mut params = raw.problem.clone();
     params.remove("name");
-    let cfg: BridgeTmdConfig = parse_params(&params, "problem")?;
+    let cfg: BridgeTmdConfig = params_from(&serde_json::to_value(&params)?)
+        .map_err(|e| InputError::problem("problem", e))?;
     let u = cfg
         .uncertainty
         .clone()
@@ -74,14 +76,17 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)>
         .unwrap_or(100) as usize;
     let iterations = raw.budget.max_iterations.unwrap_or(200);
 
-    let robust = cfg.build_robust(&u, seed)?;
+    let robust = cfg
+        .build_robust(&u, seed)
+        .map_err(|e| InputError::problem("problem", e))?;
     let r_rob = optimise(&robust, "woa", population, iterations, seed, "robust woa")?;
     // The deterministic optimum of the same layout: nominal bridge, one road, 90 km/h.
     let det_problem = BridgeTmdConfig {
         uncertainty: None,
         ..cfg.clone()
     }
-    .build()?;
+    .build(&DiskFiles)
+    .map_err(|e| InputError::problem("problem", e))?;
     let r_det = optimise(
         &det_problem,
         "woa",
@@ -91,15 +96,17 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)>
         "deterministic woa",
     )?;
 
-    let validation = cfg.build_robust(
-        &crate::simulate::UncertaintyConfig {
-            samples: VALIDATION,
-            seed: Some(VALIDATION_SEED),
-            ..u.clone()
-        },
-        seed,
-    )?;
-    let limit = 1.4 - 0.007 * cfg.bridge.span;
+    let validation = cfg
+        .build_robust(
+            &UncertaintyConfig {
+                samples: VALIDATION,
+                seed: Some(VALIDATION_SEED),
+                ..u.clone()
+            },
+            seed,
+        )
+        .map_err(|e| InputError::problem("problem", e))?;
+    let limit = code_limit_daf(cfg.bridge.span);
     let mut dists = Vec::new();
     for (name, x) in [
         ("robust", Some(r_rob.best_x.as_slice())),
@@ -153,11 +160,70 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, serde_json::Value)>
         let _ = writeln!(s, "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1}% |", d.design, a[0], a[1], a[2], a[3], a[4], b[0], b[1], b[2], b[3], b[4], d.share_above_limit * 100.0);
     }
     let _ = writeln!(s, "\nFigure: [robust_cdf.svg](robust_cdf.svg), the distribution of d_max of the three designs.");
-    let v = json!({
-        "samples": robust.samples(), "population": population, "iterations": iterations,
-        "robust": {"x": r_rob.best_x, "objective_mm": r_rob.best_cost, "evaluations": r_rob.evaluations, "wall_s": r_rob.wall_s},
-        "deterministic": {"x": r_det.best_x, "evaluations": r_det.evaluations, "wall_s": r_det.wall_s},
-        "validation": {"samples": VALIDATION, "seed": VALIDATION_SEED, "designs": dists},
-    });
+    let v = RobustResults {
+        samples: robust.samples(),
+        population,
+        iterations,
+        robust: RobustRun {
+            x: r_rob.best_x.clone(),
+            objective_mm: Some(r_rob.best_cost),
+            evaluations: r_rob.evaluations,
+            wall_s: r_rob.wall_s,
+        },
+        deterministic: RobustRun {
+            x: r_det.best_x.clone(),
+            objective_mm: None,
+            evaluations: r_det.evaluations,
+            wall_s: r_det.wall_s,
+        },
+        validation: Validation {
+            samples: VALIDATION,
+            seed: VALIDATION_SEED,
+            designs: dists,
+        },
+    };
     Ok((s, v))
+}
+
+/// One optimisation of the robust section.
+#[derive(Debug, Clone, Serialize)]
+pub struct RobustRun {
+    /// Design vector (k (N/m), c (N·s/m) per TMD).
+    pub x: Vec<f64>,
+    /// The robust objective (mm): mean d_max over the sample; absent for the
+    /// deterministic design.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objective_mm: Option<f64>,
+    /// Evaluations spent.
+    pub evaluations: u64,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+/// The validation sample and every design's distribution on it.
+#[derive(Debug, Clone, Serialize)]
+pub struct Validation {
+    /// Sample size.
+    pub samples: usize,
+    /// Seed of the sample.
+    pub seed: u64,
+    /// The designs.
+    pub designs: Vec<Distribution>,
+}
+
+/// The robust section of `results.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct RobustResults {
+    /// Sample size S of the optimisation.
+    pub samples: usize,
+    /// WOA population.
+    pub population: usize,
+    /// WOA iterations.
+    pub iterations: u64,
+    /// The robust design.
+    pub robust: RobustRun,
+    /// The deterministic optimum of the same layout.
+    pub deterministic: RobustRun,
+    /// Validation.
+    pub validation: Validation,
 }

@@ -1,5 +1,5 @@
-//! Statistics for benchmark summaries: order statistics and the Wilcoxon rank-sum
-//! (Mann–Whitney U) test.
+//! Statistics shared by the framework, the problems and the reports: order statistics,
+//! mean and standard deviation, and the Wilcoxon rank-sum (Mann–Whitney U) test.
 
 /// Linear-interpolation quantile (q in [0, 1]) of unsorted data; NaN for no data.
 pub fn quantile(data: &[f64], q: f64) -> f64 {

@@ -1,0 +1,551 @@
+//! The TOML schema of the bridge problems (`[problem]` with `name = "bridge-tmd"`) and of
+//! a single crossing (`tmdopt simulate`), with their validation.
+//!
+//! Closed sets (road class, objective, statistic, distribution, random parameter) are
+//! serde enums. Paths to data files stay paths here: the library never reads files, it
+//! asks the application through [`Files`] (see [`crate::catalogue::BuildContext`]).
+//! Errors name fields relative to the problem's section (`tmd[1].mass`,
+//! `uncertainty.variable[0].cov`).
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::model::beam::BeamConfig;
+use super::model::road::{class_gd0, IsoProfile, Road};
+use super::model::system::{Crossing, Tmd};
+use super::model::vehicle::VehicleConfig;
+use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
+use super::robust::{Distribution, Nominal, Parameter, RobustBridgeTmd, Statistic, Variable};
+use crate::catalogue::Files;
+use crate::error::ConfigError;
+
+/// The NBR 7187 dynamic amplification limit of a road bridge of span `span` (m):
+/// `1.4 − 0.007·L` (SPEC §1); 1.281 for the paper's 17 m.
+///
+/// ```
+/// assert!((tmdopt_problems::bridge::config::code_limit_daf(17.0) - 1.281).abs() < 1e-12);
+/// ```
+pub fn code_limit_daf(span: f64) -> f64 {
+    1.4 - 0.007 * span
+}
+
+/// A road surface: `smooth` or an ISO 8608 class `A`..`H` (case-insensitive).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RoadClass {
+    /// No roughness.
+    Smooth,
+    /// ISO 8608 class A..H (upper case).
+    Iso(char),
+}
+
+impl RoadClass {
+    /// Every accepted name.
+    pub const NAMES: &'static str = "smooth, A, B, C, D, E, F, G, H";
+
+    /// The ISO letter, `None` for a smooth road.
+    pub fn letter(self) -> Option<char> {
+        match self {
+            RoadClass::Smooth => None,
+            RoadClass::Iso(c) => Some(c),
+        }
+    }
+}
+
+impl std::str::FromStr for RoadClass {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s.eq_ignore_ascii_case("smooth") {
+            return Ok(RoadClass::Smooth);
+        }
+        let mut chars = s.chars();
+        match (chars.next(), chars.next()) {
+            (Some(c), None) if class_gd0(c).is_some() => Ok(RoadClass::Iso(c.to_ascii_uppercase())),
+            _ => Err(format!("unknown class \"{s}\"; known: {}", Self::NAMES)),
+        }
+    }
+}
+
+impl std::fmt::Display for RoadClass {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.letter() {
+            None => f.write_str("smooth"),
+            Some(c) => write!(f, "{c}"),
+        }
+    }
+}
+
+impl Serialize for RoadClass {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for RoadClass {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+/// `[road]` of a crossing (`[problem.road]` of a problem). Defaults: ISO class C, seed 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RoadConfig {
+    /// `smooth`, or an ISO 8608 class `A`..`H`. Defaults to `C`.
+    pub class: RoadClass,
+    /// Seed of the random phases. Defaults to 0.
+    pub seed: u64,
+    /// A harmonics table (CSV `n,amplitude,phase`), replacing the generated profile.
+    pub harmonics_file: Option<PathBuf>,
+    /// A samples table (CSV `x,elevation`), replacing the generated profile.
+    pub samples_file: Option<PathBuf>,
+}
+
+impl Default for RoadConfig {
+    fn default() -> Self {
+        Self {
+            class: RoadClass::Iso('C'),
+            seed: 0,
+            harmonics_file: None,
+            samples_file: None,
+        }
+    }
+}
+
+impl RoadConfig {
+    /// The road: a table read through `files`, else the generated ISO profile or the
+    /// smooth road. Errors name `harmonics_file`, `samples_file`, `class`.
+    pub fn build(&self, files: &dyn Files) -> Result<Road, ConfigError> {
+        let table = |field: &str, p: &Path| {
+            files.read_text(p).map_err(|e| {
+                ConfigError::param(field, format!("{}: cannot read: {e}", p.display()))
+            })
+        };
+        if let Some(p) = &self.harmonics_file {
+            let text = table("harmonics_file", p)?;
+            return Road::parse_harmonics_csv(&text, &p.display().to_string());
+        }
+        if let Some(p) = &self.samples_file {
+            let text = table("samples_file", p)?;
+            return Road::parse_samples_csv(&text, &p.display().to_string());
+        }
+        match self.class.letter() {
+            None => Ok(Road::Smooth),
+            Some(c) => IsoProfile::class(c, self.seed)?.generate(),
+        }
+    }
+
+    /// The ISO profile a robust problem scatters around (a smooth road: `G_d = 0`).
+    fn profile(&self) -> Result<IsoProfile, ConfigError> {
+        if self.harmonics_file.is_some() || self.samples_file.is_some() {
+            return Err(ConfigError::param(
+                "",
+                "a robust problem draws its own ISO 8608 profiles; remove harmonics_file / samples_file",
+            ));
+        }
+        Ok(match self.class.letter() {
+            None => IsoProfile {
+                gd0: 0.0,
+                ..IsoProfile::class('A', 0)?
+            },
+            Some(c) => IsoProfile::class(c, self.seed)?,
+        })
+    }
+}
+
+/// One `[[problem.tmd]]`: a TMD of fixed mass whose stiffness and damping are designed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TmdDesignConfig {
+    /// 1-based node.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// `[min, max]` stiffness (N/m).
+    pub k_bounds: [f64; 2],
+    /// `[min, max]` damping (N·s/m).
+    pub c_bounds: [f64; 2],
+}
+
+/// What a `bridge-tmd` problem minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum ObjectiveName {
+    /// d_max (mm).
+    #[default]
+    #[serde(rename = "d_max", alias = "d-max")]
+    DMax,
+    /// d_max / d_static.
+    #[serde(rename = "daf")]
+    Daf,
+    /// max |midspan acceleration| (m/s²).
+    #[serde(rename = "acceleration")]
+    Acceleration,
+    /// d_max (mm) plus a penalty on TMD strokes above `stroke_limit`.
+    #[serde(rename = "stroke-limited", alias = "stroke_limited")]
+    StrokeLimited,
+}
+
+/// `[problem]` of `name = "bridge-tmd"`. Defaults: the paper case, scenario 1, class C,
+/// road seed 0, 25 m/s, objective `d_max`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BridgeTmdConfig {
+    /// SPEC §4 layout 1, 2 or 3; unset with `[[problem.tmd]]`, else 1.
+    pub scenario: Option<u32>,
+    /// An explicit TMD list instead of a scenario.
+    pub tmd: Vec<TmdDesignConfig>,
+    /// Vehicle speed (m/s). Defaults to 25.
+    pub speed: f64,
+    /// Time step (s). Defaults to 0.002.
+    pub dt: f64,
+    /// `d_max` (mm, default), `daf`, `acceleration` (m/s²) or `stroke-limited`.
+    pub objective: ObjectiveName,
+    /// Stroke limit for `stroke-limited` (m).
+    pub stroke_limit: Option<f64>,
+    /// Penalty weight for `stroke-limited`. Defaults to 100.
+    pub stroke_penalty: f64,
+    /// Put the Den Hartog and Warburton designs in the initial population. Defaults to false.
+    pub seed_classical: bool,
+    /// `[problem.road]`.
+    pub road: RoadConfig,
+    /// `[problem.bridge]`.
+    pub bridge: BeamConfig,
+    /// `[problem.vehicle]`.
+    pub vehicle: VehicleConfig,
+    /// `[problem.uncertainty]`: makes the problem robust (a statistic over a random
+    /// sample). Defaults to none (deterministic).
+    pub uncertainty: Option<UncertaintyConfig>,
+}
+
+impl Default for BridgeTmdConfig {
+    fn default() -> Self {
+        Self {
+            scenario: None,
+            tmd: Vec::new(),
+            speed: 25.0,
+            dt: 2e-3,
+            objective: ObjectiveName::DMax,
+            stroke_limit: None,
+            stroke_penalty: 100.0,
+            seed_classical: false,
+            road: RoadConfig::default(),
+            bridge: BeamConfig::default(),
+            vehicle: VehicleConfig::default(),
+            uncertainty: None,
+        }
+    }
+}
+
+/// The statistic of d_max over the sample that a robust problem minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum StatisticName {
+    /// Mean of d_max (mm).
+    #[default]
+    #[serde(rename = "mean")]
+    Mean,
+    /// Mean + κ·std of d_max (mm).
+    #[serde(rename = "mean+std")]
+    MeanPlusStd,
+    /// Quantile q of d_max (mm).
+    #[serde(rename = "quantile")]
+    Quantile,
+    /// Share of samples whose DAF exceeds `daf_limit`.
+    #[serde(rename = "exceedance")]
+    Exceedance,
+}
+
+/// `[problem.uncertainty]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct UncertaintyConfig {
+    /// Sample size S. Defaults to 50.
+    pub samples: usize,
+    /// `mean` (default), `mean+std`, `quantile` or `exceedance`.
+    pub statistic: StatisticName,
+    /// κ of `mean+std`. Defaults to 2.
+    pub kappa: f64,
+    /// q of `quantile`. Defaults to 0.95.
+    pub quantile: f64,
+    /// DAF limit of `exceedance`. Defaults to the NBR 7187 limit 1.4 − 0.007·L.
+    pub daf_limit: Option<f64>,
+    /// Seed of the sample. Defaults to the run's seed.
+    pub seed: Option<u64>,
+    /// Draw a fresh sample before every iteration. Defaults to false (one sample per run).
+    pub refresh: bool,
+    /// `[[problem.uncertainty.variable]]`.
+    pub variable: Vec<VariableConfig>,
+}
+
+impl Default for UncertaintyConfig {
+    fn default() -> Self {
+        Self {
+            samples: 50,
+            statistic: StatisticName::Mean,
+            kappa: 2.0,
+            quantile: 0.95,
+            daf_limit: None,
+            seed: None,
+            refresh: false,
+            variable: Vec::new(),
+        }
+    }
+}
+
+/// The distribution family of a random parameter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DistributionName {
+    /// Normal truncated to positive values (`mean`, `cov`).
+    Normal,
+    /// Lognormal with median = nominal (`cov`).
+    Lognormal,
+    /// Uniform on [`min`, `max`].
+    Uniform,
+}
+
+/// One `[[problem.uncertainty.variable]]`: a random parameter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariableConfig {
+    /// The parameter (`youngs_modulus`, `density`, `damping_ratio`, `speed` (m/s), `gd0`
+    /// (m³), `sprung_mass`, `unsprung_mass`, `suspension_k`, `tyre_k`, `tmd_detuning`).
+    pub parameter: Parameter,
+    /// `normal` (truncated to positive values), `lognormal` or `uniform`.
+    pub distribution: DistributionName,
+    /// Mean of a normal (defaults to the nominal value).
+    pub mean: Option<f64>,
+    /// Coefficient of variation (normal, lognormal).
+    pub cov: Option<f64>,
+    /// Lower end (uniform).
+    pub min: Option<f64>,
+    /// Upper end (uniform).
+    pub max: Option<f64>,
+}
+
+impl VariableConfig {
+    /// The validated variable; errors name the field (`cov`, `min`, ...).
+    pub fn check(&self) -> Result<Variable, ConfigError> {
+        let need = |v: Option<f64>, key: &str| {
+            v.ok_or_else(|| {
+                ConfigError::param(
+                    key,
+                    format!(
+                        "required by distribution \"{}\"",
+                        serde_json::to_value(self.distribution)
+                            .ok()
+                            .and_then(|v| v.as_str().map(str::to_string))
+                            .unwrap_or_default()
+                    ),
+                )
+            })
+        };
+        let distribution = match self.distribution {
+            DistributionName::Normal => Distribution::Normal {
+                mean: self.mean,
+                cov: need(self.cov, "cov")?,
+            },
+            DistributionName::Lognormal => Distribution::LogNormal {
+                cov: need(self.cov, "cov")?,
+            },
+            DistributionName::Uniform => Distribution::Uniform {
+                min: need(self.min, "min")?,
+                max: need(self.max, "max")?,
+            },
+        };
+        let v = Variable {
+            parameter: self.parameter,
+            distribution,
+        };
+        v.check()?;
+        Ok(v)
+    }
+}
+
+impl BridgeTmdConfig {
+    /// The problem the config asks for: robust when `[problem.uncertainty]` is given
+    /// (its sample drawn from `uncertainty.seed`, else `run_seed`), else deterministic.
+    pub fn build_problem(
+        &self,
+        run_seed: u64,
+        files: &dyn Files,
+    ) -> Result<Box<dyn tmdopt_algorithms::Problem>, ConfigError> {
+        match &self.uncertainty {
+            None => Ok(Box::new(self.build(files)?)),
+            Some(u) => Ok(Box::new(self.build_robust(u, run_seed)?)),
+        }
+    }
+
+    /// Validates and builds the robust problem.
+    pub fn build_robust(
+        &self,
+        u: &UncertaintyConfig,
+        run_seed: u64,
+    ) -> Result<RobustBridgeTmd, ConfigError> {
+        let road = self.road.profile().map_err(|e| e.under("road"))?;
+        let variables: Vec<Variable> = u
+            .variable
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                v.check()
+                    .map_err(|e| e.under(&format!("uncertainty.variable[{i}]")))
+            })
+            .collect::<Result<_, _>>()?;
+        let limit = u.daf_limit.unwrap_or(code_limit_daf(self.bridge.span));
+        let statistic = match u.statistic {
+            StatisticName::Mean => Statistic::Mean,
+            StatisticName::MeanPlusStd => Statistic::MeanPlusStd(u.kappa),
+            StatisticName::Quantile => Statistic::Quantile(u.quantile),
+            StatisticName::Exceedance => Statistic::Exceedance(limit),
+        };
+        let nominal = Nominal {
+            bridge: self.bridge.clone(),
+            vehicle: self.vehicle.clone(),
+            road,
+            speed: self.speed,
+            dt: self.dt,
+        };
+        let seed = u.seed.unwrap_or(run_seed);
+        let specs = self.specs()?;
+        let p = RobustBridgeTmd::new(&nominal, specs, &variables, u.samples, statistic, seed)?;
+        Ok(if u.refresh {
+            p.with_refresh(&nominal, &variables, seed)
+        } else {
+            p
+        })
+    }
+
+    fn specs(&self) -> Result<Vec<TmdSpec>, ConfigError> {
+        Ok(match (self.scenario, self.tmd.is_empty()) {
+            (Some(_), false) => {
+                return Err(ConfigError::param(
+                    "scenario",
+                    "give either a scenario or a [[problem.tmd]] list, not both",
+                ))
+            }
+            (s, true) => scenario(s.unwrap_or(1))?,
+            (None, false) => self
+                .tmd
+                .iter()
+                .map(|t| TmdSpec {
+                    node: t.node,
+                    mass: t.mass,
+                    k_bounds: t.k_bounds,
+                    c_bounds: t.c_bounds,
+                })
+                .collect(),
+        })
+    }
+
+    /// The objective with its parameters; errors name `stroke_limit`, `stroke_penalty`.
+    fn objective(&self) -> Result<Objective, ConfigError> {
+        Ok(match self.objective {
+            ObjectiveName::DMax => Objective::MaxDeflection,
+            ObjectiveName::Daf => Objective::Daf,
+            ObjectiveName::Acceleration => Objective::MaxAcceleration,
+            ObjectiveName::StrokeLimited => {
+                let limit = self.stroke_limit.ok_or_else(|| {
+                    ConfigError::param(
+                        "stroke_limit",
+                        "required by objective \"stroke-limited\" (m)",
+                    )
+                })?;
+                if !(limit.is_finite() && limit > 0.0) {
+                    return Err(ConfigError::param(
+                        "stroke_limit",
+                        format!("must be a positive length (m), got {limit}"),
+                    ));
+                }
+                let weight = self.stroke_penalty;
+                if !(weight.is_finite() && weight >= 0.0) {
+                    return Err(ConfigError::param(
+                        "stroke_penalty",
+                        format!("must be >= 0, got {weight}"),
+                    ));
+                }
+                Objective::StrokeLimited { limit, weight }
+            }
+        })
+    }
+
+    /// Validates and builds the deterministic problem (road tables read through `files`).
+    pub fn build(&self, files: &dyn Files) -> Result<BridgeTmd, ConfigError> {
+        let specs = self.specs()?;
+        let beam = self.bridge.check()?;
+        let vehicle = self.vehicle.check()?;
+        let road = self.road.build(files).map_err(|e| e.under("road"))?;
+        let crossing = Crossing::new(beam, vehicle, road, self.speed, self.dt)?;
+        BridgeTmd::new(crossing, specs, self.objective()?, self.seed_classical)
+    }
+}
+
+/// One `[[tmd]]` of a crossing: a TMD with given properties.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TmdConfig {
+    /// 1-based node.
+    pub node: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Stiffness (N/m).
+    pub k: f64,
+    /// Damping (N·s/m).
+    pub c: f64,
+}
+
+impl From<TmdConfig> for Tmd {
+    fn from(t: TmdConfig) -> Tmd {
+        Tmd {
+            node: t.node,
+            mass: t.mass,
+            k: t.k,
+            c: t.c,
+        }
+    }
+}
+
+/// One crossing (`tmdopt simulate`); an empty file is the paper case without TMD.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimulateConfig {
+    /// Vehicle speed (m/s). Defaults to 25.
+    pub speed: f64,
+    /// Time step (s). Defaults to 0.002.
+    pub dt: f64,
+    /// `[bridge]`. Defaults to the paper's bridge.
+    pub bridge: BeamConfig,
+    /// `[vehicle]`. Defaults to the paper's truck.
+    pub vehicle: VehicleConfig,
+    /// `[road]`.
+    pub road: RoadConfig,
+    /// `[[tmd]]`. Defaults to none.
+    pub tmd: Vec<TmdConfig>,
+}
+
+impl Default for SimulateConfig {
+    fn default() -> Self {
+        Self {
+            speed: 25.0,
+            dt: 2e-3,
+            bridge: BeamConfig::default(),
+            vehicle: VehicleConfig::default(),
+            road: RoadConfig::default(),
+            tmd: Vec::new(),
+        }
+    }
+}
+
+impl SimulateConfig {
+    /// The crossing and its TMDs; errors name fields relative to the file's root
+    /// (`bridge.span`, `road.class`, `tmd[0].node`).
+    pub fn build(&self, files: &dyn Files) -> Result<(Crossing, Vec<Tmd>), ConfigError> {
+        let beam = self.bridge.check()?;
+        let vehicle = self.vehicle.check()?;
+        let road = self.road.build(files).map_err(|e| e.under("road"))?;
+        let crossing = Crossing::new(beam, vehicle, road, self.speed, self.dt)?;
+        let tmds: Vec<Tmd> = self.tmd.iter().map(|&t| t.into()).collect();
+        super::model::system::check_tmds(crossing.beam(), &tmds)?;
+        Ok((crossing, tmds))
+    }
+}

@@ -1,0 +1,208 @@
+//! The bench config: the TOML as written, then checked into a plan.
+
+use std::collections::HashSet;
+
+use serde::{Deserialize, Serialize};
+use tmdopt_algorithms::{Budget, BudgetLimits, Problem};
+
+use crate::config::take_name;
+use crate::error::InputError;
+use crate::registry::{build_optimizer, build_problem, Params};
+
+/// A bench config as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBenchConfig {
+    /// Master seed; every run's seed derives from it. Defaults to 0.
+    #[serde(default)]
+    pub master_seed: u64,
+    /// Independent runs per (problem, optimiser).
+    pub runs: usize,
+    /// Common budget of every run (equal evaluations is the fair default).
+    pub budget: Budget,
+    /// Label of the optimiser the others are tested against (Wilcoxon rank-sum).
+    /// Defaults to the first optimiser.
+    pub reference: Option<String>,
+    /// A run succeeds when its best cost is within this of the problem's target
+    /// (known optimum, or `target` in the problem's table). Defaults to 1e-4.
+    #[serde(default = "default_tolerance")]
+    pub success_tolerance: f64,
+    /// `[[problem]]`: `name` (or `names = [...]`), optional `label` and `target`, then
+    /// the problem's own parameters.
+    pub problem: Vec<Params>,
+    /// `[[optimizer]]`: `name`, optional `label` (the same optimiser may appear twice with
+    /// different parameters under different labels), then its parameters.
+    pub optimizer: Vec<Params>,
+}
+
+fn default_tolerance() -> f64 {
+    1e-4
+}
+
+pub(crate) struct Entry {
+    pub(crate) label: String,
+    pub(crate) name: String,
+    pub(crate) params: Params,
+    pub(crate) target: Option<f64>,
+}
+
+/// A checked bench.
+pub struct BenchPlan {
+    pub(crate) raw: RawBenchConfig,
+    pub(crate) problems: Vec<(Entry, Box<dyn Problem>)>,
+    pub(crate) optimizers: Vec<Entry>,
+    pub(crate) budget: BudgetLimits,
+    pub(crate) reference: String,
+}
+
+fn fnv(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+fn splitmix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Seed of run `run` on problem `label`: the same for every optimiser.
+pub fn run_seed(master: u64, problem: &str, run: usize) -> u64 {
+    splitmix(splitmix(master ^ fnv(problem)).wrapping_add(run as u64))
+}
+
+fn take_string(t: &mut Params, key: &str, field: &str) -> Result<Option<String>, InputError> {
+    match t.remove(key) {
+        None => Ok(None),
+        Some(toml::Value::String(s)) => Ok(Some(s)),
+        Some(v) => Err(InputError::new(format!(
+            "{field}.{key}: expected a string, got {v}"
+        ))),
+    }
+}
+
+impl RawBenchConfig {
+    /// Validates: non-empty lists, `runs >= 1`, unique labels, every problem and
+    /// optimiser buildable, a valid budget and reference.
+    pub fn check(self) -> Result<BenchPlan, InputError> {
+        if self.runs == 0 {
+            return Err(InputError::new("runs: must be at least 1, got 0"));
+        }
+        if self.problem.is_empty() {
+            return Err(InputError::new(
+                "problem: the list is empty; add at least one [[problem]]",
+            ));
+        }
+        if self.optimizer.is_empty() {
+            return Err(InputError::new(
+                "optimizer: the list is empty; add at least one [[optimizer]]",
+            ));
+        }
+        if !(self.success_tolerance.is_finite() && self.success_tolerance >= 0.0) {
+            return Err(InputError::new(format!(
+                "success_tolerance: must be a finite number >= 0, got {}",
+                self.success_tolerance
+            )));
+        }
+        let budget = self
+            .budget
+            .check()
+            .map_err(|e| InputError::algo("budget", e))?;
+        let mut problems = Vec::new();
+        let mut seen = HashSet::new();
+        for (i, t) in self.problem.iter().enumerate() {
+            let field = format!("problem[{i}]");
+            let mut t = t.clone();
+            let label = take_string(&mut t, "label", &field)?;
+            let target = match t.remove("target") {
+                None => None,
+                Some(v) => Some(
+                    v.as_float()
+                        .or(v.as_integer().map(|i| i as f64))
+                        .ok_or_else(|| {
+                            InputError::new(format!("{field}.target: expected a number, got {v}"))
+                        })?,
+                ),
+            };
+            let names: Vec<String> = match t.remove("names") {
+                Some(toml::Value::Array(a)) => a
+                    .into_iter()
+                    .map(|v| {
+                        v.as_str().map(str::to_string).ok_or_else(|| {
+                            InputError::new(format!("{field}.names: expected strings, got {v}"))
+                        })
+                    })
+                    .collect::<Result<_, _>>()?,
+                Some(v) => {
+                    return Err(InputError::new(format!(
+                        "{field}.names: expected a list of names, got {v}"
+                    )))
+                }
+                None => vec![take_name(&mut t, &field)?],
+            };
+            if label.is_some() && names.len() > 1 {
+                return Err(InputError::new(format!(
+                    "{field}.label: a label names one problem, not a list of {}",
+                    names.len()
+                )));
+            }
+            for name in names {
+                let label = label.clone().unwrap_or_else(|| name.clone());
+                if !seen.insert(label.clone()) {
+                    return Err(InputError::new(format!(
+                        "{field}.label: \"{label}\" is used twice"
+                    )));
+                }
+                let p = build_problem(&name, &t, self.master_seed, &field)?;
+                problems.push((
+                    Entry {
+                        label,
+                        name,
+                        params: t.clone(),
+                        target,
+                    },
+                    p,
+                ));
+            }
+        }
+        let mut optimizers = Vec::new();
+        let mut seen = HashSet::new();
+        for (i, t) in self.optimizer.iter().enumerate() {
+            let field = format!("optimizer[{i}]");
+            let mut t = t.clone();
+            let label = take_string(&mut t, "label", &field)?;
+            let name = take_name(&mut t, &field)?;
+            let label = label.unwrap_or_else(|| name.clone());
+            if !seen.insert(label.clone()) {
+                return Err(InputError::new(format!("{field}.label: \"{label}\" is used twice; give each [[optimizer]] its own label")));
+            }
+            build_optimizer(&name, &t, &field)?;
+            optimizers.push(Entry {
+                label,
+                name,
+                params: t,
+                target: None,
+            });
+        }
+        let reference = match &self.reference {
+            Some(r) if optimizers.iter().any(|o| &o.label == r) => r.clone(),
+            Some(r) => {
+                let known: Vec<&str> = optimizers.iter().map(|o| o.label.as_str()).collect();
+                return Err(InputError::new(format!(
+                    "reference: \"{r}\" is not an optimiser label; known: {}",
+                    known.join(", ")
+                )));
+            }
+            None => optimizers[0].label.clone(),
+        };
+        Ok(BenchPlan {
+            raw: self,
+            problems,
+            optimizers,
+            budget,
+            reference,
+        })
+    }
+}

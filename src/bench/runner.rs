@@ -1,0 +1,169 @@
+//! Running the bench's cells in parallel and keeping their records.
+
+use std::io::Write as _;
+use std::path::Path;
+use std::sync::Mutex;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use tmdopt_algorithms::{Executor, RunResult};
+
+use super::config::{run_seed, BenchPlan};
+use crate::progress::count_bar;
+use crate::registry::build_optimizer;
+
+/// One finished run, as stored in `runs.jsonl`: what identifies it, then its
+/// [`RunResult`] (`best_cost` (`null` if nothing was evaluated), `best_x`,
+/// `evaluations`, `iterations`, `wall_s`, `termination`, `error`, `trace`). Field names
+/// are a public contract.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Problem label.
+    pub problem: String,
+    /// Optimiser label.
+    pub label: String,
+    /// Optimiser name.
+    pub optimizer: String,
+    /// Run index, 0-based.
+    pub run: usize,
+    /// Seed of the run.
+    pub seed: u64,
+    /// What the run produced.
+    #[serde(flatten)]
+    pub result: RunResult,
+}
+
+impl RunRecord {
+    /// The best cost, `+inf` when nothing was evaluated.
+    pub fn final_cost(&self) -> f64 {
+        self.result.best_cost
+    }
+}
+
+pub(crate) const CSV_HEADER: [&str; 11] = [
+    "problem",
+    "label",
+    "optimizer",
+    "run",
+    "seed",
+    "best_cost",
+    "evaluations",
+    "iterations",
+    "wall_s",
+    "termination",
+    "best_x",
+];
+
+pub(crate) fn csv_row(r: &RunRecord) -> Vec<String> {
+    vec![
+        r.problem.clone(),
+        r.label.clone(),
+        r.optimizer.clone(),
+        r.run.to_string(),
+        r.seed.to_string(),
+        if r.result.best_cost.is_finite() {
+            format!("{:e}", r.result.best_cost)
+        } else {
+            String::new()
+        },
+        r.result.evaluations.to_string(),
+        r.result.iterations.to_string(),
+        r.result.wall_s.to_string(),
+        r.result.termination.as_str().to_string(),
+        r.result
+            .best_x
+            .iter()
+            .map(|x| format!("{x:e}"))
+            .collect::<Vec<_>>()
+            .join(" "),
+    ]
+}
+
+/// Reads the complete records of a `runs.jsonl` (a line cut by an interruption is dropped).
+pub(crate) fn read_records(path: &Path) -> Vec<RunRecord> {
+    std::fs::read_to_string(path)
+        .map(|s| {
+            s.lines()
+                .filter_map(|l| serde_json::from_str(l).ok())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// The cells `(problem, optimiser, run)` of the plan that `done` does not hold yet, in
+/// config order.
+pub(crate) fn missing_cells(plan: &BenchPlan, done: &[RunRecord]) -> Vec<(usize, usize, usize)> {
+    let done: std::collections::HashSet<(&str, &str, usize)> = done
+        .iter()
+        .map(|r| (r.problem.as_str(), r.label.as_str(), r.run))
+        .collect();
+    let mut jobs = Vec::new();
+    for (pi, (p, _)) in plan.problems.iter().enumerate() {
+        for (oi, o) in plan.optimizers.iter().enumerate() {
+            for run in 0..plan.raw.runs {
+                if !done.contains(&(p.label.as_str(), o.label.as_str(), run)) {
+                    jobs.push((pi, oi, run));
+                }
+            }
+        }
+    }
+    jobs
+}
+
+/// Runs `jobs` in parallel, appending each record to `jsonl` as soon as it finishes.
+/// `already` runs are done; the progress bar counts from there.
+pub(crate) fn run_cells(
+    plan: &BenchPlan,
+    jobs: &[(usize, usize, usize)],
+    already: usize,
+    jsonl: &Path,
+) -> anyhow::Result<()> {
+    let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
+    let bar = count_bar("bench", total as u64, "runs");
+    bar.set_position(already as u64);
+    let sink = Mutex::new(std::fs::OpenOptions::new().append(true).open(jsonl)?);
+    let failure: Mutex<Option<String>> = Mutex::new(None);
+    jobs.par_iter().for_each(|&(pi, oi, run)| {
+        if failure.lock().expect("no panics hold it").is_some() {
+            return;
+        }
+        let (p, problem) = &plan.problems[pi];
+        let o = &plan.optimizers[oi];
+        let seed = run_seed(plan.raw.master_seed, &p.label, run);
+        let outcome = build_optimizer(&o.name, &o.params, "optimizer")
+            .map_err(|e| e.to_string())
+            .and_then(|mut opt| {
+                Executor::new(problem.as_ref(), plan.budget.clone(), seed)
+                    .run(opt.as_mut())
+                    .map_err(|e| e.to_string())
+            });
+        match outcome {
+            Ok(result) => {
+                let rec = RunRecord {
+                    problem: p.label.clone(),
+                    label: o.label.clone(),
+                    optimizer: o.name.clone(),
+                    run,
+                    seed,
+                    result,
+                };
+                let line = serde_json::to_string(&rec).expect("records serialise") + "\n";
+                let mut f = sink.lock().expect("no panics hold it");
+                if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
+                    *failure.lock().expect("no panics hold it") =
+                        Some(format!("writing {}: {e}", jsonl.display()));
+                }
+            }
+            Err(e) => {
+                *failure.lock().expect("no panics hold it") =
+                    Some(format!("{} / {} run {run}: {e}", p.label, o.label))
+            }
+        }
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
+    if let Some(e) = failure.into_inner().expect("no panics hold it") {
+        anyhow::bail!(e);
+    }
+    Ok(())
+}

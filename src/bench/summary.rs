@@ -1,0 +1,122 @@
+//! Per (problem, optimiser) statistics of a bench, from its records only.
+
+use serde::Serialize;
+use tmdopt_algorithms::stats::{mann_whitney, mean_std, quantile};
+
+use super::config::BenchPlan;
+use super::runner::RunRecord;
+
+/// Summary of one (problem, optimiser).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SummaryRow {
+    /// Problem label.
+    pub problem: String,
+    /// Optimiser label.
+    pub optimizer: String,
+    /// Runs.
+    pub runs: usize,
+    /// Best final cost.
+    pub best: f64,
+    /// Median final cost.
+    pub median: f64,
+    /// Mean final cost.
+    pub mean: f64,
+    /// Standard deviation of the final cost.
+    pub std: f64,
+    /// Worst final cost.
+    pub worst: f64,
+    /// Share of runs within the tolerance of the target (when there is one).
+    pub success_rate: Option<f64>,
+    /// Median evaluations to reach the target, over the successful runs.
+    pub median_evals_to_target: Option<f64>,
+    /// Median wall time per run (s).
+    pub median_wall_s: f64,
+    /// Median wall time per evaluation (µs).
+    pub time_per_eval_us: f64,
+    /// Wilcoxon rank-sum p-value against the reference optimiser.
+    pub p_vs_reference: Option<f64>,
+    /// `better`, `worse`, `no significant difference` (at 0.05), or `reference`.
+    pub vs_reference: String,
+}
+
+/// Final costs of one (problem, optimiser label), `+inf` for runs that evaluated nothing.
+pub(crate) fn finals(records: &[RunRecord], problem: &str, label: &str) -> Vec<f64> {
+    records
+        .iter()
+        .filter(|r| r.problem == problem && r.label == label)
+        .map(RunRecord::final_cost)
+        .collect()
+}
+
+/// Per (problem, optimiser) statistics, in config order.
+pub fn summarise(plan: &BenchPlan, records: &[RunRecord]) -> Vec<SummaryRow> {
+    let mut rows = Vec::new();
+    for (p, problem) in &plan.problems {
+        let target = p
+            .target
+            .or(problem.known_optimum())
+            .map(|t| t + plan.raw.success_tolerance);
+        let reference = finals(records, &p.label, &plan.reference);
+        for o in &plan.optimizers {
+            let runs: Vec<&RunRecord> = records
+                .iter()
+                .filter(|r| r.problem == p.label && r.label == o.label)
+                .collect();
+            if runs.is_empty() {
+                continue;
+            }
+            let f = finals(records, &p.label, &o.label);
+            let (mean, std) = mean_std(&f);
+            let hits: Vec<f64> = target
+                .map(|t| {
+                    runs.iter()
+                        .filter_map(|r| {
+                            r.result
+                                .trace
+                                .iter()
+                                .find(|tp| tp.best_cost <= t)
+                                .map(|tp| tp.evaluations as f64)
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+            let walls: Vec<f64> = runs.iter().map(|r| r.result.wall_s).collect();
+            let per_eval: Vec<f64> = runs
+                .iter()
+                .map(|r| r.result.wall_s / r.result.evaluations.max(1) as f64 * 1e6)
+                .collect();
+            let (p_value, verdict) = if o.label == plan.reference {
+                (None, "reference".to_string())
+            } else {
+                match mann_whitney(&f, &reference) {
+                    Some(m) if m.p < 0.05 => {
+                        let half = f.len() as f64 * reference.len() as f64 / 2.0;
+                        (
+                            Some(m.p),
+                            if m.u < half { "better" } else { "worse" }.to_string(),
+                        )
+                    }
+                    Some(m) => (Some(m.p), "no significant difference".to_string()),
+                    None => (None, "no significant difference".to_string()),
+                }
+            };
+            rows.push(SummaryRow {
+                problem: p.label.clone(),
+                optimizer: o.label.clone(),
+                runs: runs.len(),
+                best: quantile(&f, 0.0),
+                median: quantile(&f, 0.5),
+                mean,
+                std,
+                worst: quantile(&f, 1.0),
+                success_rate: target.map(|_| hits.len() as f64 / runs.len() as f64),
+                median_evals_to_target: (!hits.is_empty()).then(|| quantile(&hits, 0.5)),
+                median_wall_s: quantile(&walls, 0.5),
+                time_per_eval_us: quantile(&per_eval, 0.5),
+                p_vs_reference: p_value,
+                vs_reference: verdict,
+            });
+        }
+    }
+    rows
+}

@@ -1,0 +1,79 @@
+//! `tmdopt study NAME`: whole case studies, end to end, with a report.
+//!
+//! - `paper` ([`paper`]): the source paper's case study at 90 and 50 km/h, classical
+//!   designs, out-of-sample checks, and the robust design of SPEC §6 ([`robust`]).
+//!
+//! [`report`] writes `report.md` and the typed `results.json`; [`figures`] the SVGs.
+
+use std::path::PathBuf;
+
+use tmdopt_algorithms::{Budget, Executor, Problem, RunResult};
+
+use crate::error::InputError;
+use crate::progress::ProgressObserver;
+use crate::registry::build_optimizer;
+
+pub mod figures;
+pub mod paper;
+pub mod report;
+pub mod robust;
+
+/// A study `tmdopt study` can run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum StudyName {
+    /// The source paper's case study (SPEC §4–§6).
+    Paper,
+}
+
+/// Flags of `tmdopt study`.
+#[derive(Debug, clap::Args)]
+pub struct StudyArgs {
+    /// Which study.
+    #[arg(value_enum, ignore_case = true, default_value = "paper")]
+    pub name: StudyName,
+    /// Output folder. Defaults to `study-paper`.
+    #[arg(long, default_value = "study-paper")]
+    pub out: PathBuf,
+    /// Small budgets for a first look or CI (the report says so).
+    #[arg(long)]
+    pub quick: bool,
+    /// Seed of every optimisation run.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+/// Runs `tmdopt study`.
+pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
+    match args.name {
+        StudyName::Paper => paper::run(&args),
+    }
+}
+
+/// One optimisation run with `population` agents and `iterations` iterations, with a
+/// progress bar; a failed evaluation is an error.
+pub(crate) fn optimise(
+    p: &dyn Problem,
+    optimizer: &str,
+    population: usize,
+    iterations: u64,
+    seed: u64,
+    label: &str,
+) -> anyhow::Result<RunResult> {
+    let mut params = toml::Table::new();
+    params.insert("population".into(), toml::Value::Integer(population as i64));
+    let mut opt = build_optimizer(optimizer, &params, "optimizer")?;
+    let budget = Budget {
+        max_iterations: Some(iterations),
+        ..Default::default()
+    }
+    .check()
+    .map_err(|e| InputError::algo("budget", e))?;
+    let mut bar = ProgressObserver::new(label, true);
+    let r = Executor::new(p, budget, seed)
+        .observe(&mut bar)
+        .run(opt.as_mut())?;
+    if let Some(e) = &r.error {
+        anyhow::bail!("{label}: {e}");
+    }
+    Ok(r)
+}
