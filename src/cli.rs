@@ -3,7 +3,6 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context as _;
 use clap::{Parser, Subcommand};
 use tmdopt_algorithms::{Executor, Termination};
 
@@ -160,7 +159,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
             };
             let text = serde_json::to_string(&file).expect("checkpoints serialise");
             if let Err(e) = write_atomic(path, text.as_bytes()) {
-                write_error = Some(format!("writing checkpoint {}: {e}", path.display()));
+                write_error = Some(e.to_string());
             }
         }
     };
@@ -199,10 +198,8 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     );
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(dir) = &args.out {
-        write_atomic(&dir.join("result.json"), json.as_bytes())
-            .with_context(|| format!("writing {}", dir.join("result.json").display()))?;
-        write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)
-            .with_context(|| format!("writing {}", dir.join("trace.csv").display()))?;
+        write_atomic(&dir.join("result.json"), json.as_bytes())?;
+        write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)?;
     }
     if args.json {
         println!("{json}");

@@ -9,8 +9,14 @@ use tmdopt_algorithms::{RunResult, TracePoint};
 
 use crate::config::RawRunConfig;
 
-/// Writes `bytes` to `path` atomically.
+/// Writes `bytes` to `path` atomically. An error names the path:
+/// `cannot write DIR/report.md: Permission denied (os error 13)`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    write_via_temp(path, bytes)
+        .map_err(|e| std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display())))
+}
+
+fn write_via_temp(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -27,11 +33,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         f.sync_all()?;
     }
     std::fs::rename(&tmp, path)
-}
-
-/// An error writing `path`, naming it: `cannot write DIR/report.md: ...`.
-pub fn write_error(path: &Path, e: std::io::Error) -> anyhow::Error {
-    anyhow::anyhow!("cannot write {}: {e}", path.display())
 }
 
 /// The JSON document of one `tmdopt run`. Field names are a public contract: the run's

@@ -72,11 +72,6 @@ pub fn build_problem(
         .map_err(|e| InputError::new(e.under(section).to_string()))
 }
 
-/// The catalogue's canonical name for `name` (`WOA` → `woa`), if it names an optimiser.
-pub fn optimizer_name(name: &str) -> Option<&'static str> {
-    solver::find(name).map(|e| e.name)
-}
-
 /// `tmdopt list`: every optimiser and problem with its summary.
 pub fn list() -> String {
     use std::fmt::Write as _;

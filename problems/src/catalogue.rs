@@ -141,13 +141,10 @@ impl ProblemEntry {
     }
 }
 
-/// Deserialises a `[problem]` table into `T`, naming the offending key.
+/// Deserialises a `[problem]` table into `T`, naming the offending key (the framework's
+/// [`tmdopt_algorithms::solver::params_from`], as a [`ConfigError`]).
 pub fn params_from<T: DeserializeOwned>(params: &serde_json::Value) -> Result<T, ConfigError> {
-    serde_path_to_error::deserialize(params).map_err(|e| {
-        let path = e.path().to_string();
-        let message = e.into_inner().to_string();
-        ConfigError::param(if path == "." { String::new() } else { path }, message)
-    })
+    tmdopt_algorithms::solver::params_from(params).map_err(ConfigError::from)
 }
 
 fn test_function(f: Function, shifted: bool) -> ProblemEntry {

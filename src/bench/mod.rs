@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 use crate::config::read_toml;
 use crate::error::InputError;
-use crate::output::{write_atomic, write_error};
+use crate::output::write_atomic;
 
 mod config;
 mod plots;
@@ -79,15 +79,14 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         }
         done = runner::read_records(&jsonl);
     }
-    write_atomic(&manifest_path, manifest.as_bytes())
-        .map_err(|e| write_error(&manifest_path, e))?;
+    write_atomic(&manifest_path, manifest.as_bytes())?;
     // Rewrite the kept records cleanly (drops a line cut short by an interruption).
     let mut text = String::new();
     for r in &done {
         text.push_str(&serde_json::to_string(r)?);
         text.push('\n');
     }
-    write_atomic(&jsonl, text.as_bytes()).map_err(|e| write_error(&jsonl, e))?;
+    write_atomic(&jsonl, text.as_bytes())?;
     let jobs = runner::missing_cells(&plan, &done);
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
     runner::run_cells(&plan, &jobs, total - jobs.len(), &jsonl)?;

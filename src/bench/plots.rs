@@ -8,7 +8,7 @@ use tmdopt_algorithms::TracePoint;
 
 use super::config::BenchPlan;
 use super::runner::RunRecord;
-use super::summary::finals;
+use super::summary::{finals, runs_of};
 use crate::plots::{box_chart, line_chart, Band, Chart, Series};
 
 fn file_label(s: &str) -> String {
@@ -51,10 +51,7 @@ pub(crate) fn write_plots(
             .filter(|r| r.problem == p.label)
             .all(|r| r.result.trace.iter().all(|t| t.best_cost > 0.0));
         for (oi, o) in plan.optimizers.iter().enumerate() {
-            let runs: Vec<&RunRecord> = records
-                .iter()
-                .filter(|r| r.problem == p.label && r.label == o.label)
-                .collect();
+            let runs = runs_of(records, &p.label, &o.label);
             if runs.is_empty() {
                 continue;
             }

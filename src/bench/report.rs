@@ -5,7 +5,7 @@ use std::path::Path;
 use super::config::BenchPlan;
 use super::runner::{csv_row, RunRecord, CSV_HEADER};
 use super::summary::SummaryRow;
-use crate::output::{csv_bytes, markdown_table, write_atomic, write_error};
+use crate::output::{csv_bytes, markdown_table, write_atomic};
 
 /// `runs.csv`: one row per run, in config order.
 pub(crate) fn write_runs_csv(dir: &Path, records: &[RunRecord]) -> anyhow::Result<()> {
@@ -15,7 +15,7 @@ pub(crate) fn write_runs_csv(dir: &Path, records: &[RunRecord]) -> anyhow::Resul
         w.write_record(csv_row(r))?;
     }
     let path = dir.join("runs.csv");
-    write_atomic(&path, &w.into_inner()?).map_err(|e| write_error(&path, e))?;
+    write_atomic(&path, &w.into_inner()?)?;
     Ok(())
 }
 
@@ -31,7 +31,7 @@ pub(crate) fn write_summary(
     rows: &[SummaryRow],
 ) -> anyhow::Result<()> {
     let path = dir.join("summary.csv");
-    write_atomic(&path, &csv_bytes(rows)?).map_err(|e| write_error(&path, e))?;
+    write_atomic(&path, &csv_bytes(rows)?)?;
     let b = &plan.budget;
     let limits = [
         b.max_evaluations.map(|e| format!("{e} evaluations")),
@@ -88,6 +88,6 @@ pub(crate) fn write_summary(
         .collect();
     s.push_str(&markdown_table(&header, &table));
     let path = dir.join("summary.md");
-    write_atomic(&path, s.as_bytes()).map_err(|e| write_error(&path, e))?;
+    write_atomic(&path, s.as_bytes())?;
     Ok(())
 }

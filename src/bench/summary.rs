@@ -39,11 +39,22 @@ pub struct SummaryRow {
     pub vs_reference: String,
 }
 
-/// Final costs of one (problem, optimiser label), `+inf` for runs that evaluated nothing.
-pub(crate) fn finals(records: &[RunRecord], problem: &str, label: &str) -> Vec<f64> {
+/// The runs of one (problem label, optimiser label), in record order.
+pub(crate) fn runs_of<'r>(
+    records: &'r [RunRecord],
+    problem: &str,
+    label: &str,
+) -> Vec<&'r RunRecord> {
     records
         .iter()
         .filter(|r| r.problem == problem && r.label == label)
+        .collect()
+}
+
+/// Final costs of one (problem, optimiser label), `+inf` for runs that evaluated nothing.
+pub(crate) fn finals(records: &[RunRecord], problem: &str, label: &str) -> Vec<f64> {
+    runs_of(records, problem, label)
+        .into_iter()
         .map(RunRecord::final_cost)
         .collect()
 }
@@ -58,10 +69,7 @@ pub fn summarise(plan: &BenchPlan, records: &[RunRecord]) -> Vec<SummaryRow> {
             .map(|t| t + plan.raw.success_tolerance);
         let reference = finals(records, &p.label, &plan.reference);
         for o in &plan.optimizers {
-            let runs: Vec<&RunRecord> = records
-                .iter()
-                .filter(|r| r.problem == p.label && r.label == o.label)
-                .collect();
+            let runs = runs_of(records, &p.label, &o.label);
             if runs.is_empty() {
                 continue;
             }

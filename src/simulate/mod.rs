@@ -145,7 +145,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         Some(o) => InputError::new(format!("{o}: {e}")),
         None => InputError::from(e),
     })?;
-    let beam = sim.beam().clone();
+    let beam = sim.beam();
     let start = Instant::now();
     let resp = if args.dense {
         sim.simulate_dense(&tmds)

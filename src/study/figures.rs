@@ -23,13 +23,16 @@ pub(crate) fn write_figures(
             .map(|(i, d)| (i as f64 * le, d * 1e3))
             .collect()
     };
-    let hist = |r: &Response| -> Vec<(f64, f64)> {
-        r.time
+    // Midspan deflection (mm) against the crossing's time steps (s).
+    let history = |midspan: &[f64]| -> Vec<(f64, f64)> {
+        no_tmd
+            .time
             .iter()
-            .zip(&r.midspan)
+            .zip(midspan)
             .map(|(t, d)| (*t, d * 1e3))
             .collect()
     };
+    let hist = |r: &Response| history(&r.midspan);
     let woa_fast: Vec<&Row> = rows
         .iter()
         .filter(|r| r.speed == FAST && r.optimizer == "woa")
@@ -65,16 +68,10 @@ pub(crate) fn write_figures(
         &[],
     )?;
 
-    let stat_hist: Vec<(f64, f64)> = no_tmd
-        .time
-        .iter()
-        .zip(&stat.midspan)
-        .map(|(t, d)| (*t, d * 1e3))
-        .collect();
     let mut series = vec![
         Series {
             name: "static",
-            points: stat_hist,
+            points: history(&stat.midspan),
         },
         Series {
             name: "no TMD",

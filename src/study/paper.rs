@@ -19,7 +19,7 @@ use tmdopt_problems::bridge::objective::{summarise, BridgeTmd, Performance};
 use super::report::{write_json, write_report, Ctx};
 use super::{figures, optimise, robust, StudyArgs};
 use crate::error::InputError;
-use crate::output::{write_atomic, write_error};
+use crate::output::write_atomic;
 use crate::registry::DiskFiles;
 
 /// Budgets of a study.
@@ -224,7 +224,7 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
         None => format!("{report}\n## Robust design under uncertainty\n\nSkipped in a quick run (`configs/paper-robust.toml` takes minutes).\n"),
     };
     let path = args.out.join("report.md");
-    write_atomic(&path, report.as_bytes()).map_err(|e| write_error(&path, e))?;
+    write_atomic(&path, report.as_bytes())?;
     write_json(
         &args.out,
         &ctx,

@@ -11,7 +11,7 @@ use tmdopt_problems::bridge::objective::Performance;
 
 use super::paper::{Budgets, Row, FAST, SLOW};
 use super::robust::RobustResults;
-use crate::output::{write_atomic, write_error};
+use crate::output::write_atomic;
 
 pub(crate) struct Ctx {
     pub(crate) b: Budgets,
@@ -283,7 +283,6 @@ pub(crate) fn write_json(
         robust,
     };
     let path = dir.join("results.json");
-    write_atomic(&path, serde_json::to_string_pretty(&results)?.as_bytes())
-        .map_err(|e| write_error(&path, e))?;
+    write_atomic(&path, serde_json::to_string_pretty(&results)?.as_bytes())?;
     Ok(())
 }

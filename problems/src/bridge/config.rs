@@ -117,18 +117,19 @@ impl RoadConfig {
     /// The road: a table read through `files`, else the generated ISO profile or the
     /// smooth road. Errors name `harmonics_file`, `samples_file`, `class`.
     pub fn build(&self, files: &dyn Files) -> Result<Road, ConfigError> {
-        let table = |field: &str, p: &Path| {
-            files.read_text(p).map_err(|e| {
+        // A table's own errors (`r.csv: line 2: ...`) go under the key that named it.
+        let table = |field: &str, p: &Path, parse: fn(&str, &str) -> Result<Road, ConfigError>| {
+            let text = files.read_text(p).map_err(|e| {
                 ConfigError::param(field, format!("{}: cannot read: {e}", p.display()))
-            })
+            })?;
+            parse(&text, &p.display().to_string())
+                .map_err(|e| ConfigError::param(field, e.to_string()))
         };
         if let Some(p) = &self.harmonics_file {
-            let text = table("harmonics_file", p)?;
-            return Road::parse_harmonics_csv(&text, &p.display().to_string());
+            return table("harmonics_file", p, Road::parse_harmonics_csv);
         }
         if let Some(p) = &self.samples_file {
-            let text = table("samples_file", p)?;
-            return Road::parse_samples_csv(&text, &p.display().to_string());
+            return table("samples_file", p, Road::parse_samples_csv);
         }
         match self.class.letter() {
             None => Ok(Road::Smooth),
@@ -328,16 +329,9 @@ impl VariableConfig {
     pub fn check(&self) -> Result<Variable, ConfigError> {
         let need = |v: Option<f64>, key: &str| {
             v.ok_or_else(|| {
-                ConfigError::param(
-                    key,
-                    format!(
-                        "required by distribution \"{}\"",
-                        serde_json::to_value(self.distribution)
-                            .ok()
-                            .and_then(|v| v.as_str().map(str::to_string))
-                            .unwrap_or_default()
-                    ),
-                )
+                // serde's `lowercase` name is the lower-cased variant name.
+                let name = format!("{:?}", self.distribution).to_lowercase();
+                ConfigError::param(key, format!("required by distribution \"{name}\""))
             })
         };
         let distribution = match self.distribution {

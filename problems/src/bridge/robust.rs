@@ -43,7 +43,7 @@ use crate::error::ConfigError;
 /// A model parameter that can be random; in configs by its snake-case name
 /// (`youngs_modulus`, `gd0`, `tmd_detuning`, ...).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case", try_from = "String")]
+#[serde(try_from = "String", into = "&'static str")]
 pub enum Parameter {
     /// Young's modulus E (Pa).
     YoungsModulus,
@@ -68,26 +68,33 @@ pub enum Parameter {
 }
 
 impl Parameter {
-    /// Every parameter.
-    pub const ALL: [Parameter; 10] = [
-        Parameter::YoungsModulus,
-        Parameter::Density,
-        Parameter::DampingRatio,
-        Parameter::Speed,
-        Parameter::Gd0,
-        Parameter::SprungMass,
-        Parameter::UnsprungMass,
-        Parameter::SuspensionK,
-        Parameter::TyreK,
-        Parameter::TmdDetuning,
+    /// Every parameter with its config name: the one table of names.
+    pub const NAMES: [(Parameter, &'static str); 10] = [
+        (Parameter::YoungsModulus, "youngs_modulus"),
+        (Parameter::Density, "density"),
+        (Parameter::DampingRatio, "damping_ratio"),
+        (Parameter::Speed, "speed"),
+        (Parameter::Gd0, "gd0"),
+        (Parameter::SprungMass, "sprung_mass"),
+        (Parameter::UnsprungMass, "unsprung_mass"),
+        (Parameter::SuspensionK, "suspension_k"),
+        (Parameter::TyreK, "tyre_k"),
+        (Parameter::TmdDetuning, "tmd_detuning"),
     ];
 
-    /// The config name (`youngs_modulus`, ...), from the serde names.
-    pub fn name(self) -> String {
-        serde_json::to_value(self)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default()
+    /// The config name (`youngs_modulus`, ...).
+    pub fn name(self) -> &'static str {
+        Self::NAMES
+            .iter()
+            .find(|(p, _)| *p == self)
+            .map(|(_, n)| *n)
+            .expect("every parameter has a name")
+    }
+}
+
+impl From<Parameter> for &'static str {
+    fn from(p: Parameter) -> &'static str {
+        p.name()
     }
 }
 
@@ -95,11 +102,12 @@ impl TryFrom<String> for Parameter {
     type Error = String;
     /// From the config name; the error lists every name.
     fn try_from(name: String) -> Result<Self, String> {
-        Parameter::ALL
-            .into_iter()
-            .find(|p| p.name() == name)
+        Parameter::NAMES
+            .iter()
+            .find(|(_, n)| *n == name)
+            .map(|(p, _)| *p)
             .ok_or_else(|| {
-                let known: Vec<String> = Parameter::ALL.iter().map(|p| p.name()).collect();
+                let known: Vec<&str> = Parameter::NAMES.iter().map(|(_, n)| *n).collect();
                 format!("unknown parameter \"{name}\"; known: {}", known.join(", "))
             })
     }
@@ -375,7 +383,7 @@ pub fn draw_sample(
             let c = Crossing::new(
                 bridge.check()?,
                 vehicle.check()?,
-                road.generate()?,
+                road.generate().map_err(|e| e.under("road"))?,
                 speed,
                 nominal.dt,
             )?;
@@ -424,7 +432,7 @@ impl RobustBridgeTmd {
         let nominal_crossing = Crossing::new(
             nominal.bridge.check()?,
             nominal.vehicle.check()?,
-            nominal.road.generate()?,
+            nominal.road.generate().map_err(|e| e.under("road"))?,
             nominal.speed,
             nominal.dt,
         )?;

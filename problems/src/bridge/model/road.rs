@@ -44,11 +44,13 @@ pub struct IsoProfile {
 }
 
 impl IsoProfile {
-    /// The paper's settings for a class and seed.
+    /// The paper's settings for a class and seed. Errors here and in
+    /// [`IsoProfile::generate`] name fields relative to the road's section (`class`,
+    /// `gd0`).
     pub fn class(class: char, seed: u64) -> Result<Self, ConfigError> {
         let gd0 = class_gd0(class).ok_or_else(|| {
             ConfigError::param(
-                "road.class",
+                "class",
                 format!("unknown ISO 8608 class \"{class}\"; known: A, B, C, D, E, F, G, H"),
             )
         })?;
@@ -77,13 +79,13 @@ impl IsoProfile {
     pub fn generate(&self) -> Result<Road, ConfigError> {
         if !(self.gd0.is_finite() && self.gd0 >= 0.0) {
             return Err(ConfigError::param(
-                "road.gd0",
+                "gd0",
                 format!("must be a finite number >= 0 (m^3), got {}", self.gd0),
             ));
         }
         if !(self.n_min > 0.0 && self.n_max > self.n_min && self.n_max.is_finite()) {
             return Err(ConfigError::param(
-                "road.n_min",
+                "n_min",
                 format!(
                     "need 0 < n_min < n_max, got {} and {}",
                     self.n_min, self.n_max
@@ -91,10 +93,7 @@ impl IsoProfile {
             ));
         }
         if self.harmonics == 0 {
-            return Err(ConfigError::param(
-                "road.harmonics",
-                "must be at least 1, got 0",
-            ));
+            return Err(ConfigError::param("harmonics", "must be at least 1, got 0"));
         }
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let dn = (self.n_max - self.n_min) / self.harmonics as f64;
