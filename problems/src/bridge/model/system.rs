@@ -84,8 +84,8 @@ pub struct Response {
     /// Largest downward deflection of every node, supports included (m).
     pub node_max: Vec<f64>,
     /// Contact force of every axle at every step, compression positive (N): the static
-    /// load minus the tyre spring's force (the small tyre-damper share is not included).
-    /// `[axle][step]`.
+    /// load minus the tyre's spring and damper forces,
+    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (SPEC §5). `[axle][step]`.
     pub contact: Vec<Vec<f64>>,
     /// Stroke of every TMD (its displacement relative to its node) at every step (m).
     pub stroke: Vec<Vec<f64>>,
@@ -416,25 +416,12 @@ impl Crossing {
         let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
         self.add_tyres(0, true, &mut c, &mut k, &mut f);
         let mut u = DVector::zeros(n);
-        if nv > 0 {
-            // Static offset: the tyre springs' road forces only (no damper term).
-            let kvv = k.view((nb, nb), (nv, nv)).clone_owned();
-            let mut fv = DVector::zeros(nv);
-            for (i, axle) in self.vehicle.axles.iter().enumerate() {
-                if let Some(t) = axle.tyre {
-                    fv[t.dof] += t.k * self.r[0][i].0;
-                }
-            }
-            let y = kvv.lu().solve(&fv).ok_or_else(|| {
-                ConfigError::param("vehicle", "vehicle stiffness on the road is singular")
-            })?;
-            u.rows_mut(nb, nv).copy_from(&y);
-        }
+        u.rows_mut(nb, nv).copy_from(&self.vehicle_start()?);
         let v = DVector::zeros(n);
         let rhs = &f - &c * &v - &k * &u;
         let a = solve_mass(&m, &rhs)?;
         let mut s = Kinematics { u, v, a };
-        self.record(&mut out, 0, s.u.as_slice(), s.a.as_slice(), tmds);
+        self.record(&mut out, 0, &s, tmds);
 
         for step in 1..=self.steps {
             c.copy_from(&c0);
@@ -443,9 +430,34 @@ impl Crossing {
             self.add_tyres(step, true, &mut c, &mut k, &mut f);
             nm.step_dense(&m, &c, &k, &f, &mut s)
                 .ok_or_else(|| ConfigError::param("dt", "effective matrix is singular"))?;
-            self.record(&mut out, step, s.u.as_slice(), s.a.as_slice(), tmds);
+            self.record(&mut out, step, &s, tmds);
         }
         Ok(out)
+    }
+
+    /// The vehicle's displacements at t = 0 (its DOFs, from static equilibrium, m and
+    /// rad): at rest in static equilibrium on the road profile under its tyres, the
+    /// bridge undeformed. Only the tyre springs' road forces act (no damper term): on a
+    /// linear ramp `r = s·x` every unsprung mass sits at `r(x_i)`, the body at
+    /// `s·x_cg` with pitch `s`, and no suspension spring is stretched.
+    pub fn vehicle_start(&self) -> Result<DVector<f64>, ConfigError> {
+        let nv = self.vehicle.dofs();
+        if nv == 0 {
+            return Ok(DVector::zeros(0));
+        }
+        let mut fv = DVector::zeros(nv);
+        for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            if let Some(t) = axle.tyre {
+                fv[t.dof] += t.k * self.r[0][i].0;
+            }
+        }
+        self.vehicle
+            .stiffness_on_rigid_road()
+            .lu()
+            .solve(&fv)
+            .ok_or_else(|| {
+                ConfigError::param("vehicle", "vehicle stiffness on the road is singular")
+            })
     }
 
     fn empty_response(&self, tmds: usize) -> Response {
@@ -462,9 +474,10 @@ impl Crossing {
         self.shapes[step * self.vehicle.axles.len() + axle].as_ref()
     }
 
-    /// Appends step `step` of displacements `u` and accelerations `a` (coupled DOFs).
-    fn record(&self, out: &mut Response, step: usize, u: &[f64], a: &[f64], tmds: &[Tmd]) {
+    /// Appends the state `s` (coupled DOFs) at step `step`.
+    fn record(&self, out: &mut Response, step: usize, s: &Kinematics, tmds: &[Tmd]) {
         let (nb, nv) = (self.beam.free_dofs(), self.vehicle.dofs());
+        let (u, v, a) = (s.u.as_slice(), s.v.as_slice(), s.a.as_slice());
         let interp = |q: &[f64], sh: &Shape| -> f64 { sh.iter().map(|&(d, s)| q[d] * s).sum() };
         out.time.push(step as f64 * self.dt);
         out.midspan.push(-interp(u, &self.mid));
@@ -478,9 +491,11 @@ impl Crossing {
             let force = match axle.tyre {
                 None => axle.load,
                 Some(t) => {
-                    let ub = self.shape(step, i).map_or(0.0, |sh| interp(u, sh));
-                    let (r, _) = self.r[step][i];
-                    axle.load - t.k * (u[nb + t.dof] - ub - r)
+                    let sh = self.shape(step, i);
+                    let ub = sh.map_or(0.0, |sh| interp(u, sh));
+                    let vb = sh.map_or(0.0, |sh| interp(v, sh));
+                    let (r, rdot) = self.r[step][i];
+                    axle.load - t.k * (u[nb + t.dof] - ub - r) - t.c * (v[nb + t.dof] - vb - rdot)
                 }
             };
             out.contact[i].push(force);

@@ -318,17 +318,7 @@ impl Crossing {
         };
 
         // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest.
-        if nv > 0 {
-            let kst = self.vehicle.stiffness_on_rigid_road();
-            let mut f0 = DVector::zeros(nv);
-            for c in conns.iter().filter(|c| c.axle.is_some()) {
-                f0[c.y] += c.k * self.r[0][c.axle.expect("tyre")].0;
-            }
-            let y0 = kst.lu().solve(&f0).ok_or_else(|| {
-                ConfigError::param("vehicle", "vehicle stiffness on the road is singular")
-            })?;
-            w.y[0][..nv].copy_from_slice(y0.as_slice());
-        }
+        w.y[0][..nv].copy_from_slice(self.vehicle_start()?.as_slice());
         // Initial accelerations from the equation of motion (modal M_b = I).
         {
             let Work { eta, y, rb, ry, .. } = &mut w;
@@ -674,7 +664,7 @@ impl<'c> DesignSetup<'c> {
         let step = at.step;
         let fd = &cr.fast;
         let nb = fd.nb;
-        let (u, a) = (&w.eta[0], &w.eta[2]);
+        let (u, v, a) = (&w.eta[0], &w.eta[1], &w.eta[2]);
         out.time.push(step as f64 * cr.dt);
         out.midspan.push(-dot(&fd.psi_mid, u));
         for &(node, d) in &self.envelope_dofs {
@@ -698,7 +688,9 @@ impl<'c> DesignSetup<'c> {
                 Some(t) => {
                     let (_, vc) = next_conn.next().expect("one connection per tyre");
                     let ub = vc.map_or(0.0, |(psi, _)| dot(psi, u));
-                    axle.load - t.k * (w.y[0][t.dof] - ub - cr.r[step][i].0)
+                    let vb = vc.map_or(0.0, |(psi, _)| dot(psi, v));
+                    let (r, rdot) = cr.r[step][i];
+                    axle.load - t.k * (w.y[0][t.dof] - ub - r) - t.c * (w.y[1][t.dof] - vb - rdot)
                 }
             };
             out.contact[i].push(force);

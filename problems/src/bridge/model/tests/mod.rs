@@ -79,55 +79,73 @@ fn static_midspan_deflection() {
     );
 }
 
-/// Frýba's series for a constant force P crossing an undamped simply supported beam:
+/// Midspan deflection of Frýba's series for a constant force `p` (N) crossing an undamped
+/// simply supported beam at `v` (m/s), positive downwards:
 /// w(L/2, t) = Σ_j 2P/(mL) / (ω_j² − Ω_j²) · [sin Ω_j t − (Ω_j/ω_j) sin ω_j t] · sin(jπ/2),
-/// Ω_j = jπv/L. The FE/Newmark midspan history must match within 1% of the peak
-/// (acceptance); Δt = T₁/400 keeps Newmark's period error below 0.003%.
+/// Ω_j = jπv/L. At resonance (Ω_j = ω_j, the critical speed of mode j) the term is its
+/// limit 2P/(mL) · (sin ωt − ωt·cos ωt)/(2ω²).
+fn fryba_midspan(beam: &Beam, p: f64, v: f64, t: f64) -> f64 {
+    let (l, m) = (beam.span(), beam.mass_per_length());
+    (1..=199)
+        .step_by(2)
+        .map(|j| {
+            let jf = j as f64;
+            let wj = 2.0 * std::f64::consts::PI * beam.analytic_frequency_hz(j);
+            let om = jf * std::f64::consts::PI * v / l;
+            let s = if (j / 2) % 2 == 0 { 1.0 } else { -1.0 };
+            let a = 2.0 * p / (m * l);
+            let term = if ((wj - om) / wj).abs() < 1e-9 {
+                a * ((wj * t).sin() - wj * t * (wj * t).cos()) / (2.0 * wj * wj)
+            } else {
+                a / (wj * wj - om * om) * ((om * t).sin() - om / wj * (wj * t).sin())
+            };
+            s * term
+        })
+        .sum()
+}
+
+/// The FE/Newmark midspan history of a constant force matches Frýba's series within
+/// 0.06% of the peak at α = v/(2f₁L) = 0.1, 0.5 and 1.0 (resonance, through the series'
+/// limit term). Why 0.06%: Δt = T₁/400 keeps Newmark's period error at
+/// (ωΔt)²/12 ≈ 2e-5, 100 odd terms truncate the series below 1e-6 of the peak, and the
+/// Hermite load distribution of 34 elements leaves 0.025–0.031% (observed); 0.06% is
+/// twice that. Distributing the force to the two nodes linearly instead (a plausible
+/// bug) gives 0.107% at α = 0.1 and fails.
 #[test]
 fn moving_force_matches_frybas_series() {
     let beam = undamped_paper_beam();
     let p = 100e3;
-    let (l, m) = (beam.span(), beam.mass_per_length());
     let f1 = beam.analytic_frequency_hz(1);
     for alpha in [0.1, 0.5, 1.0] {
-        let v = 2.0 * alpha * f1 * l;
+        let v = 2.0 * alpha * f1 * beam.span();
         let dt = 1.0 / f1 / 400.0;
         let force = VehicleConfig::Force { load: p }.check().unwrap();
         let sim = Crossing::new(beam.clone(), force, Road::Smooth, v, dt).unwrap();
         let r = sim.simulate_dense(&[]).unwrap();
-        let analytic = |t: f64| -> f64 {
-            (1..=99)
-                .step_by(2)
-                .map(|j| {
-                    let jf = j as f64;
-                    let wj = 2.0 * std::f64::consts::PI * beam.analytic_frequency_hz(j);
-                    let om = jf * std::f64::consts::PI * v / l;
-                    let s = if (j / 2) % 2 == 0 { 1.0 } else { -1.0 };
-                    s * 2.0 * p / (m * l) / (wj * wj - om * om)
-                        * ((om * t).sin() - om / wj * (wj * t).sin())
-                })
-                .sum()
-        };
-        let peak = r.d_max();
-        let worst = r
+        let reference: Vec<f64> = r
             .time
             .iter()
-            .zip(&r.midspan)
-            .map(|(t, w)| (w - analytic(*t)).abs())
+            .map(|&t| fryba_midspan(&beam, p, v, t))
+            .collect();
+        assert!(reference.iter().all(|w| w.is_finite()), "alpha {alpha}");
+        let peak = reference.iter().fold(0.0f64, |m, w| m.max(w.abs()));
+        assert!(peak > 0.0);
+        let worst = r
+            .midspan
+            .iter()
+            .zip(&reference)
+            .map(|(w, a)| (w - a).abs())
             .fold(0.0, f64::max);
+        eprintln!("alpha {alpha}: worst {:.3e} of the peak", worst / peak);
         assert!(
-            worst < 0.01 * peak,
+            worst < 6e-4 * peak,
             "alpha {alpha}: worst {worst:e} vs peak {peak:e}"
         );
     }
 }
 
-/// VBI-2D's moving sprung-mass verification case (L = 25 m, EI = 3.5e10·1.3901, m = 18 358
-/// kg/m, Mv = 5750 kg, kv = 1595 kN/m, 25 m/s, smooth, undamped): max midspan deflection
-/// 0.4186 mm; 1% is the acceptance tolerance.
-#[test]
-fn moving_sprung_mass_matches_vbi2d() {
-    let beam = BeamConfig {
+fn vbi2d_beam() -> Beam {
+    BeamConfig {
         span: 25.0,
         elements: 50,
         youngs_modulus: 3.5e10,
@@ -137,7 +155,16 @@ fn moving_sprung_mass_matches_vbi2d() {
         damping_ratio: 0.0,
     }
     .check()
-    .unwrap();
+    .unwrap()
+}
+
+/// VBI-2D's moving sprung-mass verification case (L = 25 m, EI = 3.5e10·1.3901, m = 18 358
+/// kg/m, Mv = 5750 kg, kv = 1595 kN/m, 25 m/s, smooth, undamped): max midspan deflection
+/// 0.4186 mm. Why 0.1%: the reference has 4 digits (±0.012%) and Δt = 1 ms, 50 elements
+/// leave below 0.01%; a plain moving force of the same weight lands 0.16% away, so the
+/// tolerance sees a missing or wrong tyre coupling (asserted below).
+#[test]
+fn moving_sprung_mass_matches_vbi2d() {
     let car = VehicleConfig::SprungMass {
         mass: 5750.0,
         k: 1595e3,
@@ -145,14 +172,29 @@ fn moving_sprung_mass_matches_vbi2d() {
     }
     .check()
     .unwrap();
-    let sim = Crossing::new(beam, car, Road::Smooth, 25.0, 1e-3).unwrap();
-    let d = sim.simulate_dense(&[]).unwrap().d_max();
-    assert_relative_eq!(d * 1e3, 0.4186, max_relative = 0.01);
+    let d_max = |vehicle| {
+        let sim = Crossing::new(vbi2d_beam(), vehicle, Road::Smooth, 25.0, 1e-3).unwrap();
+        sim.simulate_dense(&[]).unwrap().d_max() * 1e3
+    };
+    let sprung = d_max(car);
+    eprintln!("sprung mass {sprung} mm");
+    assert_relative_eq!(sprung, 0.4186, max_relative = 1e-3);
+    let force = d_max(
+        VehicleConfig::Force {
+            load: 5750.0 * super::vehicle::G,
+        }
+        .check()
+        .unwrap(),
+    );
+    eprintln!("moving force {force} mm");
+    assert!((force / 0.4186 - 1.0).abs() > 1e-3, "{force}");
 }
 
 /// Newmark's average-acceleration rule conserves ½vᵀMv + ½uᵀKu exactly for an undamped
-/// linear system (it is the trapezoidal rule, a symplectic-like energy-preserving scheme);
-/// we allow 1e-9 relative drift over 2000 steps for rounding.
+/// linear system with constant matrices (it is the trapezoidal rule, an
+/// energy-preserving scheme); we allow 1e-9 relative drift over 2000 steps for rounding.
+/// This checks the integrator alone: the moving tyre coupling is checked by Frýba's
+/// series, VBI-2D's sprung mass and the vehicles on a sinusoidal road.
 #[test]
 fn undamped_newmark_conserves_energy() {
     let beam = undamped_paper_beam();
@@ -200,19 +242,6 @@ fn iso_profile_variance_and_psd() {
     let mean = z.iter().sum::<f64>() / z.len() as f64;
     let var = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
     assert_relative_eq!(var, theory, max_relative = 0.05);
-    // The PSD follows the class line: each harmonic carries G_d(n_k)·Δn of variance.
-    let Road::Harmonics(h) = &road else {
-        unreachable!()
-    };
-    let dn = (iso.n_max - iso.n_min) / iso.harmonics as f64;
-    for k in [0, 10, 100, 999] {
-        let gd = iso.gd0 * (h.n[k] / 0.1f64).powi(-2);
-        assert_relative_eq!(
-            h.amplitude[k].powi(2) / (2.0 * dn),
-            gd,
-            max_relative = 1e-12
-        );
-    }
 }
 
 /// A harmonics table written with full precision reproduces r(x) bit for bit.
@@ -253,25 +282,54 @@ fn harmonics_file_reproduces_the_profile() {
     assert!(Road::parse_samples_csv("x,elevation\n0,0\n0,0.01\n", "s.csv").is_err());
 }
 
-/// Den Hartog and Warburton follow their closed forms; for the paper case (3% of the
-/// bridge mass at midspan) the modal mass of a simply supported beam is M/2.
+/// Den Hartog and Warburton for the paper case (SPEC §4: one TMD of 4498.2 kg at node 18),
+/// every parameter against values worked out by hand to 5 significant digits, so
+/// 5e-5 relative is the tolerance. The hand arithmetic:
+/// - ω₁ = (π/L)²·√(EI/ρA) = 0.0341509 · √(3.204e10 / 8820) = 0.0341509 · 1905.952
+///   = 65.0899 rad/s (the FE value agrees to 1e-7); ω₁² = 4236.70.
+/// - The first mode of a simply supported beam, sin(πx/L), is 1 at midspan; its modal
+///   mass is ρA·L/2 = 8820 · 17 / 2 = 74 970 kg, so μ = 4498.2 / 74 970 = 0.060000.
+/// - Den Hartog: f = 1/1.06 = 0.94340; ζ = √(3·0.06 / (8·1.06)) = √0.0212264 = 0.14569;
+///   k = m ω₁² f² = 4498.2 · 4236.70 · 0.889996 = 1.6961e7 N/m;
+///   c = 2ζ m f ω₁ = 2 · 0.14569 · 4498.2 · 0.94340 · 65.0899 = 80 485 N·s/m.
+/// - Warburton: f = √(1 − 0.03)/1.06 = 0.984886/1.06 = 0.92914;
+///   ζ = √(0.06 · 0.985 / (4 · 1.06 · 0.97)) = √0.0143698 = 0.11987;
+///   k = 4498.2 · 4236.70 · 0.92914² = 1.6452e7 N/m;
+///   c = 2 · 0.11987 · 4498.2 · 0.92914 · 65.0899 = 65 221 N·s/m.
 #[test]
 fn classical_designs() {
     let b = Beam::paper();
     let d = design(&b, Method::DenHartog, 4498.2, 18).unwrap();
-    assert_relative_eq!(d.modal_mass, b.total_mass() / 2.0, max_relative = 1e-3);
-    assert_relative_eq!(d.f, 1.0 / (1.0 + d.mu), max_relative = 1e-12);
-    assert_relative_eq!(d.k, d.mass * (d.omega * d.f).powi(2), max_relative = 1e-12);
+    let five = |got: f64, want: f64| assert_relative_eq!(got, want, max_relative = 5e-5);
+    five(d.omega, 65.090);
+    five(d.modal_mass, 74_970.0);
+    five(d.mu, 0.060000);
+    five(d.f, 0.94340);
+    five(d.zeta, 0.14569);
+    five(d.k, 1.6961e7);
+    five(d.c, 80_485.0);
+    assert_eq!((d.node, d.mass), (18, 4498.2));
     let w = design(&b, Method::Warburton, 4498.2, 18).unwrap();
-    assert!(w.f < d.f && w.zeta < d.zeta);
+    five(w.mu, 0.060000);
+    five(w.f, 0.92914);
+    five(w.zeta, 0.11987);
+    five(w.k, 1.6452e7);
+    five(w.c, 65_221.0);
+    // Off midspan the mode sin(πx/L) is below 1 at the node: node 15 is x = 7 m,
+    // φ = sin(7π/17) = 0.96183, so the modal mass is 74 970 / 0.96183² = 81 039 kg.
+    let off = design(&b, Method::DenHartog, 4498.2, 15).unwrap();
+    five(off.modal_mass, 81_039.0);
     assert!(design(&b, Method::DenHartog, -1.0, 18).is_err());
     assert!(design(&b, Method::DenHartog, 100.0, 1).is_err());
     assert!(design(&b, Method::DenHartog, 100.0, 99).is_err());
 }
 
-/// The paper truck's frequencies are those of SPEC §2's parameters; the paper crossing
-/// (class C, 25 m/s, no TMD) has a DAF above 1 and a static deflection of the right size
-/// (the heaviest static midspan deflection of ~15 t on a 17 m span: about 0.6 mm).
+/// The paper crossing (class C, 25 m/s, no TMD): 470 steps of 2 ms ((17 + 6.5) m / 25 m/s
+/// = 0.94 s), the static envelope's midspan entry is d_static, and d_static is the
+/// 11.4 t truck's influence-line maximum, 0.3132 mm (4 digits: 2e-4; see
+/// `closed_forms::static_crossing_follows_the_influence_lines`). The DAF of this one
+/// road is only bounded here; its value is checked against independent implementations
+/// in the convergence study.
 #[test]
 fn paper_crossing_is_sane() {
     let truck = Vehicle::paper();
@@ -285,7 +343,7 @@ fn paper_crossing_is_sane() {
     let st = sim.static_crossing().unwrap();
     let d_static = st.d_static();
     assert_relative_eq!(st.node_max[17], d_static, max_relative = 1e-12);
-    assert!(d_static > 3e-4 && d_static < 1e-3, "{d_static}");
+    assert_relative_eq!(d_static * 1e3, 0.3132, max_relative = 2e-4);
     let daf = r.d_max() / d_static;
     assert!(daf > 1.0 && daf < 4.0, "{daf}");
     eprintln!(
@@ -508,3 +566,6 @@ fn iso_profile_psd_follows_the_class_line() {
         assert_relative_eq!(power, theory, max_relative = 0.10);
     }
 }
+mod closed_forms;
+mod convergence;
+mod tmd;
