@@ -155,6 +155,27 @@ impl<'p> Evaluator<'p> {
         Ok(())
     }
 
+    /// Re-evaluates the best point after the objective changed and makes its new cost the
+    /// best (even if it is worse: a cost from another objective is not comparable), with a
+    /// trace point. Counted like any evaluation; nothing to do before the first one.
+    pub fn rescore_best(&mut self) -> Result<(), Stop> {
+        if self.best_x.is_empty() {
+            return Ok(());
+        }
+        if self.remaining() == 0 {
+            return Err(Stop::Budget);
+        }
+        let x = std::mem::take(&mut self.best_x);
+        let r = self.problem.evaluate(&x);
+        self.best_cost = f64::INFINITY;
+        let outcome = self.record(&x, r);
+        if self.best_x.is_empty() {
+            // The point failed: keep it as the best so far, with an infinite cost.
+            self.best_x = x;
+        }
+        outcome.map(|_| ())
+    }
+
     fn record(&mut self, x: &[f64], r: Result<f64, EvalError>) -> Result<f64, Stop> {
         self.evaluations += 1;
         let cost = match r {

@@ -170,6 +170,18 @@ impl<'a> Executor<'a> {
         let horizon = self.budget.horizon();
         optimizer.prepare(self.problem.bounds(), horizon)?;
 
+        let varies = self.problem.objective_varies();
+        if varies && !optimizer.can_rescore() {
+            return Err(AlgoError::param(
+                "optimizer",
+                format!(
+                    "{} keeps costs it cannot re-evaluate, so it cannot run on {}, whose \
+                     objective changes every iteration",
+                    optimizer.name(),
+                    self.problem.name()
+                ),
+            ));
+        }
         if self.checkpoints.is_some() {
             // Refuses now, not at the first checkpoint, an optimiser without checkpoints.
             optimizer.save_state()?;
@@ -241,6 +253,13 @@ impl<'a> Executor<'a> {
                 break Termination::Interrupted;
             }
             outcome = match self.problem.start_iteration(iterations) {
+                // A changed objective: the best point and the optimiser's memory are
+                // re-evaluated first, so that this iteration compares like with like.
+                Ok(()) if varies && iterations > 0 => ctx
+                    .eval
+                    .rescore_best()
+                    .and_then(|()| optimizer.rescore(&mut ctx))
+                    .and_then(|()| optimizer.step(&mut ctx)),
                 Ok(()) => optimizer.step(&mut ctx),
                 Err(error) => Err(Stop::Problem {
                     evaluation: ctx.eval.evaluations(),

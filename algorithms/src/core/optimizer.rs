@@ -61,6 +61,25 @@ pub trait Optimizer: Send {
         let _ = points;
     }
 
+    /// Whether [`Optimizer::rescore`] is implemented, so that the optimiser can run on a
+    /// problem whose objective changes between iterations. The default is `false`: the
+    /// executor then refuses such a problem before the run starts.
+    fn can_rescore(&self) -> bool {
+        false
+    }
+
+    /// Re-evaluates every cost the optimiser keeps from earlier iterations (a leader's
+    /// score, a population's fitness) on the current objective, after the problem changed
+    /// it ([`crate::Problem::objective_varies`]). Called by the executor before
+    /// [`Optimizer::step`], through the counting evaluator.
+    fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
+        let _ = ctx;
+        Err(Stop::Optimizer(format!(
+            "{} cannot re-score its memory when the objective changes",
+            self.name()
+        )))
+    }
+
     /// The optimiser's state between two iterations, for a checkpoint (see
     /// [`OptimizerState::encode`]). The default refuses: an optimiser that cannot be
     /// checkpointed says so in its catalogue entry.

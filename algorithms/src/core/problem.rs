@@ -105,6 +105,17 @@ pub trait Problem: Send + Sync {
         Ok(())
     }
 
+    /// Whether [`Problem::start_iteration`] may change the objective (a Monte Carlo sample
+    /// redrawn every iteration). Costs from different iterations are then not comparable,
+    /// so the executor re-evaluates the best point on the new objective before every
+    /// iteration and has the optimiser re-score what it keeps
+    /// ([`crate::Optimizer::rescore`]): designs are only ever compared on the same
+    /// objective. The objective may change at `start_iteration(i)` for `i >= 1`; iteration
+    /// 0 runs on the objective the optimiser's `init` saw. The default is `false`.
+    fn objective_varies(&self) -> bool {
+        false
+    }
+
     /// Points the problem suggests for the initial population (for example classical
     /// designs); the default suggests none.
     fn initial_points(&self) -> Vec<Vec<f64>> {

@@ -319,6 +319,20 @@ impl Optimizer for Ga {
         Ok(())
     }
 
+    fn can_rescore(&self) -> bool {
+        true
+    }
+
+    /// Selection and elitism compare the whole population, so all of it is re-evaluated
+    /// (one population's evaluations per generation on top of the children's).
+    fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
+        let s = &mut self.state;
+        if s.evaluated {
+            ctx.eval.evaluate_batch_into(&s.pop, &mut s.cost)?;
+        }
+        Ok(())
+    }
+
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         if !self.state.evaluated {
             let s = &mut self.state;

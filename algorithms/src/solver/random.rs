@@ -74,6 +74,15 @@ impl Optimizer for RandomSearch {
         Ok(())
     }
 
+    /// Random search keeps no costs (the evaluator's best is re-scored by the executor).
+    fn can_rescore(&self) -> bool {
+        true
+    }
+
+    fn rescore(&mut self, _ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
+        Ok(())
+    }
+
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let seeds = std::mem::take(&mut self.seeds);
         self.batch = initial_population(self.params.population, &seeds, ctx.eval.bounds(), ctx.rng);

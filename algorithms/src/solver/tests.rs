@@ -587,3 +587,80 @@ fn a_new_optimizer_is_one_entry() {
     assert_eq!(resumed.best_x, full.best_x);
     assert_eq!(resumed.trace, full.trace);
 }
+
+/// A problem whose objective changes every iteration, as a refreshed Monte Carlo sample
+/// does: the ripple plus a "luck of the draw" offset in [0, 1) that depends only on the
+/// iteration.
+struct Draws {
+    base: FnProblem,
+    iteration: std::sync::atomic::AtomicU64,
+    /// With `false`, the cost is the luck alone: every design is equally good.
+    with_base: bool,
+}
+
+impl Draws {
+    fn luck(&self) -> f64 {
+        let i = self.iteration.load(Ordering::SeqCst);
+        let h = (i + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 11;
+        h as f64 / (1u64 << 53) as f64
+    }
+}
+
+impl crate::Problem for Draws {
+    fn name(&self) -> String {
+        "draws".into()
+    }
+    fn bounds(&self) -> &[Bounds] {
+        self.base.bounds()
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
+        let base = if self.with_base {
+            self.base.evaluate(x)?
+        } else {
+            0.0
+        };
+        Ok(base + self.luck())
+    }
+    fn objective_varies(&self) -> bool {
+        true
+    }
+    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
+        self.iteration.store(iteration, Ordering::SeqCst);
+        Ok(())
+    }
+}
+
+/// On an objective that changes every iteration, designs are only compared on the same
+/// objective: the reported best cost is the best point's cost on the last objective (not
+/// the luckiest draw it ever had), so when every design is equally good no optimiser
+/// reports better than the last draw. Optimisers that cannot re-score their memory are
+/// refused before the run, naming `optimizer`.
+#[test]
+fn a_varying_objective_is_compared_on_equal_terms() {
+    let budget = Budget {
+        max_evaluations: Some(1_500),
+        max_iterations: Some(40),
+        ..Default::default()
+    };
+    for mut opt in all_optimizers() {
+        for with_base in [false, true] {
+            let p = Draws {
+                base: ripple(3),
+                iteration: Default::default(),
+                with_base,
+            };
+            let run = Executor::new(&p, budget.check().unwrap(), 5).run(opt.as_mut());
+            if !opt.can_rescore() {
+                let e = run.unwrap_err().to_string();
+                assert!(e.starts_with("optimizer: "), "{e}");
+                continue;
+            }
+            let r = run.unwrap();
+            let again = crate::Problem::evaluate(&p, &r.best_x).unwrap();
+            assert_eq!(r.best_cost, again, "{} (base {with_base})", opt.name());
+            if !with_base {
+                assert_eq!(r.best_cost, p.luck(), "{}", opt.name());
+            }
+        }
+    }
+}

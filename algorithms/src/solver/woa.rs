@@ -228,6 +228,19 @@ impl Optimizer for Woa {
         Ok(())
     }
 
+    fn can_rescore(&self) -> bool {
+        true
+    }
+
+    /// The leader's score is the only cost WOA keeps.
+    fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
+        let s = &mut self.state;
+        if s.leader_score < f64::INFINITY {
+            s.leader_score = ctx.eval.evaluate(&s.leader_pos)?;
+        }
+        Ok(())
+    }
+
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         self.evaluate_and_lead(ctx)?;
         self.move_whales(ctx);

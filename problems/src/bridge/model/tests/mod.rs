@@ -355,6 +355,57 @@ fn paper_crossing_is_sane() {
 #[test]
 fn bad_input_names_the_field() {
     let e = |c: BeamConfig| c.check().unwrap_err().to_string();
+    // Every beam field at and just beyond its limits.
+    let d = BeamConfig::default;
+    let field = |c: BeamConfig| e(c).split(':').next().unwrap().to_string();
+    for (c, name) in [
+        (
+            BeamConfig {
+                inertia: 0.0,
+                ..d()
+            },
+            "bridge.inertia",
+        ),
+        (BeamConfig { area: -1.0, ..d() }, "bridge.area"),
+        (
+            BeamConfig {
+                span: f64::INFINITY,
+                ..d()
+            },
+            "bridge.span",
+        ),
+        (
+            BeamConfig {
+                damping_ratio: -0.01,
+                ..d()
+            },
+            "bridge.damping_ratio",
+        ),
+        (
+            BeamConfig {
+                damping_ratio: 1.0,
+                ..d()
+            },
+            "bridge.damping_ratio",
+        ),
+        (BeamConfig { elements: 1, ..d() }, "bridge.elements"),
+        (BeamConfig { elements: 0, ..d() }, "bridge.elements"),
+    ] {
+        assert_eq!(field(c), name);
+    }
+    for ok in [
+        BeamConfig { elements: 2, ..d() },
+        BeamConfig {
+            damping_ratio: 0.0,
+            ..d()
+        },
+        BeamConfig {
+            damping_ratio: 0.999,
+            ..d()
+        },
+    ] {
+        assert!(ok.check().is_ok(), "{ok:?}");
+    }
     assert!(e(BeamConfig {
         span: -1.0,
         ..Default::default()

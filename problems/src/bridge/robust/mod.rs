@@ -9,13 +9,21 @@
 //! then S fast crossings.
 //!
 //! With `refresh`, a new sample is drawn before every iteration instead (still one sample
-//! for all candidates of an iteration), which trades reproducible comparisons across
-//! iterations for less over-fitting to one sample.
+//! for all candidates of an iteration), for less over-fitting to one sample. Costs from
+//! different samples are not comparable (with S = 50 the sample mean's standard error is
+//! a few per cent, more than the gaps between good designs), so the problem says its
+//! objective varies and the executor re-evaluates the best design, and the optimiser its
+//! leader or population, on every new sample before the iteration's candidates: designs
+//! are only ever compared on the same sample, and the reported best cost is the best
+//! design's statistic on the last sample. The final design is also reported on a fixed
+//! validation sample (`validation_*` metrics), drawn from its own seed.
 //!
-//! **Distributions.** `normal` (mean = nominal unless given, coefficient of variation
-//! `cov`), truncated to physical values by redrawing any sample ≤ 0 (at most 1000 draws,
-//! then an error); `lognormal` with median = nominal and `cov` of the underlying normal's
-//! scale (σ = √ln(1 + cov²)); `uniform(min, max)`. For the truck's multi-valued
+//! **Distributions.** `normal` (mean = nominal unless given, standard deviation
+//! `cov · mean`), truncated to physical values by redrawing any sample ≤ 0 (at most 1000
+//! draws, then an error; the truncation raises the mean noticeably only for cov ≳ 0.3);
+//! `lognormal` with median = nominal and coefficient of variation `cov` of the variable
+//! itself: ln X ~ N(ln nominal, σ²) with σ = √ln(1 + cov²), so its mean is
+//! nominal·√(1 + cov²); `uniform(min, max)`. For the truck's multi-valued
 //! parameters (unsprung masses, suspension and tyre stiffnesses) one factor scales all
 //! axles together. `tmd_detuning` is a factor on every TMD's stiffness (nominal 1).
 //! Fresh road phases are drawn for every sample.
@@ -24,7 +32,7 @@
 //! - R. Y. Rubinstein, D. P. Kroese (2016). *Simulation and the Monte Carlo Method*,
 //!   3rd ed., §5.2 (common random numbers). Wiley.
 
-use std::sync::{Arc, RwLock};
+use std::sync::{Arc, OnceLock, RwLock};
 
 use rand::{Rng as _, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -238,6 +246,23 @@ pub enum Statistic {
     Exceedance(f64),
 }
 
+impl Statistic {
+    /// The statistic of a sample: d_max in mm for the mean, mean + κ·std (sample standard
+    /// deviation, n − 1) and quantile (linear interpolation between order statistics); a
+    /// share in [0, 1] for the exceedance of a DAF limit (strictly above).
+    pub fn of(self, s: &SampleStats) -> f64 {
+        let (mean, std) = mean_std(&s.d_max);
+        match self {
+            Statistic::Mean => mean * 1e3,
+            Statistic::MeanPlusStd(k) => (mean + k * std) * 1e3,
+            Statistic::Quantile(q) => quantile(&s.d_max, q) * 1e3,
+            Statistic::Exceedance(limit) => {
+                s.daf.iter().filter(|d| **d > limit).count() as f64 / s.daf.len() as f64
+            }
+        }
+    }
+}
+
 /// The nominal model the sample scatters around.
 #[derive(Debug, Clone)]
 pub struct Nominal {
@@ -287,7 +312,13 @@ pub struct RobustBridgeTmd {
     members: RwLock<Arc<Vec<Member>>>,
     statistic: Statistic,
     refresh: Option<Refresh>,
+    /// The fixed validation sample of a refreshed run, built on first use.
+    validation: OnceLock<Result<Vec<Member>, ConfigError>>,
 }
+
+/// Mixed into the seed of the validation sample, so that it differs from every
+/// iteration's sample.
+const VALIDATION_SALT: u64 = 0x7A11_DA7E_5EED_0001;
 
 /// Builds the members (crossings and their static deflections) of a sample.
 fn build_members(
@@ -450,6 +481,7 @@ impl RobustBridgeTmd {
             members: RwLock::new(Arc::new(members)),
             statistic,
             refresh: None,
+            validation: OnceLock::new(),
         })
     }
 
@@ -484,14 +516,42 @@ impl RobustBridgeTmd {
         &self.tmds
     }
 
-    /// d_max and DAF of design `x` (`None`: no TMD at all) on every member.
+    /// Whether a new sample is drawn every iteration.
+    pub fn refreshes(&self) -> bool {
+        self.refresh.is_some()
+    }
+
+    /// d_max and DAF of design `x` (`None`: no TMD at all) on every member of the current
+    /// sample.
     pub fn sample_stats(&self, x: Option<&[f64]>) -> Result<SampleStats, ConfigError> {
-        let members = self.current();
+        self.stats_on(&self.current(), x)
+    }
+
+    /// d_max and DAF of design `x` on the fixed validation sample of a refreshed run (the
+    /// same size as the iterations' samples, from its own seed); `None` without refresh,
+    /// where the one sample is the run's.
+    pub fn validation_stats(&self, x: Option<&[f64]>) -> Option<Result<SampleStats, ConfigError>> {
+        let r = self.refresh.as_ref()?;
+        let members = self.validation.get_or_init(|| {
+            build_members(
+                &r.nominal,
+                &r.variables,
+                r.samples,
+                r.seed ^ VALIDATION_SALT,
+            )
+        });
+        Some(match members {
+            Ok(m) => self.stats_on(m, x),
+            Err(e) => Err(e.clone()),
+        })
+    }
+
+    fn stats_on(&self, members: &[Member], x: Option<&[f64]>) -> Result<SampleStats, ConfigError> {
         let mut out = SampleStats {
             d_max: Vec::with_capacity(members.len()),
             daf: Vec::with_capacity(members.len()),
         };
-        for m in members.iter() {
+        for m in members {
             let d = self.d_max_on(m, x)?;
             out.d_max.push(d);
             out.daf.push(d / m.d_static);
@@ -517,18 +577,6 @@ impl RobustBridgeTmd {
         };
         m.crossing.d_max(&tmds)
     }
-
-    fn statistic_of(&self, s: &SampleStats) -> f64 {
-        let (mean, std) = mean_std(&s.d_max);
-        match self.statistic {
-            Statistic::Mean => mean * 1e3,
-            Statistic::MeanPlusStd(k) => (mean + k * std) * 1e3,
-            Statistic::Quantile(q) => quantile(&s.d_max, q) * 1e3,
-            Statistic::Exceedance(limit) => {
-                s.daf.iter().filter(|d| **d > limit).count() as f64 / s.daf.len() as f64
-            }
-        }
-    }
 }
 
 impl Problem for RobustBridgeTmd {
@@ -545,7 +593,7 @@ impl Problem for RobustBridgeTmd {
         let s = self
             .sample_stats(Some(x))
             .map_err(|e| EvalError::new(e.to_string()))?;
-        Ok(self.statistic_of(&s))
+        Ok(self.statistic.of(&s))
     }
 
     /// Samples in the outer, parallel loop and candidates in the inner one: a member's
@@ -579,7 +627,7 @@ impl Problem for RobustBridgeTmd {
             }
             *o = match failed {
                 Some(e) => Err(e),
-                None => Ok(self.statistic_of(&s)),
+                None => Ok(self.statistic.of(&s)),
             };
         }
     }
@@ -601,22 +649,44 @@ impl Problem for RobustBridgeTmd {
         Ok(())
     }
 
+    fn objective_varies(&self) -> bool {
+        self.refresh.is_some()
+    }
+
+    /// The design on the current sample (the one its reported cost was computed on) and,
+    /// for a refreshed run, on the fixed validation sample (`validation_*`).
     fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
         let Ok(s) = self.sample_stats(Some(x)) else {
             return Vec::new();
         };
-        let n = s.d_max.len() as f64;
-        let (mean, std) = mean_std(&s.d_max);
         let limit = super::config::code_limit_daf(self.current()[0].crossing.beam().span());
-        vec![
-            ("samples".into(), n),
-            ("mean_dynamic_max_mm".into(), mean * 1e3),
-            ("std_dynamic_max_mm".into(), std * 1e3),
-            ("mean_daf".into(), s.daf.iter().sum::<f64>() / n),
-            (
-                "share_daf_above_limit".into(),
-                s.daf.iter().filter(|d| **d > limit).count() as f64 / n,
-            ),
-        ]
+        let mut out = summary("", &s, limit);
+        if let Some(Ok(v)) = self.validation_stats(Some(x)) {
+            out.extend(summary("validation_", &v, limit));
+        }
+        out
     }
 }
+
+/// Sample size, mean and standard deviation of d_max (mm), mean DAF and the share of
+/// members above the code's DAF limit, each name prefixed with `prefix`.
+fn summary(prefix: &str, s: &SampleStats, limit: f64) -> Vec<(String, f64)> {
+    let n = s.d_max.len() as f64;
+    let (mean, std) = mean_std(&s.d_max);
+    [
+        ("samples", n),
+        ("mean_dynamic_max_mm", mean * 1e3),
+        ("std_dynamic_max_mm", std * 1e3),
+        ("mean_daf", s.daf.iter().sum::<f64>() / n),
+        (
+            "share_daf_above_limit",
+            s.daf.iter().filter(|d| **d > limit).count() as f64 / n,
+        ),
+    ]
+    .into_iter()
+    .map(|(k, v)| (format!("{prefix}{k}"), v))
+    .collect()
+}
+
+#[cfg(test)]
+mod tests;
