@@ -7,8 +7,8 @@ use clap::{Parser, Subcommand};
 use tmdopt_algorithms::{Executor, Termination};
 
 use crate::config::{read_toml, RawRunConfig};
-use crate::error::InputError;
-use crate::output::{trace_csv, write_atomic, RunReport};
+use crate::error::{io_message, InputError};
+use crate::output::{check_writable_dir, check_writable_file, trace_csv, write_atomic, RunReport};
 use crate::progress::ProgressObserver;
 use crate::registry;
 
@@ -111,6 +111,14 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     if let Some(seed) = args.seed {
         raw.seed = seed;
     }
+    // Outputs are checked before any work (building a robust problem already takes
+    // seconds), so that an unwritable place fails at once.
+    if let Some(dir) = &args.out {
+        check_writable_dir("--out", dir)?;
+    }
+    if let Some(path) = &args.checkpoint {
+        check_writable_file("--checkpoint", path)?;
+    }
     let origin = args.config.display().to_string();
     let mut cfg = raw
         .check()
@@ -119,7 +127,11 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         None => None,
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| {
-                InputError::new(format!("--resume: {}: cannot read: {e}", path.display()))
+                InputError::new(format!(
+                    "--resume: cannot read {}: {}",
+                    path.display(),
+                    io_message(&e)
+                ))
             })?;
             let file: CheckpointFile = serde_json::from_str(&text).map_err(|e| {
                 InputError::new(format!(

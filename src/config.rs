@@ -53,8 +53,13 @@ pub struct RunConfig {
 
 /// Reads and parses a TOML file into `T`, with one-line errors naming file, line and key.
 pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, InputError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(format!("{}: cannot read config: {e}", path.display())))?;
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        InputError::new(format!(
+            "{}: cannot read config: {}",
+            path.display(),
+            crate::error::io_message(&e)
+        ))
+    })?;
     parse_toml(&text, &path.display().to_string())
 }
 

@@ -36,3 +36,21 @@ impl From<tmdopt_problems::ConfigError> for InputError {
         Self(e.to_string())
     }
 }
+
+/// An I/O error's message for a person: the OS text in lower case without its
+/// `(os error N)` suffix (`read-only file system`, `permission denied`).
+pub fn io_message(e: &std::io::Error) -> String {
+    let s = e.to_string();
+    let s = match s.rfind(" (os error ") {
+        Some(i) if s.ends_with(')') => s[..i].to_string(),
+        _ => s,
+    };
+    let mut c = s.chars();
+    match c.next() {
+        // Only a capital followed by lower case ("Permission"), not an acronym.
+        Some(f) if f.is_uppercase() && c.clone().next().is_some_and(char::is_lowercase) => {
+            f.to_lowercase().chain(c).collect()
+        }
+        _ => s,
+    }
+}

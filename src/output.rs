@@ -1,5 +1,6 @@
 //! Output files: written atomically (temporary file in the same folder, then rename), so
-//! an interrupted run never leaves a half-written result.
+//! an interrupted run never leaves a half-written result; output folders checked before
+//! any work ([`check_writable_dir`]); every I/O error names its path.
 
 use std::io::Write;
 use std::path::Path;
@@ -8,31 +9,104 @@ use serde::Serialize;
 use tmdopt_algorithms::{RunResult, TracePoint};
 
 use crate::config::RawRunConfig;
+use crate::error::{io_message, InputError};
+
+/// An I/O error whose message is `what PATH: reason` (`cannot read runs.jsonl: ...`),
+/// keeping its kind.
+pub fn path_error(what: &str, path: &Path, e: &std::io::Error) -> std::io::Error {
+    std::io::Error::new(
+        e.kind(),
+        format!("{what} {}: {}", path.display(), io_message(e)),
+    )
+}
 
 /// Writes `bytes` to `path` atomically. An error names the path:
-/// `cannot write DIR/report.md: Permission denied (os error 13)`.
+/// `cannot write DIR/report.md: read-only file system`.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    write_via_temp(path, bytes)
-        .map_err(|e| std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display())))
+    write_via_temp(path, bytes).map_err(|e| path_error("cannot write", path, &e))
 }
 
 fn write_via_temp(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
+    let dir = parent_of(path);
     std::fs::create_dir_all(dir)?;
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
-    {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
+    let written = std::fs::File::create(&tmp)
+        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
+        .and_then(|()| std::fs::rename(&tmp, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
     }
-    std::fs::rename(&tmp, path)
+    written
+}
+
+/// The folder a file is written into (`.` for a bare file name).
+fn parent_of(path: &Path) -> &Path {
+    path.parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."))
+}
+
+/// Checks, before any work, that outputs can be written into `dir`: creates the folder
+/// (and its parents) and writes and removes a probe file. `flag` (`--out`) names the
+/// option in the error, which also names the path and the reason, so that an unwritable
+/// place fails at once instead of after the computation.
+pub fn check_writable_dir(flag: &str, dir: &Path) -> Result<(), InputError> {
+    if dir.is_file() {
+        return Err(InputError::new(format!(
+            "{flag}: {} is a file, not a folder; give a folder (it is created if missing)",
+            dir.display()
+        )));
+    }
+    if let Err(e) = std::fs::create_dir_all(dir) {
+        // "not a directory" says little: name the file that stands in the way.
+        let blocker = dir.ancestors().skip(1).find(|a| a.is_file());
+        return Err(InputError::new(match blocker {
+            Some(f) => format!(
+                "{flag}: cannot create folder {}: {} is a file",
+                dir.display(),
+                f.display()
+            ),
+            None => format!(
+                "{flag}: cannot create folder {}: {}",
+                dir.display(),
+                io_message(&e)
+            ),
+        }));
+    }
+    let probe = dir.join(format!(".tmdopt-probe-{}", std::process::id()));
+    let written = std::fs::File::create(&probe).and_then(|mut f| f.write_all(b"probe"));
+    let _ = std::fs::remove_file(&probe);
+    written.map_err(|e| {
+        InputError::new(format!(
+            "{flag}: cannot write into {}: {}",
+            dir.display(),
+            io_message(&e)
+        ))
+    })
+}
+
+/// Checks, before any work, that the file `path` can be written (`--checkpoint FILE`):
+/// it is not a folder, and its folder passes [`check_writable_dir`].
+pub fn check_writable_file(flag: &str, path: &Path) -> Result<(), InputError> {
+    if path.is_dir() {
+        return Err(InputError::new(format!(
+            "{flag}: {} is a folder, not a file",
+            path.display()
+        )));
+    }
+    let dir = parent_of(path);
+    if dir.is_file() {
+        return Err(InputError::new(format!(
+            "{flag}: cannot write {}: {} is a file",
+            path.display(),
+            dir.display()
+        )));
+    }
+    check_writable_dir(flag, dir)
 }
 
 /// The JSON document of one `tmdopt run`. Field names are a public contract: the run's

@@ -21,7 +21,7 @@ pub struct DiskFiles;
 
 impl Files for DiskFiles {
     fn read_text(&self, path: &Path) -> Result<String, String> {
-        std::fs::read_to_string(path).map_err(|e| e.to_string())
+        std::fs::read_to_string(path).map_err(|e| crate::error::io_message(&e))
     }
 }
 

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 use crate::config::read_toml;
 use crate::error::InputError;
-use crate::output::write_atomic;
+use crate::output::{check_writable_dir, write_atomic};
 
 mod config;
 mod plots;
@@ -45,6 +45,10 @@ pub struct BenchArgs {
 pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let raw: RawBenchConfig = read_toml(&args.config)?;
     let origin = args.config.display().to_string();
+    // Before any work: building the plan's problems can take a while.
+    if !args.dry_run {
+        check_writable_dir("--out", &args.out)?;
+    }
     let plan = raw
         .check()
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
@@ -58,8 +62,6 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         );
         return Ok(0);
     }
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| InputError::new(format!("--out: {}: {e}", args.out.display())))?;
     let manifest_path = args.out.join("bench-config.json");
     let manifest = serde_json::to_string_pretty(
         &serde_json::json!({"tmdopt_version": crate::VERSION, "config": plan.raw}),
@@ -77,7 +79,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
                 .into());
             }
         }
-        done = runner::read_records(&jsonl);
+        done = runner::read_records(&jsonl)?;
     }
     write_atomic(&manifest_path, manifest.as_bytes())?;
     // Rewrite the kept records cleanly (drops a line cut short by an interruption).
@@ -91,7 +93,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
     runner::run_cells(&plan, &jobs, total - jobs.len(), &jsonl)?;
 
-    let mut records = runner::read_records(&jsonl);
+    let mut records = runner::read_records(&jsonl)?;
     let order = |r: &RunRecord| {
         (
             plan.problems

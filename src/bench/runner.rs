@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::{Executor, RunResult};
 
 use super::config::{run_seed, BenchPlan};
+use crate::output::path_error;
 use crate::progress::count_bar;
 use crate::registry::build_optimizer;
 
@@ -79,15 +80,17 @@ pub(crate) fn csv_row(r: &RunRecord) -> Vec<String> {
     ]
 }
 
-/// Reads the complete records of a `runs.jsonl` (a line cut by an interruption is dropped).
-pub(crate) fn read_records(path: &Path) -> Vec<RunRecord> {
-    std::fs::read_to_string(path)
-        .map(|s| {
-            s.lines()
-                .filter_map(|l| serde_json::from_str(l).ok())
-                .collect()
-        })
-        .unwrap_or_default()
+/// Reads the complete records of a `runs.jsonl` (a line cut by an interruption is
+/// dropped); none when the file does not exist.
+pub(crate) fn read_records(path: &Path) -> std::io::Result<Vec<RunRecord>> {
+    match std::fs::read_to_string(path) {
+        Ok(s) => Ok(s
+            .lines()
+            .filter_map(|l| serde_json::from_str(l).ok())
+            .collect()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Vec::new()),
+        Err(e) => Err(path_error("cannot read", path, &e)),
+    }
 }
 
 /// The cells `(problem, optimiser, run)` of the plan that `done` does not hold yet, in
@@ -121,7 +124,12 @@ pub(crate) fn run_cells(
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
     let bar = count_bar("bench", total as u64, "runs");
     bar.set_position(already as u64);
-    let sink = Mutex::new(std::fs::OpenOptions::new().append(true).open(jsonl)?);
+    let sink = Mutex::new(
+        std::fs::OpenOptions::new()
+            .append(true)
+            .open(jsonl)
+            .map_err(|e| path_error("cannot write", jsonl, &e))?,
+    );
     let failure: Mutex<Option<String>> = Mutex::new(None);
     jobs.par_iter().for_each(|&(pi, oi, run)| {
         if failure.lock().expect("no panics hold it").is_some() {
@@ -151,7 +159,7 @@ pub(crate) fn run_cells(
                 let mut f = sink.lock().expect("no panics hold it");
                 if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
                     *failure.lock().expect("no panics hold it") =
-                        Some(format!("writing {}: {e}", jsonl.display()));
+                        Some(path_error("cannot write", jsonl, &e).to_string());
                 }
             }
             Err(e) => {

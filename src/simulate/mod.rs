@@ -9,7 +9,7 @@ use tmdopt_problems::bridge::model::system::Response;
 
 use crate::config::read_toml;
 use crate::error::InputError;
-use crate::output::{csv_bytes, write_atomic};
+use crate::output::{check_writable_dir, csv_bytes, write_atomic};
 use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
 
@@ -120,7 +120,15 @@ pub struct SimulateReport {
 
 /// Runs `tmdopt simulate`.
 pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
+    if let Some(dir) = &args.out {
+        check_writable_dir("--out", dir)?;
+    }
     let origin = args.config.as_ref().map(|p| p.display().to_string());
+    // Every error of the crossing starts with the config file's name, as `run`'s do.
+    let at_origin = |e: tmdopt_problems::ConfigError| match &origin {
+        Some(o) => InputError::new(format!("{o}: {e}")),
+        None => InputError::from(e),
+    };
     let mut cfg: SimulateConfig = match &args.config {
         Some(p) => read_toml(p)?,
         None => SimulateConfig::default(),
@@ -141,10 +149,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         cfg.road.harmonics_file = Some(h.clone());
     }
     cfg.tmd.extend(args.tmd.iter().copied());
-    let (sim, tmds) = cfg.build(&DiskFiles).map_err(|e| match &origin {
-        Some(o) => InputError::new(format!("{o}: {e}")),
-        None => InputError::from(e),
-    })?;
+    let (sim, tmds) = cfg.build(&DiskFiles).map_err(at_origin)?;
     let beam = sim.beam();
     let start = Instant::now();
     let resp = if args.dense {
@@ -152,9 +157,9 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     } else {
         sim.simulate(&tmds)
     }
-    .map_err(InputError::from)?;
+    .map_err(at_origin)?;
     let wall_s = start.elapsed().as_secs_f64();
-    let stat = sim.static_crossing().map_err(InputError::from)?;
+    let stat = sim.static_crossing().map_err(at_origin)?;
     let d_static = stat.d_static();
     let stat = stat.midspan;
     let (w, _) = beam.modes();

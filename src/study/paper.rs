@@ -19,7 +19,7 @@ use tmdopt_problems::bridge::objective::{summarise, BridgeTmd, Performance};
 use super::report::{write_json, write_report, Ctx};
 use super::{figures, optimise, robust, StudyArgs};
 use crate::error::InputError;
-use crate::output::write_atomic;
+use crate::output::{check_writable_dir, write_atomic};
 use crate::registry::DiskFiles;
 
 /// Budgets of a study.
@@ -96,8 +96,7 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
         }
     };
     let start = Instant::now();
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| InputError::new(format!("--out: {}: {e}", args.out.display())))?;
+    check_writable_dir("--out", &args.out)?;
 
     // Problems: scenarios 1–3 at both speeds, the paper's road (class C, seed 0).
     let fast: Vec<BridgeTmd> = (1..=3)
