@@ -31,6 +31,7 @@ pub enum Command {
     /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
     Design(crate::design::DesignArgs),
     /// Benchmark optimisers × problems × runs: runs.csv/jsonl, summary.csv/md, figures.
+    #[command(after_help = crate::bench::OUT_HELP)]
     Bench(crate::bench::BenchArgs),
     /// Run a whole case study (`paper`) and write its report, figures and results.
     Study(crate::study::StudyArgs),

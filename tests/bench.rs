@@ -202,3 +202,127 @@ fn bad_bench_configs_exit_2_naming_the_field() {
         assert!(err.contains(needle), "{needle}: {err}");
     }
 }
+
+fn bench_with(cfg: &str, out: &Path, flags: &[&str]) -> std::process::Output {
+    let mut args = vec!["bench", "--config", cfg, "--out", out.to_str().unwrap()];
+    args.extend_from_slice(flags);
+    tmdopt(&args)
+}
+
+/// A folder holding another bench's results is refused (nothing touched) unless
+/// `--force`, which removes them and starts afresh.
+#[test]
+fn another_benchs_folder_is_refused_unless_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = CONFIG.replace("dim = 0\n", "");
+    let cfg = config(dir.path(), &base);
+    let out = dir.path().join("out");
+    run_bench(&cfg, &out, false);
+    let before = std::fs::read_to_string(out.join("runs.jsonl")).unwrap();
+
+    // The second bench drops the rastrigin-5 problem and has one run more.
+    let other = base.replace("runs = 6", "runs = 7").replace(
+        "[[problem]]\nname = \"f9\"\nlabel = \"rastrigin-5\"\ndim = 5\n",
+        "",
+    );
+    assert_ne!(other, base);
+    let cfg2 = dir.path().join("other.toml");
+    std::fs::write(&cfg2, &other).unwrap();
+    let cfg2 = cfg2.to_str().unwrap();
+    let o = bench_with(cfg2, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for needle in [
+        "--out:",
+        out.to_str().unwrap(),
+        "another config",
+        "bench-config.json",
+        "--force",
+    ] {
+        assert!(err.contains(needle), "{needle}: {err}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(out.join("runs.jsonl")).unwrap(),
+        before
+    );
+
+    let o = bench_with(cfg2, &out, &["--resume"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--resume") && err.contains("--force"), "{err}");
+
+    let o = bench_with(cfg2, &out, &["--force"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    assert_eq!(runs.lines().count(), 1 + 2 * 3 * 7);
+    assert!(out.join("convergence_f1.svg").exists());
+    assert!(
+        !out.join("convergence_rastrigin-5.svg").exists(),
+        "the old bench's figures are removed"
+    );
+    // The folder now holds the second bench: the first is refused in its turn.
+    let o = bench_with(&cfg, &out, &[]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn records_without_a_config_record_count_as_another_bench() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = config(dir.path(), &CONFIG.replace("dim = 0\n", ""));
+    let out = dir.path().join("out");
+    run_bench(&cfg, &out, false);
+    std::fs::remove_file(out.join("bench-config.json")).unwrap();
+    for flags in [&[][..], &["--resume"][..]] {
+        let o = bench_with(&cfg, &out, flags);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flags:?}: {err}");
+        assert!(err.contains("config is unknown"), "{flags:?}: {err}");
+    }
+    let o = bench_with(&cfg, &out, &["--force"]);
+    assert!(o.status.success());
+}
+
+/// The same config again is refused too unless `--resume` or `--force` (finished runs
+/// are never lost to a forgotten flag); `--force` starts afresh; `--resume` and
+/// `--force` together are refused.
+#[test]
+fn the_same_bench_again_needs_resume_or_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = config(dir.path(), &CONFIG.replace("dim = 0\n", ""));
+    let out = dir.path().join("out");
+    run_bench(&cfg, &out, false);
+    let before = std::fs::read_to_string(out.join("runs.jsonl")).unwrap();
+    let o = bench_with(&cfg, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for needle in [
+        "--out:",
+        out.to_str().unwrap(),
+        "54 runs of this bench",
+        "--resume",
+        "--force",
+    ] {
+        assert!(err.contains(needle), "{needle}: {err}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(out.join("runs.jsonl")).unwrap(),
+        before
+    );
+    let o = bench_with(&cfg, &out, &["--force"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("54 runs (54 new)"));
+    let o = bench_with(&cfg, &out, &["--resume", "--force"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--force"));
+}
+
+#[test]
+fn bench_help_says_what_happens_to_the_folder() {
+    let o = tmdopt(&["bench", "--help"]);
+    let help = String::from_utf8_lossy(&o.stdout);
+    for needle in ["--force", "another bench", "bench-config.json", "--resume"] {
+        assert!(help.contains(needle), "{needle}: {help}");
+    }
+}

@@ -6,15 +6,17 @@
 //! master seed and the problem's label. Runs execute in parallel; each finished run is
 //! appended at once to `runs.jsonl` (and `runs.csv`), so an interrupted bench keeps what
 //! it finished and `--resume` skips it. Summaries are computed from the records only, so
-//! a resumed bench summarises exactly like an uninterrupted one.
+//! a resumed bench summarises exactly like an uninterrupted one. An output folder that
+//! already holds runs is refused unless `--resume` (same config) or `--force` ([`folder`]).
 
 use std::path::PathBuf;
 
 use crate::config::read_toml;
 use crate::error::InputError;
-use crate::output::{check_writable_dir, write_atomic};
+use crate::output::check_writable_dir;
 
 mod config;
+mod folder;
 mod plots;
 mod report;
 mod runner;
@@ -23,6 +25,15 @@ mod summary;
 pub use config::{run_seed, BenchPlan, RawBenchConfig};
 pub use runner::RunRecord;
 pub use summary::{summarise, SummaryRow};
+
+/// What `tmdopt bench --help` says about the output folder.
+pub const OUT_HELP: &str = "\
+Output folder: OUT/bench-config.json records the config; each finished run is appended to
+OUT/runs.jsonl at once. A folder that already holds runs is refused (exit code 2) unless
+  --resume  it holds runs of the same config: keep them and do only the missing ones;
+  --force   remove the runs, summaries and figures there and start afresh.
+A folder holding another bench (its bench-config.json records a different config, or
+runs.jsonl has runs without one) can only be started afresh with --force.";
 
 /// Flags of `tmdopt bench`.
 #[derive(Debug, clap::Args)]
@@ -33,9 +44,14 @@ pub struct BenchArgs {
     /// Output folder.
     #[arg(long)]
     pub out: PathBuf,
-    /// Keep the runs already in OUT/runs.jsonl and do only the missing ones.
+    /// Keep the runs already in OUT/runs.jsonl and do only the missing ones (the same
+    /// config only).
     #[arg(long)]
     pub resume: bool,
+    /// Start afresh in an OUT that already holds runs (of this or another bench),
+    /// removing them.
+    #[arg(long, conflicts_with = "resume")]
+    pub force: bool,
     /// Check the config and print the plan; run nothing.
     #[arg(long)]
     pub dry_run: bool,
@@ -62,33 +78,8 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         );
         return Ok(0);
     }
-    let manifest_path = args.out.join("bench-config.json");
-    let manifest = serde_json::to_string_pretty(
-        &serde_json::json!({"tmdopt_version": crate::VERSION, "config": plan.raw}),
-    )?;
-    let jsonl = args.out.join("runs.jsonl");
-    let mut done: Vec<RunRecord> = Vec::new();
-    if args.resume {
-        if let Ok(old) = std::fs::read_to_string(&manifest_path) {
-            let old: serde_json::Value = serde_json::from_str(&old).unwrap_or_default();
-            if old["config"] != serde_json::to_value(&plan.raw)? {
-                return Err(InputError::new(format!(
-                    "--resume: {} was written for another config; use a new --out or drop --resume",
-                    manifest_path.display()
-                ))
-                .into());
-            }
-        }
-        done = runner::read_records(&jsonl)?;
-    }
-    write_atomic(&manifest_path, manifest.as_bytes())?;
-    // Rewrite the kept records cleanly (drops a line cut short by an interruption).
-    let mut text = String::new();
-    for r in &done {
-        text.push_str(&serde_json::to_string(r)?);
-        text.push('\n');
-    }
-    write_atomic(&jsonl, text.as_bytes())?;
+    let done = folder::prepare(&args.out, &plan.raw, args.resume, args.force)?;
+    let jsonl = args.out.join(folder::RECORDS);
     let jobs = runner::missing_cells(&plan, &done);
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
     runner::run_cells(&plan, &jobs, total - jobs.len(), &jsonl)?;

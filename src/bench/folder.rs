@@ -1,0 +1,154 @@
+//! The bench's output folder: which bench it already holds, and what `--resume` and
+//! `--force` do with it.
+//!
+//! A bench records its config in `bench-config.json` before its first run. A folder
+//! holds *another* bench when that record's config differs from the current one, cannot
+//! be read as one, or is missing while `runs.jsonl` has runs. Such a folder is refused
+//! unless `--force` (its old results are removed and the bench starts afresh); `--resume`
+//! continues only the same config. A folder holding runs of the same config is refused
+//! too unless `--resume` (continue) or `--force` (start afresh): hours of finished runs
+//! are never thrown away by a forgotten flag.
+
+use std::path::Path;
+
+use super::config::RawBenchConfig;
+use super::runner::{read_records, RunRecord};
+use crate::error::InputError;
+use crate::output::{path_error, write_atomic};
+
+/// The config record of a bench folder.
+pub(crate) const MANIFEST: &str = "bench-config.json";
+/// The records of a bench folder.
+pub(crate) const RECORDS: &str = "runs.jsonl";
+
+/// What a folder holds.
+enum Held {
+    /// No bench.
+    Nothing,
+    /// A bench of the same config.
+    Same,
+    /// Another bench; why we think so.
+    Other { why: String, config_differs: bool },
+}
+
+fn held(out: &Path, raw: &RawBenchConfig) -> anyhow::Result<Held> {
+    let manifest = out.join(MANIFEST);
+    let records = out.join(RECORDS);
+    match std::fs::read_to_string(&manifest) {
+        Ok(text) => {
+            let old: Option<serde_json::Value> = serde_json::from_str(&text).ok();
+            Ok(match old.as_ref().and_then(|o| o.get("config")) {
+                Some(c) if *c == serde_json::to_value(raw)? => Held::Same,
+                Some(_) => Held::Other {
+                    why: format!("{} records a different config", manifest.display()),
+                    config_differs: true,
+                },
+                None => Held::Other {
+                    why: format!("{} is not a tmdopt bench record", manifest.display()),
+                    config_differs: false,
+                },
+            })
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            if read_records(&records)?.is_empty() {
+                Ok(Held::Nothing)
+            } else {
+                Ok(Held::Other {
+                    why: format!(
+                        "{} has runs but there is no {MANIFEST} saying of which config",
+                        records.display()
+                    ),
+                    config_differs: false,
+                })
+            }
+        }
+        Err(e) => Err(path_error("cannot read", &manifest, &e).into()),
+    }
+}
+
+/// Files a bench writes besides its config record: removed by `--force`.
+fn is_bench_output(name: &str) -> bool {
+    matches!(name, RECORDS | "runs.csv" | "summary.csv" | "summary.md")
+        || (name.ends_with(".svg")
+            && (name.starts_with("convergence_") || name.starts_with("final_")))
+}
+
+fn remove_old_outputs(out: &Path) -> anyhow::Result<()> {
+    let entries = std::fs::read_dir(out).map_err(|e| path_error("cannot read", out, &e))?;
+    for entry in entries {
+        let path = entry
+            .map_err(|e| path_error("cannot read", out, &e))?
+            .path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if path.is_file() && is_bench_output(name) {
+            std::fs::remove_file(&path).map_err(|e| path_error("cannot remove", &path, &e))?;
+        }
+    }
+    Ok(())
+}
+
+/// Makes `out` ready for the bench of `raw` (see the module doc): refuses another bench
+/// unless `force`, writes the config record and returns the runs already done that the
+/// bench keeps (those of the same config with `resume`, else none).
+pub(crate) fn prepare(
+    out: &Path,
+    raw: &RawBenchConfig,
+    resume: bool,
+    force: bool,
+) -> anyhow::Result<Vec<RunRecord>> {
+    let records = out.join(RECORDS);
+    let done = match held(out, raw)? {
+        Held::Nothing => Vec::new(),
+        Held::Same if resume => read_records(&records)?,
+        Held::Same => {
+            let n = read_records(&records)?.len();
+            if n > 0 && !force {
+                return Err(InputError::new(format!(
+                    "--out: {} already holds {n} runs of this bench; use --resume to continue it, or --force to start afresh",
+                    out.display()
+                ))
+                .into());
+            }
+            remove_old_outputs(out)?;
+            Vec::new()
+        }
+        Held::Other { .. } if force => {
+            remove_old_outputs(out)?;
+            Vec::new()
+        }
+        Held::Other {
+            why,
+            config_differs,
+        } => {
+            let what = if config_differs {
+                "another config"
+            } else {
+                "a bench whose config is unknown"
+            };
+            return Err(InputError::new(if resume {
+                format!(
+                    "--resume: {} holds the results of {what} ({why}); --resume continues only the same config: use --force to start afresh there, or a new --out",
+                    out.display()
+                )
+            } else {
+                format!(
+                    "--out: {} already holds the results of {what} ({why}); use --force to overwrite them, or a new --out",
+                    out.display()
+                )
+            })
+            .into());
+        }
+    };
+    let manifest = serde_json::to_string_pretty(
+        &serde_json::json!({"tmdopt_version": crate::VERSION, "config": raw}),
+    )?;
+    write_atomic(&out.join(MANIFEST), manifest.as_bytes())?;
+    // Rewrite the kept records cleanly (drops a line cut short by an interruption).
+    let mut text = String::new();
+    for r in &done {
+        text.push_str(&serde_json::to_string(r)?);
+        text.push('\n');
+    }
+    write_atomic(&records, text.as_bytes())?;
+    Ok(done)
+}
