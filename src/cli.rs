@@ -9,7 +9,7 @@ use tmdopt_algorithms::{Executor, Termination};
 use crate::config::{read_toml, RawRunConfig};
 use crate::error::{io_message, InputError};
 use crate::output::{check_writable_dir, check_writable_file, trace_csv, write_atomic, RunReport};
-use crate::progress::ProgressObserver;
+use crate::progress::{Progress, ProgressArgs, ProgressObserver};
 use crate::registry;
 
 /// Tuned-mass-damper optimisation for road bridges, on a general metaheuristic framework.
@@ -66,6 +66,9 @@ pub struct RunArgs {
     /// the uninterrupted run.
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+    /// Progress on standard error.
+    #[command(flatten)]
+    pub progress: ProgressArgs,
 }
 
 /// A checkpoint file: the run's config and its [`tmdopt_algorithms::Checkpoint`].
@@ -112,6 +115,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     if let Some(seed) = args.seed {
         raw.seed = seed;
     }
+    let progress = Progress::of(args.progress)?;
     // Outputs are checked before any work (building a robust problem already takes
     // seconds), so that an unwritable place fails at once.
     if let Some(dir) = &args.out {
@@ -178,7 +182,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     };
     let mut progress = ProgressObserver::new(
         &format!("{} on {}", cfg.optimizer_name, cfg.problem_name),
-        true,
+        progress,
     );
     let mut exec = Executor::new(cfg.problem.as_ref(), cfg.budget.clone(), cfg.raw.seed)
         .observe(&mut progress);

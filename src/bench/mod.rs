@@ -55,12 +55,16 @@ pub struct BenchArgs {
     /// Check the config and print the plan; run nothing.
     #[arg(long)]
     pub dry_run: bool,
+    /// Progress on standard error.
+    #[command(flatten)]
+    pub progress: crate::progress::ProgressArgs,
 }
 
 /// Runs `tmdopt bench`.
 pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let raw: RawBenchConfig = read_toml(&args.config)?;
     let origin = args.config.display().to_string();
+    let progress = crate::progress::Progress::of(args.progress)?;
     // Before any work: building the plan's problems can take a while.
     if !args.dry_run {
         check_writable_dir("--out", &args.out)?;
@@ -82,7 +86,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let jsonl = args.out.join(folder::RECORDS);
     let jobs = runner::missing_cells(&plan, &done);
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
-    runner::run_cells(&plan, &jobs, total - jobs.len(), &jsonl)?;
+    runner::run_cells(&plan, &jobs, total - jobs.len(), &jsonl, progress)?;
 
     let mut records = runner::read_records(&jsonl)?;
     let order = |r: &RunRecord| {

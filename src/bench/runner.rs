@@ -10,7 +10,7 @@ use tmdopt_algorithms::{Executor, RunResult};
 
 use super::config::{run_seed, BenchPlan};
 use crate::output::path_error;
-use crate::progress::count_bar;
+use crate::progress::{Counter, Progress};
 use crate::registry::build_optimizer;
 
 /// One finished run, as stored in `runs.jsonl`: what identifies it, then its
@@ -114,16 +114,16 @@ pub(crate) fn missing_cells(plan: &BenchPlan, done: &[RunRecord]) -> Vec<(usize,
 }
 
 /// Runs `jobs` in parallel, appending each record to `jsonl` as soon as it finishes.
-/// `already` runs are done; the progress bar counts from there.
+/// `already` runs are done; the progress counts from there.
 pub(crate) fn run_cells(
     plan: &BenchPlan,
     jobs: &[(usize, usize, usize)],
     already: usize,
     jsonl: &Path,
+    progress: Progress,
 ) -> anyhow::Result<()> {
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
-    let bar = count_bar("bench", total as u64, "runs");
-    bar.set_position(already as u64);
+    let bar = Counter::new(progress, "bench", total as u64, "runs", already as u64);
     let sink = Mutex::new(
         std::fs::OpenOptions::new()
             .append(true)
@@ -167,9 +167,9 @@ pub(crate) fn run_cells(
                     Some(format!("{} / {} run {run}: {e}", p.label, o.label))
             }
         }
-        bar.inc(1);
+        bar.inc();
     });
-    bar.finish_and_clear();
+    bar.finish();
     if let Some(e) = failure.into_inner().expect("no panics hold it") {
         anyhow::bail!(e);
     }

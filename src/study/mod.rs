@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use tmdopt_algorithms::{Budget, Executor, Problem, RunResult};
 
 use crate::error::InputError;
-use crate::progress::ProgressObserver;
+use crate::progress::{Progress, ProgressArgs, ProgressObserver};
 use crate::registry::build_optimizer;
 
 pub mod figures;
@@ -40,17 +40,20 @@ pub struct StudyArgs {
     /// Seed of every optimisation run.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Progress on standard error.
+    #[command(flatten)]
+    pub progress: ProgressArgs,
 }
 
 /// Runs `tmdopt study`.
 pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
     match args.name {
-        StudyName::Paper => paper::run(&args),
+        StudyName::Paper => paper::run(&args, Progress::of(args.progress)?),
     }
 }
 
-/// One optimisation run with `population` agents and `iterations` iterations, with a
-/// progress bar; a failed evaluation is an error.
+/// One optimisation run with `population` agents and `iterations` iterations, showing
+/// `progress`; a failed evaluation is an error.
 pub(crate) fn optimise(
     p: &dyn Problem,
     optimizer: &str,
@@ -58,6 +61,7 @@ pub(crate) fn optimise(
     iterations: u64,
     seed: u64,
     label: &str,
+    progress: Progress,
 ) -> anyhow::Result<RunResult> {
     let mut params = toml::Table::new();
     params.insert("population".into(), toml::Value::Integer(population as i64));
@@ -68,7 +72,7 @@ pub(crate) fn optimise(
     }
     .check()
     .map_err(|e| InputError::algo("budget", e))?;
-    let mut bar = ProgressObserver::new(label, true);
+    let mut bar = ProgressObserver::new(label, progress);
     let r = Executor::new(p, budget, seed)
         .observe(&mut bar)
         .run(opt.as_mut())?;

@@ -20,6 +20,7 @@ use super::report::{write_json, write_report, Ctx};
 use super::{figures, optimise, robust, StudyArgs};
 use crate::error::InputError;
 use crate::output::{check_writable_dir, write_atomic};
+use crate::progress::Progress;
 use crate::registry::DiskFiles;
 
 /// Budgets of a study.
@@ -81,7 +82,7 @@ fn row(
 }
 
 /// Runs `tmdopt study paper`.
-pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
+pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
     let b = if args.quick {
         Budgets {
             population: 10,
@@ -122,7 +123,15 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
     for (i, p) in fast.iter().enumerate() {
         for opt in ["woa", "ga"] {
             let label = format!("S{} {opt} 90 km/h", i + 1);
-            let r = optimise(p, opt, b.population, b.iterations, args.seed, &label)?;
+            let r = optimise(
+                p,
+                opt,
+                b.population,
+                b.iterations,
+                args.seed,
+                &label,
+                progress,
+            )?;
             rows.push(row(
                 p,
                 &format!("scenario {}", i + 1),
@@ -134,7 +143,15 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
     }
     for (i, p) in slow.iter().enumerate() {
         let label = format!("S{} woa 50 km/h", i + 1);
-        let r = optimise(p, "woa", b.population, b.iterations, args.seed, &label)?;
+        let r = optimise(
+            p,
+            "woa",
+            b.population,
+            b.iterations,
+            args.seed,
+            &label,
+            progress,
+        )?;
         rows.push(row(
             p,
             &format!("scenario {}", i + 1),
@@ -201,7 +218,7 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
     let robust = if args.quick {
         None
     } else {
-        Some(robust::run(&args.out, args.seed)?)
+        Some(robust::run(&args.out, args.seed, progress)?)
     };
     let wall = start.elapsed().as_secs_f64();
     let ctx = Ctx {

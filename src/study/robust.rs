@@ -14,6 +14,7 @@ use super::optimise;
 use crate::config::{parse_toml, RawRunConfig};
 use crate::error::InputError;
 use crate::plots::{line_chart, Chart, Series};
+use crate::progress::Progress;
 use crate::registry::DiskFiles;
 
 /// The shipped robust case, compiled in so that the study runs from any folder.
@@ -58,7 +59,7 @@ fn describe(design: &str, d: &[f64], daf: &[f64], limit: f64) -> Distribution {
 
 /// Runs the robust case; returns the report section and its JSON, and writes
 /// `robust_cdf.svg`.
-pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
+pub fn run(dir: &Path, seed: u64, progress: Progress) -> anyhow::Result<(String, RobustResults)> {
     let mut raw: RawRunConfig = parse_toml(PAPER_ROBUST, "configs/paper-robust.toml")?;
     raw.seed = seed;
     let mut params = raw.problem.clone();
@@ -79,7 +80,15 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
     let robust = cfg
         .build_robust(&u, seed)
         .map_err(|e| InputError::problem("problem", e))?;
-    let r_rob = optimise(&robust, "woa", population, iterations, seed, "robust woa")?;
+    let r_rob = optimise(
+        &robust,
+        "woa",
+        population,
+        iterations,
+        seed,
+        "robust woa",
+        progress,
+    )?;
     // The deterministic optimum of the same layout: nominal bridge, one road, 90 km/h.
     let det_problem = BridgeTmdConfig {
         uncertainty: None,
@@ -94,6 +103,7 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
         300,
         seed,
         "deterministic woa",
+        progress,
     )?;
 
     let validation = cfg
