@@ -128,6 +128,9 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let mut cfg = raw
         .check()
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    for w in &cfg.warnings {
+        eprintln!("warning: {origin}: {w}");
+    }
     let resume = match &args.resume {
         None => None,
         Some(path) => {

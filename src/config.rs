@@ -49,6 +49,9 @@ pub struct RunConfig {
     pub optimizer: Box<dyn Optimizer>,
     /// The budget.
     pub budget: BudgetLimits,
+    /// What is allowed but probably not meant (a budget of one population), for
+    /// `warning:` lines.
+    pub warnings: Vec<String>,
 }
 
 /// Reads and parses a TOML file into `T`, with one-line errors naming file, line and key.
@@ -102,21 +105,26 @@ pub fn take_name(section: &mut Params, what: &str) -> Result<String, InputError>
 }
 
 impl RawRunConfig {
-    /// Validates and builds problem, optimiser and budget.
+    /// Validates and builds problem, optimiser and budget. The optimiser and the budget
+    /// are checked first: building a problem can take seconds (a robust sample).
     pub fn check(self) -> Result<RunConfig, InputError> {
         let mut problem_params = self.problem.clone();
         let mut optimizer_params = self.optimizer.clone();
         let problem_name = take_name(&mut problem_params, "problem")?;
         let optimizer_name = take_name(&mut optimizer_params, "optimizer")?;
-        let problem =
-            registry::build_problem(&problem_name, &problem_params, self.seed, "problem")?;
         let mut optimizer =
             registry::build_optimizer(&optimizer_name, &optimizer_params, "optimizer")?;
-        optimizer.set_initial_points(problem.initial_points());
         let budget = self
             .budget
             .check()
             .map_err(|e| InputError::algo("budget", e))?;
+        let warnings =
+            registry::check_population(&optimizer_name, &optimizer_params, &budget, "optimizer")?
+                .into_iter()
+                .collect();
+        let problem =
+            registry::build_problem(&problem_name, &problem_params, self.seed, "problem")?;
+        optimizer.set_initial_points(problem.initial_points());
         Ok(RunConfig {
             raw: self,
             problem_name,
@@ -124,6 +132,7 @@ impl RawRunConfig {
             problem,
             optimizer,
             budget,
+            warnings,
         })
     }
 }

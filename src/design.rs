@@ -31,7 +31,8 @@ pub struct DesignArgs {
     /// The tuning rule.
     #[arg(long, value_enum, ignore_case = true, default_value = "den-hartog")]
     pub method: DesignMethod,
-    /// TMD mass (kg). Defaults to 3% of the bridge mass.
+    /// TMD mass (kg). Defaults to 3% of the bridge mass. Refused above the first mode's
+    /// modal mass at the node (mu > 1); a warning above a tenth of it (mu > 0.1).
     #[arg(long)]
     pub mass: Option<f64>,
     /// 1-based node. Defaults to midspan.
@@ -77,6 +78,23 @@ pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
     let mass = args.mass.unwrap_or(0.03 * beam.total_mass());
     let node = args.node.unwrap_or(beam.nodes() / 2 + 1);
     let d = design(&beam, method, mass, node).map_err(|e| InputError::new(format!("--{e}")))?;
+    // μ = mass / modal mass. Den Hartog's and Warburton's rules are derived for a light
+    // absorber; past μ = 1 the "damper" outweighs the mode it should damp (and
+    // Warburton's formula turns imaginary at μ = 2).
+    let light = 0.1 * d.modal_mass;
+    if d.mu > 1.0 {
+        return Err(InputError::new(format!(
+            "--mass: {mass} kg is mu = {:.3} times the first mode's modal mass at node {} ({:.0} kg); a TMD needs mu <= 1 and the classical rules are meant for mu <= 0.1 (at most {light:.0} kg here)",
+            d.mu, d.node, d.modal_mass
+        ))
+        .into());
+    }
+    if d.mu > 0.1 {
+        eprintln!(
+            "warning: --mass: {mass} kg gives mu = {:.3} > 0.1; the classical rules are meant for light TMDs (mu <= 0.1, at most {light:.0} kg here)",
+            d.mu
+        );
+    }
     let name = args.method.name();
     if args.json {
         let r = DesignReport {

@@ -7,7 +7,7 @@
 
 use std::path::Path;
 
-use tmdopt_algorithms::{solver, Optimizer, Problem};
+use tmdopt_algorithms::{solver, BudgetLimits, Optimizer, Problem};
 use tmdopt_problems::catalogue::{self, BuildContext, Files};
 
 use crate::error::InputError;
@@ -46,6 +46,40 @@ pub fn build_optimizer(
     entry
         .build(&to_json(params, section)?)
         .map_err(|e| InputError::new(e.under(section).to_string()))
+}
+
+/// Whether the evaluation budget fits the population of the optimiser named `name`
+/// (WOA, GA, PSO, random search: every parameter table with a `population`, given or by
+/// default). A budget below one population is an error: not even the first population
+/// is evaluated, and the optimiser never moves. A budget below two populations is
+/// allowed with a warning (returned): it evaluates the first population and stops before
+/// the first full iteration. `section` (`optimizer`, `optimizer[1]`) names the table.
+pub fn check_population(
+    name: &str,
+    params: &Params,
+    budget: &BudgetLimits,
+    section: &str,
+) -> Result<Option<String>, InputError> {
+    let Some(evaluations) = budget.max_evaluations else {
+        return Ok(None);
+    };
+    let given = params.get("population").and_then(toml::Value::as_integer);
+    let default = solver::find(name).and_then(|e| e.defaults()["population"].as_u64());
+    let Some(population) = given.map(|p| p.max(0) as u64).or(default) else {
+        return Ok(None);
+    };
+    if evaluations < population {
+        return Err(InputError::new(format!(
+            "{section}.population: {population} needs {population} evaluations for the first population alone, but budget.max_evaluations is {evaluations}; lower population or raise max_evaluations ({} or more lets the optimiser move)",
+            2 * population
+        )));
+    }
+    Ok((evaluations < 2 * population).then(|| {
+        format!(
+            "budget.max_evaluations = {evaluations} allows only the first population of {section}.population = {population} and no full iteration; give at least {} evaluations for the optimiser to move",
+            2 * population
+        )
+    }))
 }
 
 /// Builds the problem named `name` from its parameters. `seed` is the run's seed (a

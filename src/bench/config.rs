@@ -7,7 +7,7 @@ use tmdopt_algorithms::{Budget, BudgetLimits, Problem};
 
 use crate::config::take_name;
 use crate::error::InputError;
-use crate::registry::{build_optimizer, build_problem, Params};
+use crate::registry::{build_optimizer, build_problem, check_population, Params};
 
 /// A bench config as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,6 +53,8 @@ pub struct BenchPlan {
     pub(crate) optimizers: Vec<Entry>,
     pub(crate) budget: BudgetLimits,
     pub(crate) reference: String,
+    /// What is allowed but probably not meant (a budget of one population).
+    pub(crate) warnings: Vec<String>,
 }
 
 fn fnv(s: &str) -> u64 {
@@ -168,6 +170,7 @@ impl RawBenchConfig {
             }
         }
         let mut optimizers = Vec::new();
+        let mut warnings = Vec::new();
         let mut seen = HashSet::new();
         for (i, t) in self.optimizer.iter().enumerate() {
             let field = format!("optimizer[{i}]");
@@ -179,6 +182,7 @@ impl RawBenchConfig {
                 return Err(InputError::new(format!("{field}.label: \"{label}\" is used twice; give each [[optimizer]] its own label")));
             }
             build_optimizer(&name, &t, &field)?;
+            warnings.extend(check_population(&name, &t, &budget, &field)?);
             optimizers.push(Entry {
                 label,
                 name,
@@ -203,6 +207,7 @@ impl RawBenchConfig {
             optimizers,
             budget,
             reference,
+            warnings,
         })
     }
 }

@@ -72,6 +72,9 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let plan = raw
         .check()
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    for w in &plan.warnings {
+        eprintln!("warning: {origin}: {w}");
+    }
     if args.dry_run {
         println!(
             "{origin}: {} problems x {} optimisers x {} runs = {} runs",

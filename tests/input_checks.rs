@@ -1,0 +1,116 @@
+//! Input that is allowed but probably not meant gets a warning; input that cannot work is
+//! a one-line error with exit code 2.
+
+mod common;
+
+use std::process::Output;
+
+use common::tmdopt;
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Exit code 2 and one line on stderr containing every needle.
+fn assert_input_error(args: &[&str], needles: &[&str]) {
+    let o = tmdopt(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: one line: {err}");
+    assert!(err.starts_with("error: "), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: {err:?} lacks {n:?}");
+    }
+}
+
+fn pso_config(dir: &std::path::Path, evaluations: u64) -> String {
+    let p = dir.join(format!("pso-{evaluations}.toml"));
+    std::fs::write(
+        &p,
+        format!("[problem]\nname = \"f1\"\ndim = 2\n[optimizer]\nname = \"pso\"\n[budget]\nmax_evaluations = {evaluations}\n"),
+    )
+    .unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// PSO's default swarm is 40: 30 evaluations cannot even evaluate it (error), 60 evaluate
+/// it and stop before the swarm moves (warning), 80 let it move (nothing said).
+#[test]
+fn a_budget_below_the_population_is_refused_and_one_population_warned() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = pso_config(dir.path(), 30);
+    assert_input_error(
+        &["run", "--config", &c],
+        &[
+            &format!("{c}: optimizer.population: 40"),
+            "budget.max_evaluations is 30",
+        ],
+    );
+
+    let c = pso_config(dir.path(), 60);
+    let o = tmdopt(&["run", "--config", &c, "--json"]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert_eq!(
+        err.trim(),
+        format!("warning: {c}: budget.max_evaluations = 60 allows only the first population of optimizer.population = 40 and no full iteration; give at least 80 evaluations for the optimiser to move")
+    );
+    serde_json::from_slice::<serde_json::Value>(&o.stdout).expect("stdout stays the JSON");
+
+    let c = pso_config(dir.path(), 80);
+    let o = tmdopt(&["run", "--config", &c]);
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+}
+
+/// The bench checks every optimiser against the common budget, naming its entry.
+#[test]
+fn a_bench_checks_every_population_against_its_budget() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("b.toml");
+    std::fs::write(
+        &cfg,
+        "runs = 1\n[budget]\nmax_evaluations = 50\n[[problem]]\nname = \"f1\"\ndim = 2\n[[optimizer]]\nname = \"woa\"\npopulation = 10\n[[optimizer]]\nname = \"ga\"\npopulation = 60\n",
+    )
+    .unwrap();
+    let cfg = cfg.to_str().unwrap();
+    let out = dir.path().join("out");
+    assert_input_error(
+        &["bench", "--config", cfg, "--out", out.to_str().unwrap()],
+        &["optimizer[1].population: 60", "max_evaluations is 50"],
+    );
+    std::fs::write(
+        cfg,
+        "runs = 1\n[budget]\nmax_evaluations = 50\n[[problem]]\nname = \"f1\"\ndim = 2\n[[optimizer]]\nname = \"woa\"\npopulation = 30\n",
+    )
+    .unwrap();
+    let o = tmdopt(&["bench", "--config", cfg, "--out", "unused", "--dry-run"]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("warning: ") && err.contains("optimizer[0].population = 30"),
+        "{err}"
+    );
+}
+
+/// μ = mass / modal mass (74 970 kg at midspan): above 1 an error, above 0.1 a warning,
+/// the default (3% of the bridge, μ ≈ 0.06) silent.
+#[test]
+fn design_mass_ratio_is_checked() {
+    assert_input_error(
+        &["design", "--mass", "1e7"],
+        &["--mass: 10000000 kg", "mu = 133.387", "mu <= 1"],
+    );
+    let o = tmdopt(&["design", "--mass", "1e4", "--json"]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.starts_with("warning: --mass: 10000 kg gives mu = 0.133 > 0.1"),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!((v["mu"].as_f64().unwrap() - 0.1334).abs() < 1e-3);
+    let o = tmdopt(&["design"]);
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+}
