@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory as _, Parser, Subcommand};
 use tmdopt_algorithms::{Executor, Termination};
 
 use crate::config::{read_toml, RawRunConfig};
@@ -21,19 +21,24 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// Subcommands.
+/// Subcommands. Flag values may be negative numbers (`--speed -5` reaches the check that
+/// says what is wrong with it, instead of being taken for a flag).
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run one optimiser on one problem, as a TOML config says.
+    #[command(allow_negative_numbers = true)]
     Run(RunArgs),
     /// Simulate one crossing of the bridge (the paper case without arguments).
+    #[command(allow_negative_numbers = true, after_help = crate::simulate::OUT_HELP)]
     Simulate(crate::simulate::SimulateArgs),
     /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
+    #[command(allow_negative_numbers = true)]
     Design(crate::design::DesignArgs),
     /// Benchmark optimisers × problems × runs: runs.csv/jsonl, summary.csv/md, figures.
     #[command(after_help = crate::bench::OUT_HELP)]
     Bench(crate::bench::BenchArgs),
     /// Run a whole case study (`paper`) and write its report, figures and results.
+    #[command(allow_negative_numbers = true)]
     Study(crate::study::StudyArgs),
     /// List the optimisers and problems a config can name.
     List,
@@ -59,7 +64,7 @@ pub struct RunArgs {
     /// "no checkpoints".
     #[arg(long, value_name = "FILE")]
     pub checkpoint: Option<PathBuf>,
-    /// Iterations between checkpoints.
+    /// Iterations between checkpoints (at least 1).
     #[arg(long, default_value_t = 10)]
     pub checkpoint_every: u64,
     /// Continue the run saved in FILE (same config and seed); the result is the one of
@@ -81,7 +86,10 @@ struct CheckpointFile {
 
 /// Entry point of the binary; returns the process exit code.
 pub fn main() -> i32 {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(&e),
+    };
     match dispatch(cli) {
         Ok(code) => code,
         Err(e) => {
@@ -94,6 +102,39 @@ pub fn main() -> i32 {
             }
         }
     }
+}
+
+/// clap's own errors (unknown flag, missing or unparsable value) on one line like every
+/// other input error, exit code 2: clap's first paragraph with its lines joined, and
+/// where to read more. Help and version go out as clap writes them.
+fn usage_error(e: &clap::Error) -> i32 {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        let _ = e.print();
+        return e.exit_code();
+    }
+    let text = e.render().to_string();
+    let first = text.split("\n\n").next().unwrap_or_default();
+    let line: Vec<&str> = first
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    // The subcommand whose help to read: the first word naming one.
+    let cmd = Cli::command();
+    let help = std::env::args()
+        .skip(1)
+        .find(|a| cmd.get_subcommands().any(|s| s.get_name() == a))
+        .map_or("tmdopt --help".to_string(), |s| {
+            format!("tmdopt {s} --help")
+        });
+    eprintln!("{}; see `{help}`", line.join(" "));
+    2
 }
 
 fn dispatch(cli: Cli) -> anyhow::Result<i32> {
@@ -114,6 +155,12 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let mut raw: RawRunConfig = read_toml(&args.config)?;
     if let Some(seed) = args.seed {
         raw.seed = seed;
+    }
+    if args.checkpoint_every == 0 {
+        return Err(InputError::new(
+            "--checkpoint-every: must be at least 1 (iterations between checkpoints), got 0",
+        )
+        .into());
     }
     let progress = Progress::of(args.progress)?;
     // Outputs are checked before any work (building a robust problem already takes

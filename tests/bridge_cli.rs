@@ -110,19 +110,29 @@ fn bad_bridge_input_exits_2_naming_the_field() {
     }
 }
 
+/// Every error of a simulation config, parse or check, names the file first.
 #[test]
 fn simulate_config_file_errors_name_the_key() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("s.toml");
-    std::fs::write(&p, "[bridge]\nspan = -17.0\n").unwrap();
-    let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("bridge.span"));
-    std::fs::write(&p, "[bridge]\nspann = 17.0\n").unwrap();
-    let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("spann"));
-    std::fs::write(&p, "dt = 0.0\n").unwrap();
-    let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(2));
+    let file = format!("error: {}:", p.display());
+    for (text, needle) in [
+        ("[bridge]\nspan = -17.0\n", "bridge.span"),
+        ("[bridge]\nspann = 17.0\n", "spann"),
+        ("dt = 0.0\n", "dt"),
+        (
+            "[[tmd]]\nnode = 1\nmass = 100.0\nk = 1.0\nc = 1.0\n",
+            "tmd[0].node",
+        ),
+    ] {
+        std::fs::write(&p, text).unwrap();
+        let out = tmdopt(&["simulate", "--config", p.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{text}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{text}: {err}");
+        assert!(
+            err.starts_with(&file) && err.contains(needle),
+            "{text}: {err}"
+        );
+    }
 }

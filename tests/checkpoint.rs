@@ -125,3 +125,26 @@ fn resume_checks_its_input() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(std::path::Path::new(ck).exists());
 }
+
+/// `--checkpoint-every 0` would never save: refused on one line before the run, with or
+/// without `--checkpoint`.
+#[test]
+fn checkpoint_every_zero_is_an_input_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let ck = dir.path().join("ck.json");
+    let ck = ck.to_str().unwrap();
+    let with = ["--checkpoint", ck, "--checkpoint-every", "0"];
+    for flags in [&with[..], &with[2..]] {
+        let mut args = vec!["run", "--config", "configs/woa-f1.toml"];
+        args.extend_from_slice(flags);
+        let o = bin().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flags:?}: {err}");
+        assert_eq!(
+            err.trim(),
+            "error: --checkpoint-every: must be at least 1 (iterations between checkpoints), got 0"
+        );
+        assert!(o.stdout.is_empty());
+    }
+    assert!(!dir.path().join("ck.json").exists());
+}

@@ -1,5 +1,5 @@
 //! Input that is allowed but probably not meant gets a warning; input that cannot work is
-//! a one-line error with exit code 2.
+//! a one-line error with exit code 2, flags included (clap's own errors, negative values).
 
 mod common;
 
@@ -113,4 +113,69 @@ fn design_mass_ratio_is_checked() {
     assert!((v["mu"].as_f64().unwrap() - 0.1334).abs() < 1e-3);
     let o = tmdopt(&["design"]);
     assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
+}
+
+/// A negative number after a flag is its value, so the check that knows the field says
+/// what is wrong (not clap's "unexpected argument '-2'").
+#[test]
+fn negative_values_reach_the_checks() {
+    assert_input_error(
+        &["simulate", "--speed", "-25"],
+        &["speed: must be a positive finite number (m/s), got -25"],
+    );
+    assert_input_error(
+        &["design", "--mass", "-5"],
+        &["--mass: must be a positive finite number (kg), got -5"],
+    );
+    assert_input_error(
+        &["run", "--config", "configs/woa-f1.toml", "--seed", "-1"],
+        &["'-1' for '--seed <SEED>'", "tmdopt run --help"],
+    );
+    assert_input_error(&["simulate", "--tmd", "-1:5:1:1"], &["NODE:MASS:K:C"]);
+}
+
+/// clap's own errors are one line too, pointing at the right help.
+#[test]
+fn flag_errors_are_one_line() {
+    assert_input_error(
+        &["run"],
+        &[
+            "required arguments were not provided: --config <CONFIG>",
+            "tmdopt run --help",
+        ],
+    );
+    assert_input_error(
+        &["simulate", "--sped", "20"],
+        &["unexpected argument '--sped'", "tmdopt simulate --help"],
+    );
+    assert_input_error(
+        &["simulate", "--speed", "fast"],
+        &["invalid value 'fast' for '--speed <SPEED>'"],
+    );
+    assert_input_error(&["frobnicate"], &["'frobnicate'", "tmdopt --help"]);
+    let o = tmdopt(&["run", "--help"]);
+    assert!(o.status.success() && String::from_utf8_lossy(&o.stdout).contains("--quiet"));
+}
+
+/// `simulate --help` lists exactly the files `--out` writes.
+#[test]
+fn simulate_help_lists_the_files_it_writes() {
+    let o = tmdopt(&["simulate", "--help"]);
+    let help = String::from_utf8_lossy(&o.stdout);
+    let mut listed: Vec<&str> = help
+        .lines()
+        .filter_map(|l| l.strip_prefix("  ")?.split_whitespace().next())
+        .filter(|w| [".csv", ".json", ".svg"].iter().any(|e| w.ends_with(e)))
+        .collect();
+    listed.sort();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sim");
+    let o = tmdopt(&["simulate", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut written: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    assert_eq!(listed, written, "{help}");
 }

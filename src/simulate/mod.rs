@@ -13,6 +13,15 @@ use crate::output::{check_writable_dir, csv_bytes, write_atomic};
 use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
 
+/// What `tmdopt simulate --help` says about `--out`: every file it writes.
+pub const OUT_HELP: &str = "\
+Files written with --out DIR (created if missing; checked before the crossing is computed):
+  midspan.csv    time_s, dynamic_mm, static_mm, acceleration_m_s2: midspan, every time step
+  envelope.csv   node, x_m, max_deflection_mm: largest downward deflection of every node
+  result.json    the object --json prints (frequencies, d_max, DAF, strokes, config)
+  midspan.svg    dynamic and static midspan deflection vs time
+  envelope.svg   largest downward deflection along the span";
+
 /// Flags of `tmdopt simulate`.
 #[derive(Debug, clap::Args)]
 pub struct SimulateArgs {
@@ -35,13 +44,13 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub road_harmonics: Option<PathBuf>,
     /// A TMD as NODE:MASS:K:C (kg, N/m, N·s/m); repeatable.
-    #[arg(long, value_name = "NODE:MASS:K:C", value_parser = parse_tmd)]
+    #[arg(long, value_name = "NODE:MASS:K:C", value_parser = parse_tmd, allow_hyphen_values = true)]
     pub tmd: Vec<TmdConfig>,
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
     /// Write midspan.csv, envelope.csv, result.json, midspan.svg and envelope.svg into
-    /// this folder.
+    /// this folder (see below).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Use the dense reference integrator (slow; for cross-checking the fast path).
