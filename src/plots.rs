@@ -64,6 +64,26 @@ fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     Some((lo - pad, hi + pad))
 }
 
+/// A linear axis' tick label as plotters writes it, without the minus that rounding
+/// leaves on a zero tick (`-0.0` for -2.8e-17).
+fn tick_label(v: &f64) -> String {
+    let s = plotters::data::float::FloatPrettyPrinter {
+        allow_scientific: false,
+        min_decimal: 1,
+        max_decimal: 5,
+    }
+    .print(*v);
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
+/// A log axis' tick label (plotters' own: `1e-5`, `0.01`, `100.0`).
+fn log_tick_label(v: &f64) -> String {
+    format!("{v:?}")
+}
+
 fn plot_err(e: impl std::fmt::Display) -> std::io::Error {
     std::io::Error::other(e.to_string())
 }
@@ -102,11 +122,13 @@ pub fn line_chart(
             .x_label_area_size(45)
             .y_label_area_size(80);
         macro_rules! draw {
-            ($c:expr) => {{
+            ($c:expr, $y_tick:expr) => {{
                 let mut c = $c;
                 c.configure_mesh()
                     .x_desc(chart.x_label)
                     .y_desc(chart.y_label)
+                    .x_label_formatter(&tick_label)
+                    .y_label_formatter(&$y_tick)
                     .draw()
                     .map_err(plot_err)?;
                 for (i, band) in bands.iter().enumerate() {
@@ -152,12 +174,17 @@ pub fn line_chart(
             } else {
                 (1e-3, 1.0)
             };
-            draw!(b
-                .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
-                .map_err(plot_err)?);
+            draw!(
+                b.build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+                    .map_err(plot_err)?,
+                log_tick_label
+            );
         } else {
             let (y0, y1) = range(ys.into_iter()).unwrap_or((0.0, 1.0));
-            draw!(b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?);
+            draw!(
+                b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?,
+                tick_label
+            );
         }
         root.present().map_err(plot_err)?;
     }
@@ -196,13 +223,14 @@ pub fn box_chart(path: &Path, chart: &Chart, groups: &[(&str, Vec<f64>)]) -> std
             }
         };
         macro_rules! draw {
-            ($c:expr) => {{
+            ($c:expr, $y_tick:expr) => {{
                 let mut c = $c;
                 c.configure_mesh()
                     .x_desc(chart.x_label)
                     .y_desc(chart.y_label)
                     .x_labels(groups.len() * 2 + 1)
                     .x_label_formatter(&xfmt)
+                    .y_label_formatter(&$y_tick)
                     .disable_x_mesh()
                     .draw()
                     .map_err(plot_err)?;
@@ -247,16 +275,92 @@ pub fn box_chart(path: &Path, chart: &Chart, groups: &[(&str, Vec<f64>)]) -> std
             } else {
                 (1e-3, 1.0)
             };
-            draw!(b
-                .build_cartesian_2d(-0.5..n - 0.5, (lo..hi).log_scale())
-                .map_err(plot_err)?);
+            draw!(
+                b.build_cartesian_2d(-0.5..n - 0.5, (lo..hi).log_scale())
+                    .map_err(plot_err)?,
+                log_tick_label
+            );
         } else {
             let (lo, hi) = range(finite).unwrap_or((0.0, 1.0));
-            draw!(b
-                .build_cartesian_2d(-0.5..n - 0.5, lo..hi)
-                .map_err(plot_err)?);
+            draw!(
+                b.build_cartesian_2d(-0.5..n - 0.5, lo..hi)
+                    .map_err(plot_err)?,
+                tick_label
+            );
         }
         root.present().map_err(plot_err)?;
     }
     write_atomic(path, svg.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The texts of an SVG file (titles, tick labels, legend entries).
+    fn texts(path: &Path) -> Vec<String> {
+        let svg = std::fs::read_to_string(path).unwrap();
+        svg.split("<text")
+            .skip(1)
+            .filter_map(|t| {
+                let body = &t[t.find('>')? + 1..t.find("</text>")?];
+                Some(body.trim().to_string())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn zero_ticks_have_no_minus() {
+        assert_eq!(tick_label(&-2.8e-17), "0.0");
+        assert_eq!(tick_label(&-0.0), "0.0");
+        assert_eq!(tick_label(&-0.1), "-0.1");
+        assert_eq!(tick_label(&0.25), "0.25");
+        assert_eq!(tick_label(&-1.05), "-1.05");
+    }
+
+    /// A chart over a range through zero (the midspan history: -0.3..0.7 mm) has a legend
+    /// entry per series and a plain `0.0` tick.
+    #[test]
+    fn line_charts_have_legends_and_clean_ticks() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("c.svg");
+        let wave: Vec<(f64, f64)> = (0..=300)
+            .map(|i| {
+                let t = i as f64 / 300.0;
+                (t, 0.2 + 0.5 * (9.0 * t).sin())
+            })
+            .collect();
+        let flat: Vec<(f64, f64)> = wave.iter().map(|p| (p.0, 0.31)).collect();
+        line_chart(
+            &path,
+            &Chart {
+                title: "t",
+                x_label: "time (s)",
+                y_label: "deflection (mm)",
+                log_y: false,
+            },
+            &[
+                Series {
+                    name: "dynamic",
+                    points: wave,
+                },
+                Series {
+                    name: "static",
+                    points: flat,
+                },
+            ],
+            &[],
+        )
+        .unwrap();
+        let t = texts(&path);
+        assert!(t.contains(&"dynamic".to_string()), "{t:?}");
+        assert!(t.contains(&"static".to_string()), "{t:?}");
+        assert!(t.contains(&"0.0".to_string()), "{t:?}");
+        assert!(t.contains(&"-0.2".to_string()), "{t:?}");
+        assert!(
+            !t.iter()
+                .any(|s| s.starts_with("-0") && s.trim_start_matches(['-', '0', '.']).is_empty()),
+            "{t:?}"
+        );
+    }
 }
