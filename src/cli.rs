@@ -163,6 +163,9 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
             }
         }
     };
+    for w in cfg.problem.warnings() {
+        eprintln!("warning: {w}");
+    }
     let mut progress = ProgressObserver::new(
         &format!("{} on {}", cfg.optimizer_name, cfg.problem_name),
         true,
@@ -183,19 +186,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     if let Some(e) = write_error {
         anyhow::bail!(e);
     }
-    let report = RunReport::new(
-        &cfg.raw,
-        &cfg.problem_name,
-        &cfg.optimizer_name,
-        cfg.problem.dim(),
-        cfg.problem.known_optimum(),
-        &result,
-        if result.best_x.is_empty() {
-            Vec::new()
-        } else {
-            cfg.problem.metrics(&result.best_x)
-        },
-    );
+    let report = RunReport::new(&cfg, &result);
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(dir) = &args.out {
         write_atomic(&dir.join("result.json"), json.as_bytes())?;
@@ -212,11 +203,40 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         println!("optimizer    {}", cfg.optimizer_name);
         println!("seed         {}", cfg.raw.seed);
         println!("best cost    {:.10e}", result.best_cost);
-        println!("best x       {:?}", result.best_x);
+        let names = cfg.problem.variable_names();
+        let units = cfg.problem.variable_units();
+        for (i, v) in result.best_x.iter().enumerate() {
+            let unit = units.get(i).copied().unwrap_or("");
+            println!(
+                "  {:<10} {} {unit}",
+                names.get(i).map_or("?", |n| n.as_str()),
+                crate::text::number(*v)
+            );
+        }
+        for line in crate::text::detail_lines(&report.metrics) {
+            println!("  {line}");
+        }
         println!("evaluations  {}", result.evaluations);
         println!("iterations   {}", result.iterations);
         println!("wall time    {:.3} s", result.wall_s);
         println!("termination  {}", result.termination.as_str());
+    }
+    let setup = cfg.problem.warnings();
+    for w in crate::text::warnings_of(&report.metrics) {
+        if !setup.contains(&w) {
+            eprintln!("warning: {w}");
+        }
+    }
+    for a in &report.at_bounds {
+        eprintln!(
+            "warning: {} = {} is at its {} bound; the optimum may lie beyond it",
+            a.variable,
+            crate::text::number(a.value),
+            match a.bound {
+                tmdopt_algorithms::BoundSide::Lower => "lower",
+                tmdopt_algorithms::BoundSide::Upper => "upper",
+            }
+        );
     }
     if let Some(e) = &result.error {
         eprintln!("error: run stopped: {e} (best result so far reported)");

@@ -17,6 +17,7 @@ pub mod progress;
 pub mod registry;
 pub mod simulate;
 pub mod study;
+pub mod text;
 
 pub use tmdopt_algorithms as algorithms;
 pub use tmdopt_problems as problems;

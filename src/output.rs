@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::Serialize;
 use tmdopt_algorithms::{RunResult, TracePoint};
 
-use crate::config::RawRunConfig;
+use crate::config::{RawRunConfig, RunConfig};
 
 /// Writes `bytes` to `path` atomically. An error names the path:
 /// `cannot write DIR/report.md: Permission denied (os error 13)`.
@@ -57,33 +57,42 @@ pub struct RunReport<'a> {
     pub result: &'a RunResult,
     /// The config as run (with the effective seed).
     pub config: &'a RawRunConfig,
-    /// The problem's named metrics of the best point (bridge-tmd: `dynamic_max_mm`,
-    /// `static_max_mm`, `daf`, `code_limit_daf`, `max_acceleration`, `max_stroke_mm`).
+    /// Design variables of the best point at one of their bounds (the optimum may lie
+    /// beyond: widen the bounds).
+    pub at_bounds: Vec<tmdopt_algorithms::AtBound>,
+    /// The problem's details of the best point ([`tmdopt_algorithms::Problem::details`];
+    /// bridge-tmd: `dynamic_max_mm`, `static_max_mm`, `daf`, `code_limit_daf`,
+    /// `max_acceleration` (= `max_acceleration_m_s2`), `max_stroke_mm`,
+    /// `tmd_max_stroke_mm`, `tmd_frequency_ratio`, `tmd_damping_ratio`,
+    /// `min_contact_force_n`, `contact_lost`, `warnings`).
     #[serde(flatten)]
-    pub metrics: std::collections::BTreeMap<String, f64>,
+    pub metrics: serde_json::Map<String, serde_json::Value>,
 }
 
 impl<'a> RunReport<'a> {
-    /// Builds the report of a finished run.
-    pub fn new(
-        raw: &'a RawRunConfig,
-        problem: &'a str,
-        optimizer: &'a str,
-        dim: usize,
-        known_optimum: Option<f64>,
-        result: &'a RunResult,
-        metrics: Vec<(String, f64)>,
-    ) -> Self {
+    /// Builds the report of a finished run: the best point's bounds check and details
+    /// come from the run's problem.
+    pub fn new(cfg: &'a RunConfig, result: &'a RunResult) -> Self {
+        let problem = cfg.problem.as_ref();
+        let (at_bounds, metrics) = if result.best_x.is_empty() {
+            (Vec::new(), Default::default())
+        } else {
+            (
+                tmdopt_algorithms::at_bounds(problem, &result.best_x),
+                problem.details(&result.best_x),
+            )
+        };
         Self {
             tmdopt_version: crate::VERSION,
-            optimizer,
-            problem,
-            dim,
-            seed: raw.seed,
-            known_optimum,
+            optimizer: &cfg.optimizer_name,
+            problem: &cfg.problem_name,
+            dim: problem.dim(),
+            seed: cfg.raw.seed,
+            known_optimum: problem.known_optimum(),
             result,
-            config: raw,
-            metrics: metrics.into_iter().collect(),
+            config: &cfg.raw,
+            at_bounds,
+            metrics,
         }
     }
 }

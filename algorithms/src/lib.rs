@@ -32,6 +32,6 @@ pub use crate::core::evaluator::{Evaluator, TracePoint};
 pub use crate::core::executor::{Checkpoint, CheckpointSink, Executor, RunResult, Termination};
 pub use crate::core::observer::{IterationInfo, Observer};
 pub use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
-pub use crate::core::problem::{Bounds, FnProblem, Problem};
+pub use crate::core::problem::{at_bounds, AtBound, BoundSide, Bounds, FnProblem, Problem};
 pub use crate::core::rng::{rng_from_seed, Rng};
 pub use crate::solver::{OptimizerConfig, OptimizerEntry};

@@ -1,4 +1,9 @@
 //! `tmdopt simulate`: one crossing of the bridge model from the command line.
+//!
+//! [`design`] reads `--design` files; [`report`] is the JSON document and its text.
+
+pub mod design;
+pub mod report;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -6,12 +11,15 @@ use std::time::Instant;
 use serde::Serialize;
 use tmdopt_problems::bridge::config::{code_limit_daf, RoadClass, SimulateConfig, TmdConfig};
 use tmdopt_problems::bridge::model::system::Response;
+use tmdopt_problems::bridge::model::timestep::check_time_step;
+use tmdopt_problems::bridge::objective::{contact_warning, summarise, tuning};
 
 use crate::config::read_toml;
 use crate::error::InputError;
 use crate::output::{csv_bytes, write_atomic};
 use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
+pub use report::SimulateReport;
 
 /// Flags of `tmdopt simulate`.
 #[derive(Debug, clap::Args)]
@@ -19,9 +27,17 @@ pub struct SimulateArgs {
     /// Simulation config (TOML); without it, the paper case.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// The TMDs an optimisation found: a `run` result (`result.json`, or `run --json`
+    /// saved to a file; also sets its crossing unless --config is given), a `study`
+    /// results.json (its recommendation) or a TOML of `[[tmd]]` tables.
+    #[arg(long, value_name = "FILE")]
+    pub design: Option<PathBuf>,
     /// Vehicle speed (m/s).
     #[arg(long)]
     pub speed: Option<f64>,
+    /// Time step (s); checked against the bridge's, vehicle's and TMDs' frequencies.
+    #[arg(long)]
+    pub dt: Option<f64>,
     /// Smooth road.
     #[arg(long, conflicts_with_all = ["road_class", "road_harmonics"])]
     pub smooth: bool,
@@ -87,46 +103,36 @@ struct EnvelopeRow {
     max_deflection_mm: f64,
 }
 
-/// The JSON of `tmdopt simulate`. Field names are a public contract.
-#[derive(Debug, Serialize)]
-pub struct SimulateReport {
-    /// tmdopt version.
-    pub tmdopt_version: &'static str,
-    /// First five bridge frequencies (Hz).
-    pub bridge_frequencies_hz: Vec<f64>,
-    /// Vehicle frequencies on a rigid road (Hz).
-    pub vehicle_frequencies_hz: Vec<f64>,
-    /// Static crossing: max midspan deflection (mm).
-    pub static_max_mm: f64,
-    /// Dynamic crossing: max downward midspan deflection d_max (mm).
-    pub dynamic_max_mm: f64,
-    /// d_max / d_static.
-    pub daf: f64,
-    /// NBR 7187 limit 1.4 − 0.007·L.
-    pub code_limit_daf: f64,
-    /// Largest |midspan acceleration| (m/s²).
-    pub max_acceleration: f64,
-    /// Largest |stroke| of each TMD (mm).
-    pub tmd_max_stroke_mm: Vec<f64>,
-    /// Time steps.
-    pub steps: usize,
-    /// Coupled DOFs.
-    pub dofs: usize,
-    /// Wall time of the dynamic simulation (s).
-    pub wall_s: f64,
-    /// The config as simulated.
-    pub config: SimulateConfig,
-}
-
-/// Runs `tmdopt simulate`.
-pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
-    let origin = args.config.as_ref().map(|p| p.display().to_string());
+/// The config to simulate, from `--config`, `--design` and the flags (flags last); and
+/// the name of the file errors in it are attributed to.
+fn effective_config(
+    args: &SimulateArgs,
+) -> Result<(SimulateConfig, Option<String>, Option<design::DesignSource>), InputError> {
+    let mut origin = args.config.as_ref().map(|p| p.display().to_string());
     let mut cfg: SimulateConfig = match &args.config {
         Some(p) => read_toml(p)?,
         None => SimulateConfig::default(),
     };
+    let mut source = None;
+    if let Some(path) = &args.design {
+        let d = design::read(path)?;
+        match d.crossing {
+            Some(c) if args.config.is_none() => {
+                cfg = c;
+                origin = Some(d.source.file.clone());
+            }
+            _ => cfg.tmd = d.tmds,
+        }
+        if let Some(v) = d.speed {
+            cfg.speed = v;
+        }
+        source = Some(d.source);
+    }
     if let Some(v) = args.speed {
         cfg.speed = v;
+    }
+    if let Some(v) = args.dt {
+        cfg.dt = v;
     }
     if args.smooth {
         cfg.road.class = RoadClass::Smooth;
@@ -141,10 +147,18 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         cfg.road.harmonics_file = Some(h.clone());
     }
     cfg.tmd.extend(args.tmd.iter().copied());
-    let (sim, tmds) = cfg.build(&DiskFiles).map_err(|e| match &origin {
+    Ok((cfg, origin, source))
+}
+
+/// Runs `tmdopt simulate`.
+pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
+    let (cfg, origin, design) = effective_config(&args)?;
+    let in_file = |e: tmdopt_problems::ConfigError| match &origin {
         Some(o) => InputError::new(format!("{o}: {e}")),
         None => InputError::from(e),
-    })?;
+    };
+    let (sim, tmds) = cfg.build(&DiskFiles).map_err(in_file)?;
+    let mut warnings = check_time_step(&sim, &tmds).map_err(in_file)?;
     let beam = sim.beam();
     let start = Instant::now();
     let resp = if args.dense {
@@ -157,7 +171,33 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     let stat = sim.static_crossing().map_err(InputError::from)?;
     let d_static = stat.d_static();
     let stat = stat.midspan;
+    let perf = summarise(&resp, d_static);
+    if perf.contact_lost() {
+        warnings.push(contact_warning(&perf.min_contact_force));
+    }
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    if let Some(expected) = design.as_ref().and_then(|d| d.expected_dynamic_max_mm) {
+        let got = resp.d_max() * 1e3;
+        if got == expected {
+            eprintln!(
+                "design: d_max {} mm, as in the run's result",
+                crate::text::number(got)
+            );
+        } else {
+            eprintln!(
+                "design: d_max {} mm on this crossing, {} mm in the run's result (the flags changed the crossing)",
+                crate::text::number(got),
+                crate::text::number(expected)
+            );
+        }
+    }
     let (w, _) = beam.modes();
+    let (f, zeta) = tuning(&tmds, beam.omega1())
+        .into_iter()
+        .map(|t| (t.frequency_ratio, t.damping_ratio))
+        .unzip();
     let report = SimulateReport {
         tmdopt_version: crate::VERSION,
         bridge_frequencies_hz: w
@@ -168,76 +208,72 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         vehicle_frequencies_hz: sim.vehicle().frequencies_hz(),
         static_max_mm: d_static * 1e3,
         dynamic_max_mm: resp.d_max() * 1e3,
-        daf: resp.d_max() / d_static,
+        daf: perf.daf,
         code_limit_daf: code_limit_daf(beam.span()),
-        max_acceleration: resp
-            .midspan_acceleration
-            .iter()
-            .fold(0.0, |m, a| f64::max(m, a.abs())),
-        tmd_max_stroke_mm: resp
-            .stroke
-            .iter()
-            .map(|s| s.iter().fold(0.0, |m, v| f64::max(m, v.abs())) * 1e3)
-            .collect(),
+        max_acceleration: perf.max_acceleration,
+        max_acceleration_m_s2: perf.max_acceleration,
+        tmd_max_stroke_mm: perf.tmd_max_stroke.iter().map(|s| s * 1e3).collect(),
+        tmd_frequency_ratio: f,
+        tmd_damping_ratio: zeta,
+        contact_lost: perf.contact_lost(),
+        min_contact_force_n: perf.min_contact_force,
+        warnings,
+        design,
         steps: sim.steps(),
         dofs: sim.dofs(tmds.len()),
         wall_s,
         config: cfg,
     };
     if let Some(dir) = &args.out {
-        let hist: Vec<MidspanRow> = resp
-            .time
-            .iter()
-            .zip(&resp.midspan)
-            .zip(&stat)
-            .zip(&resp.midspan_acceleration)
-            .map(|(((&time_s, d), st), &acceleration_m_s2)| MidspanRow {
-                time_s,
-                dynamic_mm: d * 1e3,
-                static_mm: st * 1e3,
-                acceleration_m_s2,
-            })
-            .collect();
-        write_atomic(&dir.join("midspan.csv"), &csv_bytes(&hist)?)?;
-        let le = beam.element_length();
-        let env: Vec<EnvelopeRow> = resp
-            .node_max
-            .iter()
-            .enumerate()
-            .map(|(i, d)| EnvelopeRow {
-                node: i + 1,
-                x_m: i as f64 * le,
-                max_deflection_mm: d * 1e3,
-            })
-            .collect();
-        write_atomic(&dir.join("envelope.csv"), &csv_bytes(&env)?)?;
-        write_atomic(
-            &dir.join("result.json"),
-            serde_json::to_string_pretty(&report)?.as_bytes(),
-        )?;
-        write_figures(dir, &resp, &stat, beam.element_length())?;
+        write_files(dir, &report, &resp, &stat, beam.element_length())?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!(
-            "bridge frequencies  {:.3?} Hz",
-            report.bridge_frequencies_hz
-        );
-        println!(
-            "vehicle frequencies {:.3?} Hz",
-            report.vehicle_frequencies_hz
-        );
-        println!("static max          {:.4} mm", report.static_max_mm);
-        println!("dynamic max         {:.4} mm", report.dynamic_max_mm);
-        println!(
-            "DAF                 {:.3} (NBR 7187 limit {:.3})",
-            report.daf, report.code_limit_daf
-        );
-        println!("steps / dofs        {} / {}", report.steps, report.dofs);
-        println!("wall time           {:.2} ms", wall_s * 1e3);
+        println!("{}", report.text());
     }
     Ok(0)
+}
+
+/// `midspan.csv`, `envelope.csv`, `result.json` and the figures.
+fn write_files(
+    dir: &Path,
+    report: &SimulateReport,
+    resp: &Response,
+    stat: &[f64],
+    element_length: f64,
+) -> anyhow::Result<()> {
+    let hist: Vec<MidspanRow> = resp
+        .time
+        .iter()
+        .zip(&resp.midspan)
+        .zip(stat)
+        .zip(&resp.midspan_acceleration)
+        .map(|(((&time_s, d), st), &acceleration_m_s2)| MidspanRow {
+            time_s,
+            dynamic_mm: d * 1e3,
+            static_mm: st * 1e3,
+            acceleration_m_s2,
+        })
+        .collect();
+    write_atomic(&dir.join("midspan.csv"), &csv_bytes(&hist)?)?;
+    let env: Vec<EnvelopeRow> = resp
+        .node_max
+        .iter()
+        .enumerate()
+        .map(|(i, d)| EnvelopeRow {
+            node: i + 1,
+            x_m: i as f64 * element_length,
+            max_deflection_mm: d * 1e3,
+        })
+        .collect();
+    write_atomic(&dir.join("envelope.csv"), &csv_bytes(&env)?)?;
+    write_atomic(
+        &dir.join("result.json"),
+        serde_json::to_string_pretty(report)?.as_bytes(),
+    )?;
+    write_figures(dir, resp, stat, element_length)?;
+    Ok(())
 }
 
 /// `midspan.svg` (dynamic and static midspan deflection vs time) and `envelope.svg`

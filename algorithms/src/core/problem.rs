@@ -96,6 +96,35 @@ pub trait Problem: Send + Sync {
         Vec::new()
     }
 
+    /// Everything the problem reports about a design for a result file, by JSON field
+    /// name: the [`Problem::metrics`] as numbers by default; a problem adds flags and
+    /// per-item lists (per axle, per TMD). A `"warnings"` array of strings is shown to the
+    /// user (physically doubtful results: a tyre that lost contact).
+    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
+        self.metrics(x)
+            .into_iter()
+            .map(|(k, v)| (k, serde_json::Value::from(v)))
+            .collect()
+    }
+
+    /// Names of the design variables, for messages and reports (`tmd[0].k`); the default
+    /// is `x[0]`, `x[1]`, ...
+    fn variable_names(&self) -> Vec<String> {
+        (0..self.dim()).map(|i| format!("x[{i}]")).collect()
+    }
+
+    /// Units of the design variables for text output (`N/m`), in the order of
+    /// [`Problem::variable_names`]; the default is none (dimensionless).
+    fn variable_units(&self) -> Vec<&'static str> {
+        vec![""; self.dim()]
+    }
+
+    /// Caveats about the set-up itself that the user should see before a run (a coarse
+    /// time step), one line each; the default has none.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Called by the executor before every iteration (`iteration` = iterations completed
     /// so far), outside any parallel section. A problem whose objective changes with the
     /// iteration (a Monte Carlo sample refreshed every iteration) updates itself here; the
@@ -121,6 +150,53 @@ pub trait Problem: Send + Sync {
     fn initial_points(&self) -> Vec<Vec<f64>> {
         Vec::new()
     }
+}
+
+/// Which end of its bounds a variable sits at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BoundSide {
+    /// The lower bound.
+    Lower,
+    /// The upper bound.
+    Upper,
+}
+
+/// A design variable at one of its bounds: the optimum may lie beyond it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AtBound {
+    /// Its name ([`Problem::variable_names`]).
+    pub variable: String,
+    /// Which bound.
+    pub bound: BoundSide,
+    /// Its value.
+    pub value: f64,
+}
+
+/// The variables of `x` within 1e-9 of the box's width of a bound (a box of zero width
+/// reports nothing: there was no choice).
+pub fn at_bounds(problem: &dyn Problem, x: &[f64]) -> Vec<AtBound> {
+    let names = problem.variable_names();
+    let mut out = Vec::new();
+    for (i, (b, &v)) in problem.bounds().iter().zip(x).enumerate() {
+        let tol = 1e-9 * b.width();
+        if tol <= 0.0 {
+            continue;
+        }
+        let bound = if v <= b.lower + tol {
+            BoundSide::Lower
+        } else if v >= b.upper - tol {
+            BoundSide::Upper
+        } else {
+            continue;
+        };
+        out.push(AtBound {
+            variable: names.get(i).cloned().unwrap_or_else(|| format!("x[{i}]")),
+            bound,
+            value: v,
+        });
+    }
+    out
 }
 
 /// Checks a problem before a run: non-empty, bounds valid.
@@ -183,5 +259,39 @@ impl Problem for FnProblem {
     }
     fn known_optimum(&self) -> Option<f64> {
         self.optimum
+    }
+}
+
+#[cfg(test)]
+mod bound_tests {
+    use super::*;
+
+    /// A variable at (or within 1e-9 of the width of) a bound is reported with its side;
+    /// interior values and zero-width boxes are not.
+    #[test]
+    fn variables_at_their_bounds_are_reported() {
+        let b = |l, u| Bounds::new(l, u).unwrap();
+        let p = FnProblem::new(
+            "box",
+            vec![b(0.0, 10.0), b(-1.0, 1.0), b(2.0, 2.0), b(0.0, 1.0)],
+            |_: &[f64]| Ok(0.0),
+        );
+        let at = at_bounds(&p, &[0.0, 1.0 - 1e-12, 2.0, 0.5]);
+        assert_eq!(
+            at,
+            vec![
+                AtBound {
+                    variable: "x[0]".into(),
+                    bound: BoundSide::Lower,
+                    value: 0.0
+                },
+                AtBound {
+                    variable: "x[1]".into(),
+                    bound: BoundSide::Upper,
+                    value: 1.0 - 1e-12
+                },
+            ]
+        );
+        assert!(at_bounds(&p, &[1e-6, 0.0, 2.0, 1e-6]).is_empty());
     }
 }

@@ -463,6 +463,43 @@ impl BridgeTmdConfig {
         })
     }
 
+    /// The crossing that scores design `x` (k (N/m), c (N·s/m) per TMD, as in `best_x`)
+    /// as a [`SimulateConfig`]: the problem's speed, time step, bridge, vehicle and road
+    /// with the designed TMDs. For a robust problem this is the nominal crossing (one
+    /// road, the nominal bridge and speed), not its sample. Errors name `x` when its
+    /// length does not match the TMD layout (as `best_x`).
+    pub fn design(&self, x: &[f64]) -> Result<SimulateConfig, ConfigError> {
+        let specs = self.specs()?;
+        if x.len() != 2 * specs.len() {
+            return Err(ConfigError::param(
+                "best_x",
+                format!(
+                    "the layout has {} TMDs, so a design has {} values (k, c per TMD), got {}",
+                    specs.len(),
+                    2 * specs.len(),
+                    x.len()
+                ),
+            ));
+        }
+        Ok(SimulateConfig {
+            speed: self.speed,
+            dt: self.dt,
+            bridge: self.bridge.clone(),
+            vehicle: self.vehicle.clone(),
+            road: self.road.clone(),
+            tmd: specs
+                .iter()
+                .zip(x.chunks(2))
+                .map(|(s, kc)| TmdConfig {
+                    node: s.node,
+                    mass: s.mass,
+                    k: kc[0],
+                    c: kc[1],
+                })
+                .collect(),
+        })
+    }
+
     /// Validates and builds the deterministic problem (road tables read through `files`).
     pub fn build(&self, files: &dyn Files) -> Result<BridgeTmd, ConfigError> {
         let specs = self.specs()?;

@@ -17,6 +17,7 @@ use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::classical::{design, Method};
 use super::model::system::{check_tmd, Crossing, Response, Tmd};
+use super::model::timestep::check_time_step;
 use crate::error::ConfigError;
 
 /// One TMD to design: where it hangs, its mass and the search box of (k, c).
@@ -77,7 +78,7 @@ pub enum Objective {
 }
 
 /// Summary of one crossing with a design.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Performance {
     /// d_max (m).
     pub d_max: f64,
@@ -87,6 +88,18 @@ pub struct Performance {
     pub max_acceleration: f64,
     /// Largest |stroke| of any TMD (m); 0 without TMDs.
     pub max_stroke: f64,
+    /// Largest |stroke| of every TMD (m).
+    pub tmd_max_stroke: Vec<f64>,
+    /// Smallest contact force of every axle during the crossing (N, compression
+    /// positive); below zero the tyre would pull the road: it lost contact.
+    pub min_contact_force: Vec<f64>,
+}
+
+impl Performance {
+    /// Whether any tyre's contact force went below zero (a tyre that pulls the road).
+    pub fn contact_lost(&self) -> bool {
+        self.min_contact_force.iter().any(|f| *f < 0.0)
+    }
 }
 
 /// The bridge–TMD design problem.
@@ -98,11 +111,14 @@ pub struct BridgeTmd {
     bounds: Vec<Bounds>,
     d_static: f64,
     seed_classical: bool,
+    /// Time-step caveats of the crossing ([`check_time_step`]).
+    warnings: Vec<String>,
 }
 
 impl BridgeTmd {
-    /// Validates the TMDs (node, mass, bounds with `0 <= min <= max`, finite) and computes
-    /// the static crossing once.
+    /// Validates the TMDs (node, mass, bounds with `0 <= min <= max`, finite) and the time
+    /// step against the bridge's first mode and the vehicle's modes
+    /// ([`check_time_step`]; an error names `dt`), and computes the static crossing once.
     pub fn new(
         crossing: Crossing,
         tmds: Vec<TmdSpec>,
@@ -148,6 +164,7 @@ impl BridgeTmd {
                 });
             }
         }
+        let warnings = check_time_step(&crossing, &[])?;
         let d_static = crossing.static_crossing()?.d_static();
         if d_static.is_nan() || d_static <= 0.0 {
             return Err(ConfigError::param(
@@ -162,6 +179,7 @@ impl BridgeTmd {
             bounds,
             d_static,
             seed_classical,
+            warnings,
         })
     }
 
@@ -231,6 +249,44 @@ impl BridgeTmd {
     }
 }
 
+/// How a TMD is tuned, in the dimensionless terms of the classical designs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tuning {
+    /// f = ω_TMD/ω₁, with ω_TMD = √(k/m) and ω₁ the bridge's first circular frequency.
+    pub frequency_ratio: f64,
+    /// ζ = c/(2√(k·m)); +∞ for a TMD without spring (k = 0) but with damping, 0 for
+    /// neither.
+    pub damping_ratio: f64,
+}
+
+/// The tuning of every TMD against the bridge's first mode (`omega1`: rad/s).
+pub fn tuning(tmds: &[Tmd], omega1: f64) -> Vec<Tuning> {
+    tmds.iter()
+        .map(|t| Tuning {
+            frequency_ratio: (t.k / t.mass).sqrt() / omega1,
+            damping_ratio: match (t.k > 0.0, t.c > 0.0) {
+                (true, _) => t.c / (2.0 * (t.k * t.mass).sqrt()),
+                (false, true) => f64::INFINITY,
+                (false, false) => 0.0,
+            },
+        })
+        .collect()
+}
+
+/// The warning for a crossing whose tyres went tensile (`min_force`: N per axle).
+pub fn contact_warning(min_force: &[f64]) -> String {
+    let kn: Vec<String> = min_force
+        .iter()
+        .map(|f| format!("{:.1}", f / 1e3))
+        .collect();
+    format!(
+        "a tyre lost contact: the smallest contact force per axle is [{}] kN; the \
+         bilateral model glues the tyres to the road, so this result is not physical \
+         (contact = \"unilateral\" lets tyres leave the road)",
+        kn.join(", ")
+    )
+}
+
 /// Performance from a response and the static deflection (m).
 pub fn summarise(r: &Response, d_static: f64) -> Performance {
     let d_max = r.d_max();
@@ -246,6 +302,16 @@ pub fn summarise(r: &Response, d_static: f64) -> Performance {
             .iter()
             .flatten()
             .fold(0.0, |m, s| f64::max(m, s.abs())),
+        tmd_max_stroke: r
+            .stroke
+            .iter()
+            .map(|s| s.iter().fold(0.0, |m, v| f64::max(m, v.abs())))
+            .collect(),
+        min_contact_force: r
+            .contact
+            .iter()
+            .map(|f| f.iter().cloned().fold(f64::INFINITY, f64::min))
+            .collect(),
     }
 }
 
@@ -280,6 +346,59 @@ impl Problem for BridgeTmd {
             ],
             Err(_) => Vec::new(),
         }
+    }
+
+    /// The metrics, and per TMD its tuning (frequency ratio f = ω_TMD/ω₁ to the bridge's
+    /// first mode, damping ratio ζ = c/(2√(k·m))) and largest stroke (mm); per axle the
+    /// smallest contact force (N) and whether contact was lost, with a warning then and
+    /// when a TMD's frequency is too coarsely resolved by the time step.
+    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
+        use serde_json::{json, Value};
+        let mut out: serde_json::Map<String, Value> = self
+            .metrics(x)
+            .into_iter()
+            .map(|(k, v)| (k, Value::from(v)))
+            .collect();
+        let Ok(p) = self.performance(x) else {
+            return out;
+        };
+        let tmds = self.tmds_at(x);
+        let (f, zeta): (Vec<f64>, Vec<f64>) = tuning(&tmds, self.crossing.beam().omega1())
+            .into_iter()
+            .map(|t| (t.frequency_ratio, t.damping_ratio))
+            .unzip();
+        let mm: Vec<f64> = p.tmd_max_stroke.iter().map(|s| s * 1e3).collect();
+        out.insert("max_acceleration_m_s2".into(), json!(p.max_acceleration));
+        out.insert("tmd_frequency_ratio".into(), json!(f));
+        out.insert("tmd_damping_ratio".into(), json!(zeta));
+        out.insert("tmd_max_stroke_mm".into(), json!(mm));
+        out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
+        out.insert("contact_lost".into(), json!(p.contact_lost()));
+        let mut warnings = self.warnings.clone();
+        if p.contact_lost() {
+            warnings.push(contact_warning(&p.min_contact_force));
+        }
+        if let Err(e) = check_time_step(&self.crossing, &tmds) {
+            warnings.push(e.to_string());
+        }
+        if !warnings.is_empty() {
+            out.insert("warnings".into(), json!(warnings));
+        }
+        out
+    }
+
+    fn variable_names(&self) -> Vec<String> {
+        (0..self.tmds.len())
+            .flat_map(|i| [format!("tmd[{i}].k"), format!("tmd[{i}].c")])
+            .collect()
+    }
+
+    fn variable_units(&self) -> Vec<&'static str> {
+        ["N/m", "N·s/m"].repeat(self.tmds.len())
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
     }
 
     fn initial_points(&self) -> Vec<Vec<f64>> {

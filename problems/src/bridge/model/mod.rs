@@ -5,6 +5,7 @@ pub mod beam;
 pub mod classical;
 pub mod road;
 pub mod system;
+pub mod timestep;
 pub mod vehicle;
 
 #[cfg(test)]

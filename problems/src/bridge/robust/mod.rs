@@ -314,6 +314,8 @@ pub struct RobustBridgeTmd {
     refresh: Option<Refresh>,
     /// The fixed validation sample of a refreshed run, built on first use.
     validation: OnceLock<Result<Vec<Member>, ConfigError>>,
+    /// Time-step caveats of the nominal crossing.
+    warnings: Vec<String>,
 }
 
 /// Mixed into the seed of the validation sample, so that it differs from every
@@ -474,6 +476,7 @@ impl RobustBridgeTmd {
             false,
         )?;
         let bounds = nominal_problem.bounds().to_vec();
+        let warnings = nominal_problem.warnings();
         let members = build_members(nominal, variables, samples, seed)?;
         Ok(Self {
             tmds,
@@ -482,6 +485,7 @@ impl RobustBridgeTmd {
             statistic,
             refresh: None,
             validation: OnceLock::new(),
+            warnings,
         })
     }
 
@@ -531,19 +535,23 @@ impl RobustBridgeTmd {
     /// same size as the iterations' samples, from its own seed); `None` without refresh,
     /// where the one sample is the run's.
     pub fn validation_stats(&self, x: Option<&[f64]>) -> Option<Result<SampleStats, ConfigError>> {
+        Some(match self.validation_members()? {
+            Ok(m) => self.stats_on(m, x),
+            Err(e) => Err(e.clone()),
+        })
+    }
+
+    /// The validation sample of a refreshed run (built on first use).
+    fn validation_members(&self) -> Option<&Result<Vec<Member>, ConfigError>> {
         let r = self.refresh.as_ref()?;
-        let members = self.validation.get_or_init(|| {
+        Some(self.validation.get_or_init(|| {
             build_members(
                 &r.nominal,
                 &r.variables,
                 r.samples,
                 r.seed ^ VALIDATION_SALT,
             )
-        });
-        Some(match members {
-            Ok(m) => self.stats_on(m, x),
-            Err(e) => Err(e.clone()),
-        })
+        }))
     }
 
     fn stats_on(&self, members: &[Member], x: Option<&[f64]>) -> Result<SampleStats, ConfigError> {
@@ -559,9 +567,37 @@ impl RobustBridgeTmd {
         Ok(out)
     }
 
+    /// How many members of the current sample (and of the validation sample of a
+    /// refreshed run) see a tyre lose contact with design `x`: full crossings, so this
+    /// costs a sample's worth of simulations with contact forces.
+    pub fn contact_lost_counts(&self, x: &[f64]) -> Result<(usize, Option<usize>), ConfigError> {
+        let count = |members: &[Member]| -> Result<usize, ConfigError> {
+            let lost: Vec<bool> = members
+                .par_iter()
+                .map(|m| {
+                    let r = m.crossing.simulate_with(&self.tmds_on(m, Some(x)), false)?;
+                    Ok(r.contact.iter().flatten().any(|f| *f < 0.0))
+                })
+                .collect::<Result<_, ConfigError>>()?;
+            Ok(lost.iter().filter(|l| **l).count())
+        };
+        let current = count(&self.current())?;
+        let validation = match self.validation_members() {
+            Some(Ok(m)) => Some(count(m)?),
+            Some(Err(e)) => return Err(e.clone()),
+            None => None,
+        };
+        Ok((current, validation))
+    }
+
     /// d_max (m) of design `x` (`None`: no TMD) on one member.
     fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ConfigError> {
-        let tmds: Vec<Tmd> = match x {
+        m.crossing.d_max(&self.tmds_on(m, x))
+    }
+
+    /// The TMDs of design `x` (`None`: none) on one member, its detuning applied.
+    fn tmds_on(&self, m: &Member, x: Option<&[f64]>) -> Vec<Tmd> {
+        match x {
             Some(x) => self
                 .tmds
                 .iter()
@@ -574,8 +610,7 @@ impl RobustBridgeTmd {
                 })
                 .collect(),
             None => Vec::new(),
-        };
-        m.crossing.d_max(&tmds)
+        }
     }
 }
 
@@ -651,6 +686,49 @@ impl Problem for RobustBridgeTmd {
 
     fn objective_varies(&self) -> bool {
         self.refresh.is_some()
+    }
+
+    fn variable_names(&self) -> Vec<String> {
+        (0..self.tmds.len())
+            .flat_map(|i| [format!("tmd[{i}].k"), format!("tmd[{i}].c")])
+            .collect()
+    }
+
+    fn variable_units(&self) -> Vec<&'static str> {
+        ["N/m", "N·s/m"].repeat(self.tmds.len())
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
+
+    /// The metrics, and how many members lost tyre contact with the design
+    /// (`samples_contact_lost`, `validation_samples_contact_lost`), with a warning then.
+    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
+        use serde_json::{json, Value};
+        let mut out: serde_json::Map<String, Value> = self
+            .metrics(x)
+            .into_iter()
+            .map(|(k, v)| (k, Value::from(v)))
+            .collect();
+        let mut warnings = self.warnings.clone();
+        if let Ok((lost, validation)) = self.contact_lost_counts(x) {
+            out.insert("samples_contact_lost".into(), json!(lost));
+            if let Some(v) = validation {
+                out.insert("validation_samples_contact_lost".into(), json!(v));
+            }
+            if lost > 0 {
+                warnings.push(format!(
+                    "a tyre lost contact in {lost} of {} samples: those d_max values come \
+                     from tyres glued to the road (bilateral contact)",
+                    self.samples()
+                ));
+            }
+        }
+        if !warnings.is_empty() {
+            out.insert("warnings".into(), json!(warnings));
+        }
+        out
     }
 
     /// The design on the current sample (the one its reported cost was computed on) and,

@@ -1,0 +1,133 @@
+//! The result of `tmdopt simulate`: its JSON document (field names are a public contract)
+//! and its plain text, where every number carries its name and unit.
+
+use serde::Serialize;
+use tmdopt_problems::bridge::config::SimulateConfig;
+
+use super::design::DesignSource;
+use crate::text::number;
+
+/// The JSON of `tmdopt simulate`. Field names are a public contract.
+#[derive(Debug, Serialize)]
+pub struct SimulateReport {
+    /// tmdopt version.
+    pub tmdopt_version: &'static str,
+    /// First five bridge frequencies (Hz).
+    pub bridge_frequencies_hz: Vec<f64>,
+    /// Vehicle frequencies on a rigid road (Hz).
+    pub vehicle_frequencies_hz: Vec<f64>,
+    /// Static crossing: max midspan deflection (mm).
+    pub static_max_mm: f64,
+    /// Dynamic crossing: max downward midspan deflection d_max (mm).
+    pub dynamic_max_mm: f64,
+    /// d_max / d_static.
+    pub daf: f64,
+    /// NBR 7187 limit 1.4 − 0.007·L.
+    pub code_limit_daf: f64,
+    /// Largest |midspan acceleration| (m/s²); the same as `max_acceleration_m_s2`.
+    pub max_acceleration: f64,
+    /// Largest |midspan acceleration| (m/s²).
+    pub max_acceleration_m_s2: f64,
+    /// Largest |stroke| of each TMD (mm).
+    pub tmd_max_stroke_mm: Vec<f64>,
+    /// Each TMD's frequency ratio f = √(k/m)/ω₁ to the bridge's first mode.
+    pub tmd_frequency_ratio: Vec<f64>,
+    /// Each TMD's damping ratio ζ = c/(2√(k·m)) (null for c > 0 without spring).
+    pub tmd_damping_ratio: Vec<f64>,
+    /// Smallest tyre contact force of each axle during the crossing (N, compression
+    /// positive; front axle first).
+    pub min_contact_force_n: Vec<f64>,
+    /// Whether any tyre force went below zero (the tyre would pull the road).
+    pub contact_lost: bool,
+    /// Caveats: a coarse time step, lost contact. Also printed on stderr.
+    pub warnings: Vec<String>,
+    /// The `--design` file the TMDs came from, if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<DesignSource>,
+    /// Time steps.
+    pub steps: usize,
+    /// Coupled DOFs.
+    pub dofs: usize,
+    /// Wall time of the dynamic simulation (s).
+    pub wall_s: f64,
+    /// The config as simulated.
+    pub config: SimulateConfig,
+}
+
+fn list(v: &[f64], unit: &str) -> String {
+    let items: Vec<String> = v.iter().map(|x| number(*x)).collect();
+    match unit {
+        "" => format!("[{}]", items.join(", ")),
+        u => format!("[{}] {u}", items.join(", ")),
+    }
+}
+
+impl SimulateReport {
+    /// The plain-text report: one `name  value unit` line per quantity.
+    pub fn text(&self) -> String {
+        let mut lines = vec![
+            format!(
+                "bridge frequencies   {}",
+                list(&self.bridge_frequencies_hz, "Hz")
+            ),
+            format!(
+                "vehicle frequencies  {}",
+                list(&self.vehicle_frequencies_hz, "Hz")
+            ),
+        ];
+        for (i, t) in self.config.tmd.iter().enumerate() {
+            let zeta = self.tmd_damping_ratio[i];
+            lines.push(format!(
+                "tmd[{i}]               node {}, m = {} kg, k = {} N/m, c = {} N·s/m (f = {}, ζ = {})",
+                t.node,
+                number(t.mass),
+                number(t.k),
+                number(t.c),
+                number(self.tmd_frequency_ratio[i]),
+                number(zeta)
+            ));
+        }
+        lines.extend([
+            format!("d_static             {} mm", number(self.static_max_mm)),
+            format!("d_max                {} mm", number(self.dynamic_max_mm)),
+            format!(
+                "DAF                  {} (NBR 7187 limit {}: {})",
+                number(self.daf),
+                number(self.code_limit_daf),
+                if self.daf <= self.code_limit_daf {
+                    "meets it"
+                } else {
+                    "exceeds it"
+                }
+            ),
+            format!(
+                "max acceleration     {} m/s²",
+                number(self.max_acceleration_m_s2)
+            ),
+        ]);
+        if !self.tmd_max_stroke_mm.is_empty() {
+            lines.push(format!(
+                "max TMD stroke       {}",
+                list(&self.tmd_max_stroke_mm, "mm")
+            ));
+        }
+        lines.push(format!(
+            "min contact force    {} (per axle{})",
+            list(&self.min_contact_force_n, "N"),
+            if self.contact_lost {
+                ", contact lost"
+            } else {
+                ""
+            }
+        ));
+        lines.push(format!(
+            "steps / dofs         {} / {} (dt = {} s)",
+            self.steps, self.dofs, self.config.dt
+        ));
+        lines.push(format!(
+            "wall time            {} ms",
+            number(self.wall_s * 1e3)
+        ));
+        lines.join("\n")
+    }
+}

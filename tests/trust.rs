@@ -1,0 +1,205 @@
+//! End-to-end tests that a physically doubtful number never passes silently and that a
+//! design found by an optimisation can be simulated without copying numbers by hand.
+//!
+//! Each case was reproduced by a user before the checks existed: class D roads reported
+//! a DAF with tyres pulling the road, `dt = 0.02` reported DAF 1.22 against the
+//! converged 2.26, and `best_x` had to be pasted into `--tmd` (in the report's kN/m).
+
+mod common;
+
+use common::tmdopt;
+
+fn json_of(out: &std::process::Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// On class D every axle's bilateral contact force goes tensile: the JSON says so per
+/// axle, `contact_lost` is set and stderr warns. On the paper's class C road the front
+/// tyre gets light (a few kN of its static ≈ 17 kN) but stays on the road, silently.
+#[test]
+fn lost_tyre_contact_is_reported_and_warned() {
+    let out = tmdopt(&["simulate", "--road-class", "d", "--json"]);
+    let v = json_of(&out);
+    let f = floats(&v["min_contact_force_n"]);
+    assert_eq!(f.len(), 3, "one value per axle of the truck");
+    assert!(f.iter().all(|x| *x < 0.0), "{f:?}");
+    assert_eq!(v["contact_lost"], true);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("warning: a tyre lost contact"), "{stderr}");
+    assert!(v["warnings"][0].as_str().unwrap().contains("lost contact"));
+
+    let out = tmdopt(&["simulate", "--json"]);
+    let v = json_of(&out);
+    let f = floats(&v["min_contact_force_n"]);
+    assert!(f.iter().all(|x| *x > 0.0), "{f:?}");
+    assert_eq!(v["contact_lost"], false);
+    assert!(v["warnings"].as_array().unwrap().is_empty());
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// `--dt 0.02` resolves the 10.36 Hz first mode with 4.8 steps per period: an error naming
+/// `dt`, exit 2, before anything is computed. 5 ms with a TMD tuned near 10.6 Hz (18.8
+/// steps) is allowed with a warning; the default 2 ms is silent.
+#[test]
+fn a_coarse_time_step_is_refused_or_warned() {
+    let out = tmdopt(&["simulate", "--dt", "0.02"]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("dt: 0.02 s gives 4.8 steps per period of the bridge's first mode"),
+        "{stderr}"
+    );
+    let out = tmdopt(&[
+        "simulate",
+        "--dt",
+        "0.005",
+        "--tmd",
+        "18:4498.2:2.0e7:5.0e3",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("warning: dt = 0.005 s gives 18.8 steps per period of tmd[0]"),
+        "{stderr}"
+    );
+}
+
+/// `run --out` then `simulate --design DIR/result.json` simulates the very crossing and
+/// TMDs the run scored: the same `dynamic_max_mm`, bit for bit. A design TOML and a
+/// study's recommendation go through the same TMD list as `--tmd`.
+#[test]
+fn simulate_design_reproduces_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("run.toml");
+    std::fs::write(
+        &cfg,
+        "seed = 3\n[problem]\nname = \"Bridge-TMD\"\nscenario = 2\nspeed = 20.0\n\
+         [problem.road]\nseed = 4\n[optimizer]\nname = \"woa\"\npopulation = 6\n\
+         [budget]\nmax_iterations = 3\n",
+    )
+    .unwrap();
+    let out_dir = dir.path().join("run");
+    let out = tmdopt(&[
+        "run",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--json",
+    ]);
+    let run = json_of(&out);
+    let result = out_dir.join("result.json");
+    let sim = json_of(&tmdopt(&[
+        "simulate",
+        "--design",
+        result.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(sim["dynamic_max_mm"], run["dynamic_max_mm"]);
+    assert_eq!(sim["config"]["speed"], 20.0);
+    assert_eq!(sim["config"]["road"]["seed"], 4);
+    assert_eq!(sim["design"]["kind"], "run");
+    let x = floats(&run["best_x"]);
+    let tmds = sim["config"]["tmd"].as_array().unwrap();
+    assert_eq!(tmds.len(), 2);
+    assert_eq!(tmds[1]["k"].as_f64().unwrap(), x[2]);
+    assert_eq!(tmds[1]["c"].as_f64().unwrap(), x[3]);
+
+    // The same TMDs from a design TOML (on the flags' crossing) and from --tmd.
+    let toml = dir.path().join("design.toml");
+    let mut text = String::from("speed = 20.0\n");
+    for t in tmds {
+        text.push_str(&format!(
+            "[[tmd]]\nnode = {}\nmass = {:?}\nk = {:?}\nc = {:?}\n",
+            t["node"],
+            t["mass"].as_f64().unwrap(),
+            t["k"].as_f64().unwrap(),
+            t["c"].as_f64().unwrap()
+        ));
+    }
+    std::fs::write(&toml, text).unwrap();
+    let from_toml = json_of(&tmdopt(&[
+        "simulate",
+        "--design",
+        toml.to_str().unwrap(),
+        "--road-seed",
+        "4",
+        "--json",
+    ]));
+    assert_eq!(from_toml["dynamic_max_mm"], run["dynamic_max_mm"]);
+    let flags: Vec<String> = tmds
+        .iter()
+        .map(|t| {
+            format!(
+                "{}:{:?}:{:?}:{:?}",
+                t["node"],
+                t["mass"].as_f64().unwrap(),
+                t["k"].as_f64().unwrap(),
+                t["c"].as_f64().unwrap()
+            )
+        })
+        .collect();
+    let from_flags = json_of(&tmdopt(&[
+        "simulate",
+        "--speed",
+        "20",
+        "--road-seed",
+        "4",
+        "--tmd",
+        &flags[0],
+        "--tmd",
+        &flags[1],
+        "--json",
+    ]));
+    assert_eq!(from_flags["dynamic_max_mm"], run["dynamic_max_mm"]);
+}
+
+/// A `--design` that is not a design names the file and what is wrong, exit 2.
+#[test]
+fn a_bad_design_file_is_a_one_line_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let f1 = dir.path().join("f1.json");
+    std::fs::write(
+        &f1,
+        r#"{"best_x": [0.0], "config": {"problem": {"name": "f1"}}}"#,
+    )
+    .unwrap();
+    let wrong_len = dir.path().join("short.json");
+    std::fs::write(
+        &wrong_len,
+        r#"{"best_x": [1e7], "config": {"problem": {"name": "bridge-tmd"}}}"#,
+    )
+    .unwrap();
+    for (file, expected) in [
+        (&f1, "config.problem.name: \"f1\" is not a bridge-tmd run"),
+        (
+            &wrong_len,
+            "best_x: the layout has 1 TMDs, so a design has 2 values",
+        ),
+    ] {
+        let out = tmdopt(&["simulate", "--design", file.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(expected), "{stderr}");
+        assert!(stderr.contains(&file.display().to_string()), "{stderr}");
+    }
+}
