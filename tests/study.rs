@@ -61,6 +61,33 @@ fn quick_paper_study() {
     let dh = runs.iter().find(|r| r["design"] == "den-hartog").unwrap();
     assert_eq!(dh["x"][0].as_f64(), design["k"].as_f64());
     assert_eq!(dh["x"][1].as_f64(), design["c"].as_f64());
+    // The recommendation names a 90 km/h design, and `simulate --design results.json`
+    // simulates it on the paper case (road seed 0): its d_max exactly.
+    assert!(report.contains("## Recommendation"));
+    let rec = &v["recommendation"];
+    let run = runs
+        .iter()
+        .find(|r| r["id"] == rec["id"])
+        .expect("a run's id");
+    assert_eq!(run["speed"], 25.0);
+    assert_eq!(
+        rec["tmd"].as_array().unwrap().len(),
+        run["masses"].as_array().unwrap().len()
+    );
+    let sim = tmdopt(&[
+        "simulate",
+        "--design",
+        dir.path().join("results.json").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
+    let sim: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+    assert_eq!(sim["dynamic_max_mm"], run["performance"]["dynamic_max_mm"]);
+    assert_eq!(sim["design"]["kind"], "study");
     let no_tmd = v["baselines"]["90km/h"]["no_tmd_daf"].as_f64().unwrap();
     for r in runs.iter().filter(|r| r["speed"] == 25.0) {
         assert!(r["performance"]["daf"].as_f64().unwrap() < no_tmd, "{r}");

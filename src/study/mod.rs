@@ -3,7 +3,8 @@
 //! - `paper` ([`paper`]): the source paper's case study at 90 and 50 km/h, classical
 //!   designs, out-of-sample checks, and the robust design of SPEC §6 ([`robust`]).
 //!
-//! [`report`] writes `report.md` and the typed `results.json`; [`figures`] the SVGs.
+//! [`report`] writes `report.md` and the typed `results.json`; [`figures`] the SVGs;
+//! [`recommend`] chooses the design to build.
 
 use std::path::PathBuf;
 
@@ -15,6 +16,7 @@ use crate::registry::build_optimizer;
 
 pub mod figures;
 pub mod paper;
+pub mod recommend;
 pub mod report;
 pub mod robust;
 

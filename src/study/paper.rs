@@ -9,18 +9,20 @@
 use std::time::Instant;
 
 use rayon::prelude::*;
-use tmdopt_algorithms::stats::quantile;
+use tmdopt_algorithms::at_bounds;
 use tmdopt_algorithms::RunResult;
 use tmdopt_problems::bridge::config::{code_limit_daf, BridgeTmdConfig, RoadConfig};
 use tmdopt_problems::bridge::model::classical::Method;
 use tmdopt_problems::bridge::model::system::{Response, Tmd};
-use tmdopt_problems::bridge::objective::{summarise, BridgeTmd, Performance};
+use tmdopt_problems::bridge::objective::{summarise, tuning, BridgeTmd, Performance, Tuning};
 
+use super::recommend::{recommend, Candidate, OutOfSample};
 use super::report::{write_json, write_report, Ctx};
 use super::{figures, optimise, robust, StudyArgs};
 use crate::error::InputError;
 use crate::output::write_atomic;
 use crate::registry::DiskFiles;
+use crate::text::number;
 
 /// Budgets of a study.
 #[derive(Debug, Clone, Copy, serde::Serialize)]
@@ -36,6 +38,8 @@ pub(crate) const SLOW: f64 = 50.0 / 3.6;
 
 /// One design evaluated on the optimisation profile.
 pub(crate) struct Row {
+    /// Identifier: `s1-woa-90kmh`, `s1-den-hartog-90kmh`.
+    pub(crate) id: String,
     pub(crate) case: String,
     pub(crate) optimizer: String,
     pub(crate) speed: f64,
@@ -44,6 +48,13 @@ pub(crate) struct Row {
     pub(crate) perf: Performance,
     pub(crate) run: Option<RunResult>,
     pub(crate) response: Response,
+    /// The TMDs of the design and their tuning.
+    pub(crate) tmds: Vec<Tmd>,
+    pub(crate) tuning: Vec<Tuning>,
+    /// Variables at a bound of the search box (`tmd[0].c = 0 (lower)`).
+    pub(crate) at_bounds: Vec<String>,
+    /// On the fresh validation roads (90 km/h designs).
+    pub(crate) oos: Option<OutOfSample>,
 }
 
 fn problem(scenario: u32, speed: f64, road_seed: u64) -> Result<BridgeTmd, InputError> {
@@ -68,7 +79,20 @@ fn row(
     run: Option<RunResult>,
 ) -> anyhow::Result<Row> {
     let response = p.response(&x)?;
+    let tmds = p.tmds_at(&x);
+    let scenario = case.trim_start_matches("scenario ");
     Ok(Row {
+        id: format!(
+            "s{scenario}-{optimizer}-{:.0}kmh",
+            p.crossing().speed() * 3.6
+        ),
+        tuning: tuning(&tmds, p.crossing().beam().omega1()),
+        at_bounds: at_bounds(p, &x)
+            .iter()
+            .map(|a| format!("{} = {} ({:?})", a.variable, number(a.value), a.bound).to_lowercase())
+            .collect(),
+        tmds,
+        oos: None,
         case: case.into(),
         optimizer: optimizer.into(),
         speed: p.crossing().speed(),
@@ -162,42 +186,32 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
                     }),
             )
             .collect();
-    let samples: Vec<Vec<(f64, f64)>> = (1..=b.validation_profiles)
+    let limit = code_limit_daf(fast[0].crossing().beam().span());
+    let samples: Vec<Vec<Performance>> = (1..=b.validation_profiles)
         .into_par_iter()
-        .map(|seed| -> anyhow::Result<Vec<(f64, f64)>> {
+        .map(|seed| -> anyhow::Result<Vec<Performance>> {
             let p = problem(1, FAST, seed)?;
             designs
                 .iter()
                 .map(|(_, _, tmds)| {
                     let r = p.crossing().simulate_with(tmds, false)?;
-                    Ok((r.d_max(), r.d_max() / p.d_static()))
+                    Ok(summarise(&r, p.d_static()))
                 })
                 .collect()
         })
         .collect::<anyhow::Result<_>>()?;
-    let oos: Vec<(String, [f64; 6])> = designs
+    let oos: Vec<(String, OutOfSample)> = designs
         .iter()
         .enumerate()
         .map(|(j, (name, _, _))| {
-            let mut d: Vec<f64> = samples.iter().map(|s| s[j].0 * 1e3).collect();
-            let mut f: Vec<f64> = samples.iter().map(|s| s[j].1).collect();
-            d.sort_by(f64::total_cmp);
-            f.sort_by(f64::total_cmp);
-            (
-                name.clone(),
-                [
-                    quantile(&d, 0.5),
-                    quantile(&d, 0.05),
-                    quantile(&d, 0.95),
-                    quantile(&f, 0.5),
-                    quantile(&f, 0.05),
-                    quantile(&f, 0.95),
-                ],
-            )
+            let perf: Vec<Performance> = samples.iter().map(|s| s[j].clone()).collect();
+            (name.clone(), OutOfSample::of(&perf, limit))
         })
         .collect();
+    for ((_, o), (_, i, _)) in oos.iter().zip(&designs).skip(1) {
+        rows[*i].oos = Some(o.clone());
+    }
 
-    let limit = code_limit_daf(fast[0].crossing().beam().span());
     // The robust case is minutes long: part of the full study, skipped with --quick.
     let robust = if args.quick {
         None
@@ -220,8 +234,42 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
         (&no_tmd_slow, static_slow.d_static()),
     );
     let report = match &robust {
-        Some((section, _)) => format!("{report}\n{section}"),
+        Some((section, _, _)) => format!("{report}\n{section}"),
         None => format!("{report}\n## Robust design under uncertainty\n\nSkipped in a quick run (`configs/paper-robust.toml` takes minutes).\n"),
+    };
+    let fresh = format!("{} fresh class C roads at 90 km/h", b.validation_profiles);
+    let candidates: Vec<Candidate> = rows
+        .iter()
+        .filter_map(|r| {
+            Some(Candidate {
+                id: r.id.clone(),
+                label: format!("{} ({})", r.case, r.optimizer),
+                tmds: &r.tmds,
+                tuning: &r.tuning,
+                oos: r.oos.as_ref()?,
+                sample: fresh.clone(),
+            })
+        })
+        .collect();
+    let robust_candidate = robust.as_ref().map(|(_, _, d)| Candidate {
+        id: "robust".into(),
+        label: "the robust design".into(),
+        tmds: &d.tmds,
+        tuning: &d.tuning,
+        oos: &d.oos,
+        sample: d.sample.clone(),
+    });
+    let bridge_mass = fast[0].crossing().beam().total_mass();
+    let recommendation = recommend(
+        &candidates,
+        robust_candidate.as_ref(),
+        limit,
+        bridge_mass,
+        FAST,
+    );
+    let report = match &recommendation {
+        Some((_, section)) => format!("{report}\n{section}"),
+        None => report,
     };
     let path = args.out.join("report.md");
     write_atomic(&path, report.as_bytes())?;
@@ -233,6 +281,7 @@ pub fn run(args: &StudyArgs) -> anyhow::Result<i32> {
         (&no_tmd_fast, static_fast.d_static()),
         (&no_tmd_slow, static_slow.d_static()),
         robust.map(|r| r.1),
+        recommendation.map(|r| r.0),
     )?;
     let span = fast[0].crossing().beam().span();
     figures::write_figures(&args.out, &rows, &no_tmd_fast, &static_fast, span)?;

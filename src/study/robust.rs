@@ -11,10 +11,14 @@ use tmdopt_problems::bridge::config::{code_limit_daf, BridgeTmdConfig, Uncertain
 use tmdopt_problems::catalogue::params_from;
 
 use super::optimise;
+use super::recommend::OutOfSample;
 use crate::config::{parse_toml, RawRunConfig};
 use crate::error::InputError;
 use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
+use crate::text::number;
+use tmdopt_problems::bridge::model::system::Tmd;
+use tmdopt_problems::bridge::objective::{tuning, Performance, Tuning};
 
 /// The shipped robust case, compiled in so that the study runs from any folder.
 pub const PAPER_ROBUST: &str = include_str!("../../configs/paper-robust.toml");
@@ -34,12 +38,19 @@ pub struct Distribution {
     pub daf: [f64; 5],
     /// Share of samples with DAF above the code limit.
     pub share_above_limit: f64,
+    /// Largest TMD stroke over the sample (mm; 0 without TMD).
+    pub max_stroke_mm: f64,
+    /// Samples in which a tyre lost contact.
+    pub samples_contact_lost: usize,
     /// Sorted d_max (mm), for the CDF figure.
     #[serde(skip)]
     pub sorted_d_max_mm: Vec<f64>,
 }
 
-fn describe(design: &str, d: &[f64], daf: &[f64], limit: f64) -> Distribution {
+fn describe(design: &str, perf: &[Performance], limit: f64) -> Distribution {
+    let d: Vec<f64> = perf.iter().map(|p| p.d_max).collect();
+    let daf: Vec<f64> = perf.iter().map(|p| p.daf).collect();
+    let o = OutOfSample::of(perf, limit);
     let five = |v: &[f64]| {
         let (m, s) = mean_std(v);
         [m, s, quantile(v, 0.05), quantile(v, 0.5), quantile(v, 0.95)]
@@ -50,15 +61,29 @@ fn describe(design: &str, d: &[f64], daf: &[f64], limit: f64) -> Distribution {
     Distribution {
         design: design.into(),
         d_max_mm: five(&mm),
-        daf: five(daf),
-        share_above_limit: daf.iter().filter(|x| **x > limit).count() as f64 / daf.len() as f64,
+        daf: five(&daf),
+        share_above_limit: o.share_above_limit,
+        max_stroke_mm: o.max_stroke_mm,
+        samples_contact_lost: o.samples_contact_lost,
         sorted_d_max_mm: sorted,
     }
 }
 
-/// Runs the robust case; returns the report section and its JSON, and writes
-/// `robust_cdf.svg`.
-pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
+/// The robust design as the recommendation sees it.
+pub struct RobustDesign {
+    /// Its TMDs.
+    pub tmds: Vec<Tmd>,
+    /// Their tuning on the nominal bridge.
+    pub tuning: Vec<Tuning>,
+    /// On the validation sample.
+    pub oos: OutOfSample,
+    /// What the validation sample is.
+    pub sample: String,
+}
+
+/// Runs the robust case; returns the report section, its JSON and the robust design, and
+/// writes `robust_cdf.svg`.
+pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults, RobustDesign)> {
     let mut raw: RawRunConfig = parse_toml(PAPER_ROBUST, "configs/paper-robust.toml")?;
     raw.seed = seed;
     let mut params = raw.problem.clone();
@@ -108,14 +133,23 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
         .map_err(|e| InputError::problem("problem", e))?;
     let limit = code_limit_daf(cfg.bridge.span);
     let mut dists = Vec::new();
+    let mut robust_oos = None;
     for (name, x) in [
         ("robust", Some(r_rob.best_x.as_slice())),
         ("deterministic", Some(r_det.best_x.as_slice())),
         ("no TMD", None),
     ] {
-        let s = validation.sample_stats(x)?;
-        dists.push(describe(name, &s.d_max, &s.daf, limit));
+        let perf = validation.sample_performance(x)?;
+        dists.push(describe(name, &perf, limit));
+        robust_oos.get_or_insert_with(|| OutOfSample::of(&perf, limit));
     }
+    let tmds = det_problem.tmds_at(&r_rob.best_x);
+    let design = RobustDesign {
+        tuning: tuning(&tmds, det_problem.crossing().beam().omega1()),
+        tmds,
+        oos: robust_oos.expect("three designs"),
+        sample: format!("{VALIDATION} samples of uncertain bridge, speed and road"),
+    };
 
     let series: Vec<Series> = dists
         .iter()
@@ -145,19 +179,35 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
     let _ = writeln!(s, "## Robust design under uncertainty\n");
     let _ = writeln!(s, "`configs/paper-robust.toml`: three TMDs of 4498.2 kg at nodes 15, 18, 21; E, ρ ~ N(CoV 10%), ζ₁ ~ N(CoV 20%), speed ~ U(50, 90) km/h, G_d(n₀) ~ N(256e-6 m³, CoV 20%), fresh road phases per sample; objective: mean d_max over S = {} samples (common random numbers); WOA {} × {} = {} evaluations ({} crossings) in {:.1} s. The deterministic optimum of the same layout (nominal bridge, road seed 0, 90 km/h, WOA {} × 300) took {:.1} s.\n", robust.samples(), population, iterations, r_rob.evaluations, r_rob.evaluations as usize * robust.samples(), r_rob.wall_s, population, r_det.wall_s);
     let fmt_x = |x: &[f64]| {
+        let t = tuning(
+            &det_problem.tmds_at(x),
+            det_problem.crossing().beam().omega1(),
+        );
         x.chunks(2)
-            .map(|kc| format!("k {:.0} kN/m, c {:.2} kN·s/m", kc[0] / 1e3, kc[1] / 1e3))
+            .zip(t)
+            .map(|(kc, t)| {
+                format!(
+                    "k = {:.6e} N/m, c = {:.6e} N·s/m (f = {}, ζ = {})",
+                    kc[0],
+                    kc[1],
+                    number(t.frequency_ratio),
+                    number(t.damping_ratio)
+                )
+            })
             .collect::<Vec<_>>()
             .join("; ")
     };
     let _ = writeln!(s, "- robust design: {}", fmt_x(&r_rob.best_x));
     let _ = writeln!(s, "- deterministic design: {}\n", fmt_x(&r_det.best_x));
     let _ = writeln!(s, "Validation on {VALIDATION} fresh samples (seed {VALIDATION_SEED}, not used in either optimisation):\n");
-    let _ = writeln!(s, "| design | d_max mean (mm) | std | 5% | 50% | 95% | DAF mean | std | 5% | 50% | 95% | share DAF > {limit:.3} |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| design | d_max mean (mm) | std | 5% | 50% | 95% | DAF mean | std | 5% | 50% | 95% | share DAF > {limit:.3} | max stroke (mm) | contact lost |");
+    let _ = writeln!(
+        s,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    );
     for d in &dists {
         let (a, b) = (d.d_max_mm, d.daf);
-        let _ = writeln!(s, "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1}% |", d.design, a[0], a[1], a[2], a[3], a[4], b[0], b[1], b[2], b[3], b[4], d.share_above_limit * 100.0);
+        let _ = writeln!(s, "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1}% | {:.3} | {} of {VALIDATION} |", d.design, a[0], a[1], a[2], a[3], a[4], b[0], b[1], b[2], b[3], b[4], d.share_above_limit * 100.0, d.max_stroke_mm, d.samples_contact_lost);
     }
     let _ = writeln!(s, "\nFigure: [robust_cdf.svg](robust_cdf.svg), the distribution of d_max of the three designs.");
     let v = RobustResults {
@@ -182,7 +232,7 @@ pub fn run(dir: &Path, seed: u64) -> anyhow::Result<(String, RobustResults)> {
             designs: dists,
         },
     };
-    Ok((s, v))
+    Ok((s, v, design))
 }
 
 /// One optimisation of the robust section.

@@ -45,7 +45,7 @@ use super::model::beam::BeamConfig;
 use super::model::road::IsoProfile;
 use super::model::system::{Crossing, Tmd};
 use super::model::vehicle::VehicleConfig;
-use super::objective::TmdSpec;
+use super::objective::{summarise, Performance, TmdSpec};
 use crate::error::ConfigError;
 
 /// A model parameter that can be random; in configs by its snake-case name
@@ -565,6 +565,19 @@ impl RobustBridgeTmd {
             out.daf.push(d / m.d_static);
         }
         Ok(out)
+    }
+
+    /// The full [`Performance`] (d_max, DAF, acceleration, strokes, tyre forces) of design
+    /// `x` (`None`: no TMD) on every member of the current sample, in sample order: full
+    /// crossings, for reports (the objective needs only d_max).
+    pub fn sample_performance(&self, x: Option<&[f64]>) -> Result<Vec<Performance>, ConfigError> {
+        self.current()
+            .par_iter()
+            .map(|m| {
+                let r = m.crossing.simulate_with(&self.tmds_on(m, x), false)?;
+                Ok(summarise(&r, m.d_static))
+            })
+            .collect()
     }
 
     /// How many members of the current sample (and of the validation sample of a

@@ -184,6 +184,26 @@ fn candidates_of_one_iteration_share_one_sample() {
     assert!(bare.windows(2).any(|w| (w[0] / w[1] - 1.0).abs() > 1e-3));
 }
 
+/// The full performances of the report path (whole crossings with contact forces and
+/// strokes) agree with the objective's d_max path member by member: the same sample in
+/// the same order, d_max to 1e-12 (the two integrate the same system; the objective's
+/// path records no envelope), DAF against each member's own static deflection.
+#[test]
+fn sample_performance_matches_the_objective_path() {
+    let p = problem(Statistic::Mean, 4, false);
+    for x in [None, Some(&DESIGNS[0][..])] {
+        let s = p.sample_stats(x).unwrap();
+        let perf = p.sample_performance(x).unwrap();
+        assert_eq!(perf.len(), 4);
+        for ((q, d), f) in perf.iter().zip(&s.d_max).zip(&s.daf) {
+            assert_relative_eq!(q.d_max, *d, max_relative = 1e-12);
+            assert_relative_eq!(q.daf, *f, max_relative = 1e-12);
+            assert_eq!(q.tmd_max_stroke.len(), usize::from(x.is_some()));
+            assert_eq!(q.min_contact_force.len(), 3);
+        }
+    }
+}
+
 /// With `refresh`, iteration i ≥ 1 draws its own sample from the seed and i: candidates
 /// within an iteration share it, a new iteration changes it, and the same iteration of
 /// a rebuilt problem draws the same one.
