@@ -4,6 +4,7 @@ use serde::Serialize;
 use tmdopt_problems::bridge::model::beam::BeamConfig;
 use tmdopt_problems::bridge::model::classical::{design, Method};
 
+use crate::config::{parse_toml, read_toml};
 use crate::error::InputError;
 
 /// A classical tuning rule.
@@ -37,6 +38,10 @@ pub struct DesignArgs {
     /// 1-based node. Defaults to midspan.
     #[arg(long)]
     pub node: Option<usize>,
+    /// The bridge: a `simulate` config (its `[bridge]`) or a `run` config of
+    /// `bridge-tmd` (its `[problem.bridge]`). Defaults to the paper's bridge.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<std::path::PathBuf>,
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -67,13 +72,48 @@ struct DesignReport {
     tmdopt_version: &'static str,
 }
 
-/// Runs `tmdopt design` on the paper's bridge.
+/// The `[bridge]` of a simulate config or the `[problem.bridge]` of a run config; errors
+/// name the file and the key.
+fn bridge_of(path: &std::path::Path) -> Result<(BeamConfig, &'static str), InputError> {
+    let file = path.display();
+    let v: toml::Table = read_toml(path)?;
+    let (section, field) = match v.get("problem") {
+        Some(p) => (p.get("bridge"), "problem.bridge"),
+        None => (v.get("bridge"), "bridge"),
+    };
+    let Some(section) = section else {
+        return Ok((BeamConfig::default(), field));
+    };
+    let text = toml::to_string(section).map_err(|e| InputError::new(format!("{file}: {e}")))?;
+    let beam = parse_toml(&text, &format!("{file}: {field}"))?;
+    Ok((beam, field))
+}
+
+/// Runs `tmdopt design` on the paper's bridge or the bridge of `--config`.
 pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
     let method = match args.method {
         DesignMethod::DenHartog => Method::DenHartog,
         DesignMethod::Warburton => Method::Warburton,
     };
-    let beam = BeamConfig::default().check().map_err(InputError::from)?;
+    let beam = match &args.config {
+        None => BeamConfig::default().check().map_err(InputError::from)?,
+        Some(path) => {
+            let (cfg, field) = bridge_of(path)?;
+            // BeamConfig's errors name `bridge.…`; a run config nests it in `problem`.
+            let parent = field
+                .strip_suffix("bridge")
+                .unwrap_or("")
+                .trim_end_matches('.');
+            cfg.check().map_err(|e| {
+                let e = if parent.is_empty() {
+                    e
+                } else {
+                    e.under(parent)
+                };
+                InputError::new(format!("{}: {e}", path.display()))
+            })?
+        }
+    };
     let mass = args.mass.unwrap_or(0.03 * beam.total_mass());
     let node = args.node.unwrap_or(beam.nodes() / 2 + 1);
     let d = design(&beam, method, mass, node).map_err(|e| InputError::new(format!("--{e}")))?;

@@ -59,6 +59,40 @@ fn den_hartog_design_reduces_the_response() {
     assert_eq!(with["dofs"], 74);
 }
 
+/// `design --config` designs for the file's bridge. A 25 m span of the same section (3% of
+/// its mass, so m ∝ L) has ω₁ ∝ 1/L² and the same μ, f, ζ, so k = m·(f·ω₁)² scales as
+/// L·L⁻⁴ = (17/25)³ = 0.314432; the FE frequencies of both spans are converged far below
+/// the 1e-5 tolerance (34 Hermite elements each), while a wrong span (17 m kept) gives 1.
+/// A run config's bridge is `[problem.bridge]`, and its errors say so.
+#[test]
+fn design_takes_the_bridge_of_a_config() {
+    let dir = tempfile::tempdir().unwrap();
+    let sim = dir.path().join("sim.toml");
+    std::fs::write(&sim, "[bridge]\nspan = 25.0\n").unwrap();
+    let d25 = json(&["design", "--config", sim.to_str().unwrap(), "--json"]);
+    let d17 = json(&["design", "--json"]);
+    let ratio = d25["k"].as_f64().unwrap() / d17["k"].as_f64().unwrap();
+    assert!(
+        (ratio / (17.0f64 / 25.0).powi(3) - 1.0).abs() < 1e-5,
+        "{ratio}"
+    );
+    let mu = |d: &serde_json::Value| d["mu"].as_f64().unwrap();
+    assert!((mu(&d25) / mu(&d17) - 1.0).abs() < 1e-10);
+    let run = dir.path().join("run.toml");
+    std::fs::write(
+        &run,
+        "[problem]\nname = \"bridge-tmd\"\n[problem.bridge]\nspan = -1.0\n[optimizer]\nname = \"woa\"\n[budget]\nmax_iterations = 1\n",
+    )
+    .unwrap();
+    let out = tmdopt(&["design", "--config", run.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("problem.bridge.span: must be a positive"),
+        "{err}"
+    );
+}
+
 #[test]
 fn simulate_out_dir_and_smooth_road() {
     let dir = tempfile::tempdir().unwrap();

@@ -174,13 +174,18 @@ pub struct TmdDesignConfig {
 pub enum ObjectiveName {
     /// d_max (mm).
     #[default]
-    #[serde(rename = "d_max", alias = "d-max")]
+    #[serde(
+        rename = "d_max",
+        alias = "d-max",
+        alias = "dynamic-max",
+        alias = "dynamic_max"
+    )]
     DMax,
     /// d_max / d_static.
     #[serde(rename = "daf")]
     Daf,
     /// max |midspan acceleration| (m/s²).
-    #[serde(rename = "acceleration")]
+    #[serde(rename = "acceleration", alias = "deck-acceleration")]
     Acceleration,
     /// d_max (mm) plus a penalty on TMD strokes above `stroke_limit`.
     #[serde(rename = "stroke-limited", alias = "stroke_limited")]
@@ -578,5 +583,62 @@ impl SimulateConfig {
         let tmds: Vec<Tmd> = self.tmd.iter().map(|&t| t.into()).collect();
         super::model::system::check_tmds(crossing.beam(), &tmds)?;
         Ok((crossing, tmds))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both spellings of an objective in use are accepted and mean the same; a
+    /// misspelling is refused.
+    #[test]
+    fn objective_names_and_aliases() {
+        let parse = |s: &str| serde_json::from_value::<ObjectiveName>(serde_json::json!(s));
+        for s in ["d_max", "d-max", "dynamic-max", "dynamic_max"] {
+            assert_eq!(parse(s).unwrap(), ObjectiveName::DMax, "{s}");
+        }
+        for s in ["acceleration", "deck-acceleration"] {
+            assert_eq!(parse(s).unwrap(), ObjectiveName::Acceleration, "{s}");
+        }
+        assert_eq!(
+            parse("stroke_limited").unwrap(),
+            ObjectiveName::StrokeLimited
+        );
+        assert!(parse("dmax").is_err());
+    }
+
+    /// `design(x)` puts k and c of TMD i at x[2i], x[2i+1] on the scenario's nodes and
+    /// masses, keeps the problem's crossing, and refuses a vector of the wrong length.
+    #[test]
+    fn a_design_is_the_problems_crossing_with_its_tmds() {
+        let cfg = BridgeTmdConfig {
+            scenario: Some(2),
+            speed: 20.0,
+            dt: 1e-3,
+            ..BridgeTmdConfig::default()
+        };
+        let s = cfg.design(&[1.0, 2.0, 3.0, 4.0]).unwrap();
+        assert_eq!((s.speed, s.dt), (20.0, 1e-3));
+        assert_eq!(s.road, cfg.road);
+        assert_eq!(
+            s.tmd,
+            vec![
+                TmdConfig {
+                    node: 15,
+                    mass: 2249.1,
+                    k: 1.0,
+                    c: 2.0
+                },
+                TmdConfig {
+                    node: 21,
+                    mass: 2249.1,
+                    k: 3.0,
+                    c: 4.0
+                },
+            ]
+        );
+        let e = cfg.design(&[1.0, 2.0]).unwrap_err().to_string();
+        assert!(e.starts_with("best_x: the layout has 2 TMDs"), "{e}");
     }
 }
