@@ -203,3 +203,30 @@ fn a_bad_design_file_is_a_one_line_error() {
         assert!(stderr.contains(&file.display().to_string()), "{stderr}");
     }
 }
+
+/// A damper whose box starts at 3e5 N·s/m (Den Hartog wants 8e4) ends at its lower bound:
+/// `at_bounds` names it with its side and value, stderr warns; k, free inside a wide box,
+/// is not flagged.
+#[test]
+fn a_variable_at_its_bound_is_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("run.toml");
+    std::fs::write(
+        &cfg,
+        "[problem]\nname = \"bridge-tmd\"\n[[problem.tmd]]\nnode = 18\nmass = 4498.2\n\
+         k_bounds = [1e6, 1e8]\nc_bounds = [3e5, 1e6]\n[optimizer]\nname = \"woa\"\n\
+         population = 10\n[budget]\nmax_iterations = 30\n",
+    )
+    .unwrap();
+    let out = tmdopt(&["run", "--config", cfg.to_str().unwrap(), "--json"]);
+    let v = json_of(&out);
+    assert_eq!(
+        v["at_bounds"],
+        serde_json::json!([{"variable": "tmd[0].c", "bound": "lower", "value": 3e5}])
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warning: tmd[0].c = 3.000e5 is at its lower bound"),
+        "{stderr}"
+    );
+}
