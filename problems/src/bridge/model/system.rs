@@ -7,6 +7,29 @@
 //! axle load adds `−P_i N_i` while the tyre is on the bridge. Displacements are positive
 //! upwards; deflections are reported positive downwards.
 //!
+//! **Contact.** The tyre's contact force (N, compression positive) is
+//! `F_i = P_i − k_i (w_i·q − r_i) − c_i (w_i·q̇ − ṙ_i)`. With [`Contact::Bilateral`] (the
+//! default, SPEC §5) the tyre is glued to the surface and `F_i` may go negative (the tyre
+//! pulls). With [`Contact::Unilateral`] a tyre carries no tension: while `F_i` would be
+//! negative it is off the surface, its spring and damper leave K, C and F, its static
+//! load no longer acts on the bridge, and its vehicle DOF `s_i` carries the unbalanced
+//! weight `−P_i` instead (the vehicle DOFs are measured from static equilibrium, where
+//! the tyre's static force `P_i` balanced gravity). It lands again when the would-be
+//! force of its spring–damper, the same expression, is positive. So the generalised force
+//! of tyre i is `F_i w_i − P_i e_{s_i}` with `F_i ≥ 0`, 0 while airborne. Within each
+//! Newmark step the set of tyres on the surface is found by an active-set iteration at
+//! `t_{n+1}`: solve with the current set, lift every tyre on the surface whose force is
+//! negative and land every lifted tyre whose would-be force is positive, re-solve until
+//! the set is stable. The would-be forces are affine in the new displacements, with the
+//! slope `k_i + γ/(βΔt)·c_i` > 0, so this is a linear complementarity problem whose
+//! matrix is similar to `I + SPD` (a P-matrix): it has exactly one solution. The first
+//! sweeps flip every violated tyre at once (Newton on `F = max(0, ·)`, usually settled in
+//! one or two re-solves); after [`FULL_SWEEPS`] sweeps only the first violated tyre flips
+//! (Murty's least-index rule, which terminates on P-matrices); [`MAX_CONTACT_SWEEPS`]
+//! only guards against a cycle of rounding errors. A tyre whose force is negative in the
+//! start state (t = 0) starts off the surface. The static crossing stays bilateral (it
+//! has no dynamics).
+//!
 //! Newmark average acceleration (γ = 1/2, β = 1/4), equilibrium at `t_{n+1}` with the
 //! matrices of the tyre positions at `t_{n+1}`. This module is the plain dense reference
 //! path (LU of the full effective matrix every step).
@@ -16,8 +39,11 @@
 //!   Mech. Div. ASCE* 85(EM3), 67–94.
 //! - Y. B. Yang, J. D. Yau, Y. S. Wu (2004). *Vehicle–Bridge Interaction Dynamics*.
 //!   World Scientific.
+//! - K. G. Murty (1974). Note on a Bard-type scheme for solving the complementarity
+//!   problem. *Opsearch* 11, 123–130 (the least-index rule).
 
 use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
 
 use super::beam::{non_negative, positive, Beam};
 use super::road::Road;
@@ -25,6 +51,57 @@ use super::vehicle::Vehicle;
 use crate::error::ConfigError;
 
 mod fast;
+
+/// How a tyre meets the surface (config key `contact`: `"bilateral"` or `"unilateral"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Contact {
+    /// The tyre stays on the surface and its force may go negative (tension): the paper's
+    /// model (SPEC §5), the default.
+    #[default]
+    Bilateral,
+    /// The tyre carries no tension: while its force would be negative it is off the
+    /// surface (no spring, damper or static load on the bridge; its vehicle DOF carries
+    /// the unbalanced weight −P_i), and it lands when its spring–damper would push again.
+    Unilateral,
+}
+
+/// Active-set sweeps that flip every violated tyre at once before the least-index rule.
+pub(crate) const FULL_SWEEPS: usize = 4;
+
+/// Most re-solves of one time step before the contact iteration gives up.
+pub(crate) const MAX_CONTACT_SWEEPS: usize = 64;
+
+/// One sweep of the unilateral active set from the tyre forces at t_{n+1} (N; for a
+/// lifted tyre the would-be force of its spring–damper): a tyre on the surface (`on`)
+/// with a negative force lifts, a lifted tyre with a positive would-be force lands. With
+/// `single`, only the first violated tyre flips (Murty's least-index rule). Returns
+/// whether anything flipped.
+pub(crate) fn contact_sweep(force: &[f64], on: &mut [bool], single: bool) -> bool {
+    let mut changed = false;
+    for (o, &f) in on.iter_mut().zip(force) {
+        if (*o && f < 0.0) || (!*o && f > 0.0) {
+            *o = !*o;
+            changed = true;
+            if single {
+                break;
+            }
+        }
+    }
+    changed
+}
+
+/// The error of a contact iteration that did not settle at `step`.
+pub(crate) fn contact_unsettled(step: usize, dt: f64) -> ConfigError {
+    ConfigError::param(
+        "contact",
+        format!(
+            "unilateral contact: the set of tyres on the surface did not settle within \
+             {MAX_CONTACT_SWEEPS} re-solves at step {step} (t = {:.6} s); try a smaller dt",
+            step as f64 * dt
+        ),
+    )
+}
 
 /// A tuned mass damper hanging from the vertical DOF of a bridge node.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,6 +137,8 @@ pub struct Crossing {
     mid: Shape,
     /// Precomputed banded operators of the fast path.
     fast: fast::FastData,
+    /// Bilateral (default) or unilateral tyre contact.
+    contact: Contact,
 }
 
 /// Four (free DOF index, value) pairs; a fixed DOF is `(0, 0.0)`.
@@ -85,7 +164,9 @@ pub struct Response {
     pub node_max: Vec<f64>,
     /// Contact force of every axle at every step, compression positive (N): the static
     /// load minus the tyre's spring and damper forces,
-    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (SPEC §5). `[axle][step]`.
+    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (SPEC §5); exactly 0 while a
+    /// tyre with [`Contact::Unilateral`] is off the surface; the static load of an axle
+    /// without a tyre. `[axle][step]`; empty vectors on the d_max-only path.
     pub contact: Vec<Vec<f64>>,
     /// Stroke of every TMD (its displacement relative to its node) at every step (m).
     pub stroke: Vec<Vec<f64>>,
@@ -110,6 +191,29 @@ impl Response {
             .iter()
             .cloned()
             .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The smallest contact force of every axle over the crossing (N, compression
+    /// positive): negative where a bilateral tyre pulled on the surface, 0 where a
+    /// unilateral one left it. `f64::INFINITY` for an axle without recorded forces (the
+    /// d_max-only path [`Crossing::d_max`] records none: use [`Crossing::simulate`]).
+    pub fn min_contact_force(&self) -> Vec<f64> {
+        self.contact
+            .iter()
+            .map(|f| f.iter().cloned().fold(f64::INFINITY, f64::min))
+            .collect()
+    }
+
+    /// For every axle, whether it lost contact at some step, i.e. its contact force fell
+    /// to zero or below: with [`Contact::Bilateral`] the tyre went into tension (which
+    /// that model allows), with [`Contact::Unilateral`] it left the surface (its recorded
+    /// force is exactly 0 while airborne and never negative). `false` without recorded
+    /// forces.
+    pub fn contact_lost(&self) -> Vec<bool> {
+        self.contact
+            .iter()
+            .map(|f| f.iter().any(|&f| f <= 0.0))
+            .collect()
     }
 }
 
@@ -293,7 +397,20 @@ impl Crossing {
             mb,
             steps,
             r,
+            contact: Contact::Bilateral,
         })
+    }
+
+    /// The same crossing with `contact` as the tyre contact model ([`Contact::Bilateral`]
+    /// unless set).
+    pub fn with_contact(mut self, contact: Contact) -> Self {
+        self.contact = contact;
+        self
+    }
+
+    /// The tyre contact model.
+    pub fn contact(&self) -> Contact {
+        self.contact
     }
 
     /// The paper case (SPEC): its bridge and truck, `road`, `speed`, Δt = 2 ms.
@@ -368,17 +485,24 @@ impl Crossing {
     }
 
     /// Adds the tyre terms at step `n` to C, K and F (and the static loads to F); with
-    /// `rough = false` the road is taken as smooth (static crossing).
+    /// `rough = false` the road is taken as smooth (static crossing). A tyre with
+    /// `on[i] = false` is off the surface: it adds only the unbalanced weight `−P_i` (N)
+    /// on its vehicle DOF.
     fn add_tyres(
         &self,
         n: usize,
         rough: bool,
+        on: &[bool],
         c: &mut DMatrix<f64>,
         k: &mut DMatrix<f64>,
         f: &mut DVector<f64>,
     ) {
         let nb = self.beam.free_dofs();
         for (i, axle) in self.vehicle.axles.iter().enumerate() {
+            if let (Some(t), false) = (axle.tyre, on[i]) {
+                f[nb + t.dof] -= axle.load;
+                continue;
+            }
             let shape = self.shape(n, i);
             if let Some(sh) = shape {
                 for &(d, v) in sh {
@@ -402,7 +526,9 @@ impl Crossing {
         }
     }
 
-    /// Simulates the crossing with the given TMDs (dense reference path).
+    /// Simulates the crossing with the given TMDs (dense reference path). With
+    /// [`Contact::Unilateral`] every step iterates on the set of tyres on the surface
+    /// (module docs); an error names `contact` if that set does not settle.
     pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ConfigError> {
         check_tmds(&self.beam, tmds)?;
         let nb = self.beam.free_dofs();
@@ -411,28 +537,78 @@ impl Crossing {
         let nm = Newmark::average_acceleration(self.dt);
         let (m, c0, k0) = self.constant_matrices(tmds);
         let mut out = self.empty_response(tmds.len());
+        let unilateral = self.contact == Contact::Unilateral;
+        let singular = || ConfigError::param("dt", "effective matrix is singular");
 
-        // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its tyres.
-        let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
-        self.add_tyres(0, true, &mut c, &mut k, &mut f);
+        // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its
+        // tyres; a unilateral tyre whose force there is negative starts off the surface.
         let mut u = DVector::zeros(n);
         u.rows_mut(nb, nv).copy_from(&self.vehicle_start()?);
         let v = DVector::zeros(n);
+        let mut on = vec![true; self.vehicle.axles.len()];
+        if unilateral {
+            for (i, o) in on.iter_mut().enumerate() {
+                *o = self.tyre_force(0, i, u.as_slice(), v.as_slice()) >= 0.0;
+            }
+        }
+        let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
+        self.add_tyres(0, true, &on, &mut c, &mut k, &mut f);
         let rhs = &f - &c * &v - &k * &u;
         let a = solve_mass(&m, &rhs)?;
         let mut s = Kinematics { u, v, a };
-        self.record(&mut out, 0, &s, tmds);
+        self.record(&mut out, 0, &s, tmds, &on);
 
+        let mut force = vec![0.0; on.len()];
         for step in 1..=self.steps {
-            c.copy_from(&c0);
-            k.copy_from(&k0);
-            f.fill(0.0);
-            self.add_tyres(step, true, &mut c, &mut k, &mut f);
-            nm.step_dense(&m, &c, &k, &f, &mut s)
-                .ok_or_else(|| ConfigError::param("dt", "effective matrix is singular"))?;
-            self.record(&mut out, step, &s, tmds);
+            let mut sweeps = 0;
+            loop {
+                c.copy_from(&c0);
+                k.copy_from(&k0);
+                f.fill(0.0);
+                self.add_tyres(step, true, &on, &mut c, &mut k, &mut f);
+                if !unilateral {
+                    nm.step_dense(&m, &c, &k, &f, &mut s).ok_or_else(singular)?;
+                    break;
+                }
+                let mut trial = s.clone();
+                nm.step_dense(&m, &c, &k, &f, &mut trial)
+                    .ok_or_else(singular)?;
+                for (i, fi) in force.iter_mut().enumerate() {
+                    *fi = self.tyre_force(step, i, trial.u.as_slice(), trial.v.as_slice());
+                }
+                if !contact_sweep(&force, &mut on, sweeps >= FULL_SWEEPS) {
+                    s = trial;
+                    break;
+                }
+                sweeps += 1;
+                if sweeps >= MAX_CONTACT_SWEEPS {
+                    return Err(contact_unsettled(step, self.dt));
+                }
+            }
+            self.record(&mut out, step, &s, tmds, &on);
         }
         Ok(out)
+    }
+
+    /// The contact force of axle `axle` at step `step` (N, compression positive) for the
+    /// coupled displacements `u` and velocities `v`:
+    /// `P_i − k_t (w_i·u − r_i) − c_t (w_i·v − ṙ_i)`, the would-be force of its
+    /// spring–damper if the tyre is off the surface; the static load of an axle without a
+    /// tyre.
+    fn tyre_force(&self, step: usize, axle: usize, u: &[f64], v: &[f64]) -> f64 {
+        let nb = self.beam.free_dofs();
+        let a = &self.vehicle.axles[axle];
+        let interp = |q: &[f64], sh: &Shape| -> f64 { sh.iter().map(|&(d, s)| q[d] * s).sum() };
+        match a.tyre {
+            None => a.load,
+            Some(t) => {
+                let sh = self.shape(step, axle);
+                let ub = sh.map_or(0.0, |sh| interp(u, sh));
+                let vb = sh.map_or(0.0, |sh| interp(v, sh));
+                let (r, rdot) = self.r[step][axle];
+                a.load - t.k * (u[nb + t.dof] - ub - r) - t.c * (v[nb + t.dof] - vb - rdot)
+            }
+        }
     }
 
     /// The vehicle's displacements at t = 0 (its DOFs, from static equilibrium, m and
@@ -474,8 +650,9 @@ impl Crossing {
         self.shapes[step * self.vehicle.axles.len() + axle].as_ref()
     }
 
-    /// Appends the state `s` (coupled DOFs) at step `step`.
-    fn record(&self, out: &mut Response, step: usize, s: &Kinematics, tmds: &[Tmd]) {
+    /// Appends the state `s` (coupled DOFs) at step `step`; `on[i]` says whether tyre i
+    /// is on the surface (its force is 0 if not).
+    fn record(&self, out: &mut Response, step: usize, s: &Kinematics, tmds: &[Tmd], on: &[bool]) {
         let (nb, nv) = (self.beam.free_dofs(), self.vehicle.dofs());
         let (u, v, a) = (s.u.as_slice(), s.v.as_slice(), s.a.as_slice());
         let interp = |q: &[f64], sh: &Shape| -> f64 { sh.iter().map(|&(d, s)| q[d] * s).sum() };
@@ -487,18 +664,12 @@ impl Crossing {
                 *max = max.max(-u[d]);
             }
         }
-        for (i, axle) in self.vehicle.axles.iter().enumerate() {
-            let force = match axle.tyre {
-                None => axle.load,
-                Some(t) => {
-                    let sh = self.shape(step, i);
-                    let ub = sh.map_or(0.0, |sh| interp(u, sh));
-                    let vb = sh.map_or(0.0, |sh| interp(v, sh));
-                    let (r, rdot) = self.r[step][i];
-                    axle.load - t.k * (u[nb + t.dof] - ub - r) - t.c * (v[nb + t.dof] - vb - rdot)
-                }
-            };
-            out.contact[i].push(force);
+        for (i, contact) in out.contact.iter_mut().enumerate() {
+            contact.push(if on[i] {
+                self.tyre_force(step, i, u, v)
+            } else {
+                0.0
+            });
         }
         for (j, t) in tmds.iter().enumerate() {
             let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
@@ -508,17 +679,18 @@ impl Crossing {
 
     /// Quasi-static crossing: the static axle loads at every step's positions, coupled
     /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
-    /// damping, no roughness.
+    /// damping, no roughness. Every tyre stays on the surface whatever the contact model.
     pub fn static_crossing(&self) -> Result<StaticResponse, ConfigError> {
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
+        let on = vec![true; self.vehicle.axles.len()];
         let mut out = StaticResponse {
             midspan: Vec::with_capacity(self.steps + 1),
             node_max: vec![0.0; self.beam.nodes()],
         };
         for step in 0..=self.steps {
             let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
-            self.add_tyres(step, false, &mut c, &mut k, &mut f);
+            self.add_tyres(step, false, &on, &mut c, &mut k, &mut f);
             let u = k
                 .lu()
                 .solve(&f)

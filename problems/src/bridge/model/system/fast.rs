@@ -15,6 +15,14 @@
 //!    `σ = Δt/2·c + Δt²/4·k`. A step costs a few dozen length-`nb` vector operations
 //!    and a connections × connections solve.
 //!
+//! 4. **Unilateral contact** ([`Contact::Unilateral`], see the parent module): a tyre off
+//!    the surface is no connection. Its row and column of the Woodbury matrix become the
+//!    identity's (so its `z` is 0: exactly the system without it), its spring–damper
+//!    force and its static load leave the right-hand side and its vehicle DOF carries
+//!    `−P_i` instead. The Newmark predictors do not depend on the set of tyres on the
+//!    surface, so a re-solve of the step only recomputes the right-hand side, the small
+//!    Woodbury system and the corrector. Bilateral runs skip all of it.
+//!
 //! Everything that depends only on the bridge, the vehicle's path and Δt (the ψ of every
 //! tyre at every step, `D⁻¹ψ`, their mutual products) is computed once when the
 //! [`Crossing`] is built; a TMD design changes only the small blocks. Nothing is
@@ -22,7 +30,10 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::{check_tmds, Crossing, Response, Shape, Tmd};
+use super::{
+    check_tmds, contact_sweep, contact_unsettled, Contact, Crossing, Response, Shape, Tmd,
+    FULL_SWEEPS, MAX_CONTACT_SWEEPS,
+};
 use crate::error::ConfigError;
 
 /// Most connections (tyres + TMDs) the fixed-size Woodbury system holds.
@@ -266,6 +277,12 @@ struct Work {
     /// The Woodbury right-hand side `S q` (√kg·m/s²), solved in place for y, then scaled
     /// to `z = S y` (N).
     z: [f64; MAX_CONN],
+    /// Whether each connection acts: a unilateral tyre off the surface does not; TMDs and
+    /// bilateral tyres always do.
+    on: [bool; MAX_CONN],
+    /// Contact force (N) of every tyre connection at t_{n+1}, the would-be force of its
+    /// spring–damper for a tyre off the surface (unilateral contact only).
+    force: [f64; MAX_CONN],
 }
 
 impl Crossing {
@@ -293,12 +310,9 @@ impl Crossing {
     ) -> Result<Response, ConfigError> {
         check_tmds(&self.beam, tmds)?;
         let setup = DesignSetup::new(self, tmds, envelope, details)?;
-        let fd = &self.fast;
-        let (nb, nv, nt, ny, naxles) = (setup.nb, setup.nv, setup.nt, setup.ny, setup.naxles);
+        let (nb, nv, nt, ny) = (setup.nb, setup.nv, setup.nt, setup.ny);
         let (dt, hb, hg) = (setup.dt, setup.hb, setup.hg);
-        let (conns, my_inv, ay_inv) = (&setup.conns, &setup.my_inv, &setup.ay_inv);
-        let (tmd_dof, gtt) = (&setup.tmd_dof, &setup.gtt);
-        let r = conns.len();
+        let my_inv = &setup.my_inv;
 
         let mut out = self.empty_response(nt);
         if !envelope {
@@ -315,88 +329,58 @@ impl Crossing {
             ry: y0v(),
             h: [[0.0; MAX_CONN]; MAX_CONN],
             z: [0.0; MAX_CONN],
+            on: [true; MAX_CONN],
+            force: [0.0; MAX_CONN],
         };
 
-        // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest.
+        // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest; a
+        // unilateral tyre whose force there is negative starts off the surface.
         w.y[0][..nv].copy_from_slice(self.vehicle_start()?.as_slice());
+        let at0 = setup.at(0);
+        if setup.unilateral {
+            setup.tyre_forces(&at0, &mut w);
+            for ((on, &f), _) in w.on.iter_mut().zip(&w.force).zip(0..setup.ntyres) {
+                *on = f >= 0.0;
+            }
+        }
         // Initial accelerations from the equation of motion (modal M_b = I).
         {
-            let Work { eta, y, rb, ry, .. } = &mut w;
-            setup.forces(&setup.at(0), (&eta[0], &eta[1]), (&y[0], &y[1]), rb, ry);
+            let Work {
+                eta, y, rb, ry, on, ..
+            } = &mut w;
+            setup.forces(&at0, (&eta[0], &eta[1]), (&y[0], &y[1]), on, rb, ry);
             eta[2].copy_from_slice(rb);
             for i in 0..ny {
                 y[2][i] = (0..ny).map(|j| my_inv[i * ny + j] * ry[j]).sum();
             }
         }
-        setup.record_modal(&mut out, &setup.at(0), &w);
+        setup.record_modal(&mut out, &at0, &w);
 
         for step in 1..=self.steps {
-            let Work {
-                eta,
-                y,
-                eta_t,
-                y_t,
-                rb,
-                ry,
-                h,
-                z,
-            } = &mut w;
-            predict(eta, eta_t, dt, hb, hg);
-            predict(y, y_t, dt, hb, hg);
+            {
+                let Work {
+                    eta, y, eta_t, y_t, ..
+                } = &mut w;
+                predict(eta, eta_t, dt, hb, hg);
+                predict(y, y_t, dt, hb, hg);
+            }
             let at = setup.at(step);
-            setup.forces(&at, (&eta_t[0], &eta_t[1]), (&y_t[0], &y_t[1]), rb, ry);
-            // x0 = B⁻¹ rhs.
-            let (ab, ay) = (&mut eta[2], &mut y[2]);
-            for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
-                *a = r * d;
-            }
-            for i in 0..ny {
-                ay[i] = (0..ny).map(|j| ay_inv[i * ny + j] * ry[j]).sum();
-            }
-            // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab.
-            let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
-            for (ia, ca) in conns.iter().enumerate() {
-                let va = at.vecs[ia];
-                let mut q = ay[ca.y];
-                if let Some((psi, _)) = va {
-                    q -= dot(psi, ab);
+            let mut sweeps = 0;
+            loop {
+                setup.solve(&at, &mut w);
+                if !setup.unilateral {
+                    break;
                 }
-                // Symmetric form: with s = √σ, (I + S G S) y = S q and z = S y.
-                z[ia] = ca.sqrt_sigma * q;
-                for (ib, cb) in conns.iter().enumerate().skip(ia) {
-                    // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric), all from tables: tyre–tyre
-                    // and tyre–TMD per step, TMD–TMD per run.
-                    let tyre_tmd = |axle: usize, tmd: usize| {
-                        fd.gad[(step * naxles + axle) * nb + tmd_dof[tmd]]
-                    };
-                    let bridge = match (va, at.vecs[ib], ca.axle, cb.axle) {
-                        (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
-                        (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
-                        (Some(_), Some(_), Some(i), None) => tyre_tmd(i, cb.tmd),
-                        (Some(_), Some(_), None, Some(j)) => tyre_tmd(j, ca.tmd),
-                        _ => 0.0,
-                    };
-                    let g = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + bridge) * cb.sqrt_sigma;
-                    h[ia][ib] = g;
-                    h[ib][ia] = g;
+                setup.tyre_forces(&at, &mut w);
+                let n = setup.ntyres;
+                if !contact_sweep(&w.force[..n], &mut w.on[..n], sweeps >= FULL_SWEEPS) {
+                    break;
                 }
-                h[ia][ia] += 1.0;
-            }
-            solve_spd_small(h, z, r);
-            for (za, c) in z.iter_mut().zip(conns) {
-                *za *= c.sqrt_sigma;
-            }
-            // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
-            for ((ca, &za), va) in conns.iter().zip(z.iter()).zip(&at.vecs) {
-                if let Some((_, dpsi)) = va {
-                    axpy(za, dpsi, ab);
-                }
-                for (k, ak) in ay.iter_mut().enumerate() {
-                    *ak -= za * ay_inv[k * ny + ca.y];
+                sweeps += 1;
+                if sweeps >= MAX_CONTACT_SWEEPS {
+                    return Err(contact_unsettled(step, dt));
                 }
             }
-            correct(eta, eta_t, hb, hg);
-            correct(y, y_t, hb, hg);
             setup.record_modal(&mut out, &at, &w);
         }
         Ok(out)
@@ -461,6 +445,10 @@ struct DesignSetup<'c> {
     envelope_dofs: Vec<(usize, usize)>,
     /// Whether accelerations, contact forces and strokes are recorded.
     details: bool,
+    /// Unilateral contact: the tyre connections switch on and off.
+    unilateral: bool,
+    /// Tyre connections: the first `ntyres` of [`DesignSetup::conns`].
+    ntyres: usize,
 }
 
 impl<'c> DesignSetup<'c> {
@@ -548,6 +536,7 @@ impl<'c> DesignSetup<'c> {
                 format!("at most {MAX_CONN} tyres + TMDs, got {}", conns.len()),
             ));
         }
+        let ntyres = conns.iter().filter(|c| c.axle.is_some()).count();
         let envelope_dofs: Vec<(usize, usize)> = if envelope {
             (1..=crossing.beam.nodes())
                 .filter_map(|node| crossing.beam.vertical_dof(node).map(|d| (node - 1, d)))
@@ -576,7 +565,123 @@ impl<'c> DesignSetup<'c> {
             gtt,
             envelope_dofs,
             details,
+            unilateral: crossing.contact == Contact::Unilateral,
+            ntyres,
         })
+    }
+
+    /// Solves one step for the accelerations at t_{n+1} from the predictors in `w` and
+    /// the connections that are on (`w.on`), then corrects displacements and velocities.
+    /// Repeatable: the predictors are not changed.
+    #[inline]
+    fn solve(&self, at: &StepVectors<'_>, w: &mut Work) {
+        let fd = &self.crossing.fast;
+        let (nb, nt, ny, naxles) = (self.nb, self.nt, self.ny, self.naxles);
+        let (hb, hg) = (self.hb, self.hg);
+        let (conns, ay_inv) = (&self.conns, &self.ay_inv);
+        let (tmd_dof, gtt) = (&self.tmd_dof, &self.gtt);
+        let r = conns.len();
+        let step = at.step;
+        let Work {
+            eta,
+            y,
+            eta_t,
+            y_t,
+            rb,
+            ry,
+            h,
+            z,
+            on,
+            ..
+        } = w;
+        self.forces(at, (&eta_t[0], &eta_t[1]), (&y_t[0], &y_t[1]), on, rb, ry);
+        // x0 = B⁻¹ rhs.
+        let (ab, ay) = (&mut eta[2], &mut y[2]);
+        for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
+            *a = r * d;
+        }
+        for i in 0..ny {
+            ay[i] = (0..ny).map(|j| ay_inv[i * ny + j] * ry[j]).sum();
+        }
+        // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab.
+        let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
+        for (ia, ca) in conns.iter().enumerate() {
+            let va = at.vecs[ia];
+            let mut q = ay[ca.y];
+            if let Some((psi, _)) = va {
+                q -= dot(psi, ab);
+            }
+            // Symmetric form: with s = √σ, (I + S G S) y = S q and z = S y.
+            z[ia] = ca.sqrt_sigma * q;
+            for (ib, cb) in conns.iter().enumerate().skip(ia) {
+                // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric), all from tables: tyre–tyre
+                // and tyre–TMD per step, TMD–TMD per run.
+                let tyre_tmd =
+                    |axle: usize, tmd: usize| fd.gad[(step * naxles + axle) * nb + tmd_dof[tmd]];
+                let bridge = match (va, at.vecs[ib], ca.axle, cb.axle) {
+                    (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
+                    (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
+                    (Some(_), Some(_), Some(i), None) => tyre_tmd(i, cb.tmd),
+                    (Some(_), Some(_), None, Some(j)) => tyre_tmd(j, ca.tmd),
+                    _ => 0.0,
+                };
+                let g = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + bridge) * cb.sqrt_sigma;
+                h[ia][ib] = g;
+                h[ib][ia] = g;
+            }
+            h[ia][ia] += 1.0;
+        }
+        if self.unilateral {
+            // A tyre off the surface is no connection: identity row and column, z = 0.
+            for a in (0..self.ntyres).filter(|&a| !on[a]) {
+                for row in h.iter_mut().take(r) {
+                    row[a] = 0.0;
+                }
+                h[a] = [0.0; MAX_CONN];
+                h[a][a] = 1.0;
+                z[a] = 0.0;
+            }
+        }
+        solve_spd_small(h, z, r);
+        for (za, c) in z.iter_mut().zip(conns) {
+            *za *= c.sqrt_sigma;
+        }
+        // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
+        for (((ca, &za), va), &on) in conns.iter().zip(z.iter()).zip(&at.vecs).zip(on.iter()) {
+            if !on {
+                continue;
+            }
+            if let Some((_, dpsi)) = va {
+                axpy(za, dpsi, ab);
+            }
+            for (k, ak) in ay.iter_mut().enumerate() {
+                *ak -= za * ay_inv[k * ny + ca.y];
+            }
+        }
+        correct(eta, eta_t, hb, hg);
+        correct(y, y_t, hb, hg);
+    }
+
+    /// The contact force of the tyre connection `c` (N, compression positive) in the state
+    /// `w` at `step`: `P − k (δ − r) − c (δ̇ − ṙ)` with `δ = y_s − ψ·η` the tyre's
+    /// elongation (`ψ = 0` off the bridge); the would-be force if the tyre is off the
+    /// surface.
+    #[inline]
+    fn tyre_force(&self, c: &Conn, vc: Vectors<'_>, step: usize, w: &Work) -> f64 {
+        let cr = self.crossing;
+        let i = c.axle.expect("a tyre connection");
+        let (u, v) = (&w.eta[0], &w.eta[1]);
+        let ub = vc.map_or(0.0, |(psi, _)| dot(psi, u));
+        let vb = vc.map_or(0.0, |(psi, _)| dot(psi, v));
+        let (r, rdot) = cr.r[step][i];
+        cr.vehicle.axles[i].load - c.k * (w.y[0][c.y] - ub - r) - c.c * (w.y[1][c.y] - vb - rdot)
+    }
+
+    /// Fills `w.force` with the force of every tyre connection in the state `w` at `at`.
+    fn tyre_forces(&self, at: &StepVectors<'_>, w: &mut Work) {
+        for a in 0..self.ntyres {
+            w.force[a] = self.tyre_force(&self.conns[a], at.vecs[a], at.step, w);
+        }
     }
 
     /// ψ and D⁻¹ψ of a connection at a step; `None` for a tyre off the bridge.
@@ -608,12 +713,14 @@ impl<'c> DesignSetup<'c> {
     /// `rb, ry = F − C v − K u` in modal/y coordinates at `(u, v)` (bridge, modal) and
     /// `(uy, vy)` (y DOFs): the bridge's own modal terms, the vehicle suspension, the
     /// connection forces `k(r − δ) + c(ṙ − δ̇)` along `w`, and the static axle loads on the
-    /// bridge.
+    /// bridge; a tyre that is not `on` (off the surface) adds only `−P` (N) on its vehicle
+    /// DOF.
     fn forces(
         &self,
         at: &StepVectors<'_>,
         (u, v): (&[f64], &[f64]),
         (uy, vy): (&[f64], &[f64]),
+        on: &[bool; MAX_CONN],
         rb: &mut [f64],
         ry: &mut [f64],
     ) {
@@ -634,7 +741,13 @@ impl<'c> DesignSetup<'c> {
         }
         let nb = rb.len();
         let naxles = cr.vehicle.axles.len();
-        for (c, vc) in self.conns.iter().zip(&at.vecs) {
+        for ((c, vc), &on) in self.conns.iter().zip(&at.vecs).zip(on) {
+            if !on {
+                // Off the surface: the weight its static force balanced is unbalanced.
+                let load = c.axle.map_or(0.0, |i| cr.vehicle.axles[i].load);
+                ry[c.y] -= load;
+                continue;
+            }
             let (mut d, mut dd) = (uy[c.y], vy[c.y]);
             if let Some((psi, _)) = vc {
                 d -= dot(psi, u);
@@ -664,7 +777,7 @@ impl<'c> DesignSetup<'c> {
         let step = at.step;
         let fd = &cr.fast;
         let nb = fd.nb;
-        let (u, v, a) = (&w.eta[0], &w.eta[1], &w.eta[2]);
+        let (u, a) = (&w.eta[0], &w.eta[2]);
         out.time.push(step as f64 * cr.dt);
         out.midspan.push(-dot(&fd.psi_mid, u));
         for &(node, d) in &self.envelope_dofs {
@@ -677,20 +790,19 @@ impl<'c> DesignSetup<'c> {
             return;
         }
         out.midspan_acceleration.push(-dot(&fd.psi_mid, a));
-        let mut next_conn = self
-            .conns
-            .iter()
-            .zip(&at.vecs)
-            .filter(|(c, _)| c.axle.is_some());
+        // Tyre connections in axle order; with unilateral contact `w.force` already holds
+        // the forces of the settled state.
+        let mut tyres = 0..self.ntyres;
         for (i, axle) in cr.vehicle.axles.iter().enumerate() {
             let force = match axle.tyre {
                 None => axle.load,
-                Some(t) => {
-                    let (_, vc) = next_conn.next().expect("one connection per tyre");
-                    let ub = vc.map_or(0.0, |(psi, _)| dot(psi, u));
-                    let vb = vc.map_or(0.0, |(psi, _)| dot(psi, v));
-                    let (r, rdot) = cr.r[step][i];
-                    axle.load - t.k * (w.y[0][t.dof] - ub - r) - t.c * (w.y[1][t.dof] - vb - rdot)
+                Some(_) => {
+                    let a = tyres.next().expect("one connection per tyre");
+                    match (w.on[a], self.unilateral) {
+                        (false, _) => 0.0,
+                        (true, true) => w.force[a],
+                        (true, false) => self.tyre_force(&self.conns[a], at.vecs[a], step, w),
+                    }
                 }
             };
             out.contact[i].push(force);
