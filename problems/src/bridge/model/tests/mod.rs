@@ -618,5 +618,6 @@ fn iso_profile_psd_follows_the_class_line() {
     }
 }
 mod closed_forms;
+mod contact;
 mod convergence;
 mod tmd;
