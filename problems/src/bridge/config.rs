@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::model::beam::BeamConfig;
 use super::model::road::{class_gd0, IsoProfile, Road};
-use super::model::system::{Crossing, Tmd};
+use super::model::system::{Contact, Crossing, Tmd};
 use super::model::vehicle::VehicleConfig;
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
 use super::robust::{Distribution, Nominal, Parameter, RobustBridgeTmd, Statistic, Variable};
@@ -188,7 +188,7 @@ pub enum ObjectiveName {
 }
 
 /// `[problem]` of `name = "bridge-tmd"`. Defaults: the paper case, scenario 1, class C,
-/// road seed 0, 25 m/s, objective `d_max`.
+/// road seed 0, 25 m/s, objective `d_max`, bilateral tyre contact.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BridgeTmdConfig {
@@ -200,6 +200,10 @@ pub struct BridgeTmdConfig {
     pub speed: f64,
     /// Time step (s). Defaults to 0.002.
     pub dt: f64,
+    /// Tyre contact: `bilateral` (default, the paper's model: a tyre may pull on the
+    /// surface) or `unilateral` (a tyre carries no tension and leaves the surface while
+    /// its force (N) would be negative). Also used by the robust problem's sample.
+    pub contact: Contact,
     /// `d_max` (mm, default), `daf`, `acceleration` (m/s²) or `stroke-limited`.
     pub objective: ObjectiveName,
     /// Stroke limit for `stroke-limited` (m).
@@ -226,6 +230,7 @@ impl Default for BridgeTmdConfig {
             tmd: Vec::new(),
             speed: 25.0,
             dt: 2e-3,
+            contact: Contact::Bilateral,
             objective: ObjectiveName::DMax,
             stroke_limit: None,
             stroke_penalty: 100.0,
@@ -399,6 +404,7 @@ impl BridgeTmdConfig {
             road,
             speed: self.speed,
             dt: self.dt,
+            contact: self.contact,
         };
         let seed = u.seed.unwrap_or(run_seed);
         let specs = self.specs()?;
@@ -469,7 +475,8 @@ impl BridgeTmdConfig {
         let beam = self.bridge.check()?;
         let vehicle = self.vehicle.check()?;
         let road = self.road.build(files).map_err(|e| e.under("road"))?;
-        let crossing = Crossing::new(beam, vehicle, road, self.speed, self.dt)?;
+        let crossing =
+            Crossing::new(beam, vehicle, road, self.speed, self.dt)?.with_contact(self.contact);
         BridgeTmd::new(crossing, specs, self.objective()?, self.seed_classical)
     }
 }
@@ -507,6 +514,10 @@ pub struct SimulateConfig {
     pub speed: f64,
     /// Time step (s). Defaults to 0.002.
     pub dt: f64,
+    /// Tyre contact: `bilateral` (default, the paper's model: a tyre may pull on the
+    /// surface) or `unilateral` (a tyre carries no tension and leaves the surface while
+    /// its force (N) would be negative).
+    pub contact: Contact,
     /// `[bridge]`. Defaults to the paper's bridge.
     pub bridge: BeamConfig,
     /// `[vehicle]`. Defaults to the paper's truck.
@@ -522,6 +533,7 @@ impl Default for SimulateConfig {
         Self {
             speed: 25.0,
             dt: 2e-3,
+            contact: Contact::Bilateral,
             bridge: BeamConfig::default(),
             vehicle: VehicleConfig::default(),
             road: RoadConfig::default(),
@@ -537,9 +549,58 @@ impl SimulateConfig {
         let beam = self.bridge.check()?;
         let vehicle = self.vehicle.check()?;
         let road = self.road.build(files).map_err(|e| e.under("road"))?;
-        let crossing = Crossing::new(beam, vehicle, road, self.speed, self.dt)?;
+        let crossing =
+            Crossing::new(beam, vehicle, road, self.speed, self.dt)?.with_contact(self.contact);
         let tmds: Vec<Tmd> = self.tmd.iter().map(|&t| t.into()).collect();
         super::model::system::check_tmds(crossing.beam(), &tmds)?;
         Ok((crossing, tmds))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catalogue::{params_from, NoFiles};
+
+    /// `contact` reaches every crossing the configs build: the deterministic problem's, a
+    /// simulation's and the robust problem's sample (on a class E road, where tyres leave
+    /// the surface, the sample's d_max depends on it); it defaults to `bilateral`; an
+    /// unknown value is an error naming the key and the known values.
+    #[test]
+    fn contact_reaches_every_crossing() {
+        let json = |v: serde_json::Value| -> BridgeTmdConfig { params_from(&v).unwrap() };
+        assert_eq!(BridgeTmdConfig::default().contact, Contact::Bilateral);
+        let c = json(serde_json::json!({"contact": "unilateral"}));
+        assert_eq!(c.contact, Contact::Unilateral);
+        let p = c.build(&NoFiles).unwrap();
+        assert_eq!(p.crossing().contact(), Contact::Unilateral);
+        let s: SimulateConfig = params_from(&serde_json::json!({"contact": "unilateral"})).unwrap();
+        assert_eq!(s.build(&NoFiles).unwrap().0.contact(), Contact::Unilateral);
+
+        let robust = |contact: &str| {
+            let c = json(serde_json::json!({
+                "contact": contact,
+                "road": {"class": "E"},
+                "uncertainty": {"samples": 2, "seed": 1},
+            }));
+            let u = c.uncertainty.clone().unwrap();
+            c.build_robust(&u, 0).unwrap().sample_stats(None).unwrap()
+        };
+        let (uni, bil) = (robust("unilateral"), robust("bilateral"));
+        assert!(
+            uni.d_max.iter().zip(&bil.d_max).all(|(u, b)| u != b),
+            "{uni:?} vs {bil:?}"
+        );
+
+        for v in [
+            serde_json::json!({"contact": "sticky"}),
+            serde_json::json!({"contact": "Unilateral"}),
+        ] {
+            let e = params_from::<BridgeTmdConfig>(&v).unwrap_err();
+            assert_eq!(e.field(), "contact", "{e}");
+            assert!(e.to_string().contains("`bilateral` or `unilateral`"), "{e}");
+            let e = params_from::<SimulateConfig>(&v).unwrap_err();
+            assert_eq!(e.field(), "contact", "{e}");
+        }
     }
 }

@@ -43,7 +43,7 @@ use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::beam::BeamConfig;
 use super::model::road::IsoProfile;
-use super::model::system::{Crossing, Tmd};
+use super::model::system::{Contact, Crossing, Tmd};
 use super::model::vehicle::VehicleConfig;
 use super::objective::TmdSpec;
 use crate::error::ConfigError;
@@ -276,6 +276,8 @@ pub struct Nominal {
     pub speed: f64,
     /// Time step (s).
     pub dt: f64,
+    /// Tyre contact model of every crossing.
+    pub contact: Contact,
 }
 
 /// One member of the sample.
@@ -417,7 +419,8 @@ pub fn draw_sample(
                 road.generate().map_err(|e| e.under("road"))?,
                 speed,
                 nominal.dt,
-            )?;
+            )?
+            .with_contact(nominal.contact);
             Ok((c, detuning))
         })
         .collect()
@@ -466,7 +469,8 @@ impl RobustBridgeTmd {
             nominal.road.generate().map_err(|e| e.under("road"))?,
             nominal.speed,
             nominal.dt,
-        )?;
+        )?
+        .with_contact(nominal.contact);
         let nominal_problem = super::objective::BridgeTmd::new(
             nominal_crossing,
             tmds.clone(),

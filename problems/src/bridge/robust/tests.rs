@@ -100,6 +100,7 @@ fn nominal() -> Nominal {
         road: IsoProfile::class('C', 0).unwrap(),
         speed: 25.0,
         dt: 2e-3,
+        contact: Contact::Bilateral,
     }
 }
 
