@@ -1,11 +1,13 @@
 //! One bridge crossing of the paper case (25 m/s, class C road seed 0, one TMD at
 //! midspan): the fast path without the per-node envelope (what an optimiser evaluates),
-//! with every output, and the dense reference path. `cargo bench --bench simulate`.
+//! with every output, and the dense reference path; and the d_max-only fast path (what
+//! the robust problem evaluates) with either tyre contact model on class C (no tyre
+//! lifts) and class D (every axle lifts). `cargo bench --bench simulate`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tmdopt::problems::bridge::model::road::IsoProfile;
-use tmdopt::problems::bridge::model::system::{Crossing, Tmd};
+use tmdopt::problems::bridge::model::system::{Contact, Crossing, Tmd};
 
 fn paper_crossing(c: &mut Criterion) {
     let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();
@@ -28,6 +30,21 @@ fn paper_crossing(c: &mut Criterion) {
         b.iter(|| black_box(sim.simulate_dense(black_box(&tmd)).unwrap().d_max()))
     });
     g.finish();
+    for class in ['C', 'D'] {
+        let road = IsoProfile::class(class, 0).unwrap().generate().unwrap();
+        for (name, contact) in [
+            ("bilateral", Contact::Bilateral),
+            ("unilateral", Contact::Unilateral),
+        ] {
+            let sim = Crossing::paper(road.clone(), 25.0)
+                .unwrap()
+                .with_contact(contact);
+            let id = format!("simulate/paper/v=25/tmd=1/class={class}/contact={name}/d-max");
+            c.bench_function(&id, |b| {
+                b.iter(|| black_box(sim.d_max(black_box(&tmd)).unwrap()))
+            });
+        }
+    }
 }
 
 criterion_group!(benches, paper_crossing);
