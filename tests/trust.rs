@@ -54,6 +54,46 @@ fn lost_tyre_contact_is_reported_and_warned() {
     );
 }
 
+/// With `contact = "unilateral"` the class D truck's tyres leave the road instead of
+/// pulling it: `contact_lost` is still reported, every axle's smallest force is exactly 0,
+/// and there is no warning (the result is physical); a design simulated from a run keeps
+/// the run's contact model.
+#[test]
+fn unilateral_contact_loss_is_reported_without_a_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("sim.toml");
+    std::fs::write(&cfg, "contact = \"unilateral\"\n[road]\nclass = \"D\"\n").unwrap();
+    let out = tmdopt(&["simulate", "--config", cfg.to_str().unwrap(), "--json"]);
+    let v = json_of(&out);
+    assert_eq!(v["config"]["contact"], "unilateral");
+    assert_eq!(floats(&v["min_contact_force_n"]), vec![0.0; 3]);
+    assert_eq!(v["contact_lost"], true);
+    assert!(
+        v["warnings"].as_array().unwrap().is_empty(),
+        "{}",
+        v["warnings"]
+    );
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let result = dir.path().join("result.json");
+    std::fs::write(
+        &result,
+        r#"{"best_x": [1.7e7, 8e4], "config": {"problem": {"name": "bridge-tmd", "contact": "unilateral"}}}"#,
+    )
+    .unwrap();
+    let sim = json_of(&tmdopt(&[
+        "simulate",
+        "--design",
+        result.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(sim["config"]["contact"], "unilateral");
+}
+
 /// `--dt 0.02` resolves the 10.36 Hz first mode with 4.8 steps per period: an error naming
 /// `dt`, exit 2, before anything is computed. 5 ms with a TMD tuned near 10.6 Hz (18.8
 /// steps) is allowed with a warning; the default 2 ms is silent.

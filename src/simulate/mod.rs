@@ -172,9 +172,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     let d_static = stat.d_static();
     let stat = stat.midspan;
     let perf = summarise(&resp, d_static);
-    if perf.contact_lost() {
-        warnings.push(contact_warning(&perf.min_contact_force));
-    }
+    warnings.extend(contact_warning(sim.contact(), &perf.min_contact_force));
     for w in &warnings {
         eprintln!("warning: {w}");
     }

@@ -16,7 +16,7 @@
 use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::classical::{design, Method};
-use super::model::system::{check_tmd, Crossing, Response, Tmd};
+use super::model::system::{check_tmd, Contact, Crossing, Response, Tmd};
 use super::model::timestep::check_time_step;
 use crate::error::ConfigError;
 
@@ -91,14 +91,16 @@ pub struct Performance {
     /// Largest |stroke| of every TMD (m).
     pub tmd_max_stroke: Vec<f64>,
     /// Smallest contact force of every axle during the crossing (N, compression
-    /// positive); below zero the tyre would pull the road: it lost contact.
+    /// positive; [`Response::min_contact_force`]): below zero a bilateral tyre pulled the
+    /// road, exactly zero a unilateral one left it.
     pub min_contact_force: Vec<f64>,
 }
 
 impl Performance {
-    /// Whether any tyre's contact force went below zero (a tyre that pulls the road).
+    /// Whether any tyre lost contact: its force fell to zero or below (a bilateral tyre
+    /// that pulls the road, a unilateral one in the air; [`Response::contact_lost`]).
     pub fn contact_lost(&self) -> bool {
-        self.min_contact_force.iter().any(|f| *f < 0.0)
+        self.min_contact_force.iter().any(|f| *f <= 0.0)
     }
 }
 
@@ -273,18 +275,23 @@ pub fn tuning(tmds: &[Tmd], omega1: f64) -> Vec<Tuning> {
         .collect()
 }
 
-/// The warning for a crossing whose tyres went tensile (`min_force`: N per axle).
-pub fn contact_warning(min_force: &[f64]) -> String {
+/// The warning for a crossing whose tyres went tensile (`min_force`: N per axle) under
+/// bilateral contact; `None` if none did, or with [`Contact::Unilateral`], where a tyre
+/// that leaves the road is the model at work, not a caveat.
+pub fn contact_warning(contact: Contact, min_force: &[f64]) -> Option<String> {
+    if contact == Contact::Unilateral || min_force.iter().all(|f| *f > 0.0) {
+        return None;
+    }
     let kn: Vec<String> = min_force
         .iter()
         .map(|f| format!("{:.1}", f / 1e3))
         .collect();
-    format!(
+    Some(format!(
         "a tyre lost contact: the smallest contact force per axle is [{}] kN; the \
          bilateral model glues the tyres to the road, so this result is not physical \
          (contact = \"unilateral\" lets tyres leave the road)",
         kn.join(", ")
-    )
+    ))
 }
 
 /// Performance from a response and the static deflection (m).
@@ -307,11 +314,7 @@ pub fn summarise(r: &Response, d_static: f64) -> Performance {
             .iter()
             .map(|s| s.iter().fold(0.0, |m, v| f64::max(m, v.abs())))
             .collect(),
-        min_contact_force: r
-            .contact
-            .iter()
-            .map(|f| f.iter().cloned().fold(f64::INFINITY, f64::min))
-            .collect(),
+        min_contact_force: r.min_contact_force(),
     }
 }
 
@@ -350,8 +353,9 @@ impl Problem for BridgeTmd {
 
     /// The metrics, and per TMD its tuning (frequency ratio f = ω_TMD/ω₁ to the bridge's
     /// first mode, damping ratio ζ = c/(2√(k·m))) and largest stroke (mm); per axle the
-    /// smallest contact force (N) and whether contact was lost, with a warning then and
-    /// when a TMD's frequency is too coarsely resolved by the time step.
+    /// smallest contact force (N) and whether contact was lost, with a warning then (under
+    /// bilateral contact only: [`contact_warning`]) and when a TMD's frequency is too
+    /// coarsely resolved by the time step.
     fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
         use serde_json::{json, Value};
         let mut out: serde_json::Map<String, Value> = self
@@ -375,9 +379,10 @@ impl Problem for BridgeTmd {
         out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
         out.insert("contact_lost".into(), json!(p.contact_lost()));
         let mut warnings = self.warnings.clone();
-        if p.contact_lost() {
-            warnings.push(contact_warning(&p.min_contact_force));
-        }
+        warnings.extend(contact_warning(
+            self.crossing.contact(),
+            &p.min_contact_force,
+        ));
         if let Err(e) = check_time_step(&self.crossing, &tmds) {
             warnings.push(e.to_string());
         }
@@ -533,6 +538,37 @@ mod tests {
             "woa {} vs den hartog {dh}, warburton {wb}",
             r.best_cost
         );
+    }
+
+    /// On class D every bilateral tyre pulls the road and every unilateral one leaves it:
+    /// both report `contact_lost` and the per-axle minimum (negative, exactly 0), and only
+    /// the bilateral result, which is not physical, carries the warning.
+    #[test]
+    fn lost_contact_is_reported_and_warned_only_when_bilateral() {
+        let road = IsoProfile::class('D', 0).unwrap().generate().unwrap();
+        for contact in [Contact::Bilateral, Contact::Unilateral] {
+            let c = Crossing::paper(road.clone(), 25.0)
+                .unwrap()
+                .with_contact(contact);
+            let p =
+                BridgeTmd::new(c, scenario(1).unwrap(), Objective::MaxDeflection, false).unwrap();
+            let d = p.details(&[1.7e7, 8e4]);
+            assert_eq!(d["contact_lost"], true, "{contact:?}");
+            let min: Vec<f64> = d["min_contact_force_n"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|f| f.as_f64().unwrap())
+                .collect();
+            let warned = d
+                .get("warnings")
+                .is_some_and(|w| w.to_string().contains("lost contact"));
+            match contact {
+                Contact::Bilateral => assert!(min.iter().all(|f| *f < 0.0) && warned),
+                Contact::Unilateral => assert!(min.iter().all(|f| *f == 0.0) && !warned),
+            }
+        }
+        assert_eq!(contact_warning(Contact::Bilateral, &[1.0, 2.0]), None);
     }
 
     #[test]

@@ -318,6 +318,8 @@ pub struct RobustBridgeTmd {
     validation: OnceLock<Result<Vec<Member>, ConfigError>>,
     /// Time-step caveats of the nominal crossing.
     warnings: Vec<String>,
+    /// Tyre contact model of every member.
+    contact: Contact,
 }
 
 /// Mixed into the seed of the validation sample, so that it differs from every
@@ -490,6 +492,7 @@ impl RobustBridgeTmd {
             refresh: None,
             validation: OnceLock::new(),
             warnings,
+            contact: nominal.contact,
         })
     }
 
@@ -572,15 +575,18 @@ impl RobustBridgeTmd {
     }
 
     /// How many members of the current sample (and of the validation sample of a
-    /// refreshed run) see a tyre lose contact with design `x`: full crossings, so this
+    /// refreshed run) see a tyre lose contact with design `x` ([`Response::contact_lost`]:
+    /// a bilateral tyre pulls, a unilateral one leaves the road): full crossings, so this
     /// costs a sample's worth of simulations with contact forces.
+    ///
+    /// [`Response::contact_lost`]: crate::bridge::model::system::Response::contact_lost
     pub fn contact_lost_counts(&self, x: &[f64]) -> Result<(usize, Option<usize>), ConfigError> {
         let count = |members: &[Member]| -> Result<usize, ConfigError> {
             let lost: Vec<bool> = members
                 .par_iter()
                 .map(|m| {
                     let r = m.crossing.simulate_with(&self.tmds_on(m, Some(x)), false)?;
-                    Ok(r.contact.iter().flatten().any(|f| *f < 0.0))
+                    Ok(r.contact_lost().contains(&true))
                 })
                 .collect::<Result<_, ConfigError>>()?;
             Ok(lost.iter().filter(|l| **l).count())
@@ -721,7 +727,8 @@ impl Problem for RobustBridgeTmd {
             if let Some(v) = validation {
                 out.insert("validation_samples_contact_lost".into(), json!(v));
             }
-            if lost > 0 {
+            // Unilateral tyres that leave the road are the model at work, not a caveat.
+            if lost > 0 && self.contact == Contact::Bilateral {
                 warnings.push(format!(
                     "a tyre lost contact in {lost} of {} samples: those d_max values come \
                      from tyres glued to the road (bilateral contact)",

@@ -273,3 +273,25 @@ fn refresh_needs_an_optimiser_that_rescores() {
         .to_string();
     assert!(e.starts_with("optimizer: pso keeps costs"), "{e}");
 }
+
+/// On class E roads the truck loses tyre contact in every member: the count is reported
+/// with either contact model, the warning (d_max from tyres glued to the road) only with
+/// bilateral contact, where it is true.
+#[test]
+fn lost_contact_is_counted_and_warned_only_when_bilateral() {
+    for contact in [Contact::Bilateral, Contact::Unilateral] {
+        let n = Nominal {
+            road: IsoProfile::class('E', 0).unwrap(),
+            contact,
+            ..nominal()
+        };
+        let tmds = one_tmd([0.0, 3e8], [0.0, 3e5]);
+        let p = RobustBridgeTmd::new(&n, tmds, &variables(), 2, Statistic::Mean, 42).unwrap();
+        let d = p.details(&DESIGNS[0]);
+        assert_eq!(d["samples_contact_lost"], 2, "{contact:?}");
+        let warned = d
+            .get("warnings")
+            .is_some_and(|w| w.to_string().contains("lost contact"));
+        assert_eq!(warned, contact == Contact::Bilateral, "{contact:?}");
+    }
+}
