@@ -21,11 +21,13 @@
 //! `t_{n+1}`: solve with the current set, lift every tyre on the surface whose force is
 //! negative and land every lifted tyre whose would-be force is positive, re-solve until
 //! the set is stable. The would-be forces are affine in the new displacements, with the
-//! slope `k_i + γ/(βΔt)·c_i` > 0, so this is a linear complementarity problem whose
-//! matrix is similar to `I + SPD` (a P-matrix): it has exactly one solution. The first
-//! sweeps flip every violated tyre at once (Newton on `F = max(0, ·)`, usually settled in
-//! one or two re-solves); after [`FULL_SWEEPS`] sweeps only the first violated tyre flips
-//! (Murty's least-index rule, which terminates on P-matrices); [`MAX_CONTACT_SWEEPS`]
+//! slope `s_i = k_i + γ/(βΔt)·c_i` > 0, so this is a linear complementarity problem with
+//! the matrix `I + S G` (S = diag(s_i), G = Wᵀ K̂⁻¹ W positive semidefinite, K̂ the
+//! effective matrix without tyres): every principal minor is that of a matrix similar to
+//! `I + SPD`, so it is a P-matrix and the step has exactly one solution. The first sweeps
+//! flip every violated tyre at once (Newton on `F = max(0, ·)`, usually settled in one
+//! or two re-solves); after `FULL_SWEEPS` (4) sweeps only the first violated tyre flips
+//! (Murty's least-index rule, which terminates on P-matrices); `MAX_CONTACT_SWEEPS` (64)
 //! only guards against a cycle of rounding errors. A tyre whose force is negative in the
 //! start state (t = 0) starts off the surface. The static crossing stays bilateral (it
 //! has no dynamics).
