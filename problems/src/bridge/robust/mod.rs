@@ -43,7 +43,7 @@ use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::beam::BeamConfig;
 use super::model::road::IsoProfile;
-use super::model::system::{Crossing, Tmd};
+use super::model::system::{Contact, Crossing, Tmd};
 use super::model::vehicle::VehicleConfig;
 use super::objective::{summarise, Performance, TmdSpec};
 use crate::error::ConfigError;
@@ -276,6 +276,8 @@ pub struct Nominal {
     pub speed: f64,
     /// Time step (s).
     pub dt: f64,
+    /// Tyre contact model of every crossing.
+    pub contact: Contact,
 }
 
 /// One member of the sample.
@@ -316,6 +318,8 @@ pub struct RobustBridgeTmd {
     validation: OnceLock<Result<Vec<Member>, ConfigError>>,
     /// Time-step caveats of the nominal crossing.
     warnings: Vec<String>,
+    /// Tyre contact model of every member.
+    contact: Contact,
 }
 
 /// Mixed into the seed of the validation sample, so that it differs from every
@@ -419,7 +423,8 @@ pub fn draw_sample(
                 road.generate().map_err(|e| e.under("road"))?,
                 speed,
                 nominal.dt,
-            )?;
+            )?
+            .with_contact(nominal.contact);
             Ok((c, detuning))
         })
         .collect()
@@ -468,7 +473,8 @@ impl RobustBridgeTmd {
             nominal.road.generate().map_err(|e| e.under("road"))?,
             nominal.speed,
             nominal.dt,
-        )?;
+        )?
+        .with_contact(nominal.contact);
         let nominal_problem = super::objective::BridgeTmd::new(
             nominal_crossing,
             tmds.clone(),
@@ -486,6 +492,7 @@ impl RobustBridgeTmd {
             refresh: None,
             validation: OnceLock::new(),
             warnings,
+            contact: nominal.contact,
         })
     }
 
@@ -581,15 +588,18 @@ impl RobustBridgeTmd {
     }
 
     /// How many members of the current sample (and of the validation sample of a
-    /// refreshed run) see a tyre lose contact with design `x`: full crossings, so this
+    /// refreshed run) see a tyre lose contact with design `x` ([`Response::contact_lost`]:
+    /// a bilateral tyre pulls, a unilateral one leaves the road): full crossings, so this
     /// costs a sample's worth of simulations with contact forces.
+    ///
+    /// [`Response::contact_lost`]: crate::bridge::model::system::Response::contact_lost
     pub fn contact_lost_counts(&self, x: &[f64]) -> Result<(usize, Option<usize>), ConfigError> {
         let count = |members: &[Member]| -> Result<usize, ConfigError> {
             let lost: Vec<bool> = members
                 .par_iter()
                 .map(|m| {
                     let r = m.crossing.simulate_with(&self.tmds_on(m, Some(x)), false)?;
-                    Ok(r.contact.iter().flatten().any(|f| *f < 0.0))
+                    Ok(r.contact_lost().contains(&true))
                 })
                 .collect::<Result<_, ConfigError>>()?;
             Ok(lost.iter().filter(|l| **l).count())
@@ -730,7 +740,8 @@ impl Problem for RobustBridgeTmd {
             if let Some(v) = validation {
                 out.insert("validation_samples_contact_lost".into(), json!(v));
             }
-            if lost > 0 {
+            // Unilateral tyres that leave the road are the model at work, not a caveat.
+            if lost > 0 && self.contact == Contact::Bilateral {
                 warnings.push(format!(
                     "a tyre lost contact in {lost} of {} samples: those d_max values come \
                      from tyres glued to the road (bilateral contact)",
