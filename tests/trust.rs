@@ -78,6 +78,20 @@ fn unilateral_contact_loss_is_reported_without_a_warning() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // The same from the flag.
+    let flag = json_of(&tmdopt(&[
+        "simulate",
+        "--road-class",
+        "d",
+        "--contact",
+        "Unilateral",
+        "--json",
+    ]));
+    assert_eq!(flag["dynamic_max_mm"], v["dynamic_max_mm"]);
+    let out = tmdopt(&["simulate", "--contact", "glued"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr)
+        .contains("contact: expected bilateral or unilateral, got \"glued\""));
 
     let result = dir.path().join("result.json");
     std::fs::write(

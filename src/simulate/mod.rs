@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 use tmdopt_problems::bridge::config::{code_limit_daf, RoadClass, SimulateConfig, TmdConfig};
-use tmdopt_problems::bridge::model::system::Response;
+use tmdopt_problems::bridge::model::system::{Contact, Response};
 use tmdopt_problems::bridge::model::timestep::check_time_step;
 use tmdopt_problems::bridge::objective::{contact_warning, summarise, tuning};
 
@@ -38,6 +38,10 @@ pub struct SimulateArgs {
     /// Time step (s); checked against the bridge's, vehicle's and TMDs' frequencies.
     #[arg(long)]
     pub dt: Option<f64>,
+    /// Tyre contact: `bilateral` (the paper's: tyres may pull the road) or `unilateral`
+    /// (a tyre carries no tension: it leaves the road and lands again).
+    #[arg(long, value_name = "MODEL", value_parser = parse_contact)]
+    pub contact: Option<Contact>,
     /// Smooth road.
     #[arg(long, conflicts_with_all = ["road_class", "road_harmonics"])]
     pub smooth: bool,
@@ -79,6 +83,12 @@ fn parse_tmd(s: &str) -> Result<TmdConfig, String> {
         k: num(parts[2])?,
         c: num(parts[3])?,
     })
+}
+
+/// `--contact`: the config's values, case-insensitive.
+fn parse_contact(s: &str) -> Result<Contact, String> {
+    serde_json::from_value(serde_json::Value::String(s.to_ascii_lowercase()))
+        .map_err(|_| format!("contact: expected bilateral or unilateral, got \"{s}\""))
 }
 
 /// `--road-class`: smooth or A..H (case-insensitive).
@@ -133,6 +143,9 @@ fn effective_config(
     }
     if let Some(v) = args.dt {
         cfg.dt = v;
+    }
+    if let Some(c) = args.contact {
+        cfg.contact = c;
     }
     if args.smooth {
         cfg.road.class = RoadClass::Smooth;
