@@ -219,7 +219,7 @@ pub fn recommend(
         number(o.stroke_p95_mm),
         match o.samples_contact_lost {
             0 => String::new(),
-            n => format!("; a tyre lost contact in {n} samples"),
+            n => format!("; a tyre lost contact in {n} of {} samples", o.samples),
         }
     );
     let _ = writeln!(s, "k and c are in the units `simulate --tmd` takes, rounded to 7 digits; `tmdopt simulate --design results.json` simulates this design with its exact values.\n");
