@@ -251,6 +251,18 @@ impl BridgeTmd {
     }
 }
 
+/// Names of the design variables of `n` TMDs: `tmd[0].k`, `tmd[0].c`, `tmd[1].k`, ….
+pub fn tmd_variable_names(n: usize) -> Vec<String> {
+    (0..n)
+        .flat_map(|i| [format!("tmd[{i}].k"), format!("tmd[{i}].c")])
+        .collect()
+}
+
+/// Their units: N/m for k, N·s/m for c.
+pub fn tmd_variable_units(n: usize) -> Vec<&'static str> {
+    ["N/m", "N·s/m"].repeat(n)
+}
+
 /// How a TMD is tuned, in the dimensionless terms of the classical designs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tuning {
@@ -393,13 +405,11 @@ impl Problem for BridgeTmd {
     }
 
     fn variable_names(&self) -> Vec<String> {
-        (0..self.tmds.len())
-            .flat_map(|i| [format!("tmd[{i}].k"), format!("tmd[{i}].c")])
-            .collect()
+        tmd_variable_names(self.tmds.len())
     }
 
     fn variable_units(&self) -> Vec<&'static str> {
-        ["N/m", "N·s/m"].repeat(self.tmds.len())
+        tmd_variable_units(self.tmds.len())
     }
 
     fn warnings(&self) -> Vec<String> {

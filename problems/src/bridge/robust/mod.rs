@@ -45,7 +45,7 @@ use super::model::beam::BeamConfig;
 use super::model::road::IsoProfile;
 use super::model::system::{Contact, Crossing, Tmd};
 use super::model::vehicle::VehicleConfig;
-use super::objective::{summarise, Performance, TmdSpec};
+use super::objective::{summarise, tmd_variable_names, tmd_variable_units, Performance, TmdSpec};
 use crate::error::ConfigError;
 
 /// A model parameter that can be random; in configs by its snake-case name
@@ -578,7 +578,16 @@ impl RobustBridgeTmd {
     /// `x` (`None`: no TMD) on every member of the current sample, in sample order: full
     /// crossings, for reports (the objective needs only d_max).
     pub fn sample_performance(&self, x: Option<&[f64]>) -> Result<Vec<Performance>, ConfigError> {
-        self.current()
+        self.performance_on(&self.current(), x)
+    }
+
+    /// [`Performance`] of design `x` on every one of `members`, in order.
+    fn performance_on(
+        &self,
+        members: &[Member],
+        x: Option<&[f64]>,
+    ) -> Result<Vec<Performance>, ConfigError> {
+        members
             .par_iter()
             .map(|m| {
                 let r = m.crossing.simulate_with(&self.tmds_on(m, x), false)?;
@@ -588,21 +597,13 @@ impl RobustBridgeTmd {
     }
 
     /// How many members of the current sample (and of the validation sample of a
-    /// refreshed run) see a tyre lose contact with design `x` ([`Response::contact_lost`]:
+    /// refreshed run) see a tyre lose contact with design `x` ([`Performance::contact_lost`]:
     /// a bilateral tyre pulls, a unilateral one leaves the road): full crossings, so this
     /// costs a sample's worth of simulations with contact forces.
-    ///
-    /// [`Response::contact_lost`]: crate::bridge::model::system::Response::contact_lost
     pub fn contact_lost_counts(&self, x: &[f64]) -> Result<(usize, Option<usize>), ConfigError> {
         let count = |members: &[Member]| -> Result<usize, ConfigError> {
-            let lost: Vec<bool> = members
-                .par_iter()
-                .map(|m| {
-                    let r = m.crossing.simulate_with(&self.tmds_on(m, Some(x)), false)?;
-                    Ok(r.contact_lost().contains(&true))
-                })
-                .collect::<Result<_, ConfigError>>()?;
-            Ok(lost.iter().filter(|l| **l).count())
+            let perf = self.performance_on(members, Some(x))?;
+            Ok(perf.iter().filter(|p| p.contact_lost()).count())
         };
         let current = count(&self.current())?;
         let validation = match self.validation_members() {
@@ -712,13 +713,11 @@ impl Problem for RobustBridgeTmd {
     }
 
     fn variable_names(&self) -> Vec<String> {
-        (0..self.tmds.len())
-            .flat_map(|i| [format!("tmd[{i}].k"), format!("tmd[{i}].c")])
-            .collect()
+        tmd_variable_names(self.tmds.len())
     }
 
     fn variable_units(&self) -> Vec<&'static str> {
-        ["N/m", "N·s/m"].repeat(self.tmds.len())
+        tmd_variable_units(self.tmds.len())
     }
 
     fn warnings(&self) -> Vec<String> {
