@@ -31,6 +31,63 @@ pub struct BeamConfig {
     pub density: f64,
     /// Damping ratio ζ₁ of the first mode (stiffness-proportional damping). Defaults to 0.03.
     pub damping_ratio: f64,
+    /// Bridge modes the fast path integrates: `"all"` (exact), or the lowest N with the
+    /// static correction of the rest ([`Modes`]). Unset: [`DEFAULT_MODES`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub modes: Option<Modes>,
+    /// Keep the modes up to this frequency (Hz), at least one, with the static
+    /// correction of the rest; exclusive with `modes`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mode_cutoff_hz: Option<f64>,
+}
+
+/// The modal basis of the fast path (`[bridge] modes`).
+///
+/// With `Lowest(n)`, the lowest n bridge modes are integrated by Newmark and the others
+/// enter as their static (residual-flexibility) response to the loads of the step: the
+/// quasi-static part of the response stays exact and only the dynamics of the truncated
+/// modes (above a few hundred Hz on the paper bridge) is left out. See
+/// `docs/VALIDATION.md` for the error study that set [`DEFAULT_MODES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "ModesRaw", into = "ModesRaw")]
+pub enum Modes {
+    /// Every mode (one per free DOF): the exact path, equal to the dense one to rounding.
+    All,
+    /// The lowest n modes plus the static correction of the others.
+    Lowest(usize),
+}
+
+/// The basis used when `[bridge]` sets neither `modes` nor `mode_cutoff_hz`.
+pub const DEFAULT_MODES: Modes = Modes::Lowest(8);
+
+/// `modes` as written: `"all"` or a count.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(untagged)]
+enum ModesRaw {
+    Count(usize),
+    Name(String),
+}
+
+impl TryFrom<ModesRaw> for Modes {
+    type Error = String;
+    fn try_from(raw: ModesRaw) -> Result<Self, String> {
+        match raw {
+            ModesRaw::Count(n) => Ok(Modes::Lowest(n)),
+            ModesRaw::Name(s) if s == "all" => Ok(Modes::All),
+            ModesRaw::Name(s) => Err(format!(
+                "expected \"all\" or a number of modes, got \"{s}\""
+            )),
+        }
+    }
+}
+
+impl From<Modes> for ModesRaw {
+    fn from(m: Modes) -> Self {
+        match m {
+            Modes::All => ModesRaw::Name("all".into()),
+            Modes::Lowest(n) => ModesRaw::Count(n),
+        }
+    }
 }
 
 impl Default for BeamConfig {
@@ -43,6 +100,8 @@ impl Default for BeamConfig {
             area: 3.6,
             density: 2450.0,
             damping_ratio: 0.03,
+            modes: None,
+            mode_cutoff_hz: None,
         }
     }
 }
@@ -88,6 +147,29 @@ impl BeamConfig {
                 "bridge.elements",
                 format!("must be at least 2, got {}", self.elements),
             ));
+        }
+        let dofs = 2 * self.elements;
+        match (self.modes, self.mode_cutoff_hz) {
+            (Some(_), Some(_)) => {
+                return Err(ConfigError::param(
+                    "bridge.mode_cutoff_hz",
+                    "set either bridge.modes or bridge.mode_cutoff_hz, not both",
+                ))
+            }
+            (Some(Modes::Lowest(n)), None) if n == 0 || n > dofs => {
+                return Err(ConfigError::param(
+                    "bridge.modes",
+                    format!(
+                        "must be \"all\" or 1 to {dofs} (one mode per free DOF of \
+                         {} elements), got {n}",
+                        self.elements
+                    ),
+                ))
+            }
+            (None, Some(f)) => {
+                positive("bridge.mode_cutoff_hz", f, "Hz")?;
+            }
+            _ => {}
         }
         Ok(Beam { c: self.clone() })
     }
@@ -272,6 +354,25 @@ impl Beam {
     /// Stiffness-proportional damping coefficient β = 2ζ₁/ω₁ (s).
     pub fn rayleigh_beta(&self) -> f64 {
         2.0 * self.c.damping_ratio / self.omega1()
+    }
+
+    /// How many of the bridge's modes (circular frequencies `omega`, rad/s, ascending) the
+    /// fast path integrates: all of them for [`Modes::All`], else the lowest n, or those
+    /// up to `mode_cutoff_hz` (at least one).
+    pub fn kept_modes(&self, omega: &DVector<f64>) -> usize {
+        let n = omega.len();
+        match (self.c.modes, self.c.mode_cutoff_hz) {
+            (_, Some(f)) => {
+                let w = 2.0 * std::f64::consts::PI * f;
+                omega.iter().filter(|&&o| o <= w).count().max(1)
+            }
+            (Some(Modes::Lowest(k)), None) => k.min(n),
+            (Some(Modes::All), None) => n,
+            (None, None) => match DEFAULT_MODES {
+                Modes::All => n,
+                Modes::Lowest(k) => k.min(n),
+            },
+        }
     }
 
     /// Analytic frequency of mode j of a simply supported beam (Hz):

@@ -384,7 +384,18 @@ impl Crossing {
             })
             .collect();
         let mid = dense_shape(beam.shape_at(beam.span() / 2.0));
-        let fast = fast::FastData::new(&omega, &phi, beta, dt, &shapes, &mid, vehicle.axles.len());
+        let kept = beam.kept_modes(&omega);
+        let fast = fast::FastData::new(
+            &omega,
+            &phi,
+            &kb,
+            kept,
+            beta,
+            dt,
+            &shapes,
+            &mid,
+            vehicle.axles.len(),
+        );
         Ok(Self {
             shapes,
             mid,
@@ -408,6 +419,12 @@ impl Crossing {
     pub fn with_contact(mut self, contact: Contact) -> Self {
         self.contact = contact;
         self
+    }
+
+    /// Bridge modes the fast path integrates (the others enter by their static
+    /// correction); equal to the free DOFs with `[bridge] modes = "all"`.
+    pub fn modes(&self) -> usize {
+        self.fast.modes()
     }
 
     /// The tyre contact model.

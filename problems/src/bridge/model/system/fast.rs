@@ -42,12 +42,15 @@ const MAX_CONN: usize = 16;
 /// Design-independent data, built once per crossing.
 #[derive(Debug, Clone)]
 pub(crate) struct FastData {
+    /// Bridge modes integrated by Newmark (the lowest `nb`).
     nb: usize,
-    /// ω² of every bridge mode.
+    /// Free bridge DOFs.
+    nf: usize,
+    /// ω² of every kept bridge mode (rad²/s²).
     omega2: Vec<f64>,
     /// 1 / (1 + (Δt/2·β + Δt²/4)·ω²): the inverse modal bridge block.
     dinv: Vec<f64>,
-    /// Φ row-major: `phi[k·nb + j]` = mode j at free DOF k.
+    /// Φ row-major over the kept modes: `phi[k·nb + j]` = mode j at free DOF k.
     phi: Vec<f64>,
     /// ψ under every axle at every step, `[(step · axles + axle) · nb ..]`, zeros off the bridge.
     psi: Vec<f64>,
@@ -58,37 +61,69 @@ pub(crate) struct FastData {
     /// `ψ_iᵀ D⁻¹ ψ_j` of every pair of axles at every step, `[(step · axles + i) · axles + j]`.
     gaa: Vec<f64>,
     /// `Φ D⁻¹ ψ` under every axle at every step: entry d is the Woodbury coupling of the
-    /// tyre with a TMD at free DOF d, `[(step · axles + axle) · nb + d]`.
+    /// tyre with a TMD at free DOF d, `[(step · axles + axle) · nf + d]`.
     gad: Vec<f64>,
+    /// The static correction of the truncated modes; `None` with every mode kept.
+    pub(crate) residual: Option<Residual>,
+}
+
+/// The residual flexibility `R = K⁻¹ − Φ_r Ω_r⁻² Φ_rᵀ` (m/N) of the modes left out of the
+/// basis, at the points where loads act and responses are read: the truncated modes'
+/// static response to the loads of the step (the mode-acceleration method). With it the
+/// quasi-static part of the response is exact whatever the basis; only the inertia and
+/// damping of the truncated modes are left out.
+#[derive(Debug, Clone)]
+pub(crate) struct Residual {
+    /// R on the free DOFs, row-major `nf × nf`.
+    full: Vec<f64>,
+    /// `R g` under every axle at every step, `[(step · axles + axle) · nf + d]`, zeros off
+    /// the bridge.
+    rho: Vec<f64>,
+    /// `g_iᵀ R g_j` of every pair of axles at every step, `[(step · axles + i) · axles + j]`.
+    raa: Vec<f64>,
+    /// `g_midᵀ R g` under every axle at every step, `[step · axles + axle]`.
+    mid_axle: Vec<f64>,
+    /// `R g_mid` (the midspan row of R), length `nf`.
+    mid: Vec<f64>,
 }
 
 impl FastData {
+    /// The tables of a crossing: `omega` (rad/s) and `phi` (mass-normalised columns) the
+    /// modes of the bridge alone, `kb` its stiffness (N/m; for the residual flexibility
+    /// when `kept` < all modes), β the stiffness-proportional damping (s), Δt (s), the
+    /// shape functions under every axle at every step and at midspan.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn new(
         omega: &DVector<f64>,
         phi: &DMatrix<f64>,
+        kb: &DMatrix<f64>,
+        kept: usize,
         beta: f64,
         dt: f64,
         shapes: &[Option<Shape>],
         mid: &Shape,
         axles: usize,
     ) -> Self {
-        let nb = omega.len();
-        let omega2: Vec<f64> = omega.iter().map(|w| w * w).collect();
+        let nf = omega.len();
+        let nb = kept.clamp(1, nf);
+        let omega2: Vec<f64> = omega.iter().take(nb).map(|w| w * w).collect();
         let dinv: Vec<f64> = omega2
             .iter()
             .map(|w2| 1.0 / (1.0 + (0.5 * dt * beta + 0.25 * dt * dt) * w2))
             .collect();
-        let phi: Vec<f64> = (0..nb * nb).map(|k| phi[(k / nb, k % nb)]).collect();
+        let phi_r: Vec<f64> = (0..nf * nb).map(|k| phi[(k / nb, k % nb)]).collect();
         let mut fd = Self {
             nb,
+            nf,
             omega2,
             dinv,
-            phi,
+            phi: phi_r,
             psi: vec![0.0; shapes.len() * nb],
             dpsi: vec![0.0; shapes.len() * nb],
             psi_mid: vec![0.0; nb],
             gaa: vec![0.0; shapes.len() * axles],
-            gad: vec![0.0; shapes.len() * nb],
+            gad: vec![0.0; shapes.len() * nf],
+            residual: None,
         };
         for (i, sh) in shapes.iter().enumerate() {
             if let Some(sh) = sh {
@@ -107,8 +142,8 @@ impl FastData {
         for (i, sh) in shapes.iter().enumerate() {
             if sh.is_some() {
                 let dpsi = &fd.dpsi[i * nb..(i + 1) * nb];
-                for d in 0..nb {
-                    fd.gad[i * nb + d] = dot(&fd.phi[d * nb..(d + 1) * nb], dpsi);
+                for d in 0..nf {
+                    fd.gad[i * nf + d] = dot(&fd.phi[d * nb..(d + 1) * nb], dpsi);
                 }
             }
         }
@@ -123,6 +158,9 @@ impl FastData {
         let mut pm = vec![0.0; nb];
         fd.project(mid, &mut pm);
         fd.psi_mid = pm;
+        if nb < nf {
+            fd.residual = Some(Residual::new(omega, phi, kb, nb, shapes, mid, axles));
+        }
         fd
     }
 
@@ -139,6 +177,72 @@ impl FastData {
     /// Row `d` of Φ: the modal vector of a unit load at free DOF d.
     fn row(&self, d: usize) -> &[f64] {
         &self.phi[d * self.nb..(d + 1) * self.nb]
+    }
+
+    /// Bridge modes integrated by Newmark.
+    pub(crate) fn modes(&self) -> usize {
+        self.nb
+    }
+}
+
+impl Residual {
+    fn new(
+        omega: &DVector<f64>,
+        phi: &DMatrix<f64>,
+        kb: &DMatrix<f64>,
+        nb: usize,
+        shapes: &[Option<Shape>],
+        mid: &Shape,
+        axles: usize,
+    ) -> Self {
+        let nf = omega.len();
+        let mut r = kb
+            .clone()
+            .cholesky()
+            .expect("bridge stiffness is positive definite")
+            .inverse();
+        for j in 0..nb {
+            let col = phi.column(j);
+            r.ger(-1.0 / (omega[j] * omega[j]), &col, &col, 1.0);
+        }
+        let r = (&r + r.transpose()) * 0.5;
+        let full: Vec<f64> = (0..nf * nf).map(|k| r[(k / nf, k % nf)]).collect();
+        let apply = |g: &Shape, out: &mut [f64]| {
+            out.fill(0.0);
+            for &(d, val) in g {
+                if val != 0.0 {
+                    axpy(val, &full[d * nf..(d + 1) * nf], out);
+                }
+            }
+        };
+        let at = |v: &[f64], g: &Shape| g.iter().map(|&(d, val)| val * v[d]).sum::<f64>();
+        let mut rho = vec![0.0; shapes.len() * nf];
+        for (sh, out) in shapes.iter().zip(rho.chunks_exact_mut(nf)) {
+            if let Some(sh) = sh {
+                apply(sh, out);
+            }
+        }
+        let mut raa = vec![0.0; shapes.len() * axles];
+        let mut mid_axle = vec![0.0; shapes.len()];
+        for k in 0..shapes.len() {
+            let (step, j) = (k / axles, k % axles);
+            let rj = &rho[k * nf..(k + 1) * nf];
+            mid_axle[k] = at(rj, mid);
+            for i in 0..axles {
+                if let Some(si) = &shapes[step * axles + i] {
+                    raa[(step * axles + i) * axles + j] = at(rj, si);
+                }
+            }
+        }
+        let mut mid_row = vec![0.0; nf];
+        apply(mid, &mut mid_row);
+        Self {
+            full,
+            rho,
+            raa,
+            mid_axle,
+            mid: mid_row,
+        }
     }
 }
 
@@ -204,38 +308,27 @@ fn flat(m: &DMatrix<f64>) -> Vec<f64> {
 
 /// Solves the `r × r` symmetric positive definite system `h y = b` in place by Cholesky
 /// (`h = I + S G S` with G a Gram matrix: its eigenvalues are ≥ 1, so no pivoting is
-/// needed and the factorisation cannot break down).
+/// needed and the factorisation cannot break down). Reads the lower triangle of `h` only
+/// and overwrites it with the factor, whose diagonal holds the reciprocals 1/l_jj (one
+/// division per column instead of one per entry: this solve is on the critical path of
+/// every step).
 fn solve_spd_small(h: &mut [[f64; MAX_CONN]; MAX_CONN], b: &mut [f64; MAX_CONN], r: usize) {
     for j in 0..r {
-        let d = (h[j][j] - h[j][..j].iter().map(|x| x * x).sum::<f64>()).sqrt();
-        h[j][j] = d;
-        for i in j + 1..r {
-            let s = h[i][j]
-                - h[i][..j]
-                    .iter()
-                    .zip(&h[j][..j])
-                    .map(|(a, c)| a * c)
-                    .sum::<f64>();
-            h[i][j] = s / d;
+        let row_j = h[j];
+        let inv = 1.0 / (row_j[j] - dot(&row_j[..j], &row_j[..j])).sqrt();
+        h[j][j] = inv;
+        for row_i in h[j + 1..r].iter_mut() {
+            row_i[j] = (row_i[j] - dot(&row_i[..j], &row_j[..j])) * inv;
         }
     }
     for i in 0..r {
-        let s = b[i]
-            - h[i][..i]
-                .iter()
-                .zip(&b[..i])
-                .map(|(a, c)| a * c)
-                .sum::<f64>();
-        b[i] = s / h[i][i];
+        b[i] = (b[i] - dot(&h[i][..i], &b[..i])) * h[i][i];
     }
     for i in (0..r).rev() {
         let s = b[i] - (i + 1..r).map(|k| h[k][i] * b[k]).sum::<f64>();
-        b[i] = s / h[i][i];
+        b[i] = s * h[i][i];
     }
 }
-
-/// ψ and D⁻¹ψ of a connection at one step; `None` for a tyre off the bridge.
-type Vectors<'v> = Option<(&'v [f64], &'v [f64])>;
 
 /// Newmark predictors `ũ = u + Δt·v + βΔt²·a`, `ṽ = v + γΔt·a` of `[u, v, a]`.
 fn predict(x: &[Vec<f64>; 3], t: &mut [Vec<f64>; 2], dt: f64, hb: f64, hg: f64) {
@@ -283,6 +376,13 @@ struct Work {
     /// Contact force (N) of every tyre connection at t_{n+1}, the would-be force of its
     /// spring–damper for a tyre off the surface (unilateral contact only).
     force: [f64; MAX_CONN],
+    /// Static correction (m, upward) of the bridge displacement at every connection in
+    /// this step: the truncated modes' response to the loads of the last settled step
+    /// (zero with every mode kept).
+    s: [f64; MAX_CONN],
+    /// Loads on the bridge (N, upward) of the last settled state: every axle, then every
+    /// TMD (reduced basis only).
+    p: Vec<f64>,
 }
 
 impl Crossing {
@@ -331,6 +431,8 @@ impl Crossing {
             z: [0.0; MAX_CONN],
             on: [true; MAX_CONN],
             force: [0.0; MAX_CONN],
+            s: [0.0; MAX_CONN],
+            p: vec![0.0; setup.naxles + nt],
         };
 
         // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest; a
@@ -346,14 +448,21 @@ impl Crossing {
         // Initial accelerations from the equation of motion (modal M_b = I).
         {
             let Work {
-                eta, y, rb, ry, on, ..
+                eta,
+                y,
+                rb,
+                ry,
+                on,
+                s,
+                ..
             } = &mut w;
-            setup.forces(&at0, (&eta[0], &eta[1]), (&y[0], &y[1]), on, rb, ry);
+            setup.forces(&at0, (&eta[0], &eta[1]), (&y[0], &y[1]), (on, s), rb, ry);
             eta[2].copy_from_slice(rb);
             for i in 0..ny {
                 y[2][i] = (0..ny).map(|j| my_inv[i * ny + j] * ry[j]).sum();
             }
         }
+        setup.settle_loads(&at0, &mut w);
         setup.record_modal(&mut out, &at0, &w);
 
         for step in 1..=self.steps {
@@ -365,6 +474,7 @@ impl Crossing {
                 predict(y, y_t, dt, hb, hg);
             }
             let at = setup.at(step);
+            setup.static_correction(&at, &mut w);
             let mut sweeps = 0;
             loop {
                 setup.solve(&at, &mut w);
@@ -381,6 +491,7 @@ impl Crossing {
                     return Err(contact_unsettled(step, dt));
                 }
             }
+            setup.settle_loads(&at, &mut w);
             setup.record_modal(&mut out, &at, &w);
         }
         Ok(out)
@@ -396,8 +507,11 @@ impl Crossing {
 struct StepVectors<'v> {
     /// Step index (the step's time is `step · Δt`).
     step: usize,
-    /// ψ and D⁻¹ψ of every connection, in the order of [`DesignSetup::conns`] (1/√kg).
-    vecs: [Vectors<'v>; MAX_CONN],
+    /// ψ of every connection, in the order of [`DesignSetup::conns`] (1/√kg); zeros for
+    /// a tyre off the bridge, so that no branch is needed: every product with it is 0.
+    psi: [&'v [f64]; MAX_CONN],
+    /// D⁻¹ψ of every connection, same order (1/√kg).
+    dpsi: [&'v [f64]; MAX_CONN],
 }
 
 /// Everything fixed for one crossing with one TMD design: the y block, the connections,
@@ -424,9 +538,10 @@ struct DesignSetup<'c> {
     hg: f64,
     /// The connections: tyres in axle order, then TMDs in TMD order; at most [`MAX_CONN`].
     conns: Vec<Conn>,
-    /// Stiffness of the y block, row-major `ny × ny` (N/m).
+    /// Stiffness of the vehicle, row-major `nv × nv` (N/m); the TMD rows of the y block
+    /// are zero.
     ky: Vec<f64>,
-    /// Damping of the y block, row-major `ny × ny` (N·s/m).
+    /// Damping of the vehicle, row-major `nv × nv` (N·s/m).
     cy: Vec<f64>,
     /// Inverse mass of the y block, row-major `ny × ny` (1/kg).
     my_inv: Vec<f64>,
@@ -438,8 +553,6 @@ struct DesignSetup<'c> {
     tmd_psi: Vec<f64>,
     /// D⁻¹ψ of every TMD, same layout (1/√kg).
     tmd_dpsi: Vec<f64>,
-    /// `ψ_iᵀ D⁻¹ ψ_j` of every pair of TMDs, `[i · nt + j]` (1/kg).
-    gtt: Vec<f64>,
     /// `(node − 1, free DOF)` of every node whose largest deflection is recorded; empty
     /// without the envelope.
     envelope_dofs: Vec<(usize, usize)>,
@@ -449,6 +562,17 @@ struct DesignSetup<'c> {
     unilateral: bool,
     /// Tyre connections: the first `ntyres` of [`DesignSetup::conns`].
     ntyres: usize,
+    /// The connection of every axle's tyre, `None` for an axle without one.
+    axle_conn: Vec<Option<usize>>,
+    /// The axle of every tyre connection (the first `ntyres`).
+    conn_axle: [usize; MAX_CONN],
+    /// √σ of every connection (√(N/m)·s).
+    sqrt_sigma: [f64; MAX_CONN],
+    /// The run-constant part of the Woodbury matrix, `I + S (A_y⁻¹ + G_TMD–TMD) S`
+    /// (lower triangle; dimensionless).
+    h0: [[f64; MAX_CONN]; MAX_CONN],
+    /// Axles without a tyre (moving forces).
+    force_axles: Vec<usize>,
 }
 
 impl<'c> DesignSetup<'c> {
@@ -483,7 +607,8 @@ impl<'c> DesignSetup<'c> {
         }
         let ay_inv = small_inverse(&(&my + &cy * hg + &ky * hb))?;
         let my_inv = small_inverse(&my)?;
-        let (cy, ky) = (flat(&cy), flat(&ky));
+        let cy = flat(&crossing.vehicle.damping);
+        let ky = flat(&crossing.vehicle.stiffness);
 
         let mut conns: Vec<Conn> = Vec::with_capacity(naxles + nt);
         for (i, axle) in crossing.vehicle.axles.iter().enumerate() {
@@ -537,6 +662,30 @@ impl<'c> DesignSetup<'c> {
             ));
         }
         let ntyres = conns.iter().filter(|c| c.axle.is_some()).count();
+        let mut axle_conn = vec![None; naxles];
+        let mut conn_axle = [0; MAX_CONN];
+        let mut sqrt_sigma = [0.0; MAX_CONN];
+        for (a, c) in conns.iter().enumerate() {
+            if let Some(i) = c.axle {
+                axle_conn[i] = Some(a);
+                conn_axle[a] = i;
+            }
+            sqrt_sigma[a] = c.sqrt_sigma;
+        }
+        let mut h0 = [[0.0; MAX_CONN]; MAX_CONN];
+        for (a, ca) in conns.iter().enumerate() {
+            for (b, cb) in conns.iter().enumerate().take(a + 1) {
+                let tmd_tmd = match (ca.axle, cb.axle) {
+                    (None, None) => gtt[ca.tmd * nt + cb.tmd],
+                    _ => 0.0,
+                };
+                h0[a][b] = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + tmd_tmd) * cb.sqrt_sigma;
+            }
+            h0[a][a] += 1.0;
+        }
+        let force_axles = (0..naxles)
+            .filter(|&i| crossing.vehicle.axles[i].tyre.is_none())
+            .collect();
         let envelope_dofs: Vec<(usize, usize)> = if envelope {
             (1..=crossing.beam.nodes())
                 .filter_map(|node| crossing.beam.vertical_dof(node).map(|d| (node - 1, d)))
@@ -562,11 +711,15 @@ impl<'c> DesignSetup<'c> {
             tmd_dof,
             tmd_psi,
             tmd_dpsi,
-            gtt,
             envelope_dofs,
             details,
             unilateral: crossing.contact == Contact::Unilateral,
             ntyres,
+            axle_conn,
+            conn_axle,
+            sqrt_sigma,
+            h0,
+            force_axles,
         })
     }
 
@@ -576,10 +729,10 @@ impl<'c> DesignSetup<'c> {
     #[inline]
     fn solve(&self, at: &StepVectors<'_>, w: &mut Work) {
         let fd = &self.crossing.fast;
-        let (nb, nt, ny, naxles) = (self.nb, self.nt, self.ny, self.naxles);
+        let (nf, ny, naxles) = (fd.nf, self.ny, self.naxles);
         let (hb, hg) = (self.hb, self.hg);
         let (conns, ay_inv) = (&self.conns, &self.ay_inv);
-        let (tmd_dof, gtt) = (&self.tmd_dof, &self.gtt);
+        let tmd_dof = &self.tmd_dof;
         let r = conns.len();
         let step = at.step;
         let Work {
@@ -592,9 +745,17 @@ impl<'c> DesignSetup<'c> {
             h,
             z,
             on,
+            s,
             ..
         } = w;
-        self.forces(at, (&eta_t[0], &eta_t[1]), (&y_t[0], &y_t[1]), on, rb, ry);
+        self.forces(
+            at,
+            (&eta_t[0], &eta_t[1]),
+            (&y_t[0], &y_t[1]),
+            (on, s),
+            rb,
+            ry,
+        );
         // x0 = B⁻¹ rhs.
         let (ab, ay) = (&mut eta[2], &mut y[2]);
         for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
@@ -603,37 +764,31 @@ impl<'c> DesignSetup<'c> {
         for i in 0..ny {
             ay[i] = (0..ny).map(|j| ay_inv[i * ny + j] * ry[j]).sum();
         }
-        // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab.
+        // Woodbury: (I + Σ G) z = Σ Wᵀ x0 with G_ab = ψ_aᵀ D⁻¹ ψ_b + (A_y⁻¹)_ab. In the
+        // symmetric form with s = √σ, (I + S G S) y = S q and z = S y. The parts of
+        // I + S G S fixed for the run (A_y⁻¹, TMD–TMD) are `h0`; the tyre rows change
+        // with the step. Only the lower triangle is filled (all the solve reads).
+        let sq = &self.sqrt_sigma;
+        for a in 0..r {
+            h[a][..=a].copy_from_slice(&self.h0[a][..=a]);
+            let q = ay[conns[a].y] - dot(at.psi[a], ab);
+            z[a] = sq[a] * q;
+        }
+        let nty = self.ntyres;
         let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
-        for (ia, ca) in conns.iter().enumerate() {
-            let va = at.vecs[ia];
-            let mut q = ay[ca.y];
-            if let Some((psi, _)) = va {
-                q -= dot(psi, ab);
+        for b in 0..nty {
+            let j = self.conn_axle[b];
+            for a in b..nty {
+                h[a][b] += sq[a] * gaa[self.conn_axle[a] * naxles + j] * sq[b];
             }
-            // Symmetric form: with s = √σ, (I + S G S) y = S q and z = S y.
-            z[ia] = ca.sqrt_sigma * q;
-            for (ib, cb) in conns.iter().enumerate().skip(ia) {
-                // Bridge part ψ_aᵀ D⁻¹ ψ_b (symmetric), all from tables: tyre–tyre
-                // and tyre–TMD per step, TMD–TMD per run.
-                let tyre_tmd =
-                    |axle: usize, tmd: usize| fd.gad[(step * naxles + axle) * nb + tmd_dof[tmd]];
-                let bridge = match (va, at.vecs[ib], ca.axle, cb.axle) {
-                    (Some(_), Some(_), Some(i), Some(j)) => gaa[i * naxles + j],
-                    (Some(_), Some(_), None, None) => gtt[ca.tmd * nt + cb.tmd],
-                    (Some(_), Some(_), Some(i), None) => tyre_tmd(i, cb.tmd),
-                    (Some(_), Some(_), None, Some(j)) => tyre_tmd(j, ca.tmd),
-                    _ => 0.0,
-                };
-                let g = ca.sqrt_sigma * (ay_inv[ca.y * ny + cb.y] + bridge) * cb.sqrt_sigma;
-                h[ia][ib] = g;
-                h[ib][ia] = g;
+            let gad = &fd.gad[(step * naxles + j) * nf..(step * naxles + j + 1) * nf];
+            for (t, &d) in tmd_dof.iter().enumerate() {
+                h[nty + t][b] += sq[nty + t] * gad[d] * sq[b];
             }
-            h[ia][ia] += 1.0;
         }
         if self.unilateral {
             // A tyre off the surface is no connection: identity row and column, z = 0.
-            for a in (0..self.ntyres).filter(|&a| !on[a]) {
+            for a in (0..nty).filter(|&a| !on[a]) {
                 for row in h.iter_mut().take(r) {
                     row[a] = 0.0;
                 }
@@ -643,20 +798,11 @@ impl<'c> DesignSetup<'c> {
             }
         }
         solve_spd_small(h, z, r);
-        for (za, c) in z.iter_mut().zip(conns) {
-            *za *= c.sqrt_sigma;
-        }
-        // x = x0 − B⁻¹ W z, W = (−ψ ; e_y).
-        for (((ca, &za), va), &on) in conns.iter().zip(z.iter()).zip(&at.vecs).zip(on.iter()) {
-            if !on {
-                continue;
-            }
-            if let Some((_, dpsi)) = va {
-                axpy(za, dpsi, ab);
-            }
-            for (k, ak) in ay.iter_mut().enumerate() {
-                *ak -= za * ay_inv[k * ny + ca.y];
-            }
+        // x = x0 − B⁻¹ W z, W = (−ψ ; e_y); a tyre off the surface has z = 0.
+        for a in 0..r {
+            let za = z[a] * sq[a];
+            axpy(za, at.dpsi[a], ab);
+            axpy(-za, &ay_inv[conns[a].y * ny..(conns[a].y + 1) * ny], ay);
         }
         correct(eta, eta_t, hb, hg);
         correct(y, y_t, hb, hg);
@@ -667,12 +813,13 @@ impl<'c> DesignSetup<'c> {
     /// elongation (`ψ = 0` off the bridge); the would-be force if the tyre is off the
     /// surface.
     #[inline]
-    fn tyre_force(&self, c: &Conn, vc: Vectors<'_>, step: usize, w: &Work) -> f64 {
+    fn tyre_force(&self, a: usize, psi: &[f64], step: usize, w: &Work) -> f64 {
         let cr = self.crossing;
+        let c = &self.conns[a];
         let i = c.axle.expect("a tyre connection");
         let (u, v) = (&w.eta[0], &w.eta[1]);
-        let ub = vc.map_or(0.0, |(psi, _)| dot(psi, u));
-        let vb = vc.map_or(0.0, |(psi, _)| dot(psi, v));
+        let ub = dot(psi, u) + w.s[a];
+        let vb = dot(psi, v);
         let (r, rdot) = cr.r[step][i];
         cr.vehicle.axles[i].load - c.k * (w.y[0][c.y] - ub - r) - c.c * (w.y[1][c.y] - vb - rdot)
     }
@@ -680,34 +827,32 @@ impl<'c> DesignSetup<'c> {
     /// Fills `w.force` with the force of every tyre connection in the state `w` at `at`.
     fn tyre_forces(&self, at: &StepVectors<'_>, w: &mut Work) {
         for a in 0..self.ntyres {
-            w.force[a] = self.tyre_force(&self.conns[a], at.vecs[a], at.step, w);
-        }
-    }
-
-    /// ψ and D⁻¹ψ of a connection at a step; `None` for a tyre off the bridge.
-    fn vectors(&self, c: &Conn, step: usize) -> Vectors<'_> {
-        let nb = self.nb;
-        match c.axle {
-            Some(i) => {
-                self.crossing.shape(step, i)?;
-                let fd = &self.crossing.fast;
-                let o = (step * self.naxles + i) * nb;
-                Some((&fd.psi[o..o + nb], &fd.dpsi[o..o + nb]))
-            }
-            None => Some((
-                &self.tmd_psi[c.tmd * nb..(c.tmd + 1) * nb],
-                &self.tmd_dpsi[c.tmd * nb..(c.tmd + 1) * nb],
-            )),
+            w.force[a] = self.tyre_force(a, at.psi[a], at.step, w);
         }
     }
 
     /// The vectors of every connection at `step` (fixed size: no allocation).
     fn at(&self, step: usize) -> StepVectors<'_> {
-        let mut vecs = [None; MAX_CONN];
-        for (o, c) in vecs.iter_mut().zip(&self.conns) {
-            *o = self.vectors(c, step);
+        let (nb, na) = (self.nb, self.naxles);
+        let fd = &self.crossing.fast;
+        let empty: &[f64] = &[];
+        let mut psi = [empty; MAX_CONN];
+        let mut dpsi = [empty; MAX_CONN];
+        for (a, c) in self.conns.iter().enumerate() {
+            let (p, d) = match c.axle {
+                Some(i) => {
+                    let o = (step * na + i) * nb;
+                    (&fd.psi[o..o + nb], &fd.dpsi[o..o + nb])
+                }
+                None => {
+                    let o = c.tmd * nb;
+                    (&self.tmd_psi[o..o + nb], &self.tmd_dpsi[o..o + nb])
+                }
+            };
+            psi[a] = p;
+            dpsi[a] = d;
         }
-        StepVectors { step, vecs }
+        StepVectors { step, psi, dpsi }
     }
 
     /// `rb, ry = F − C v − K u` in modal/y coordinates at `(u, v)` (bridge, modal) and
@@ -720,7 +865,7 @@ impl<'c> DesignSetup<'c> {
         at: &StepVectors<'_>,
         (u, v): (&[f64], &[f64]),
         (uy, vy): (&[f64], &[f64]),
-        on: &[bool; MAX_CONN],
+        (on, res): (&[bool; MAX_CONN], &[f64; MAX_CONN]),
         rb: &mut [f64],
         ry: &mut [f64],
     ) {
@@ -730,44 +875,42 @@ impl<'c> DesignSetup<'c> {
         for (((r, w2), ui), vi) in rb.iter_mut().zip(&cr.fast.omega2).zip(u).zip(v) {
             *r = -w2 * (ui + beta * vi);
         }
+        // The y block's own stiffness and damping are the vehicle's (TMD rows are zero:
+        // a TMD's spring–damper is a connection).
+        let nv = self.nv;
         let (ky, cy) = (&self.ky, &self.cy);
-        let ny = ry.len();
-        for i in 0..ny {
-            let mut s = 0.0;
-            for j in 0..ny {
-                s += ky[i * ny + j] * uy[j] + cy[i * ny + j] * vy[j];
-            }
-            ry[i] = -s;
+        for (i, r) in ry.iter_mut().enumerate() {
+            *r = if i < nv {
+                -(dot(&ky[i * nv..(i + 1) * nv], &uy[..nv])
+                    + dot(&cy[i * nv..(i + 1) * nv], &vy[..nv]))
+            } else {
+                0.0
+            };
         }
-        let nb = rb.len();
-        let naxles = cr.vehicle.axles.len();
-        for ((c, vc), &on) in self.conns.iter().zip(&at.vecs).zip(on) {
-            if !on {
+        let loads = &cr.vehicle.axles;
+        for (a, c) in self.conns.iter().enumerate() {
+            let load = c.axle.map_or(0.0, |i| loads[i].load);
+            if !on[a] {
                 // Off the surface: the weight its static force balanced is unbalanced.
-                let load = c.axle.map_or(0.0, |i| cr.vehicle.axles[i].load);
                 ry[c.y] -= load;
                 continue;
             }
-            let (mut d, mut dd) = (uy[c.y], vy[c.y]);
-            if let Some((psi, _)) = vc {
-                d -= dot(psi, u);
-                dd -= dot(psi, v);
-            }
+            let psi = at.psi[a];
+            let d = uy[c.y] - dot(psi, u);
+            let dd = vy[c.y] - dot(psi, v);
+            // The static correction s raises the bridge under the connection like the
+            // road raises it under a tyre.
             let (r, rdot) = c.axle.map_or((0.0, 0.0), |i| cr.r[step][i]);
-            let f = c.k * (r - d) + c.c * (rdot - dd);
+            let f = c.k * (r + res[a] - d) + c.c * (rdot - dd);
             ry[c.y] += f;
-            if let Some((psi, _)) = vc {
-                // Tyre force plus, for a tyre, the static axle load.
-                let load = c.axle.map_or(0.0, |i| cr.vehicle.axles[i].load);
-                axpy(-(f + load), psi, rb);
-            }
+            // Connection force plus, for a tyre, the static axle load.
+            axpy(-(f + load), psi, rb);
         }
         // Static loads of axles without a tyre (moving forces).
-        for (i, axle) in cr.vehicle.axles.iter().enumerate() {
-            if axle.tyre.is_none() && cr.shape(step, i).is_some() {
-                let o = (step * naxles + i) * nb;
-                axpy(-axle.load, &cr.fast.psi[o..o + nb], rb);
-            }
+        let (nb, naxles) = (self.nb, self.naxles);
+        for &i in &self.force_axles {
+            let o = (step * naxles + i) * nb;
+            axpy(-loads[i].load, &cr.fast.psi[o..o + nb], rb);
         }
     }
 
@@ -779,9 +922,12 @@ impl<'c> DesignSetup<'c> {
         let nb = fd.nb;
         let (u, a) = (&w.eta[0], &w.eta[2]);
         out.time.push(step as f64 * cr.dt);
-        out.midspan.push(-dot(&fd.psi_mid, u));
+        let res = fd.residual.as_ref();
+        let mid_res = res.map_or(0.0, |r| self.residual_mid(r, step, &w.p));
+        out.midspan.push(-(dot(&fd.psi_mid, u) + mid_res));
         for &(node, d) in &self.envelope_dofs {
-            let down = -dot(fd.row(d), u);
+            let down =
+                -(dot(fd.row(d), u) + res.map_or(0.0, |r| self.residual_dof(r, step, d, &w.p)));
             if down > out.node_max[node] {
                 out.node_max[node] = down;
             }
@@ -798,18 +944,112 @@ impl<'c> DesignSetup<'c> {
                 None => axle.load,
                 Some(_) => {
                     let a = tyres.next().expect("one connection per tyre");
-                    match (w.on[a], self.unilateral) {
+                    match (w.on[a], self.unilateral || res.is_some()) {
                         (false, _) => 0.0,
                         (true, true) => w.force[a],
-                        (true, false) => self.tyre_force(&self.conns[a], at.vecs[a], step, w),
+                        (true, false) => self.tyre_force(a, at.psi[a], step, w),
                     }
                 }
             };
             out.contact[i].push(force);
         }
         let nv = cr.vehicle.dofs();
-        for (j, _) in self.tmd_dof.iter().enumerate() {
-            out.stroke[j].push(w.y[0][nv + j] - dot(&self.tmd_psi[j * nb..(j + 1) * nb], u));
+        for (j, &d) in self.tmd_dof.iter().enumerate() {
+            let node = dot(&self.tmd_psi[j * nb..(j + 1) * nb], u)
+                + res.map_or(0.0, |r| self.residual_dof(r, step, d, &w.p));
+            out.stroke[j].push(w.y[0][nv + j] - node);
         }
+    }
+
+    /// Reduced basis: the static correction of every connection for this step, `w.s`, from
+    /// the loads of the last settled step `w.p` and the flexibility at this step's
+    /// positions. The loads lag one step: the correction is a fraction k·R ≤ 1e-3 of a
+    /// connection's force on the paper case, so the lag changes the response by far less
+    /// than the truncation itself (see the error study in docs/VALIDATION.md).
+    fn static_correction(&self, at: &StepVectors<'_>, w: &mut Work) {
+        let Some(res) = &self.crossing.fast.residual else {
+            return;
+        };
+        for (a, c) in self.conns.iter().enumerate() {
+            w.s[a] = match c.axle {
+                Some(i) => self.residual_axle(res, at.step, i, &w.p),
+                None => self.residual_dof(res, at.step, self.tmd_dof[c.tmd], &w.p),
+            };
+        }
+    }
+
+    /// Reduced basis: the loads on the bridge (N, upward) of the settled state in `w`
+    /// into `w.p` (every axle, then every TMD), and the force of every tyre connection
+    /// into `w.force`.
+    fn settle_loads(&self, at: &StepVectors<'_>, w: &mut Work) {
+        if self.crossing.fast.residual.is_none() {
+            return;
+        }
+        let cr = self.crossing;
+        let step = at.step;
+        let na = self.naxles;
+        for (i, axle) in cr.vehicle.axles.iter().enumerate() {
+            w.p[i] = match self.axle_conn[i] {
+                Some(a) if w.on[a] => {
+                    w.force[a] = self.tyre_force(a, at.psi[a], step, w);
+                    -w.force[a]
+                }
+                Some(_) => 0.0,
+                None if cr.shape(step, i).is_some() => -axle.load,
+                None => 0.0,
+            };
+        }
+        let nv = cr.vehicle.dofs();
+        let nb = self.nb;
+        for t in 0..self.nt {
+            let c = &self.conns[self.ntyres + t];
+            let psi = &self.tmd_psi[t * nb..(t + 1) * nb];
+            let ub = dot(psi, &w.eta[0]) + w.s[self.ntyres + t];
+            let vb = dot(psi, &w.eta[1]);
+            // Force of the spring–damper on the TMD mass (up); the bridge gets its opposite.
+            let f = c.k * (ub - w.y[0][nv + t]) + c.c * (vb - w.y[1][nv + t]);
+            w.p[na + t] = -f;
+        }
+    }
+
+    /// Static correction (m, upward) under axle `i` at `step` from the loads `p`.
+    fn residual_axle(&self, res: &Residual, step: usize, i: usize, p: &[f64]) -> f64 {
+        let (na, nf) = (self.naxles, self.crossing.fast.nf);
+        let raa = &res.raa[(step * na + i) * na..(step * na + i + 1) * na];
+        let rho = &res.rho[(step * na + i) * nf..(step * na + i + 1) * nf];
+        dot(raa, &p[..na])
+            + self
+                .tmd_dof
+                .iter()
+                .zip(&p[na..])
+                .map(|(&d, pt)| rho[d] * pt)
+                .sum::<f64>()
+    }
+
+    /// Static correction (m, upward) at free DOF `d` at `step` from the loads `p`.
+    fn residual_dof(&self, res: &Residual, step: usize, d: usize, p: &[f64]) -> f64 {
+        let (na, nf) = (self.naxles, self.crossing.fast.nf);
+        let rho = &res.rho[step * na * nf..(step + 1) * na * nf];
+        let axles: f64 = (0..na).map(|j| rho[j * nf + d] * p[j]).sum();
+        let row = &res.full[d * nf..(d + 1) * nf];
+        axles
+            + self
+                .tmd_dof
+                .iter()
+                .zip(&p[na..])
+                .map(|(&dt, pt)| row[dt] * pt)
+                .sum::<f64>()
+    }
+
+    /// Static correction (m, upward) at midspan at `step` from the loads `p`.
+    fn residual_mid(&self, res: &Residual, step: usize, p: &[f64]) -> f64 {
+        let na = self.naxles;
+        dot(&res.mid_axle[step * na..(step + 1) * na], &p[..na])
+            + self
+                .tmd_dof
+                .iter()
+                .zip(&p[na..])
+                .map(|(&d, pt)| res.mid[d] * pt)
+                .sum::<f64>()
     }
 }

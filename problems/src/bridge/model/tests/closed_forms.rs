@@ -5,7 +5,7 @@
 use approx::assert_relative_eq;
 use nalgebra::{DMatrix, DVector};
 
-use super::super::beam::{Beam, BeamConfig};
+use super::super::beam::{Beam, BeamConfig, Modes};
 use super::super::road::{Harmonics, Road};
 use super::super::system::Crossing;
 use super::super::vehicle::{Vehicle, VehicleConfig};
@@ -111,6 +111,8 @@ fn rigid_beam() -> Beam {
         area: 1.0,
         density: 1000.0,
         damping_ratio: 0.0,
+        modes: Some(Modes::All),
+        mode_cutoff_hz: None,
     }
     .check()
     .unwrap()

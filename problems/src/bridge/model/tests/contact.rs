@@ -23,7 +23,7 @@
 
 use nalgebra::DVector;
 
-use super::super::beam::{Beam, BeamConfig};
+use super::super::beam::{Beam, BeamConfig, Modes};
 use super::super::road::{IsoProfile, Road};
 use super::super::system::{contact_sweep, Contact, Crossing, Kinematics, Newmark, Response, Tmd};
 use super::super::vehicle::{Vehicle, VehicleConfig, G};
@@ -54,9 +54,18 @@ fn one_tmd() -> [Tmd; 1] {
 }
 
 /// The paper crossing (truck, 34-element bridge) on ISO class `class`, seed `seed`.
+/// The paper case with every bridge mode (the fast path equals the dense one to rounding).
 fn paper(class: char, seed: u64, speed: f64, contact: Contact) -> Crossing {
     let road = IsoProfile::class(class, seed).unwrap().generate().unwrap();
-    Crossing::paper(road, speed).unwrap().with_contact(contact)
+    Crossing::new(
+        super::paper_all_modes(),
+        Vehicle::paper(),
+        road,
+        speed,
+        2e-3,
+    )
+    .unwrap()
+    .with_contact(contact)
 }
 
 /// A beam so stiff that it is a rigid road for the quarter car (EI = 3e15 N·m², 1000 kg/m,
@@ -72,6 +81,8 @@ fn rigid_beam() -> Beam {
         area: 1.0,
         density: 1000.0,
         damping_ratio: 0.0,
+        modes: Some(Modes::All),
+        mode_cutoff_hz: None,
     }
     .check()
     .unwrap()

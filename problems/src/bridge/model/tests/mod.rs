@@ -3,7 +3,7 @@
 use approx::assert_relative_eq;
 use nalgebra::DVector;
 
-use super::beam::{Beam, BeamConfig};
+use super::beam::{Beam, BeamConfig, Modes};
 use super::classical::{design, Method};
 use super::road::{IsoProfile, Road};
 use super::system::{Crossing, Kinematics, Newmark, Tmd};
@@ -144,6 +144,17 @@ fn moving_force_matches_frybas_series() {
     }
 }
 
+/// The paper's bridge with every mode in the fast path (`modes = "all"`): the basis in
+/// which the fast path is exact algebra on the dense path's equations.
+pub(super) fn paper_all_modes() -> Beam {
+    BeamConfig {
+        modes: Some(Modes::All),
+        ..BeamConfig::default()
+    }
+    .check()
+    .unwrap()
+}
+
 fn vbi2d_beam() -> Beam {
     BeamConfig {
         span: 25.0,
@@ -153,6 +164,8 @@ fn vbi2d_beam() -> Beam {
         area: 1.0,
         density: 18_358.0,
         damping_ratio: 0.0,
+        modes: Some(Modes::All),
+        mode_cutoff_hz: None,
     }
     .check()
     .unwrap()
@@ -543,7 +556,7 @@ fn fast_path_matches_dense_path() {
         ],
     ];
     for vehicle in vehicles {
-        let sim = Crossing::new(Beam::paper(), vehicle, rough.clone(), 25.0, 2e-3).unwrap();
+        let sim = Crossing::new(paper_all_modes(), vehicle, rough.clone(), 25.0, 2e-3).unwrap();
         for tmds in tmd_sets {
             let d = sim.simulate_dense(tmds).unwrap();
             let f = sim.simulate(tmds).unwrap();
@@ -620,4 +633,5 @@ fn iso_profile_psd_follows_the_class_line() {
 mod closed_forms;
 mod contact;
 mod convergence;
+mod modes;
 mod tmd;
