@@ -37,10 +37,19 @@ fn simulate_paper_case_json() {
     );
     assert!((d / s - daf).abs() < 1e-12 && daf > 1.0);
     assert!(v["wall_s"].as_f64().unwrap() > 0.0);
-    // The dense reference integrator gives the same numbers.
+    // The dense reference integrator gives the same numbers as every mode (exact
+    // algebra on the same equations), and the default 8-mode basis within the error
+    // study's 1e-4 (docs/VALIDATION.md).
+    assert_eq!(v["bridge_modes"], 8);
     let dense = json(&["simulate", "--json", "--dense"]);
-    let rel = (dense["dynamic_max_mm"].as_f64().unwrap() - d).abs() / d;
+    assert_eq!(dense["bridge_modes"], 68);
+    let dense_d = dense["dynamic_max_mm"].as_f64().unwrap();
+    let all = json(&["simulate", "--json", "--modes", "all"]);
+    assert_eq!(all["bridge_modes"], 68);
+    let rel = (all["dynamic_max_mm"].as_f64().unwrap() - dense_d).abs() / dense_d;
     assert!(rel < 1e-9, "{rel}");
+    let rel = (d - dense_d).abs() / dense_d;
+    assert!(rel < 1e-4 && rel > 0.0, "{rel}");
 }
 
 /// The Den Hartog TMD of `tmdopt design` lowers the paper crossing's DAF.

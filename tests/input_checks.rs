@@ -251,3 +251,43 @@ fn bbob_and_baseline_parameters_are_checked() {
         &["problem[0].instances: expected a non-empty list of integers >= 1"],
     );
 }
+
+/// A bad modal basis, from the flag or a run config, is a one-line error naming the field.
+#[test]
+fn bad_modal_basis_is_an_input_error() {
+    assert_input_error(
+        &["simulate", "--modes", "most"],
+        &["bridge.modes: expected \"all\" or a number of modes, got \"most\""],
+    );
+    assert_input_error(
+        &["simulate", "--modes", "0"],
+        &["bridge.modes: must be \"all\" or 1 to 68", "got 0"],
+    );
+    let dir = tempfile::tempdir().unwrap();
+    for (i, (bridge, needles)) in [
+        ("modes = 100", &["bridge.modes", "got 100"][..]),
+        ("modes = \"few\"", &["bridge.modes", "\"few\""][..]),
+        (
+            "modes = 4\nmode_cutoff_hz = 200.0",
+            &["bridge.mode_cutoff_hz", "not both"][..],
+        ),
+        (
+            "mode_cutoff_hz = -3.0",
+            &["bridge.mode_cutoff_hz", "got -3"][..],
+        ),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let p = dir.path().join(format!("m{i}.toml"));
+        std::fs::write(
+            &p,
+            format!(
+                "[problem]\nname = \"bridge-tmd\"\nscenario = 1\n[problem.bridge]\n{bridge}\n\
+                 [optimizer]\nname = \"random\"\n[budget]\nmax_evaluations = 200\n"
+            ),
+        )
+        .unwrap();
+        assert_input_error(&["run", "--config", p.to_str().unwrap()], needles);
+    }
+}

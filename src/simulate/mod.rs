@@ -10,6 +10,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 use tmdopt_problems::bridge::config::{code_limit_daf, RoadClass, SimulateConfig, TmdConfig};
+use tmdopt_problems::bridge::model::beam::Modes;
 use tmdopt_problems::bridge::model::system::{Contact, Response};
 use tmdopt_problems::bridge::model::timestep::check_time_step;
 use tmdopt_problems::bridge::objective::{contact_warning, summarise, tuning};
@@ -76,6 +77,10 @@ pub struct SimulateArgs {
     /// Use the dense reference integrator (slow; for cross-checking the fast path).
     #[arg(long)]
     pub dense: bool,
+    /// Bridge modes of the fast path: `all` (exact) or a number N (the lowest N plus the
+    /// static correction of the others); sets `bridge.modes`.
+    #[arg(long, value_name = "all|N", value_parser = parse_modes)]
+    pub modes: Option<Modes>,
 }
 
 /// `--tmd NODE:MASS:K:C` (kg, N/m, N·s/m).
@@ -98,6 +103,17 @@ fn parse_tmd(s: &str) -> Result<TmdConfig, String> {
 fn parse_contact(s: &str) -> Result<Contact, String> {
     serde_json::from_value(serde_json::Value::String(s.to_ascii_lowercase()))
         .map_err(|_| format!("contact: expected bilateral or unilateral, got \"{s}\""))
+}
+
+/// `--modes`: `all` or a positive count.
+fn parse_modes(s: &str) -> Result<Modes, String> {
+    match s.parse::<usize>() {
+        Ok(n) => Ok(Modes::Lowest(n)),
+        Err(_) if s.eq_ignore_ascii_case("all") => Ok(Modes::All),
+        Err(_) => Err(format!(
+            "bridge.modes: expected \"all\" or a number of modes, got \"{s}\""
+        )),
+    }
 }
 
 /// `--road-class`: smooth or A..H (case-insensitive).
@@ -155,6 +171,10 @@ fn effective_config(
     }
     if let Some(c) = args.contact {
         cfg.contact = c;
+    }
+    if let Some(m) = args.modes {
+        cfg.bridge.modes = Some(m);
+        cfg.bridge.mode_cutoff_hz = None;
     }
     if args.smooth {
         cfg.road.class = RoadClass::Smooth;
@@ -245,6 +265,11 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         design,
         steps: sim.steps(),
         dofs: sim.dofs(tmds.len()),
+        bridge_modes: if args.dense {
+            beam.free_dofs()
+        } else {
+            sim.modes()
+        },
         wall_s,
         config: cfg,
     };

@@ -48,6 +48,9 @@ pub struct SimulateReport {
     pub steps: usize,
     /// Coupled DOFs.
     pub dofs: usize,
+    /// Bridge modes the fast path integrated (the rest by their static correction); all
+    /// of them (the free bridge DOFs) with `--dense`.
+    pub bridge_modes: usize,
     /// Wall time of the dynamic simulation (s).
     pub wall_s: f64,
     /// The config as simulated.
@@ -121,8 +124,8 @@ impl SimulateReport {
             }
         ));
         lines.push(format!(
-            "steps / dofs         {} / {} (dt = {} s)",
-            self.steps, self.dofs, self.config.dt
+            "steps / dofs         {} / {} (dt = {} s, {} bridge modes)",
+            self.steps, self.dofs, self.config.dt, self.bridge_modes
         ));
         lines.push(format!(
             "wall time            {} ms",
