@@ -12,18 +12,29 @@ use tmdopt::problems::bridge::model::road::IsoProfile;
 use tmdopt::problems::bridge::model::system::{Crossing, Tmd};
 use tmdopt::problems::bridge::model::vehicle::Vehicle;
 
-/// Median wall time of `f` over batches filling about `budget`.
-fn time(budget: Duration, mut f: impl FnMut()) -> Duration {
-    f();
-    let start = Instant::now();
-    let mut samples = Vec::new();
-    while start.elapsed() < budget || samples.len() < 5 {
-        let t = Instant::now();
+/// Median wall time of each of `paths`, timed in interleaved rounds (one call of each
+/// per round, for about `budget`): a slow spell of the machine then hits every path alike
+/// and the ratios stay meaningful on a noisy shared host.
+fn time(budget: Duration, paths: &mut [&mut dyn FnMut()]) -> Vec<Duration> {
+    for f in paths.iter_mut() {
         f();
-        samples.push(t.elapsed());
     }
-    samples.sort();
-    samples[samples.len() / 2]
+    let mut samples = vec![Vec::new(); paths.len()];
+    let start = Instant::now();
+    while start.elapsed() < budget || samples[0].len() < 5 {
+        for (f, s) in paths.iter_mut().zip(&mut samples) {
+            let t = Instant::now();
+            f();
+            s.push(t.elapsed());
+        }
+    }
+    samples
+        .into_iter()
+        .map(|mut s| {
+            s.sort();
+            s[s.len() / 2]
+        })
+        .collect()
 }
 
 fn main() {
@@ -51,20 +62,28 @@ fn main() {
         k: 1.696e7,
         c: 8.05e4,
     }];
-    let dense = time(Duration::from_secs(3), || {
+    let mut dense = || {
         black_box(all.simulate_dense(black_box(&tmd)).unwrap().d_max());
-    });
-    let fast_all = time(Duration::from_secs(3), || {
+    };
+    let mut fast_all = || {
         black_box(all.simulate_with(black_box(&tmd), false).unwrap().d_max());
-    });
-    let fast_default = time(Duration::from_secs(3), || {
+    };
+    let mut fast_default = || {
         black_box(
             default
                 .simulate_with(black_box(&tmd), false)
                 .unwrap()
                 .d_max(),
         );
-    });
+    };
+    // The dense path runs alone: its 73×73 factorisations would evict the fast paths'
+    // per-crossing tables, which stay in cache while an optimiser evaluates a crossing.
+    let dense = time(Duration::from_secs(3), &mut [&mut dense])[0];
+    let t = time(
+        Duration::from_secs(8),
+        &mut [&mut fast_all, &mut fast_default],
+    );
+    let (fast_all, fast_default) = (t[0], t[1]);
     let us = |d: Duration| d.as_secs_f64() * 1e6;
     println!(
         "one crossing of the paper case ({} steps, one TMD), median of one core:",

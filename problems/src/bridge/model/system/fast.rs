@@ -36,6 +36,12 @@ use super::{
 };
 use crate::error::ConfigError;
 
+/// Above this many modes the tyre–TMD Woodbury couplings `Φ_d D⁻¹ψ` come from a table of
+/// every free DOF built with the crossing; at or below it they are computed in the step
+/// (a dot product of the kept modes), which keeps the crossing's tables small enough to
+/// stay in cache when a robust problem cycles through its samples.
+const GAD_TABLE_MODES: usize = 16;
+
 /// Most connections (tyres + TMDs) the fixed-size Woodbury system holds.
 const MAX_CONN: usize = 16;
 
@@ -61,7 +67,8 @@ pub(crate) struct FastData {
     /// `ψ_iᵀ D⁻¹ ψ_j` of every pair of axles at every step, `[(step · axles + i) · axles + j]`.
     gaa: Vec<f64>,
     /// `Φ D⁻¹ ψ` under every axle at every step: entry d is the Woodbury coupling of the
-    /// tyre with a TMD at free DOF d, `[(step · axles + axle) · nf + d]`.
+    /// tyre with a TMD at free DOF d, `[(step · axles + axle) · nf + d]`; empty with at
+    /// most [`GAD_TABLE_MODES`] modes (computed in the step).
     gad: Vec<f64>,
     /// The static correction of the truncated modes; `None` with every mode kept.
     pub(crate) residual: Option<Residual>,
@@ -76,9 +83,6 @@ pub(crate) struct FastData {
 pub(crate) struct Residual {
     /// R on the free DOFs, row-major `nf × nf`.
     full: Vec<f64>,
-    /// `R g` under every axle at every step, `[(step · axles + axle) · nf + d]`, zeros off
-    /// the bridge.
-    rho: Vec<f64>,
     /// `g_iᵀ R g_j` of every pair of axles at every step, `[(step · axles + i) · axles + j]`.
     raa: Vec<f64>,
     /// `g_midᵀ R g` under every axle at every step, `[step · axles + axle]`.
@@ -122,7 +126,7 @@ impl FastData {
             dpsi: vec![0.0; shapes.len() * nb],
             psi_mid: vec![0.0; nb],
             gaa: vec![0.0; shapes.len() * axles],
-            gad: vec![0.0; shapes.len() * nf],
+            gad: Vec::new(),
             residual: None,
         };
         for (i, sh) in shapes.iter().enumerate() {
@@ -139,8 +143,11 @@ impl FastData {
                 fd.psi[i * nb..(i + 1) * nb].copy_from_slice(&psi);
             }
         }
+        if nb > GAD_TABLE_MODES {
+            fd.gad = vec![0.0; shapes.len() * nf];
+        }
         for (i, sh) in shapes.iter().enumerate() {
-            if sh.is_some() {
+            if sh.is_some() && !fd.gad.is_empty() {
                 let dpsi = &fd.dpsi[i * nb..(i + 1) * nb];
                 for d in 0..nf {
                     fd.gad[i * nf + d] = dot(&fd.phi[d * nb..(d + 1) * nb], dpsi);
@@ -186,6 +193,14 @@ impl FastData {
 }
 
 impl Residual {
+    /// `(R g)_d`: the static correction at free DOF d per unit load on shape `g` (m/N).
+    #[inline]
+    fn at(&self, g: &Shape, d: usize) -> f64 {
+        let nf = self.mid.len();
+        let row = &self.full[d * nf..(d + 1) * nf];
+        g.iter().map(|&(k, val)| val * row[k]).sum()
+    }
+
     fn new(
         omega: &DVector<f64>,
         phi: &DMatrix<f64>,
@@ -216,17 +231,14 @@ impl Residual {
             }
         };
         let at = |v: &[f64], g: &Shape| g.iter().map(|&(d, val)| val * v[d]).sum::<f64>();
-        let mut rho = vec![0.0; shapes.len() * nf];
-        for (sh, out) in shapes.iter().zip(rho.chunks_exact_mut(nf)) {
-            if let Some(sh) = sh {
-                apply(sh, out);
-            }
-        }
         let mut raa = vec![0.0; shapes.len() * axles];
         let mut mid_axle = vec![0.0; shapes.len()];
-        for k in 0..shapes.len() {
+        let mut rj = vec![0.0; nf];
+        for (k, sh) in shapes.iter().enumerate() {
+            let Some(sh) = sh else { continue };
             let (step, j) = (k / axles, k % axles);
-            let rj = &rho[k * nf..(k + 1) * nf];
+            apply(sh, &mut rj);
+            let rj = &rj[..];
             mid_axle[k] = at(rj, mid);
             for i in 0..axles {
                 if let Some(si) = &shapes[step * axles + i] {
@@ -238,7 +250,6 @@ impl Residual {
         apply(mid, &mut mid_row);
         Self {
             full,
-            rho,
             raa,
             mid_axle,
             mid: mid_row,
@@ -246,22 +257,38 @@ impl Residual {
     }
 }
 
-/// Dot product with four independent accumulators: a plain left-to-right sum is one long
-/// chain of dependent additions, four times slower and not vectorisable.
+/// Dot product with two independent accumulators. The vectors of the step are short (a
+/// few modes, a few vehicle DOFs): a plain left-to-right sum is one chain of dependent
+/// additions, and wider unrolling costs more in loop set-up than it saves.
 #[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
-        }
+    let (mut s0, mut s1) = (0.0, 0.0);
+    let mut i = 0;
+    while i + 1 < n {
+        s0 += a[i] * b[i];
+        s1 += a[i + 1] * b[i + 1];
+        i += 2;
     }
-    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
-    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+    if i < n {
+        s0 += a[i] * b[i];
+    }
+    s0 + s1
+}
+
+/// `(ψ·u, ψ·v)` in one pass: the displacement and velocity of the bridge under a
+/// connection.
+#[inline]
+fn dot2(psi: &[f64], u: &[f64], v: &[f64]) -> (f64, f64) {
+    let n = psi.len().min(u.len()).min(v.len());
+    let (psi, u, v) = (&psi[..n], &u[..n], &v[..n]);
+    let (mut su, mut sv) = (0.0, 0.0);
+    for i in 0..n {
+        su += psi[i] * u[i];
+        sv += psi[i] * v[i];
+    }
+    (su, sv)
 }
 
 #[inline]
@@ -314,10 +341,11 @@ fn flat(m: &DMatrix<f64>) -> Vec<f64> {
 /// every step).
 fn solve_spd_small(h: &mut [[f64; MAX_CONN]; MAX_CONN], b: &mut [f64; MAX_CONN], r: usize) {
     for j in 0..r {
-        let row_j = h[j];
+        let (done, rest) = h.split_at_mut(j + 1);
+        let row_j = &mut done[j];
         let inv = 1.0 / (row_j[j] - dot(&row_j[..j], &row_j[..j])).sqrt();
-        h[j][j] = inv;
-        for row_i in h[j + 1..r].iter_mut() {
+        row_j[j] = inv;
+        for row_i in rest[..r - j - 1].iter_mut() {
             row_i[j] = (row_i[j] - dot(&row_i[..j], &row_j[..j])) * inv;
         }
     }
@@ -729,7 +757,7 @@ impl<'c> DesignSetup<'c> {
     #[inline]
     fn solve(&self, at: &StepVectors<'_>, w: &mut Work) {
         let fd = &self.crossing.fast;
-        let (nf, ny, naxles) = (fd.nf, self.ny, self.naxles);
+        let (nb, nf, ny, naxles) = (self.nb, fd.nf, self.ny, self.naxles);
         let (hb, hg) = (self.hb, self.hg);
         let (conns, ay_inv) = (&self.conns, &self.ay_inv);
         let tmd_dof = &self.tmd_dof;
@@ -781,9 +809,13 @@ impl<'c> DesignSetup<'c> {
             for a in b..nty {
                 h[a][b] += sq[a] * gaa[self.conn_axle[a] * naxles + j] * sq[b];
             }
-            let gad = &fd.gad[(step * naxles + j) * nf..(step * naxles + j + 1) * nf];
             for (t, &d) in tmd_dof.iter().enumerate() {
-                h[nty + t][b] += sq[nty + t] * gad[d] * sq[b];
+                let g = if fd.gad.is_empty() {
+                    dot(&self.tmd_psi[t * nb..(t + 1) * nb], at.dpsi[b])
+                } else {
+                    fd.gad[(step * naxles + j) * nf + d]
+                };
+                h[nty + t][b] += sq[nty + t] * g * sq[b];
             }
         }
         if self.unilateral {
@@ -818,8 +850,8 @@ impl<'c> DesignSetup<'c> {
         let c = &self.conns[a];
         let i = c.axle.expect("a tyre connection");
         let (u, v) = (&w.eta[0], &w.eta[1]);
-        let ub = dot(psi, u) + w.s[a];
-        let vb = dot(psi, v);
+        let (ub, vb) = dot2(psi, u, v);
+        let ub = ub + w.s[a];
         let (r, rdot) = cr.r[step][i];
         cr.vehicle.axles[i].load - c.k * (w.y[0][c.y] - ub - r) - c.c * (w.y[1][c.y] - vb - rdot)
     }
@@ -881,8 +913,12 @@ impl<'c> DesignSetup<'c> {
         let (ky, cy) = (&self.ky, &self.cy);
         for (i, r) in ry.iter_mut().enumerate() {
             *r = if i < nv {
-                -(dot(&ky[i * nv..(i + 1) * nv], &uy[..nv])
-                    + dot(&cy[i * nv..(i + 1) * nv], &vy[..nv]))
+                let (k, c) = (&ky[i * nv..(i + 1) * nv], &cy[i * nv..(i + 1) * nv]);
+                -k.iter()
+                    .zip(c)
+                    .zip(uy.iter().zip(vy))
+                    .map(|((k, c), (u, v))| k * u + c * v)
+                    .sum::<f64>()
             } else {
                 0.0
             };
@@ -896,8 +932,8 @@ impl<'c> DesignSetup<'c> {
                 continue;
             }
             let psi = at.psi[a];
-            let d = uy[c.y] - dot(psi, u);
-            let dd = vy[c.y] - dot(psi, v);
+            let (pu, pv) = dot2(psi, u, v);
+            let (d, dd) = (uy[c.y] - pu, vy[c.y] - pv);
             // The static correction s raises the bridge under the connection like the
             // road raises it under a tyre.
             let (r, rdot) = c.axle.map_or((0.0, 0.0), |i| cr.r[step][i]);
@@ -1004,8 +1040,8 @@ impl<'c> DesignSetup<'c> {
         for t in 0..self.nt {
             let c = &self.conns[self.ntyres + t];
             let psi = &self.tmd_psi[t * nb..(t + 1) * nb];
-            let ub = dot(psi, &w.eta[0]) + w.s[self.ntyres + t];
-            let vb = dot(psi, &w.eta[1]);
+            let (ub, vb) = dot2(psi, &w.eta[0], &w.eta[1]);
+            let ub = ub + w.s[self.ntyres + t];
             // Force of the spring–damper on the TMD mass (up); the bridge gets its opposite.
             let f = c.k * (ub - w.y[0][nv + t]) + c.c * (vb - w.y[1][nv + t]);
             w.p[na + t] = -f;
@@ -1014,23 +1050,26 @@ impl<'c> DesignSetup<'c> {
 
     /// Static correction (m, upward) under axle `i` at `step` from the loads `p`.
     fn residual_axle(&self, res: &Residual, step: usize, i: usize, p: &[f64]) -> f64 {
-        let (na, nf) = (self.naxles, self.crossing.fast.nf);
+        let na = self.naxles;
         let raa = &res.raa[(step * na + i) * na..(step * na + i + 1) * na];
-        let rho = &res.rho[(step * na + i) * nf..(step * na + i + 1) * nf];
+        let Some(g) = self.crossing.shape(step, i) else {
+            return 0.0;
+        };
         dot(raa, &p[..na])
             + self
                 .tmd_dof
                 .iter()
                 .zip(&p[na..])
-                .map(|(&d, pt)| rho[d] * pt)
+                .map(|(&d, pt)| res.at(g, d) * pt)
                 .sum::<f64>()
     }
 
     /// Static correction (m, upward) at free DOF `d` at `step` from the loads `p`.
     fn residual_dof(&self, res: &Residual, step: usize, d: usize, p: &[f64]) -> f64 {
         let (na, nf) = (self.naxles, self.crossing.fast.nf);
-        let rho = &res.rho[step * na * nf..(step + 1) * na * nf];
-        let axles: f64 = (0..na).map(|j| rho[j * nf + d] * p[j]).sum();
+        let axles: f64 = (0..na)
+            .filter_map(|j| self.crossing.shape(step, j).map(|g| res.at(g, d) * p[j]))
+            .sum();
         let row = &res.full[d * nf..(d + 1) * nf];
         axles
             + self
