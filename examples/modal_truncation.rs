@@ -34,14 +34,10 @@ fn metrics(r: &Response, d_static: f64) -> [f64; 4] {
 
 fn layouts() -> Vec<(&'static str, Vec<Tmd>)> {
     let beam = BeamConfig::default().check().expect("paper bridge");
-    let tmd = |node, mass| {
-        let d = design(&beam, Method::DenHartog, mass, node).expect("Den Hartog");
-        Tmd {
-            node,
-            mass,
-            k: d.k,
-            c: d.c,
-        }
+    let tmd = |node, mass| -> Tmd {
+        design(&beam, Method::DenHartog, mass, node)
+            .expect("Den Hartog")
+            .into()
     };
     vec![
         ("no TMD", Vec::new()),

@@ -105,15 +105,9 @@ fn parse_contact(s: &str) -> Result<Contact, String> {
         .map_err(|_| format!("contact: expected bilateral or unilateral, got \"{s}\""))
 }
 
-/// `--modes`: `all` or a positive count.
+/// `--modes`: `all` or a count (checked with the bridge).
 fn parse_modes(s: &str) -> Result<Modes, String> {
-    match s.parse::<usize>() {
-        Ok(n) => Ok(Modes::Lowest(n)),
-        Err(_) if s.eq_ignore_ascii_case("all") => Ok(Modes::All),
-        Err(_) => Err(format!(
-            "bridge.modes: expected \"all\" or a number of modes, got \"{s}\""
-        )),
-    }
+    s.parse().map_err(|e| format!("bridge.modes: {e}"))
 }
 
 /// `--road-class`: smooth or A..H (case-insensitive).

@@ -81,6 +81,18 @@ impl TryFrom<ModesRaw> for Modes {
     }
 }
 
+impl std::str::FromStr for Modes {
+    type Err = String;
+    /// `all` (any case) or a count, as a command-line flag writes it.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s.parse::<usize>() {
+            Ok(n) => Ok(Modes::Lowest(n)),
+            Err(_) if s.eq_ignore_ascii_case("all") => Ok(Modes::All),
+            Err(_) => Self::try_from(ModesRaw::Name(s.to_string())),
+        }
+    }
+}
+
 impl From<Modes> for ModesRaw {
     fn from(m: Modes) -> Self {
         match m {
@@ -361,17 +373,13 @@ impl Beam {
     /// up to `mode_cutoff_hz` (at least one).
     pub fn kept_modes(&self, omega: &DVector<f64>) -> usize {
         let n = omega.len();
-        match (self.c.modes, self.c.mode_cutoff_hz) {
-            (_, Some(f)) => {
-                let w = 2.0 * std::f64::consts::PI * f;
-                omega.iter().filter(|&&o| o <= w).count().max(1)
-            }
-            (Some(Modes::Lowest(k)), None) => k.min(n),
-            (Some(Modes::All), None) => n,
-            (None, None) => match DEFAULT_MODES {
-                Modes::All => n,
-                Modes::Lowest(k) => k.min(n),
-            },
+        if let Some(f) = self.c.mode_cutoff_hz {
+            let w = 2.0 * std::f64::consts::PI * f;
+            return omega.iter().filter(|&&o| o <= w).count().max(1);
+        }
+        match self.c.modes.unwrap_or(DEFAULT_MODES) {
+            Modes::All => n,
+            Modes::Lowest(k) => k.min(n),
         }
     }
 

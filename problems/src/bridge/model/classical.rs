@@ -14,6 +14,7 @@
 //!   dampers. *Engineering Structures* 20(3), 193–204.
 
 use super::beam::{positive, Beam};
+use super::system::Tmd;
 use crate::error::ConfigError;
 
 /// A classical design method.
@@ -46,6 +47,18 @@ pub struct Design {
     pub modal_mass: f64,
     /// Bridge first circular frequency ω (rad/s).
     pub omega: f64,
+}
+
+impl From<Design> for Tmd {
+    /// The designed TMD as the crossing takes it.
+    fn from(d: Design) -> Tmd {
+        Tmd {
+            node: d.node,
+            mass: d.mass,
+            k: d.k,
+            c: d.c,
+        }
+    }
 }
 
 /// Designs a TMD of `mass` (kg) at 1-based `node`.

@@ -173,12 +173,7 @@ impl FastData {
 
     /// `out = Φᵀ g` for a sparse bridge vector g.
     fn project(&self, g: &Shape, out: &mut [f64]) {
-        out.fill(0.0);
-        for &(d, val) in g {
-            if val != 0.0 {
-                axpy(val, self.row(d), out);
-            }
-        }
+        combine_rows(&self.phi, self.nb, g, out);
     }
 
     /// Row `d` of Φ: the modal vector of a unit load at free DOF d.
@@ -222,14 +217,7 @@ impl Residual {
         }
         let r = (&r + r.transpose()) * 0.5;
         let full: Vec<f64> = (0..nf * nf).map(|k| r[(k / nf, k % nf)]).collect();
-        let apply = |g: &Shape, out: &mut [f64]| {
-            out.fill(0.0);
-            for &(d, val) in g {
-                if val != 0.0 {
-                    axpy(val, &full[d * nf..(d + 1) * nf], out);
-                }
-            }
-        };
+        let apply = |g: &Shape, out: &mut [f64]| combine_rows(&full, nf, g, out);
         let at = |v: &[f64], g: &Shape| g.iter().map(|&(d, val)| val * v[d]).sum::<f64>();
         let mut raa = vec![0.0; shapes.len() * axles];
         let mut mid_axle = vec![0.0; shapes.len()];
@@ -289,6 +277,17 @@ fn dot2(psi: &[f64], u: &[f64], v: &[f64]) -> (f64, f64) {
         sv += psi[i] * v[i];
     }
     (su, sv)
+}
+
+/// `out = Σ val · row d` over the entries `(d, val)` of the sparse vector g, rows of width
+/// `width` taken from the row-major `rows`: `Φᵀ g` for the modes, `R g` for the residual.
+fn combine_rows(rows: &[f64], width: usize, g: &Shape, out: &mut [f64]) {
+    out.fill(0.0);
+    for &(d, val) in g {
+        if val != 0.0 {
+            axpy(val, &rows[d * width..(d + 1) * width], out);
+        }
+    }
 }
 
 #[inline]

@@ -45,15 +45,7 @@ fn errors(reduced: &Response, all: &Response) -> [f64; 3] {
 
 fn layouts() -> Vec<Vec<Tmd>> {
     let b = BeamConfig::default().check().unwrap();
-    let tmd = |node, mass| {
-        let d = design(&b, Method::DenHartog, mass, node).unwrap();
-        Tmd {
-            node,
-            mass,
-            k: d.k,
-            c: d.c,
-        }
-    };
+    let tmd = |node, mass| -> Tmd { design(&b, Method::DenHartog, mass, node).unwrap().into() };
     vec![
         Vec::new(),
         vec![tmd(18, 4498.2)],
