@@ -7,7 +7,7 @@
 //!   strictly dominate r add nothing. Two objectives: one sweep over the points sorted by
 //!   the first objective (O(n log n)). Three: slices between consecutive values of the
 //!   third objective, each the two-objective hypervolume of the points below it
-//!   (O(n² log n), exact; fronts of a few hundred points take microseconds).
+//!   kept up to date by a sweep (O(n log n), exact).
 //! - **IGD** (Coello & Reyes Sierra 2004): the mean over the reference front Z of the
 //!   Euclidean distance to the nearest point of A. **IGD+** (Ishibuchi et al. 2015):
 //!   the same with the distance `d⁺(z, a) = ‖max(a − z, 0)‖`, which only counts where
@@ -18,6 +18,9 @@
 //!   algorithms — a comparative case study. *PPSN V*, 292–301 (the hypervolume).
 //! - C. A. Coello Coello, M. Reyes Sierra (2004). A study of the parallelization of a
 //!   coevolutionary multi-objective evolutionary algorithm. *MICAI 2004*, 688–697 (IGD).
+//! - N. Beume, C. M. Fonseca, M. López-Ibáñez, L. Paquete, J. Vahrenhold (2009). On the
+//!   complexity of computing the hypervolume indicator. *IEEE TEC* 13(5), 1075–1082 (the
+//!   three-objective sweep).
 //! - H. Ishibuchi, H. Masuda, Y. Tanigaki, Y. Nojima (2015). Modified distance
 //!   calculation in generational distance and inverted generational distance. *EMO
 //!   2015*, 110–125 (IGD+).
@@ -92,17 +95,165 @@ fn hv2(mut pts: Vec<&[f64]>, r0: f64, r1: f64) -> f64 {
 }
 
 /// Three objectives: slabs between consecutive third objectives, each the area of the
-/// points at or below it times its height.
+/// points at or below it times its height. The area is kept up to date as points are
+/// added in order of the third objective (a two-dimensional staircase in a B-tree, the
+/// sweep of Beume et al. 2009), so the whole is O(n log n).
 fn hv3(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     pts.sort_by(|a, b| a[2].total_cmp(&b[2]));
+    let mut stairs = Staircase::new(r[0], r[1]);
     let mut hv = 0.0;
     for (i, p) in pts.iter().enumerate() {
+        stairs.insert(p[0], p[1]);
         let top = pts.get(i + 1).map_or(r[2], |q| q[2]);
         if top > p[2] {
-            hv += hv2(pts[..=i].to_vec(), r[0], r[1]) * (top - p[2]);
+            hv += stairs.area * (top - p[2]);
         }
     }
     hv
+}
+
+/// An `f64` ordered by `total_cmp`, as a B-tree key.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Key(f64);
+
+impl Eq for Key {}
+
+impl PartialOrd for Key {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Key {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// The non-dominated points of a two-objective set (x ascending, y descending) and the
+/// area they dominate up to `(r0, r1)`. Point i contributes `(r0 - x_i)(y_{i-1} - y_i)`
+/// with `y_{-1} = r1`, so an insertion changes only the terms of the new point, of the
+/// points it dominates and of the first point after them.
+struct Staircase {
+    points: std::collections::BTreeMap<Key, f64>,
+    area: f64,
+    r0: f64,
+    r1: f64,
+}
+
+impl Staircase {
+    fn new(r0: f64, r1: f64) -> Self {
+        Self {
+            points: std::collections::BTreeMap::new(),
+            area: 0.0,
+            r0,
+            r1,
+        }
+    }
+
+    fn insert(&mut self, x: f64, y: f64) {
+        let before = self.points.range(..Key(x)).next_back().map(|(_, &v)| v);
+        if before.is_some_and(|v| v <= y) {
+            return;
+        }
+        let y_prev = before.unwrap_or(self.r1);
+        let mut dominated = Vec::new();
+        let mut next = None;
+        for (&k, &v) in self.points.range(Key(x)..) {
+            if v < y {
+                next = Some((k, v));
+                break;
+            }
+            if k.0 == x && v <= y {
+                return; // an equal point is already here
+            }
+            dominated.push((k, v));
+        }
+        let mut prev = y_prev;
+        for &(k, v) in &dominated {
+            self.area -= (self.r0 - k.0) * (prev - v);
+            prev = v;
+            self.points.remove(&k);
+        }
+        if let Some((k, v)) = next {
+            self.area += (self.r0 - k.0) * ((y - v) - (prev - v));
+        }
+        self.area += (self.r0 - x) * (y_prev - y);
+        self.points.insert(Key(x), y);
+    }
+}
+
+/// Checks a hypervolume reference point for a problem of `m` objectives: one finite value
+/// per objective and, where the true front is known, strictly worse than the front's
+/// nadir in every objective (otherwise parts of the true front would add nothing, and
+/// the hypervolume would reward missing them). Errors name `reference_point`.
+///
+/// ```
+/// use tmdopt_algorithms::indicators::check_reference;
+/// let front = vec![vec![0.0, 1.0], vec![1.0, 0.0]];
+/// assert!(check_reference(&[1.1, 1.1], 2, Some(&front)).is_ok());
+/// let e = check_reference(&[1.1, 0.5], 2, Some(&front)).unwrap_err();
+/// assert_eq!(
+///     e.to_string(),
+///     "reference_point: [1.1, 0.5] is not dominated by the known front (its nadir is [1.0, 1.0])"
+/// );
+/// ```
+pub fn check_reference(
+    reference: &[f64],
+    m: usize,
+    known_front: Option<&[Vec<f64>]>,
+) -> Result<(), AlgoError> {
+    if reference.len() != m {
+        return Err(AlgoError::param(
+            "reference_point",
+            format!(
+                "has {} values, the problem has {m} objectives",
+                reference.len()
+            ),
+        ));
+    }
+    if let Some(v) = reference.iter().find(|v| !v.is_finite()) {
+        return Err(AlgoError::param(
+            "reference_point",
+            format!("must be finite, got {v}"),
+        ));
+    }
+    if let Some(front) = known_front.filter(|f| !f.is_empty()) {
+        let nadir: Vec<f64> = (0..m)
+            .map(|j| front.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max))
+            .collect();
+        if reference.iter().zip(&nadir).any(|(r, n)| r <= n) {
+            return Err(AlgoError::param(
+                "reference_point",
+                format!(
+                    "{reference:?} is not dominated by the known front (its nadir is {nadir:?})"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A reference point from a front itself, for a run without one: its nadir plus
+/// `margin` times its range in every objective (plus `margin` where the range is 0).
+/// Hypervolumes with such a point compare fronts of one run only; a bench takes the
+/// union of every run's front.
+///
+/// ```
+/// use tmdopt_algorithms::indicators::reference_from_front;
+/// let r = reference_from_front(&[vec![0.0, 2.0], vec![1.0, 0.0]], 0.1);
+/// assert_eq!(r, vec![1.1, 2.2]);
+/// ```
+pub fn reference_from_front(front: &[Vec<f64>], margin: f64) -> Vec<f64> {
+    let m = front.first().map_or(0, Vec::len);
+    (0..m)
+        .map(|j| {
+            let lo = front.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min);
+            let hi = front.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max);
+            let range = hi - lo;
+            hi + margin * if range > 0.0 { range } else { 1.0 }
+        })
+        .collect()
 }
 
 /// IGD of `approximation` against the reference front `reference_front`: the mean

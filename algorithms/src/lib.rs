@@ -29,8 +29,9 @@ pub mod stats;
 
 pub use crate::core::budget::{Budget, BudgetLimits, Horizon};
 pub use crate::core::error::{AlgoError, EvalError, Stop};
-pub use crate::core::evaluator::{Evaluator, TracePoint};
+pub use crate::core::evaluator::{Evaluator, FrontTracePoint, TracePoint};
 pub use crate::core::executor::{Checkpoint, CheckpointSink, Executor, RunResult, Termination};
+pub use crate::core::multi::{Archive, FrontPoint, MultiValue};
 pub use crate::core::observer::{IterationInfo, Observer};
 pub use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
 pub use crate::core::problem::{at_bounds, AtBound, BoundSide, Bounds, FnProblem, Problem};

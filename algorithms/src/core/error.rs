@@ -19,6 +19,13 @@ impl EvalError {
             message: message.into(),
         }
     }
+
+    /// The refusal of a multi-objective problem asked for one cost.
+    pub fn not_scalar(problem: &str, objectives: usize) -> Self {
+        Self::new(format!(
+            "{problem} has {objectives} objectives and no single cost"
+        ))
+    }
 }
 
 /// Why an optimiser's iteration could not complete; the executor turns it into a

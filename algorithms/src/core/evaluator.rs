@@ -9,7 +9,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{EvalError, Stop};
+use crate::core::multi::{Archive, MultiValue};
 use crate::core::problem::{Bounds, Problem};
+use crate::indicators::hypervolume;
 
 /// One point of the convergence trace: the best cost after `evaluations` evaluations.
 /// A point is recorded at every improvement.
@@ -19,6 +21,18 @@ pub struct TracePoint {
     pub evaluations: u64,
     /// Best cost so far.
     pub best_cost: f64,
+}
+
+/// One point of a multi-objective run's trace: the archive after a batch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FrontTracePoint {
+    /// Evaluations spent after the batch.
+    pub evaluations: u64,
+    /// Points in the non-dominated archive.
+    pub front_size: usize,
+    /// The archive's hypervolume with the run's reference point (`None` without one, or
+    /// while the archive holds no feasible point).
+    pub hypervolume: Option<f64>,
 }
 
 /// Counting, budget-enforcing wrapper around a [`Problem`].
@@ -32,6 +46,10 @@ pub struct Evaluator<'p> {
     last_cost: f64,
     trace: Vec<TracePoint>,
     results: Vec<Result<f64, EvalError>>,
+    archive: Archive,
+    reference: Option<Vec<f64>>,
+    front_trace: Vec<FrontTracePoint>,
+    multi_results: Vec<Result<MultiValue, EvalError>>,
 }
 
 impl<'p> Evaluator<'p> {
@@ -48,7 +66,120 @@ impl<'p> Evaluator<'p> {
             last_cost: f64::INFINITY,
             trace: Vec::new(),
             results: Vec::new(),
+            archive: Archive::default(),
+            reference: None,
+            front_trace: Vec::new(),
+            multi_results: Vec::new(),
         }
+    }
+
+    /// The hypervolume reference point of a multi-objective run: the front trace then
+    /// records the archive's hypervolume after every batch. Checked by the executor.
+    pub fn with_reference(mut self, reference: Option<Vec<f64>>) -> Self {
+        self.reference = reference;
+        self
+    }
+
+    /// The non-dominated archive of every multi-objective evaluation so far.
+    pub fn archive(&self) -> &Archive {
+        &self.archive
+    }
+
+    /// The archive after every multi-objective batch.
+    pub fn front_trace(&self) -> &[FrontTracePoint] {
+        &self.front_trace
+    }
+
+    /// Restores the archive and its trace saved in a checkpoint.
+    pub fn restore_front(&mut self, archive: Archive, front_trace: Vec<FrontTracePoint>) {
+        self.archive = archive;
+        self.front_trace = front_trace;
+    }
+
+    /// Objectives and constraints of a population, in order ([`Problem::evaluate_multi`]),
+    /// written to `out` (same length as `xs`): counted, cut short by the budget and
+    /// stopped by a failing point exactly like [`Evaluator::evaluate_batch_into`]. NaN
+    /// objectives become `+inf`; points not evaluated get `+inf` objectives. Every
+    /// evaluated point is offered to the archive, in index order.
+    pub fn evaluate_multi_into(
+        &mut self,
+        xs: &[Vec<f64>],
+        out: &mut [MultiValue],
+    ) -> Result<(), Stop> {
+        assert_eq!(xs.len(), out.len(), "one value slot per point");
+        let n = self.allowed(xs.len())?;
+        let mut results = std::mem::take(&mut self.multi_results);
+        results.clear();
+        results.resize(n, Ok(MultiValue::default()));
+        if self.parallel && n > 1 {
+            self.problem.evaluate_multi_batch(&xs[..n], &mut results);
+        } else {
+            for (x, r) in xs[..n].iter().zip(results.iter_mut()) {
+                *r = self.problem.evaluate_multi(x);
+            }
+        }
+        let m = self.problem.objectives();
+        for o in out.iter_mut() {
+            *o = MultiValue::new(vec![f64::INFINITY; m]);
+        }
+        let mut outcome = Ok(());
+        for (i, r) in results.drain(..).enumerate() {
+            self.evaluations += 1;
+            match r {
+                Ok(v) => {
+                    let v = v.sanitised();
+                    if m == 1 {
+                        // One objective: the best point and trace, as for a cost; an
+                        // infeasible point's cost is +inf.
+                        let c = if v.violation() > 0.0 {
+                            f64::INFINITY
+                        } else {
+                            v.objectives[0]
+                        };
+                        self.note(&xs[i], c);
+                    } else {
+                        self.archive.insert(&xs[i], &v);
+                    }
+                    out[i] = v;
+                }
+                Err(error) => {
+                    outcome = Err(Stop::Problem {
+                        evaluation: self.evaluations,
+                        error,
+                    });
+                    break;
+                }
+            }
+        }
+        self.multi_results = results;
+        if m > 1 {
+            self.record_front();
+        }
+        outcome?;
+        if n < xs.len() {
+            return Err(Stop::Budget);
+        }
+        Ok(())
+    }
+
+    fn record_front(&mut self) {
+        let hypervolume = match &self.reference {
+            Some(r) if self.archive.feasible() => {
+                let f: Vec<Vec<f64>> = self
+                    .archive
+                    .points()
+                    .iter()
+                    .map(|p| p.objectives.clone())
+                    .collect();
+                hypervolume(&f, r).ok()
+            }
+            _ => None,
+        };
+        self.front_trace.push(FrontTracePoint {
+            evaluations: self.evaluations,
+            front_size: self.archive.len(),
+            hypervolume,
+        });
     }
 
     /// Bounds of the problem.
@@ -109,6 +240,16 @@ impl<'p> Evaluator<'p> {
         self.last_cost = last_cost;
     }
 
+    /// How many of a batch of `len` points the budget allows; `Err(Stop::Budget)` when
+    /// it allows none of a non-empty batch.
+    fn allowed(&self, len: usize) -> Result<usize, Stop> {
+        let n = len.min(usize::try_from(self.remaining()).unwrap_or(usize::MAX));
+        if n == 0 && len > 0 {
+            return Err(Stop::Budget);
+        }
+        Ok(n)
+    }
+
     /// Cost of one point.
     pub fn evaluate(&mut self, x: &[f64]) -> Result<f64, Stop> {
         if self.remaining() == 0 {
@@ -129,11 +270,7 @@ impl<'p> Evaluator<'p> {
     /// As [`Evaluator::evaluate_batch`], writing into `costs` (same length as `xs`).
     pub fn evaluate_batch_into(&mut self, xs: &[Vec<f64>], costs: &mut [f64]) -> Result<(), Stop> {
         assert_eq!(xs.len(), costs.len(), "one cost slot per point");
-        let allowed = usize::try_from(self.remaining()).unwrap_or(usize::MAX);
-        let n = xs.len().min(allowed);
-        if n == 0 && !xs.is_empty() {
-            return Err(Stop::Budget);
-        }
+        let n = self.allowed(xs.len())?;
         let mut results = std::mem::take(&mut self.results);
         results.clear();
         results.resize(n, Ok(f64::INFINITY));
@@ -198,6 +335,12 @@ impl<'p> Evaluator<'p> {
                 })
             }
         };
+        self.note(x, cost);
+        Ok(cost)
+    }
+
+    /// The bookkeeping of one counted cost: last cost, best point, trace.
+    fn note(&mut self, x: &[f64], cost: f64) {
         self.last_cost = cost;
         if cost < self.best_cost {
             self.best_cost = cost;
@@ -208,7 +351,6 @@ impl<'p> Evaluator<'p> {
                 best_cost: cost,
             });
         }
-        Ok(cost)
     }
 }
 

@@ -3,115 +3,14 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use serde::{Deserialize, Serialize};
-
 use crate::core::budget::BudgetLimits;
 use crate::core::error::{AlgoError, Stop};
-use crate::core::evaluator::{Evaluator, TracePoint};
+use crate::core::evaluator::Evaluator;
 use crate::core::observer::{IterationInfo, Observer};
-use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
+use crate::core::optimizer::{Context, Optimizer, StepStatus};
+pub use crate::core::outcome::{Checkpoint, RunResult, Termination};
 use crate::core::problem::{check_problem, Problem};
-use crate::core::rng::{rng_from_seed, Rng};
-
-/// Why a run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-#[non_exhaustive]
-pub enum Termination {
-    /// `budget.max_evaluations` spent.
-    MaxEvaluations,
-    /// `budget.max_iterations` done.
-    MaxIterations,
-    /// Best cost at or below `budget.target_cost`.
-    TargetReached,
-    /// `budget.max_seconds` elapsed.
-    MaxSeconds,
-    /// The optimiser converged by its own criterion.
-    Converged,
-    /// An evaluation failed; see [`RunResult::error`].
-    ProblemError,
-    /// The optimiser failed; see [`RunResult::error`].
-    OptimizerError,
-    /// Stopped by an interrupt (Ctrl-C); resumable from the last checkpoint.
-    Interrupted,
-}
-
-impl Termination {
-    /// The kebab-case name used in JSON and CSV output.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Termination::MaxEvaluations => "max-evaluations",
-            Termination::MaxIterations => "max-iterations",
-            Termination::TargetReached => "target-reached",
-            Termination::MaxSeconds => "max-seconds",
-            Termination::Converged => "converged",
-            Termination::ProblemError => "problem-error",
-            Termination::OptimizerError => "optimizer-error",
-            Termination::Interrupted => "interrupted",
-        }
-    }
-}
-
-/// Everything a run produced. Serialised (run reports, bench records) with `best_cost`
-/// `null` when nothing was evaluated.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RunResult {
-    /// Best point evaluated (empty if nothing was evaluated).
-    pub best_x: Vec<f64>,
-    /// Its cost (`+inf` if nothing was evaluated; `null` in JSON).
-    #[serde(with = "finite_or_null")]
-    pub best_cost: f64,
-    /// Evaluations spent, as counted by the [`Evaluator`].
-    pub evaluations: u64,
-    /// Completed iterations.
-    pub iterations: u64,
-    /// Wall time of the run (s).
-    pub wall_s: f64,
-    /// Why the run ended.
-    pub termination: Termination,
-    /// The error message when `termination` is `problem-error` or `optimizer-error`.
-    pub error: Option<String>,
-    /// Best cost vs evaluations, one point per improvement.
-    pub trace: Vec<TracePoint>,
-    /// Cost of the last evaluation (`null` in JSON if nothing was evaluated; read as
-    /// `+inf` from records of earlier versions, which lack it).
-    #[serde(with = "finite_or_null", default = "infinity")]
-    pub last_cost: f64,
-}
-
-fn infinity() -> f64 {
-    f64::INFINITY
-}
-
-/// Everything needed to continue a run exactly where it stopped: taken between two
-/// iterations. Floats of the optimiser state are stored bit-exactly by the optimisers.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Checkpoint {
-    /// Optimiser name.
-    pub optimizer: String,
-    /// Seed of the run.
-    pub seed: u64,
-    /// Completed iterations.
-    pub iterations: u64,
-    /// Evaluations spent.
-    pub evaluations: u64,
-    /// Best point so far.
-    pub best_x: Vec<f64>,
-    /// Its cost (`None`: nothing evaluated yet).
-    pub best_cost: Option<f64>,
-    /// Convergence trace so far.
-    pub trace: Vec<TracePoint>,
-    /// Cost of the last evaluation (`None`: nothing evaluated, or a checkpoint of an
-    /// earlier version).
-    #[serde(default)]
-    pub last_cost: Option<f64>,
-    /// The run's generator, mid-stream.
-    pub rng: Rng,
-    /// The optimiser's own state (bit-exact, see [`OptimizerState`]).
-    pub state: OptimizerState,
-    /// Wall time spent before the checkpoint (s).
-    pub elapsed_s: f64,
-}
+use crate::core::rng::rng_from_seed;
 
 /// Where checkpoints go: called every `every` iterations and on interruption.
 pub type CheckpointSink<'a> = &'a mut dyn FnMut(&Checkpoint);
@@ -126,6 +25,7 @@ pub struct Executor<'a> {
     checkpoints: Option<(u64, CheckpointSink<'a>)>,
     resume: Option<Checkpoint>,
     interrupt: Option<&'a AtomicBool>,
+    reference: Option<Vec<f64>>,
 }
 
 impl<'a> Executor<'a> {
@@ -142,7 +42,16 @@ impl<'a> Executor<'a> {
             checkpoints: None,
             resume: None,
             interrupt: None,
+            reference: None,
         }
+    }
+
+    /// The hypervolume reference point of a multi-objective run (one value per
+    /// objective); without one the problem's [`Problem::reference_point`] is used, if it
+    /// has one. Checked when the run starts.
+    pub fn reference_point(mut self, reference: Option<Vec<f64>>) -> Self {
+        self.reference = reference;
+        self
     }
 
     /// Hands a [`Checkpoint`] to `sink` every `every` iterations (and when interrupted).
@@ -196,13 +105,15 @@ impl<'a> Executor<'a> {
                 ),
             ));
         }
+        let reference = self.check_objectives(&*optimizer)?;
         if self.checkpoints.is_some() {
             // Refuses now, not at the first checkpoint, an optimiser without checkpoints.
             optimizer.save_state()?;
         }
         let mut start = Instant::now();
         let mut rng = rng_from_seed(self.seed);
-        let mut eval = Evaluator::new(self.problem, self.budget.max_evaluations, self.parallel);
+        let mut eval = Evaluator::new(self.problem, self.budget.max_evaluations, self.parallel)
+            .with_reference(reference.clone());
         let mut iterations = 0u64;
         let mut error = None;
         let resumed = self.resume.take();
@@ -228,6 +139,7 @@ impl<'a> Executor<'a> {
                 ck.trace.clone(),
                 ck.last_cost.unwrap_or(f64::INFINITY),
             );
+            eval.restore_front(ck.front.clone(), ck.front_trace.clone());
             iterations = ck.iterations;
             start = start
                 .checked_sub(std::time::Duration::from_secs_f64(ck.elapsed_s))
@@ -310,7 +222,19 @@ impl<'a> Executor<'a> {
         for o in &mut self.observers {
             o.finish(&info);
         }
+        let front = eval.archive().points().to_vec();
+        let hypervolume = match &reference {
+            Some(r) if eval.archive().feasible() => {
+                let f: Vec<Vec<f64>> = front.iter().map(|p| p.objectives.clone()).collect();
+                Some(crate::indicators::hypervolume(&f, r)?)
+            }
+            _ => None,
+        };
         Ok(RunResult {
+            front,
+            hypervolume,
+            reference_point: reference,
+            front_trace: eval.front_trace().to_vec(),
             best_x: eval.best_x().to_vec(),
             best_cost: eval.best_cost(),
             evaluations: eval.evaluations(),
@@ -351,7 +275,44 @@ impl<'a> Executor<'a> {
             rng: ctx.rng.clone(),
             state,
             elapsed_s: start.elapsed().as_secs_f64(),
+            front: ctx.eval.archive().clone(),
+            front_trace: ctx.eval.front_trace().to_vec(),
         });
+    }
+
+    /// Checks that optimiser, budget and reference point fit the problem's number of
+    /// objectives; returns the reference point of a multi-objective run.
+    fn check_objectives(&self, optimizer: &dyn Optimizer) -> Result<Option<Vec<f64>>, AlgoError> {
+        let m = self.problem.objectives();
+        if m == 1 {
+            return Ok(None);
+        }
+        if !optimizer.multi_objective() {
+            return Err(AlgoError::param(
+                "optimizer",
+                format!(
+                    "{} minimises one cost, but {} has {m} objectives: use a \
+                     multi-objective optimiser (nsga2)",
+                    optimizer.name(),
+                    self.problem.name()
+                ),
+            ));
+        }
+        if self.budget.target_cost.is_some() {
+            return Err(AlgoError::param(
+                "budget.target_cost",
+                format!("a run of {m} objectives has no single cost to reach"),
+            ));
+        }
+        let Some(r) = self
+            .reference
+            .clone()
+            .or_else(|| self.problem.reference_point())
+        else {
+            return Ok(None);
+        };
+        crate::indicators::check_reference(&r, m, self.problem.known_front(1000).as_deref())?;
+        Ok(Some(r))
     }
 
     fn limit_reached(
@@ -386,19 +347,10 @@ impl<'a> Executor<'a> {
             elapsed_s: start.elapsed().as_secs_f64(),
             max_iterations: self.budget.horizon().max_iterations,
             max_evaluations: self.budget.max_evaluations,
+            front: eval
+                .front_trace()
+                .last()
+                .map(|t| (t.front_size, t.hypervolume)),
         }
-    }
-}
-
-/// `+inf` (nothing evaluated) as JSON `null` and back; finite values unchanged.
-mod finite_or_null {
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-        v.is_finite().then_some(*v).serialize(s)
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
     }
 }

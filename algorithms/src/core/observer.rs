@@ -15,6 +15,9 @@ pub struct IterationInfo {
     pub max_iterations: Option<u64>,
     /// The run's evaluation limit, if any.
     pub max_evaluations: Option<u64>,
+    /// A multi-objective run's archive: its size and hypervolume (`None` without a
+    /// reference point); `None` for one objective.
+    pub front: Option<(usize, Option<f64>)>,
 }
 
 /// Watches a run. Observers must not influence it.

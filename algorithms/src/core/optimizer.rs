@@ -61,6 +61,14 @@ pub trait Optimizer: Send {
         let _ = points;
     }
 
+    /// Whether the optimiser handles problems with several objectives
+    /// ([`crate::Problem::objectives`] > 1) through
+    /// [`crate::Evaluator::evaluate_multi_into`]. The default is `false`: the executor
+    /// then refuses a multi-objective problem before the run starts.
+    fn multi_objective(&self) -> bool {
+        false
+    }
+
     /// Whether [`Optimizer::rescore`] is implemented, so that the optimiser can run on a
     /// problem whose objective changes between iterations. The default is `false`: the
     /// executor then refuses such a problem before the run starts.

@@ -4,6 +4,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, EvalError};
+use crate::core::multi::MultiValue;
 
 /// Closed interval `[lower, upper]` of one design variable. Always finite, `lower <= upper`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -149,6 +150,57 @@ pub trait Problem: Send + Sync {
     /// designs); the default suggests none.
     fn initial_points(&self) -> Vec<Vec<f64>> {
         Vec::new()
+    }
+
+    /// Number of objectives: 1 (the default) for a cost, more for a multi-objective
+    /// problem, which implements [`Problem::evaluate_multi`] and is run by an optimiser
+    /// that handles several objectives ([`crate::Optimizer::multi_objective`]).
+    fn objectives(&self) -> usize {
+        1
+    }
+
+    /// Names of the objectives for outputs (`f1`, `tmd_mass`); the default is `cost` for
+    /// one objective and `f1`, `f2`, ... for more.
+    fn objective_names(&self) -> Vec<String> {
+        match self.objectives() {
+            1 => vec!["cost".to_string()],
+            m => (1..=m).map(|i| format!("f{i}")).collect(),
+        }
+    }
+
+    /// Number of inequality constraints `g(x) <= 0` of [`Problem::evaluate_multi`]; the
+    /// default has none.
+    fn constraints(&self) -> usize {
+        0
+    }
+
+    /// Every objective and constraint of `x` (the multi-objective evaluation). The
+    /// default is the one cost of [`Problem::evaluate`]; a multi-objective problem
+    /// overrides it, and its [`Problem::evaluate`] may then refuse
+    /// ([`EvalError::not_scalar`]): the executor never calls it.
+    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        Ok(MultiValue::new(vec![self.evaluate(x)?]))
+    }
+
+    /// [`Problem::evaluate_multi`] of many points, in parallel like
+    /// [`Problem::evaluate_batch`].
+    fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
+        xs.par_iter()
+            .zip(out.par_iter_mut())
+            .for_each(|(x, o)| *o = self.evaluate_multi(x));
+    }
+
+    /// The hypervolume reference point of a multi-objective problem, where it has a
+    /// conventional one (ZDT: (1.1, 1.1)); the default has none.
+    fn reference_point(&self) -> Option<Vec<f64>> {
+        None
+    }
+
+    /// About `n` points of the true Pareto front, where it is known (test problems): for
+    /// IGD and for checking a reference point; the default knows none.
+    fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
+        let _ = n;
+        None
     }
 }
 

@@ -41,6 +41,7 @@ pub mod de;
 pub mod ga;
 pub mod lshade;
 pub mod neldermead;
+pub mod nsga2;
 pub mod pso;
 pub mod random;
 pub mod sa;
@@ -185,6 +186,12 @@ pub static CATALOGUE: &[OptimizerEntry] = &[
         "lshade",
         &["l-shade"],
         "L-SHADE: success-history adaptive DE with linear population size reduction (needs max_evaluations)",
+        true,
+    ),
+    OptimizerEntry::new::<nsga2::Nsga2Config>(
+        "nsga2",
+        &["nsga-ii", "nsga-2"],
+        "NSGA-II for several objectives and constraints (non-dominated sorting, crowding, SBX, polynomial mutation)",
         true,
     ),
 ];
