@@ -28,6 +28,7 @@ use crate::bbob::{self, Bbob, BbobConfig};
 use crate::bridge::config::BridgeTmdConfig;
 use crate::building::config::BuildingTmdConfig;
 use crate::error::ConfigError;
+use crate::multi::{MultiFunction, MultiTest, MultiTestConfig};
 use crate::testfns::{Function, TestFunction, TestFunctionConfig};
 
 /// Reads the data files a config names (road tables, records). The library never touches
@@ -199,6 +200,11 @@ static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
         &[],
         "TMDs on a shear building under earthquake ground motion (stationary or records)",
     ));
+    all.extend(MultiFunction::ALL.iter().map(|&f| {
+        ProblemEntry::with_builder::<MultiTestConfig>(f.id(), &[], f.summary(), move |c, _| {
+            Ok(Box::new(MultiTest::build(f, c)?))
+        })
+    }));
     all
 });
 
@@ -242,7 +248,7 @@ mod tests {
             let p = e.build(&e.defaults(), &ctx).unwrap();
             assert_eq!(p.name(), e.name, "{}", e.name);
         }
-        assert_eq!(catalogue().len(), 2 + 23 + 13 + 24);
+        assert_eq!(catalogue().len(), 2 + 23 + 13 + 24 + 7);
     }
 
     /// The 24 BBOB functions are `bbob-f1` … `bbob-f24` with their readable aliases, and

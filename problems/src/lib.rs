@@ -8,7 +8,9 @@
 //! - [`bridge`]: the vehicle–pavement–bridge–TMD model of SPEC.md (`bridge-tmd`,
 //!   deterministic or robust), with its config schema in [`bridge::config`];
 //! - [`building`]: shear buildings with TMDs under earthquake ground motion
-//!   (`building-tmd`), with its config schema in [`building::config`].
+//!   (`building-tmd`), with its config schema in [`building::config`];
+//! - [`multi`]: multi-objective test problems with known fronts (ZDT1–4, ZDT6, DTLZ1,
+//!   DTLZ2).
 //!
 //! Configuration errors are [`ConfigError`]s whose field paths are relative to the
 //! problem's section; evaluation failures are the framework's
@@ -20,6 +22,7 @@ pub mod bridge;
 pub mod building;
 pub mod catalogue;
 pub mod error;
+pub mod multi;
 pub mod testfns;
 
 pub use error::ConfigError;

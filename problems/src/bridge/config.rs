@@ -17,6 +17,7 @@ use super::model::system::{Contact, Crossing, Extent, Tmd};
 use super::model::train::Hslm;
 use super::model::vehicle::{Vehicle, VehicleConfig};
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
+use super::pareto::{BridgeTmdFront, FrontSettings, Inner, ParetoObjective};
 use super::robust::{Distribution, Nominal, Parameter, RobustBridgeTmd, Statistic, Variable};
 use super::speeds::Speeds;
 use crate::catalogue::Files;
@@ -252,6 +253,23 @@ pub struct BridgeTmdConfig {
     /// `[problem.uncertainty]`: makes the problem robust (a statistic over a random
     /// sample). Defaults to none (deterministic).
     pub uncertainty: Option<UncertaintyConfig>,
+    /// Several objectives instead of `objective` (2 or 3 of `tmd-mass`, `dynamic-max`,
+    /// `daf`, `deck-acceleration`, `stroke`): a multi-objective problem whose variables
+    /// are the TMDs' frequency and damping ratios (and their total mass with
+    /// `mass_bounds`); see [`super::pareto`]. Defaults to none (one objective).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objectives: Option<Vec<ParetoObjective>>,
+    /// `[min, max]` total TMD mass as fractions of the bridge's mass (e.g. [0.005, 0.10])
+    /// for `objectives`: makes the mass a design variable. Defaults to the layout's masses.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass_bounds: Option<[f64; 2]>,
+    /// `[min, max]` TMD frequency / bridge's first frequency for `objectives`. Defaults
+    /// to [0.5, 1.5].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frequency_ratio_bounds: Option<[f64; 2]>,
+    /// `[min, max]` TMD damping ratio for `objectives`. Defaults to [0, 0.5].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damping_ratio_bounds: Option<[f64; 2]>,
 }
 
 impl Default for BridgeTmdConfig {
@@ -275,6 +293,10 @@ impl Default for BridgeTmdConfig {
             approach_m: 0.0,
             tail_s: None,
             uncertainty: None,
+            objectives: None,
+            mass_bounds: None,
+            frequency_ratio_bounds: None,
+            damping_ratio_bounds: None,
         }
     }
 }
@@ -405,10 +427,51 @@ impl BridgeTmdConfig {
         run_seed: u64,
         files: &dyn Files,
     ) -> Result<Box<dyn tmdopt_algorithms::Problem>, ConfigError> {
-        match &self.uncertainty {
-            None => Ok(Box::new(self.build(files)?)),
-            Some(u) => Ok(Box::new(self.build_robust(u, run_seed)?)),
+        let Some(objectives) = &self.objectives else {
+            for (key, given) in [
+                ("mass_bounds", self.mass_bounds.is_some()),
+                (
+                    "frequency_ratio_bounds",
+                    self.frequency_ratio_bounds.is_some(),
+                ),
+                ("damping_ratio_bounds", self.damping_ratio_bounds.is_some()),
+            ] {
+                if given {
+                    return Err(ConfigError::param(
+                        key,
+                        "only with `objectives` (a multi-objective problem)",
+                    ));
+                }
+            }
+            return match &self.uncertainty {
+                None => Ok(Box::new(self.build(files)?)),
+                Some(u) => Ok(Box::new(self.build_robust(u, run_seed)?)),
+            };
+        };
+        if self.objective != ObjectiveName::default() {
+            return Err(ConfigError::param(
+                "objective",
+                "give either `objective` (one) or `objectives` (several), not both",
+            ));
         }
+        let inner = match &self.uncertainty {
+            None => Inner::Deterministic(Box::new(self.build(files)?)),
+            Some(u) => Inner::Robust(Box::new(self.build_robust(u, run_seed)?)),
+        };
+        let beam = self.bridge.check()?;
+        let settings = FrontSettings {
+            objectives,
+            mass_bounds: self.mass_bounds,
+            frequency_ratio_bounds: self.frequency_ratio_bounds.unwrap_or([0.5, 1.5]),
+            damping_ratio_bounds: self.damping_ratio_bounds.unwrap_or([0.0, 0.5]),
+            omega1: beam.omega1(),
+            bridge_mass: beam.total_mass(),
+        };
+        Ok(Box::new(BridgeTmdFront::new(
+            inner,
+            self.specs()?,
+            settings,
+        )?))
     }
 
     /// Validates and builds the robust problem.

@@ -1,10 +1,11 @@
 //! The vehicle–pavement–bridge–TMD problem (SPEC.md). [`model`] is the physics and knows
 //! nothing about optimisation; [`objective`] turns it into a [`tmdopt_algorithms::Problem`],
-//! [`robust`] into a robust one over a random sample, and [`config`] is the TOML schema of
-//! both.
+//! [`robust`] into a robust one over a random sample, [`pareto`] into one of several
+//! objectives (TMD mass, response, stroke), and [`config`] is the TOML schema of all.
 
 pub mod config;
 pub mod model;
 pub mod objective;
+pub mod pareto;
 pub mod robust;
 pub mod speeds;

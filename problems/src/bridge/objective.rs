@@ -318,13 +318,21 @@ impl BridgeTmd {
         x: &[f64],
         deck: bool,
     ) -> Result<Performance, ConfigError> {
-        let tmds = self.tmds_at(x);
-        let r = if deck {
-            crossing.simulate_deck(&tmds)?
-        } else {
-            crossing.simulate_with(&tmds, false)?
-        };
-        Ok(summarise(&r, d_static))
+        tmds_performance(crossing, d_static, &self.tmds_at(x), deck)
+    }
+
+    /// The performance of the TMDs `tmds` (any masses) on every crossing, nominal first:
+    /// for the multi-objective problem, where each objective has its own worst case.
+    pub fn performances(&self, tmds: &[Tmd], deck: bool) -> Result<Vec<Performance>, ConfigError> {
+        let first = tmds_performance(&self.crossing, self.d_static, tmds, deck)?;
+        let mut all = vec![first];
+        let rest: Vec<Performance> = self
+            .others
+            .par_iter()
+            .map(|c| tmds_performance(&c.crossing, c.d_static, tmds, deck))
+            .collect::<Result<_, _>>()?;
+        all.extend(rest);
+        Ok(all)
     }
 
     /// The index (0: the nominal crossing) and performance of the crossing with the
@@ -448,6 +456,22 @@ pub fn contact_warning(contact: Contact, min_force: &[f64]) -> Option<String> {
          (contact = \"unilateral\" lets tyres leave the road)",
         kn.join(", ")
     ))
+}
+
+/// The performance of `tmds` on one crossing of static deflection `d_static` (m), with
+/// the deck acceleration if `deck`.
+fn tmds_performance(
+    crossing: &Crossing,
+    d_static: f64,
+    tmds: &[Tmd],
+    deck: bool,
+) -> Result<Performance, ConfigError> {
+    let r = if deck {
+        crossing.simulate_deck(tmds)?
+    } else {
+        crossing.simulate_with(tmds, false)?
+    };
+    Ok(summarise(&r, d_static))
 }
 
 /// Performance from a response and the static deflection (m).

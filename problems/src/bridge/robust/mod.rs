@@ -618,6 +618,31 @@ impl RobustBridgeTmd {
         Ok((current, validation))
     }
 
+    /// The statistic the problem minimises.
+    pub fn statistic(&self) -> Statistic {
+        self.statistic
+    }
+
+    /// The [`Performance`] of the TMDs `tmds` (any masses; each member's detuning
+    /// applied to their stiffness) on every member of the current sample, in order: for
+    /// the multi-objective problem.
+    pub fn member_performances(&self, tmds: &[Tmd]) -> Result<Vec<Performance>, ConfigError> {
+        self.current()
+            .par_iter()
+            .map(|m| {
+                let detuned: Vec<Tmd> = tmds
+                    .iter()
+                    .map(|t| Tmd {
+                        k: t.k * m.detuning,
+                        ..*t
+                    })
+                    .collect();
+                let r = m.crossing.simulate_with(&detuned, false)?;
+                Ok(summarise(&r, m.d_static))
+            })
+            .collect()
+    }
+
     /// d_max (m) of design `x` (`None`: no TMD) on one member.
     fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ConfigError> {
         m.crossing.d_max(&self.tmds_on(m, x))
