@@ -280,7 +280,17 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         &format!("{} on {}", cfg.optimizer_name, cfg.problem_name),
         progress,
     );
+    let multi = cfg.problem.objectives() > 1;
+    if multi && args.ioh.is_some() {
+        return Err(InputError::new(format!(
+            "--ioh: IOHprofiler logs are for one objective; {} has {}",
+            cfg.problem_name,
+            cfg.problem.objectives()
+        ))
+        .into());
+    }
     let mut exec = Executor::new(cfg.problem.as_ref(), cfg.budget.clone(), cfg.raw.seed)
+        .reference_point(cfg.raw.reference_point.clone())
         .observe(&mut progress);
     if args.checkpoint.is_some() {
         exec = exec
@@ -290,9 +300,12 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     if let Some(ck) = resume {
         exec = exec.resume_from(ck);
     }
-    let result = exec
+    let mut result = exec
         .run(cfg.optimizer.as_mut())
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    if multi {
+        crate::front::complete(&mut result)?;
+    }
     if let Some(e) = write_error {
         anyhow::bail!(e);
     }
@@ -300,13 +313,19 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(dir) = &args.out {
         write_atomic(&dir.join("result.json"), json.as_bytes())?;
-        write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)?;
+        if multi {
+            crate::front::write_files(dir, cfg.problem.as_ref(), &result)?;
+        } else {
+            write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)?;
+        }
     }
     if let Some(dir) = &args.ioh {
         write_ioh(dir, &cfg, &result)?;
     }
     if args.json {
         println!("{json}");
+    } else if multi {
+        print!("{}", crate::front::text(&cfg, &result));
     } else {
         println!(
             "problem      {} (dim {})",

@@ -33,6 +33,11 @@ pub struct RawRunConfig {
     pub optimizer: Params,
     /// `[budget]`.
     pub budget: Budget,
+    /// Hypervolume reference point of a multi-objective run, one value per objective.
+    /// Defaults to the problem's conventional one (ZDT, DTLZ: 1.1 in every objective) or,
+    /// without one, the front's nadir plus 10% of its range.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_point: Option<Vec<f64>>,
 }
 
 /// A validated run: everything built, nothing evaluated yet.

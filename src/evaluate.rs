@@ -168,6 +168,13 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
         take_name(&mut params, "problem").map_err(|e| InputError::new(format!("{origin}: {e}")))?;
     let problem = registry::build_problem(&name, &params, raw.seed, "problem")
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    if problem.objectives() > 1 {
+        return Err(InputError::new(format!(
+            "{origin}: problem: {name} has {} objectives; evaluate prints one cost per point",
+            problem.objectives()
+        ))
+        .into());
+    }
     for w in problem.warnings() {
         eprintln!("warning: {w}");
     }

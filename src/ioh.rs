@@ -329,6 +329,10 @@ mod tests {
         RunResult {
             best_x: vec![0.5],
             best_cost: 3.0,
+            front: Vec::new(),
+            reference_point: None,
+            hypervolume: None,
+            front_trace: Vec::new(),
             evaluations: 10,
             iterations: 2,
             wall_s: 0.0,

@@ -14,6 +14,7 @@ pub mod crossing;
 pub mod design;
 pub mod error;
 pub mod evaluate;
+pub mod front;
 pub mod ioh;
 pub mod output;
 pub mod plots;

@@ -141,6 +141,14 @@ pub struct RunReport<'a> {
     /// `min_contact_force_n`, `contact_lost`, `warnings`).
     #[serde(flatten)]
     pub metrics: serde_json::Map<String, serde_json::Value>,
+    /// The objectives of a multi-objective run, in the order of every `objectives` list
+    /// of its `front` (absent for one objective).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objective_names: Option<Vec<String>>,
+    /// Where `reference_point` came from: `config`, `problem` or `front` (absent for one
+    /// objective).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference_point_source: Option<&'static str>,
 }
 
 impl<'a> RunReport<'a> {
@@ -167,7 +175,20 @@ impl<'a> RunReport<'a> {
             config: &cfg.raw,
             at_bounds,
             metrics,
+            objective_names: (problem.objectives() > 1).then(|| problem.objective_names()),
+            reference_point_source: (problem.objectives() > 1).then(|| reference_source(cfg)),
         }
+    }
+}
+
+/// Where a run's reference point came from: `config`, `problem` or `front`.
+pub fn reference_source(cfg: &RunConfig) -> &'static str {
+    if cfg.raw.reference_point.is_some() {
+        "config"
+    } else if cfg.problem.reference_point().is_some() {
+        "problem"
+    } else {
+        "front"
     }
 }
 

@@ -36,7 +36,7 @@ pub struct Chart<'a> {
     pub log_y: bool,
 }
 
-const COLORS: [RGBColor; 8] = [
+pub(crate) const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -47,7 +47,7 @@ const COLORS: [RGBColor; 8] = [
     RGBColor(127, 127, 127),
 ];
 
-fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+pub(crate) fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -66,7 +66,7 @@ fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 
 /// A linear axis' tick label as plotters writes it, without the minus that rounding
 /// leaves on a zero tick (`-0.0` for -2.8e-17).
-fn tick_label(v: &f64) -> String {
+pub(crate) fn tick_label(v: &f64) -> String {
     let s = plotters::data::float::FloatPrettyPrinter {
         allow_scientific: false,
         min_decimal: 1,
@@ -84,7 +84,7 @@ fn log_tick_label(v: &f64) -> String {
     format!("{v:?}")
 }
 
-fn plot_err(e: impl std::fmt::Display) -> std::io::Error {
+pub(crate) fn plot_err(e: impl std::fmt::Display) -> std::io::Error {
     std::io::Error::other(e.to_string())
 }
 

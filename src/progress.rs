@@ -273,6 +273,15 @@ impl ProgressObserver {
     }
 }
 
+/// `best 4.062e-4`, or for several objectives `front 57 points, hypervolume 0.8612`.
+fn best_text(info: &IterationInfo, digits: usize) -> String {
+    match info.front {
+        Some((n, Some(hv))) => format!("front {n} points, hypervolume {hv:.digits$}"),
+        Some((n, None)) => format!("front {n} points"),
+        None => format!("best {:.digits$e}", info.best_cost),
+    }
+}
+
 /// `label: iteration 57/200, 5700 evaluations, best 4.062e-4, 1 min 3 s elapsed, about 2
 /// min 40 s left`.
 fn run_line(label: &str, info: &IterationInfo, finished: bool) -> String {
@@ -285,9 +294,9 @@ fn run_line(label: &str, info: &IterationInfo, finished: bool) -> String {
         None => format!("{} evaluations", info.evaluations),
     };
     let mut s = format!(
-        "{label}: {}{iterations}, {evaluations}, best {:.4e}, {} elapsed",
+        "{label}: {}{iterations}, {evaluations}, {}, {} elapsed",
         if finished { "done, " } else { "" },
-        info.best_cost,
+        best_text(info, 4),
         duration_text(info.elapsed_s)
     );
     // The first limit hit ends the run.
@@ -321,7 +330,7 @@ impl Observer for ProgressObserver {
                     }
                     (None, None) => bar.set_position(info.iteration),
                 }
-                bar.set_message(format!("best {:.6e}", info.best_cost));
+                bar.set_message(best_text(info, 6));
             }
             RunShow::Lines(lines) => lines.tick(|| run_line(&self.label, info, false)),
             RunShow::Quiet => {}
@@ -386,6 +395,7 @@ mod tests {
             iteration: 50,
             evaluations: 5000,
             best_cost: 4.0625e-4,
+            front: None,
             elapsed_s: 60.0,
             max_iterations: Some(200),
             max_evaluations: None,
@@ -397,6 +407,12 @@ mod tests {
         assert_eq!(
             run_line("woa on bridge-tmd", &info, true),
             "woa on bridge-tmd: done, iteration 50/200, 5000 evaluations, best 4.0625e-4, 1 min 0 s elapsed"
+        );
+        let front = Some((57, Some(0.86126)));
+        let multi = IterationInfo { front, ..info };
+        assert_eq!(
+            run_line("nsga2 on zdt1", &multi, true),
+            "nsga2 on zdt1: done, iteration 50/200, 5000 evaluations, front 57 points, hypervolume 0.8613, 1 min 0 s elapsed"
         );
     }
 }

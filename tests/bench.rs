@@ -94,7 +94,9 @@ fn bench_writes_every_output() {
         (f1_woa[0].as_str(), f1_woa[1].as_str(), f1_woa[2].as_str()),
         ("f1", "woa", "6")
     );
-    assert_eq!(f1_woa.last().unwrap(), "reference");
+    // The last two columns: the verdict, then what the numbers are.
+    assert_eq!(f1_woa[f1_woa.len() - 2], "reference");
+    assert_eq!(f1_woa.last().unwrap(), "cost");
     let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
     assert!(md.contains("| f16 | random |") && md.contains("better") || md.contains("worse"));
 }
@@ -368,6 +370,75 @@ fn runs_that_agree_to_the_tolerance_are_tied_without_a_known_optimum() {
 
 /// Runs a bench of `config` (TOML text) quietly in a temporary folder and returns the
 /// header and rows of its summary.csv.
+/// A multi-objective bench compares hypervolumes: the summary's `indicator` is
+/// `hypervolume`, best ≥ median ≥ worst, every value below the true front's 0.8767 (ZDT1)
+/// and 0.5433 (ZDT2) and above what a random front reaches; runs.csv has each run's
+/// hypervolume; the figures are drawn. NSGA-II against itself with another η_c is the
+/// rank test's comparison.
+#[test]
+fn multi_objective_benches_compare_hypervolumes() {
+    let (header, rows) = bench_summary(
+        "master_seed = 1\nruns = 3\n[budget]\nmax_evaluations = 2000\n[[problem]]\nnames = [\"zdt1\", \"zdt2\"]\ndim = 10\n[[optimizer]]\nname = \"nsga2\"\npopulation = 20\n[[optimizer]]\nname = \"nsga2\"\nlabel = \"eta15\"\npopulation = 20\neta_c = 15.0\n",
+    );
+    let col = |r: &csv::StringRecord, name: &str| -> String {
+        r[header.iter().position(|h| h == name).unwrap()].to_string()
+    };
+    assert_eq!(rows.len(), 4);
+    for r in &rows {
+        assert_eq!(col(r, "indicator"), "hypervolume");
+        let v = |k| col(r, k).parse::<f64>().unwrap();
+        let exact = if col(r, "problem") == "zdt1" {
+            0.8767
+        } else {
+            0.5433
+        };
+        assert!(
+            v("best") >= v("median") && v("median") >= v("worst"),
+            "{r:?}"
+        );
+        assert!(v("best") < exact && v("worst") > 0.5 * exact, "{r:?}");
+    }
+}
+
+/// A multi-objective bench problem needs a multi-objective optimiser, no IOHprofiler
+/// logs, and a reference point beyond the known front; `reference_point` is for such
+/// problems only.
+#[test]
+fn multi_objective_bench_input_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = "runs = 1\n[budget]\nmax_evaluations = 100\n";
+    for (text, needle) in [
+        (
+            "[[problem]]\nname = \"zdt1\"\n[[optimizer]]\nname = \"ga\"\n",
+            "optimizer[0]: ga minimises one cost, but zdt1 has 2 objectives",
+        ),
+        (
+            "ioh = true\n[[problem]]\nname = \"zdt1\"\n[[optimizer]]\nname = \"nsga2\"\n",
+            "ioh: IOHprofiler logs are for one objective; problem[0] has 2",
+        ),
+        (
+            "[[problem]]\nname = \"zdt1\"\nreference_point = [0.5, 1.1]\n[[optimizer]]\nname = \"nsga2\"\n",
+            "problem[0].reference_point: [0.5, 1.1] is not dominated by the known front",
+        ),
+        (
+            "[[problem]]\nname = \"f1\"\nreference_point = [1.0]\n[[optimizer]]\nname = \"nsga2\"\n",
+            "problem[0].reference_point: only for a problem of several objectives",
+        ),
+    ] {
+        let text = if let Some(rest) = text.strip_prefix("ioh = true\n") {
+            format!("ioh = true\n{base}{rest}")
+        } else {
+            format!("{base}{text}")
+        };
+        let cfg = config(dir.path(), &text);
+        let o = tmdopt(&["bench", "--config", &cfg, "--out", dir.path().join("o").to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(needle), "{stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    }
+}
+
 fn bench_summary(config: &str) -> (csv::StringRecord, Vec<csv::StringRecord>) {
     let dir = tempfile::tempdir().unwrap();
     let cfg = dir.path().join("b.toml");

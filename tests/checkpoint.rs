@@ -15,11 +15,24 @@ fn strip(mut v: serde_json::Value) -> serde_json::Value {
     v
 }
 
+/// The TMD mass–d_max–stroke front of the paper bridge with NSGA-II: the archive, its
+/// trace and hypervolume resume exactly too.
+const FRONT: &str = "seed = 3\n[problem]\nname = \"bridge-tmd\"\nobjectives = [\"tmd-mass\", \"dynamic-max\", \"stroke\"]\nmass_bounds = [0.005, 0.1]\n[optimizer]\nname = \"nsga2\"\npopulation = 20\n[budget]\nmax_iterations = 300\n";
+
 #[test]
 fn interrupt_then_resume_gives_the_uninterrupted_result() {
+    interrupt_then_resume(CONFIG);
+}
+
+#[test]
+fn an_interrupted_front_resumes_to_the_uninterrupted_front() {
+    interrupt_then_resume(FRONT);
+}
+
+fn interrupt_then_resume(config: &str) {
     let dir = tempfile::tempdir().unwrap();
     let cfg = dir.path().join("c.toml");
-    std::fs::write(&cfg, CONFIG).unwrap();
+    std::fs::write(&cfg, config).unwrap();
     let cfg = cfg.to_str().unwrap();
     let ck = dir.path().join("ck.json");
     let ck = ck.to_str().unwrap();

@@ -163,8 +163,14 @@ fn every_shipped_config_runs() {
             &["run", "--config", path.to_str().unwrap(), "--json"],
             None,
         ));
+        // A multi-objective run has a front and its hypervolume instead of a best cost.
+        let result = if v["front"].is_array() {
+            &v["hypervolume"]
+        } else {
+            &v["best_cost"]
+        };
         assert!(
-            v["best_cost"].as_f64().unwrap().is_finite(),
+            result.as_f64().is_some_and(f64::is_finite),
             "{}",
             path.display()
         );

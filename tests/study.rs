@@ -4,6 +4,25 @@ mod common;
 
 use common::tmdopt;
 
+/// `tmdopt study NAME --quick` into a fresh folder, which it returns; panics with the
+/// study's stderr if it fails.
+fn quick_study(name: &str) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tmdopt(&[
+        "study",
+        name,
+        "--quick",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    dir
+}
+
 fn all_finite(v: &serde_json::Value) -> bool {
     match v {
         serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
@@ -18,19 +37,7 @@ fn all_finite(v: &serde_json::Value) -> bool {
 /// lowers the DAF below the bridge without TMD on the optimisation profile.
 #[test]
 fn quick_paper_study() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = tmdopt(&[
-        "study",
-        "paper",
-        "--quick",
-        "--out",
-        dir.path().to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let dir = quick_study("paper");
     for f in [
         "report.md",
         "results.json",
@@ -137,4 +144,46 @@ fn bad_bridge_problems_exit_2_naming_the_field() {
         assert_eq!(out.status.code(), Some(2), "{body}: {err}");
         assert!(err.contains(needle), "{body}: {err}");
     }
+}
+
+/// `study pareto --quick` writes the report, both figures and pareto.json: three fronts
+/// whose masses lie in 0.5–10% of the bridge's 149 940 kg, sorted by mass with d_max
+/// falling along them (each is the mass–d_max trade-off), the paper design's numbers, and
+/// validation shares in [0, 1]. The default folder is `study-pareto`.
+#[test]
+fn quick_pareto_study() {
+    let dir = quick_study("pareto");
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(report.contains("**Quick run**"));
+    assert!(report.contains("The paper's scenario-1 design"));
+    for f in ["front_mass_dmax.svg", "front_mass_stroke.svg"] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("pareto.json")).unwrap())
+            .unwrap();
+    assert!(all_finite(&v));
+    let scenarios = v["scenarios"].as_array().unwrap();
+    assert_eq!(scenarios.len(), 3);
+    for s in scenarios {
+        let front = s["front"].as_array().unwrap();
+        assert!(!front.is_empty());
+        let m: Vec<f64> = front
+            .iter()
+            .map(|p| p["tmd_mass_kg"].as_f64().unwrap())
+            .collect();
+        let d: Vec<f64> = front
+            .iter()
+            .map(|p| p["mean_dynamic_max_mm"].as_f64().unwrap())
+            .collect();
+        assert!(m
+            .iter()
+            .all(|m| *m >= 0.005 * 149_940.0 * 0.999 && *m <= 0.1 * 149_940.0 * 1.001));
+        assert!(m.windows(2).all(|w| w[0] <= w[1]) && d.windows(2).all(|w| w[0] > w[1]));
+        for pair in s["validation"].as_array().unwrap() {
+            let share = pair[1].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&share));
+        }
+    }
+    assert!((v["paper_design"][0].as_f64().unwrap() - 4498.2).abs() < 1e-9);
 }

@@ -50,6 +50,9 @@ pub(crate) struct Entry {
     pub(crate) name: String,
     pub(crate) params: Params,
     pub(crate) target: Option<f64>,
+    /// The hypervolume reference point of a multi-objective problem (`reference_point`
+    /// in its table, or the problem's own); `None` for one objective.
+    pub(crate) reference_point: Option<Vec<f64>>,
     /// Per-run instances (`instances = [...]`) and their problems; empty without.
     pub(crate) instances: Vec<(u64, Box<dyn Problem>)>,
 }
@@ -59,6 +62,41 @@ impl Entry {
     pub(crate) fn instance(&self, run: usize) -> Option<&(u64, Box<dyn Problem>)> {
         (!self.instances.is_empty()).then(|| &self.instances[run % self.instances.len()])
     }
+}
+
+/// The reference point of a multi-objective bench problem (its table's, else the
+/// problem's own; one is needed to compare fronts of different runs), checked; `None`
+/// for one objective (where `reference_point` is an error), and no IOHprofiler logs.
+fn multi_objective(
+    p: &dyn Problem,
+    given: Option<Vec<f64>>,
+    ioh: bool,
+    field: &str,
+) -> Result<Option<Vec<f64>>, InputError> {
+    let m = p.objectives();
+    if m == 1 {
+        return match given {
+            Some(_) => Err(InputError::new(format!(
+                "{field}.reference_point: only for a problem of several objectives"
+            ))),
+            None => Ok(None),
+        };
+    }
+    if ioh {
+        return Err(InputError::new(format!(
+            "ioh: IOHprofiler logs are for one objective; {field} has {m}"
+        )));
+    }
+    let r = given.or_else(|| p.reference_point()).ok_or_else(|| {
+        InputError::new(format!(
+            "{field}.reference_point: required for {} ({m} objectives): the hypervolumes of \
+             every run are measured from it",
+            p.name()
+        ))
+    })?;
+    tmdopt_algorithms::indicators::check_reference(&r, m, p.known_front(1000).as_deref())
+        .map_err(|e| InputError::new(format!("{field}.{e}")))?;
+    Ok(Some(r))
 }
 
 /// `key = [integers]` taken out of a problem table.
@@ -170,6 +208,22 @@ impl RawBenchConfig {
                         })?,
                 ),
             };
+            let reference_point = match t.remove("reference_point") {
+                None => None,
+                Some(v) => Some(
+                    v.as_array()
+                        .and_then(|a| {
+                            a.iter()
+                                .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)))
+                                .collect::<Option<Vec<f64>>>()
+                        })
+                        .ok_or_else(|| {
+                            InputError::new(format!(
+                                "{field}.reference_point: expected a list of numbers, got {v}"
+                            ))
+                        })?,
+                ),
+            };
             let names: Vec<String> = match t.remove("names") {
                 Some(toml::Value::Array(a)) => a
                     .into_iter()
@@ -227,6 +281,8 @@ impl RawBenchConfig {
                     )));
                 }
                 let p = build_problem(&name, &t, self.master_seed, &field)?;
+                let reference_point =
+                    multi_objective(p.as_ref(), reference_point.clone(), self.ioh, &field)?;
                 let mut per_run = Vec::new();
                 for &i in instances.iter().flatten() {
                     let mut ti = t.clone();
@@ -241,6 +297,7 @@ impl RawBenchConfig {
                         name,
                         params: t,
                         target,
+                        reference_point,
                         instances: per_run,
                     },
                     p,
@@ -259,13 +316,23 @@ impl RawBenchConfig {
             if !seen.insert(label.clone()) {
                 return Err(InputError::new(format!("{field}.label: \"{label}\" is used twice; give each [[optimizer]] its own label")));
             }
-            build_optimizer(&name, &t, &field)?;
+            let built = build_optimizer(&name, &t, &field)?;
+            if let Some((pe, p)) = problems.iter().find(|(_, p)| p.objectives() > 1) {
+                if !built.multi_objective() {
+                    return Err(InputError::new(format!(
+                        "{field}: {name} minimises one cost, but {} has {} objectives",
+                        pe.label,
+                        p.objectives()
+                    )));
+                }
+            }
             warnings.extend(check_population(&name, &t, &budget, &field)?);
             optimizers.push(Entry {
                 label,
                 name,
                 params: t,
                 target: None,
+                reference_point: None,
                 instances: Vec::new(),
             });
         }

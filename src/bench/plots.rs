@@ -46,24 +46,30 @@ pub(crate) fn write_plots(
             .map(|r| r.result.evaluations)
             .max()
             .unwrap_or(1) as f64;
-        let all_positive = records.iter().filter(|r| r.problem == p.label).all(|r| {
-            r.result
-                .trace
-                .iter()
-                .all(|t| t.best_cost - r.offset() > 0.0)
-        });
+        // A multi-objective problem is drawn as hypervolume (minus its "cost").
+        let multi = records.iter().any(|r| r.problem == p.label && r.is_multi());
+        let sign = if multi { -1.0 } else { 1.0 };
+        let all_positive = !multi
+            && records.iter().filter(|r| r.problem == p.label).all(|r| {
+                r.result
+                    .trace
+                    .iter()
+                    .all(|t| t.best_cost - r.offset() > 0.0)
+            });
         for (oi, o) in plan.optimizers.iter().enumerate() {
             let runs = runs_of(records, &p.label, &o.label);
             if runs.is_empty() {
                 continue;
             }
+            let traces: Vec<Vec<TracePoint>> = runs.iter().map(|r| r.cost_trace()).collect();
             let mut med = Vec::new();
             let mut band = Vec::new();
             for k in 0..=100 {
                 let e = 1.0 + (max_e - 1.0) * k as f64 / 100.0;
-                let vals: Vec<f64> = runs
+                let vals: Vec<f64> = traces
                     .iter()
-                    .filter_map(|r| best_at(&r.result.trace, e).map(|c| c - r.offset()))
+                    .zip(&runs)
+                    .filter_map(|(t, r)| best_at(t, e).map(|c| sign * (c - r.offset())))
                     .collect();
                 if vals.len() == runs.len() {
                     med.push((e, quantile(&vals, 0.5)));
@@ -71,7 +77,8 @@ pub(crate) fn write_plots(
                 }
             }
             series_pts.insert(oi, (med, band));
-            groups.push((o.label.as_str(), finals(records, &p.label, &o.label)));
+            let f = finals(records, &p.label, &o.label);
+            groups.push((o.label.as_str(), f.into_iter().map(|c| sign * c).collect()));
         }
         let series: Vec<Series> = series_pts
             .iter()
@@ -87,25 +94,30 @@ pub(crate) fn write_plots(
                 points: b.clone(),
             })
             .collect();
-        let title = format!("{}: median best cost (25–75% band)", p.label);
+        let what = if multi { "hypervolume" } else { "best cost" };
+        let title = format!("{}: median {what} (25–75% band)", p.label);
         line_chart(
             &dir.join(format!("convergence_{}.svg", file_label(&p.label))),
             &Chart {
                 title: &title,
                 x_label: "evaluations",
-                y_label: "best cost",
+                y_label: what,
                 log_y: all_positive,
             },
             &series,
             &bands,
         )?;
-        let title = format!("{}: final cost", p.label);
+        let title = format!("{}: final {what}", p.label);
         box_chart(
             &dir.join(format!("final_{}.svg", file_label(&p.label))),
             &Chart {
                 title: &title,
                 x_label: "optimiser",
-                y_label: "final best cost",
+                y_label: if multi {
+                    "final hypervolume"
+                } else {
+                    "final best cost"
+                },
                 log_y: all_positive,
             },
             &groups,

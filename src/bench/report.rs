@@ -66,6 +66,7 @@ pub(crate) fn write_summary(
         "µs/eval",
         p_vs.as_str(),
         vs.as_str(),
+        "indicator",
     ];
     let table: Vec<Vec<String>> = rows
         .iter()
@@ -85,6 +86,7 @@ pub(crate) fn write_summary(
                 format!("{:.2}", r.time_per_eval_us),
                 opt_num(r.p_vs_reference, |v| format!("{v:.2e}")),
                 r.vs_reference.clone(),
+                r.indicator.to_string(),
             ]
         })
         .collect();

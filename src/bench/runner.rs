@@ -6,7 +6,7 @@ use std::sync::Mutex;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use tmdopt_algorithms::{Executor, RunResult};
+use tmdopt_algorithms::{Executor, RunResult, TracePoint};
 
 use super::config::{run_seed, BenchPlan};
 use crate::output::path_error;
@@ -42,10 +42,41 @@ pub struct RunRecord {
 }
 
 impl RunRecord {
+    /// Whether the run is multi-objective: it has a front (and, in a bench, its
+    /// hypervolume with the problem's reference point).
+    pub fn is_multi(&self) -> bool {
+        self.result.hypervolume.is_some() || !self.result.front.is_empty()
+    }
+
     /// The best cost, `+inf` when nothing was evaluated; on a per-run instance, its gap
-    /// to the instance's optimum.
+    /// to the instance's optimum. For a multi-objective run minus the final front's
+    /// hypervolume (lower is better, like a cost; 0 for a front outside the reference
+    /// box), so that every statistic and test of the bench applies unchanged.
     pub fn final_cost(&self) -> f64 {
+        if self.is_multi() {
+            return -self.result.hypervolume.unwrap_or(0.0);
+        }
         self.result.best_cost - self.offset()
+    }
+
+    /// The costs against evaluations, one point per improvement, as [`RunRecord::final_cost`]
+    /// counts them (per-run offsets not removed): the trace, or for a multi-objective run
+    /// minus the archive's hypervolume after each batch where it grew.
+    pub fn cost_trace(&self) -> Vec<TracePoint> {
+        if !self.is_multi() {
+            return self.result.trace.clone();
+        }
+        let mut out: Vec<TracePoint> = Vec::new();
+        for t in &self.result.front_trace {
+            let c = -t.hypervolume.unwrap_or(0.0);
+            if out.last().map_or(true, |l| c < l.best_cost) {
+                out.push(TracePoint {
+                    evaluations: t.evaluations,
+                    best_cost: c,
+                });
+            }
+        }
+        out
     }
 
     /// What is subtracted from this run's costs to compare them with other runs: the
@@ -58,7 +89,7 @@ impl RunRecord {
     }
 }
 
-pub(crate) const CSV_HEADER: [&str; 11] = [
+pub(crate) const CSV_HEADER: [&str; 12] = [
     "problem",
     "label",
     "optimizer",
@@ -70,6 +101,7 @@ pub(crate) const CSV_HEADER: [&str; 11] = [
     "wall_s",
     "termination",
     "best_x",
+    "hypervolume",
 ];
 
 pub(crate) fn csv_row(r: &RunRecord) -> Vec<String> {
@@ -94,6 +126,9 @@ pub(crate) fn csv_row(r: &RunRecord) -> Vec<String> {
             .map(|x| format!("{x:e}"))
             .collect::<Vec<_>>()
             .join(" "),
+        r.result
+            .hypervolume
+            .map_or(String::new(), |h| format!("{h:e}")),
     ]
 }
 
@@ -163,6 +198,7 @@ pub(crate) fn run_cells(
             .map_err(|e| e.to_string())
             .and_then(|mut opt| {
                 Executor::new(problem.as_ref(), plan.budget.clone(), seed)
+                    .reference_point(p.reference_point.clone())
                     .run(opt.as_mut())
                     .map_err(|e| e.to_string())
             });

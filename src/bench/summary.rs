@@ -37,6 +37,9 @@ pub struct SummaryRow {
     pub p_vs_reference: Option<f64>,
     /// `better`, `worse`, `no significant difference` (at 0.05), or `reference`.
     pub vs_reference: String,
+    /// What `best` … `worst` are: `cost` (the final best cost, lower is better) or, for a
+    /// multi-objective problem, `hypervolume` (of the final front, higher is better).
+    pub indicator: &'static str,
 }
 
 /// The runs of one (problem label, optimiser label), in record order.
@@ -100,8 +103,7 @@ pub fn summarise(plan: &BenchPlan, records: &[RunRecord]) -> Vec<SummaryRow> {
                 .map(|t| {
                     runs.iter()
                         .filter_map(|r| {
-                            r.result
-                                .trace
+                            r.cost_trace()
                                 .iter()
                                 .find(|tp| tp.best_cost - r.offset() <= t)
                                 .map(|tp| tp.evaluations as f64)
@@ -129,21 +131,26 @@ pub fn summarise(plan: &BenchPlan, records: &[RunRecord]) -> Vec<SummaryRow> {
                     None => (None, "no significant difference".to_string()),
                 }
             };
+            // A multi-objective problem's "costs" are minus hypervolumes: shown as
+            // hypervolumes, the best being the largest.
+            let multi = runs.iter().any(|r| r.is_multi());
+            let s = if multi { -1.0 } else { 1.0 };
             rows.push(SummaryRow {
                 problem: p.label.clone(),
                 optimizer: o.label.clone(),
                 runs: runs.len(),
-                best: quantile(&f, 0.0),
-                median: quantile(&f, 0.5),
-                mean,
+                best: s * quantile(&f, 0.0),
+                median: s * quantile(&f, 0.5),
+                mean: s * mean,
                 std,
-                worst: quantile(&f, 1.0),
+                worst: s * quantile(&f, 1.0),
                 success_rate: target.map(|_| hits.len() as f64 / runs.len() as f64),
                 median_evals_to_target: (!hits.is_empty()).then(|| quantile(&hits, 0.5)),
                 median_wall_s: quantile(&walls, 0.5),
                 time_per_eval_us: quantile(&per_eval, 0.5),
                 p_vs_reference: p_value,
                 vs_reference: verdict,
+                indicator: if multi { "hypervolume" } else { "cost" },
             });
         }
     }

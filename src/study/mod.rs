@@ -2,6 +2,8 @@
 //!
 //! - `paper` ([`paper`]): the source paper's case study at 90 and 50 km/h, classical
 //!   designs, out-of-sample checks, and the robust design of SPEC §6 ([`robust`]).
+//! - `pareto` ([`pareto`]): the fronts of TMD mass vs robust d_max vs stroke of
+//!   scenarios 1–3.
 //!
 //! [`report`] writes `report.md` and the typed `results.json`; [`figures`] the SVGs;
 //! [`recommend`] chooses the design to build.
@@ -16,6 +18,7 @@ use crate::registry::build_optimizer;
 
 pub mod figures;
 pub mod paper;
+pub mod pareto;
 pub mod recommend;
 pub mod report;
 pub mod robust;
@@ -25,6 +28,8 @@ pub mod robust;
 pub enum StudyName {
     /// The source paper's case study (SPEC §4–§6).
     Paper,
+    /// TMD mass vs robust d_max vs stroke fronts of scenarios 1–3 (NSGA-II).
+    Pareto,
 }
 
 /// Flags of `tmdopt study`.
@@ -33,9 +38,9 @@ pub struct StudyArgs {
     /// Which study.
     #[arg(value_enum, ignore_case = true, default_value = "paper")]
     pub name: StudyName,
-    /// Output folder. Defaults to `study-paper`.
-    #[arg(long, default_value = "study-paper")]
-    pub out: PathBuf,
+    /// Output folder. Defaults to `study-NAME` (`study-paper`, `study-pareto`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
     /// Small budgets for a first look or CI (the report says so).
     #[arg(long)]
     pub quick: bool,
@@ -47,10 +52,23 @@ pub struct StudyArgs {
     pub progress: ProgressArgs,
 }
 
+impl StudyArgs {
+    /// The output folder: `--out`, or `study-NAME`.
+    pub fn out_dir(&self) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| {
+            PathBuf::from(match self.name {
+                StudyName::Paper => "study-paper",
+                StudyName::Pareto => "study-pareto",
+            })
+        })
+    }
+}
+
 /// Runs `tmdopt study`.
 pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
     match args.name {
         StudyName::Paper => paper::run(&args, Progress::of(args.progress)?),
+        StudyName::Pareto => pareto::run(&args, Progress::of(args.progress)?),
     }
 }
 

@@ -121,7 +121,8 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         }
     };
     let start = Instant::now();
-    check_writable_dir("--out", &args.out)?;
+    let out = args.out_dir();
+    check_writable_dir("--out", &out)?;
 
     // Problems: scenarios 1–3 at both speeds, the paper's road (class C, seed 0).
     let fast: Vec<BridgeTmd> = (1..=3)
@@ -232,7 +233,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
     let robust = if args.quick {
         None
     } else {
-        Some(robust::run(&args.out, args.seed, progress)?)
+        Some(robust::run(&out, args.seed, progress)?)
     };
     let wall = start.elapsed().as_secs_f64();
     let ctx = Ctx {
@@ -287,10 +288,10 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         Some((_, section)) => format!("{report}\n{section}"),
         None => report,
     };
-    let path = args.out.join("report.md");
+    let path = out.join("report.md");
     write_atomic(&path, report.as_bytes())?;
     write_json(
-        &args.out,
+        &out,
         &ctx,
         &rows,
         &oos,
@@ -300,7 +301,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         recommendation.map(|r| r.0),
     )?;
     let span = fast[0].crossing().beam().span();
-    figures::write_figures(&args.out, &rows, &no_tmd_fast, &static_fast, span)?;
-    eprintln!("study written to {} in {:.1} s", args.out.display(), wall);
+    figures::write_figures(&out, &rows, &no_tmd_fast, &static_fast, span)?;
+    eprintln!("study written to {} in {:.1} s", out.display(), wall);
     Ok(0)
 }
