@@ -105,7 +105,7 @@ pub fn write_files(dir: &Path, problem: &dyn Problem, result: &RunResult) -> any
     let vars = problem.variable_names();
     let names = problem.objective_names();
     // The problem's numeric details of each point follow (bridge-tmd: every TMD's mass,
-    // k and c), under the keys of the first point.
+    // k and c), under the keys of the first point; not those that repeat an objective.
     let details: Vec<String> = result
         .front
         .first()
@@ -113,7 +113,7 @@ pub fn write_files(dir: &Path, problem: &dyn Problem, result: &RunResult) -> any
             problem
                 .details(&q.x)
                 .into_iter()
-                .filter(|(_, v)| v.is_number())
+                .filter(|(k, v)| v.is_number() && !names.contains(k))
                 .map(|(k, _)| k)
                 .collect()
         })

@@ -171,6 +171,47 @@ fn the_paper_bridge_front() {
     ));
 }
 
+/// The building's mass–displacement–stroke front (`configs/building-pareto.toml`,
+/// shortened): the heaviest TMD of the front moves the roof less than the lightest, and
+/// front.csv names each column once.
+#[test]
+fn the_building_front() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("configs/building-pareto.toml")
+        .unwrap()
+        .replace("max_evaluations = 2000", "max_evaluations = 300")
+        .replace("population = 40", "population = 20");
+    let cfg = write(dir.path(), "building.toml", &text);
+    let out = dir.path().join("out");
+    let v = json(&[
+        "run",
+        "--config",
+        &cfg,
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        v["objective_names"],
+        serde_json::json!(["tmd_mass_kg", "rms_top_displacement_mm", "max_stroke_mm"])
+    );
+    let front = v["front"].as_array().unwrap();
+    let obj = |p: &Value, j: usize| p["objectives"][j].as_f64().unwrap();
+    let lightest = front
+        .iter()
+        .min_by(|a, b| obj(a, 0).total_cmp(&obj(b, 0)))
+        .unwrap();
+    let heaviest = front
+        .iter()
+        .max_by(|a, b| obj(a, 0).total_cmp(&obj(b, 0)))
+        .unwrap();
+    assert!(obj(heaviest, 1) < obj(lightest, 1));
+    let csv = std::fs::read_to_string(out.join("front.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let unique: std::collections::HashSet<&&str> = header.iter().collect();
+    assert_eq!(unique.len(), header.len(), "{header:?}");
+}
+
 /// Bad input: one line naming the field, exit code 2.
 #[test]
 fn bad_multi_objective_input() {

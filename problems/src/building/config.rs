@@ -735,6 +735,11 @@ pub struct BuildingTmdConfig {
     /// Put the classical designs (Den Hartog, Warburton, Sadek, Tsai–Lin) in the initial
     /// population. Defaults to false.
     pub seed_classical: bool,
+    /// Several objectives instead of `objective` (2 or 3 of `tmd-mass`,
+    /// `rms-top-displacement`, `rms-drift`, `peak-top-displacement`, `peak-drift`,
+    /// `peak-acceleration`, `stroke`; see [`super::pareto`]). Defaults to none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objectives: Option<Vec<super::pareto::BuildingParetoObjective>>,
 }
 
 impl Default for BuildingTmdConfig {
@@ -750,6 +755,7 @@ impl Default for BuildingTmdConfig {
             stroke_limit: None,
             stroke_penalty: 100.0,
             seed_classical: false,
+            objectives: None,
         }
     }
 }

@@ -9,12 +9,14 @@
 //! - [`history`]: exact time-domain responses to a sampled record;
 //! - [`record`]: record files (CSV, PEER AT2); [`synthetic`]: seeded synthetic records;
 //! - [`classical`]: Den Hartog, Warburton, Sadek et al. and Tsai–Lin tunings;
-//! - [`problem`]: the optimisation problem; [`simulate`]: one analysis of a config.
+//! - [`problem`]: the optimisation problem; [`pareto`]: the same with several objectives
+//!   (TMD mass, response, stroke); [`simulate`]: one analysis of a config.
 
 pub mod classical;
 pub mod config;
 pub mod history;
 pub mod model;
+pub mod pareto;
 pub mod problem;
 pub mod record;
 pub mod simulate;

@@ -238,7 +238,21 @@ pub fn default_tmd_of(building: &Building) -> TmdDesignConfig {
 
 impl ProblemConfig for BuildingTmdConfig {
     fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError> {
-        Ok(Box::new(BuildingTmd::new(self, ctx)?))
+        let Some(objectives) = &self.objectives else {
+            return Ok(Box::new(BuildingTmd::new(self, ctx)?));
+        };
+        if self.objective != ObjectiveName::default() {
+            return Err(ConfigError::param(
+                "objective",
+                "give either `objective` (one) or `objectives` (several), not both",
+            ));
+        }
+        let masses_vary = self.tmd.iter().any(|t| t.mass_bounds.is_some());
+        Ok(Box::new(super::pareto::BuildingTmdFront::new(
+            BuildingTmd::new(self, ctx)?,
+            objectives,
+            masses_vary,
+        )?))
     }
 }
 
@@ -420,6 +434,11 @@ impl BuildingTmd {
                 }
             })
             .collect()
+    }
+
+    /// The configured statistic of per-record values (the value itself for one).
+    pub fn statistic_of(&self, values: &[f64]) -> f64 {
+        self.statistic.of(values)
     }
 
     /// The responses of design `x`, one per record.
