@@ -124,18 +124,18 @@ fn same_front_on_one_and_two_threads() {
     assert_eq!(front("1"), front("2"));
 }
 
-/// The paper bridge's mass–d_max–stroke front (`configs/paper-pareto.toml`, shortened):
-/// masses inside `mass_bounds` (fractions of the bridge's 149 940 kg), the heaviest TMD
-/// of the front deflects the bridge less than the lightest, and front.csv gives every
-/// point's k and c, and no constraint is violated (`violation` 0, not -0).
-#[test]
-fn the_paper_bridge_front() {
+/// A shipped TMD front config cut to `evaluations` with a population of 20, run with
+/// `--json --out`: the JSON, front.csv, and the lightest and heaviest designs' objectives.
+fn shortened_front(config: &str, evaluations: u32) -> (Value, String, [Vec<f64>; 2]) {
     let dir = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string("configs/paper-pareto.toml")
+    let text = std::fs::read_to_string(config)
         .unwrap()
-        .replace("max_evaluations = 2000", "max_evaluations = 400")
+        .replace(
+            "max_evaluations = 2000",
+            &format!("max_evaluations = {evaluations}"),
+        )
         .replace("population = 40", "population = 20");
-    let cfg = write(dir.path(), "pareto.toml", &text);
+    let cfg = write(dir.path(), "front.toml", &text);
     let out = dir.path().join("out");
     let v = json(&[
         "run",
@@ -145,26 +145,39 @@ fn the_paper_bridge_front() {
         "--out",
         out.to_str().unwrap(),
     ]);
+    let csv = std::fs::read_to_string(out.join("front.csv")).unwrap();
+    let mut f: Vec<Vec<f64>> = v["front"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            p["objectives"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|o| o.as_f64().unwrap())
+                .collect()
+        })
+        .collect();
+    f.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let ends = [f[0].clone(), f[f.len() - 1].clone()];
+    (v, csv, ends)
+}
+
+/// The paper bridge's mass–d_max–stroke front (`configs/paper-pareto.toml`, shortened):
+/// masses inside `mass_bounds` (fractions of the bridge's 149 940 kg), the heaviest TMD
+/// of the front deflects the bridge less than the lightest, and front.csv gives every
+/// point's k and c, and no constraint is violated (`violation` 0, not -0).
+#[test]
+fn the_paper_bridge_front() {
+    let (v, csv, [lightest, heaviest]) = shortened_front("configs/paper-pareto.toml", 400);
     assert_eq!(
         v["objective_names"],
         serde_json::json!(["tmd_mass_kg", "dynamic_max_mm", "max_stroke_mm"])
     );
     assert_eq!(v["reference_point_source"], "front");
-    let front = v["front"].as_array().unwrap();
-    let obj = |p: &Value, j: usize| p["objectives"][j].as_f64().unwrap();
-    let lightest = front
-        .iter()
-        .min_by(|a, b| obj(a, 0).total_cmp(&obj(b, 0)))
-        .unwrap();
-    let heaviest = front
-        .iter()
-        .max_by(|a, b| obj(a, 0).total_cmp(&obj(b, 0)))
-        .unwrap();
-    for p in front {
-        assert!(obj(p, 0) >= 0.005 * 149_940.0 * 0.999 && obj(p, 0) <= 0.10 * 149_940.0 * 1.001);
-    }
-    assert!(obj(heaviest, 1) < obj(lightest, 1));
-    let csv = std::fs::read_to_string(out.join("front.csv")).unwrap();
+    assert!(lightest[0] >= 0.005 * 149_940.0 * 0.999 && heaviest[0] <= 0.10 * 149_940.0 * 1.001);
+    assert!(heaviest[1] < lightest[1]);
     assert!(csv.lines().nth(1).unwrap().contains(",0e0,"));
     assert!(csv.lines().next().unwrap().ends_with(
         "tmd_mass_kg,dynamic_max_mm,max_stroke_mm,violation,tmd[0].c_ns_m,tmd[0].k_n_m,tmd[0].mass_kg"
@@ -176,37 +189,12 @@ fn the_paper_bridge_front() {
 /// front.csv names each column once.
 #[test]
 fn the_building_front() {
-    let dir = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string("configs/building-pareto.toml")
-        .unwrap()
-        .replace("max_evaluations = 2000", "max_evaluations = 300")
-        .replace("population = 40", "population = 20");
-    let cfg = write(dir.path(), "building.toml", &text);
-    let out = dir.path().join("out");
-    let v = json(&[
-        "run",
-        "--config",
-        &cfg,
-        "--json",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (v, csv, [lightest, heaviest]) = shortened_front("configs/building-pareto.toml", 300);
     assert_eq!(
         v["objective_names"],
         serde_json::json!(["tmd_mass_kg", "rms_top_displacement_mm", "max_stroke_mm"])
     );
-    let front = v["front"].as_array().unwrap();
-    let obj = |p: &Value, j: usize| p["objectives"][j].as_f64().unwrap();
-    let lightest = front
-        .iter()
-        .min_by(|a, b| obj(a, 0).total_cmp(&obj(b, 0)))
-        .unwrap();
-    let heaviest = front
-        .iter()
-        .max_by(|a, b| obj(a, 0).total_cmp(&obj(b, 0)))
-        .unwrap();
-    assert!(obj(heaviest, 1) < obj(lightest, 1));
-    let csv = std::fs::read_to_string(out.join("front.csv")).unwrap();
+    assert!(heaviest[1] < lightest[1]);
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let unique: std::collections::HashSet<&&str> = header.iter().collect();
     assert_eq!(unique.len(), header.len(), "{header:?}");
