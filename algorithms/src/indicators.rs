@@ -152,8 +152,10 @@ impl Staircase {
     }
 
     fn insert(&mut self, x: f64, y: f64) {
+        // Dominated (or equalled) by a point to its left or at the same x: nothing to add.
         let before = self.points.range(..Key(x)).next_back().map(|(_, &v)| v);
-        if before.is_some_and(|v| v <= y) {
+        let same = self.points.get(&Key(x)).copied();
+        if before.is_some_and(|v| v <= y) || same.is_some_and(|v| v <= y) {
             return;
         }
         let y_prev = before.unwrap_or(self.r1);
@@ -163,9 +165,6 @@ impl Staircase {
             if v < y {
                 next = Some((k, v));
                 break;
-            }
-            if k.0 == x && v <= y {
-                return; // an equal point is already here
             }
             dominated.push((k, v));
         }
@@ -353,18 +352,33 @@ mod tests {
 
     /// Random fronts of up to 8 points in 2 and 3 objectives against inclusion–exclusion
     /// over every subset of boxes, `Σ_S (−1)^{|S|+1} λ(∩_{a∈S} [a, r])` with
-    /// `∩ [a, r] = [max a, r]`: a different algorithm, exact; 1e-12 is rounding.
+    /// `∩ [a, r] = [max a, r]`: a different algorithm, exact; 1e-12 is rounding. Once with
+    /// continuous coordinates, once on a grid of quarters, where points share
+    /// coordinates and duplicate each other (the ties of the 3-D sweep's staircase:
+    /// mutation testing found them untested).
     #[test]
     fn hypervolume_matches_inclusion_exclusion() {
+        for grid in [false, true] {
+            inclusion_exclusion(grid);
+        }
+    }
+
+    fn inclusion_exclusion(grid: bool) {
         let mut state = 12345u64;
         let mut uniform = || {
             state = state
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            if grid {
+                (u * 4.0).floor() / 4.0
+            } else {
+                u
+            }
         };
         for m in [2, 3] {
-            for n in 1..=8 {
+            let extra = if grid { 3 } else { 0 }; // more tied fronts of 6-8 points
+            for n in (1..=8).chain((6..=8).take(extra)) {
                 let front: Vec<Vec<f64>> = (0..n)
                     .map(|_| (0..m).map(|_| uniform()).collect())
                     .collect();
@@ -387,7 +401,10 @@ mod tests {
                     };
                 }
                 let hv = hypervolume(&front, &r).unwrap();
-                assert!((hv - ie).abs() < 1e-12, "m = {m}, n = {n}: {hv} vs {ie}");
+                assert!(
+                    (hv - ie).abs() < 1e-12,
+                    "m = {m}, n = {n}, grid {grid}: {hv} vs {ie}"
+                );
             }
         }
     }
