@@ -137,7 +137,8 @@ pub struct BenchPlan {
     pub(crate) warnings: Vec<String>,
 }
 
-fn fnv(s: &str) -> u64 {
+/// FNV-1a, 64 bit.
+pub(crate) fn fnv(s: &str) -> u64 {
     s.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
         (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
     })

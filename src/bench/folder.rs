@@ -13,6 +13,7 @@ use std::path::Path;
 
 use super::config::RawBenchConfig;
 use super::runner::{read_records, RunRecord};
+use super::shard::{config_hash, Shard};
 use crate::error::InputError;
 use crate::output::{path_error, write_atomic};
 
@@ -31,13 +32,26 @@ enum Held {
     Other { why: String, config_differs: bool },
 }
 
-fn held(out: &Path, raw: &RawBenchConfig) -> anyhow::Result<Held> {
+fn held(out: &Path, raw: &RawBenchConfig, shard: Option<Shard>) -> anyhow::Result<Held> {
     let manifest = out.join(MANIFEST);
     let records = out.join(RECORDS);
     match std::fs::read_to_string(&manifest) {
         Ok(text) => {
             let old: Option<serde_json::Value> = serde_json::from_str(&text).ok();
+            let old_shard = old
+                .as_ref()
+                .and_then(|o| o.get("shard"))
+                .and_then(|s| serde_json::from_value::<Shard>(s.clone()).ok());
             Ok(match old.as_ref().and_then(|o| o.get("config")) {
+                Some(_) if old_shard != shard => Held::Other {
+                    why: format!(
+                        "{} records {}",
+                        manifest.display(),
+                        old_shard
+                            .map_or("an unsharded bench".to_string(), |s| format!("shard {s}"))
+                    ),
+                    config_differs: false,
+                },
                 Some(c) if *c == serde_json::to_value(raw)? => Held::Same,
                 Some(_) => Held::Other {
                     why: format!("{} records a different config", manifest.display()),
@@ -96,11 +110,12 @@ fn remove_old_outputs(out: &Path) -> anyhow::Result<()> {
 pub(crate) fn prepare(
     out: &Path,
     raw: &RawBenchConfig,
+    shard: Option<Shard>,
     resume: bool,
     force: bool,
 ) -> anyhow::Result<Vec<RunRecord>> {
     let records = out.join(RECORDS);
-    let done = match held(out, raw)? {
+    let done = match held(out, raw, shard)? {
         Held::Nothing => Vec::new(),
         Held::Same if resume => read_records(&records)?,
         Held::Same => {
@@ -142,16 +157,52 @@ pub(crate) fn prepare(
             .into());
         }
     };
-    let manifest = serde_json::to_string_pretty(
-        &serde_json::json!({"tmdopt_version": crate::VERSION, "config": raw}),
-    )?;
-    write_atomic(&out.join(MANIFEST), manifest.as_bytes())?;
+    write_manifest(out, raw, shard)?;
     // Rewrite the kept records cleanly (drops a line cut short by an interruption).
+    write_records(&records, &done)?;
+    Ok(done)
+}
+
+/// The config record: version, config, its hash, and the shard of a sharded bench.
+fn write_manifest(out: &Path, raw: &RawBenchConfig, shard: Option<Shard>) -> anyhow::Result<()> {
+    let mut m = serde_json::json!({
+        "tmdopt_version": crate::VERSION,
+        "config": raw,
+        "config_hash": config_hash(raw),
+    });
+    if let Some(s) = shard {
+        m["shard"] = serde_json::to_value(s)?;
+    }
+    let text = serde_json::to_string_pretty(&m)?;
+    write_atomic(&out.join(MANIFEST), text.as_bytes())?;
+    Ok(())
+}
+
+fn write_records(path: &Path, records: &[RunRecord]) -> anyhow::Result<()> {
     let mut text = String::new();
-    for r in &done {
+    for r in records {
         text.push_str(&serde_json::to_string(r)?);
         text.push('\n');
     }
-    write_atomic(&records, text.as_bytes())?;
-    Ok(done)
+    write_atomic(path, text.as_bytes())?;
+    Ok(())
+}
+
+/// Makes `out` the merged bench of `raw` with `records`: refuses a folder holding another
+/// (unsharded) bench's runs; writes the config record and `runs.jsonl`. The shards'
+/// folders inside `out` are left as they are.
+pub(crate) fn prepare_merge(
+    out: &Path,
+    raw: &RawBenchConfig,
+    records: &[RunRecord],
+) -> anyhow::Result<()> {
+    if let Held::Other { why, .. } = held(out, raw, None)? {
+        return Err(InputError::new(format!(
+            "--out: {} already holds the results of another bench ({why}); merge into a new --out",
+            out.display()
+        ))
+        .into());
+    }
+    write_manifest(out, raw, None)?;
+    write_records(&out.join(RECORDS), records)
 }

@@ -21,10 +21,12 @@ mod ioh;
 mod plots;
 mod report;
 mod runner;
+mod shard;
 mod summary;
 
 pub use config::{run_seed, BenchPlan, RawBenchConfig};
 pub use runner::RunRecord;
+pub use shard::Shard;
 pub use summary::{summarise, SummaryRow};
 
 /// What `tmdopt bench --help` says about the output folder.
@@ -35,17 +37,22 @@ IOHprofiler log of each optimiser (IOHanalyzer reads it). A folder that already 
   --resume  it holds runs of the same config: keep them and do only the missing ones;
   --force   remove the runs, summaries and figures there and start afresh.
 A folder holding another bench (its bench-config.json records a different config, or
-runs.jsonl has runs without one) can only be started afresh with --force.";
+runs.jsonl has runs without one) can only be started afresh with --force.
+With --shard I/N (job arrays: I = 0..N-1), only cells k with k mod N = I (config order:
+problem, optimiser, run) are run, with the unsharded bench's seeds, into
+OUT/shard-I-of-N/ only; `tmdopt bench merge --out OUT` then checks that the shards cover
+every cell once and writes every output of the unsharded bench.";
 
 /// Flags of `tmdopt bench`.
 #[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct BenchArgs {
     /// Bench config (TOML).
-    #[arg(long)]
-    pub config: PathBuf,
+    #[arg(long, required = true)]
+    pub config: Option<PathBuf>,
     /// Output folder.
-    #[arg(long)]
-    pub out: PathBuf,
+    #[arg(long, required = true)]
+    pub out: Option<PathBuf>,
     /// Keep the runs already in OUT/runs.jsonl and do only the missing ones (the same
     /// config only).
     #[arg(long)]
@@ -54,22 +61,57 @@ pub struct BenchArgs {
     /// removing them.
     #[arg(long, conflicts_with = "resume")]
     pub force: bool,
+    /// Run only shard I of N (0 <= I < N) into OUT/shard-I-of-N/; `tmdopt bench merge`
+    /// joins the shards.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Shard>,
     /// Check the config and print the plan; run nothing.
     #[arg(long)]
     pub dry_run: bool,
     /// Progress on standard error.
     #[command(flatten)]
     pub progress: crate::progress::ProgressArgs,
+    /// `merge`: join the shards of a bench.
+    #[command(subcommand)]
+    pub action: Option<BenchAction>,
+}
+
+/// Subcommands of `tmdopt bench`.
+#[derive(Debug, clap::Subcommand)]
+pub enum BenchAction {
+    /// Join the shards of a sharded bench (`--shard I/N`): check that they are of one
+    /// config and hold every cell exactly once, then write the runs, summary, tables,
+    /// figures and IOHprofiler logs of the unsharded bench.
+    Merge(MergeArgs),
+}
+
+/// Flags of `tmdopt bench merge`.
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// Where the merged bench is written.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Shard folders (OUT/shard-I-of-N), or folders holding them; OUT's own shard
+    /// folders when none is given.
+    #[arg(value_name = "SHARD_DIR")]
+    pub shards: Vec<PathBuf>,
 }
 
 /// Runs `tmdopt bench`.
 pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
-    let raw: RawBenchConfig = read_toml(&args.config)?;
-    let origin = args.config.display().to_string();
+    if let Some(BenchAction::Merge(m)) = args.action {
+        return merge(m);
+    }
+    let (Some(config), Some(out)) = (args.config, args.out) else {
+        anyhow::bail!("bench: --config and --out are required");
+    };
+    let raw: RawBenchConfig = read_toml(&config)?;
+    let origin = config.display().to_string();
     let progress = crate::progress::Progress::of(args.progress)?;
+    let dir = args.shard.map_or(out.clone(), |s| s.dir(&out));
     // Before any work: building the plan's problems can take a while.
     if !args.dry_run {
-        check_writable_dir("--out", &args.out)?;
+        check_writable_dir("--out", &dir)?;
     }
     let plan = raw
         .check()
@@ -77,23 +119,67 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     for w in &plan.warnings {
         eprintln!("warning: {origin}: {w}");
     }
+    let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
+    let owned = |k: usize| args.shard.map_or(true, |s| s.owns(k));
+    let cells = (0..total).filter(|&k| owned(k)).count();
     if args.dry_run {
+        let share = args.shard.map_or(String::new(), |s| {
+            format!("; shard {s} runs {cells} of them")
+        });
         println!(
-            "{origin}: {} problems x {} optimisers x {} runs = {} runs",
+            "{origin}: {} problems x {} optimisers x {} runs = {total} runs{share}",
             plan.problems.len(),
             plan.optimizers.len(),
             plan.raw.runs,
-            plan.problems.len() * plan.optimizers.len() * plan.raw.runs
         );
         return Ok(0);
     }
-    let done = folder::prepare(&args.out, &plan.raw, args.resume, args.force)?;
-    let jsonl = args.out.join(folder::RECORDS);
-    let jobs = runner::missing_cells(&plan, &done);
-    let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
-    runner::run_cells(&plan, &jobs, total - jobs.len(), &jsonl, progress)?;
+    let done = folder::prepare(&dir, &plan.raw, args.shard, args.resume, args.force)?;
+    let jsonl = dir.join(folder::RECORDS);
+    let jobs: Vec<_> = runner::missing_cells(&plan, &done)
+        .into_iter()
+        .filter(|&(k, _)| owned(k))
+        .map(|(_, cell)| cell)
+        .collect();
+    runner::run_cells(&plan, &jobs, cells - jobs.len(), cells, &jsonl, progress)?;
+    if let Some(s) = args.shard {
+        eprintln!(
+            "bench: shard {s}: {cells} runs ({} new) written to {}; when every shard is done: tmdopt bench merge --out {}",
+            jobs.len(),
+            dir.display(),
+            out.display()
+        );
+        return Ok(0);
+    }
+    let records = runner::read_records(&jsonl)?;
+    let n = records.len();
+    finish(&out, &plan, records)?;
+    eprintln!(
+        "bench: {n} runs ({} new) written to {}",
+        jobs.len(),
+        out.display()
+    );
+    Ok(0)
+}
 
-    let mut records = runner::read_records(&jsonl)?;
+/// Runs `tmdopt bench merge`.
+fn merge(args: MergeArgs) -> anyhow::Result<i32> {
+    check_writable_dir("--out", &args.out)?;
+    let (plan, records) = shard::gather(&args.out, &args.shards)?;
+    folder::prepare_merge(&args.out, &plan.raw, &records)?;
+    let n = records.len();
+    finish(&args.out, &plan, records)?;
+    eprintln!("bench merge: {n} runs written to {}", args.out.display());
+    Ok(0)
+}
+
+/// Everything a bench writes from its records: runs.csv, the summary, the figures and
+/// the IOHprofiler logs, with the records in config order.
+fn finish(
+    out: &std::path::Path,
+    plan: &BenchPlan,
+    mut records: Vec<RunRecord>,
+) -> anyhow::Result<()> {
     let order = |r: &RunRecord| {
         (
             plan.problems
@@ -108,18 +194,12 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         )
     };
     records.sort_by_key(order);
-    report::write_runs_csv(&args.out, &records)?;
-    let summary = summarise(&plan, &records);
-    report::write_summary(&args.out, &plan, &summary)?;
-    plots::write_plots(&args.out, &plan, &records)?;
+    report::write_runs_csv(out, &records)?;
+    let summary = summarise(plan, &records);
+    report::write_summary(out, plan, &summary)?;
+    plots::write_plots(out, plan, &records)?;
     if plan.raw.ioh {
-        ioh::write_logs(&args.out, &plan, &records)?;
+        ioh::write_logs(out, plan, &records)?;
     }
-    eprintln!(
-        "bench: {} runs ({} new) written to {}",
-        records.len(),
-        jobs.len(),
-        args.out.display()
-    );
-    Ok(0)
+    Ok(())
 }

@@ -146,19 +146,25 @@ pub(crate) fn read_records(path: &Path) -> std::io::Result<Vec<RunRecord>> {
 }
 
 /// The cells `(problem, optimiser, run)` of the plan that `done` does not hold yet, in
-/// config order.
-pub(crate) fn missing_cells(plan: &BenchPlan, done: &[RunRecord]) -> Vec<(usize, usize, usize)> {
+/// config order, each with its number `k` in that order (counting every cell, done or
+/// not: the shard rule's `k`).
+pub(crate) fn missing_cells(
+    plan: &BenchPlan,
+    done: &[RunRecord],
+) -> Vec<(usize, (usize, usize, usize))> {
     let done: std::collections::HashSet<(&str, &str, usize)> = done
         .iter()
         .map(|r| (r.problem.as_str(), r.label.as_str(), r.run))
         .collect();
     let mut jobs = Vec::new();
+    let mut k = 0;
     for (pi, (p, _)) in plan.problems.iter().enumerate() {
         for (oi, o) in plan.optimizers.iter().enumerate() {
             for run in 0..plan.raw.runs {
                 if !done.contains(&(p.label.as_str(), o.label.as_str(), run)) {
-                    jobs.push((pi, oi, run));
+                    jobs.push((k, (pi, oi, run)));
                 }
+                k += 1;
             }
         }
     }
@@ -166,15 +172,15 @@ pub(crate) fn missing_cells(plan: &BenchPlan, done: &[RunRecord]) -> Vec<(usize,
 }
 
 /// Runs `jobs` in parallel, appending each record to `jsonl` as soon as it finishes.
-/// `already` runs are done; the progress counts from there.
+/// `already` of `total` runs are done; the progress counts from there.
 pub(crate) fn run_cells(
     plan: &BenchPlan,
     jobs: &[(usize, usize, usize)],
     already: usize,
+    total: usize,
     jsonl: &Path,
     progress: Progress,
 ) -> anyhow::Result<()> {
-    let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
     let bar = Counter::new(progress, "bench", total as u64, "runs", already as u64);
     let sink = Mutex::new(
         std::fs::OpenOptions::new()
