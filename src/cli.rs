@@ -101,8 +101,20 @@ pub fn main() -> i32 {
         Ok(cli) => cli,
         Err(e) => return usage_error(&e),
     };
-    match dispatch(cli) {
+    // MPI (feature `mpi`, under a launcher) lives until every output is written.
+    let outcome = {
+        let _session = crate::cluster::start();
+        dispatch(cli)
+    };
+    match outcome {
         Ok(code) => code,
+        // Every rank checks the same input: rank 0 says what is wrong.
+        Err(e)
+            if crate::cluster::role() == crate::cluster::Role::Worker
+                && e.downcast_ref::<InputError>().is_some() =>
+        {
+            2
+        }
         Err(e) => {
             if let Some(input) = e.downcast_ref::<InputError>() {
                 eprintln!("error: {input}");
@@ -149,6 +161,14 @@ fn usage_error(e: &clap::Error) -> i32 {
 }
 
 fn dispatch(cli: Cli) -> anyhow::Result<i32> {
+    // Under MPI only `run` and `bench` use the other ranks; rank 0 does the rest.
+    let shared = matches!(
+        &cli.command,
+        Command::Run(_) | Command::Bench(crate::bench::BenchArgs { action: None, .. })
+    );
+    if crate::cluster::role() == crate::cluster::Role::Worker && !shared {
+        return Ok(0);
+    }
     match cli.command {
         Command::Run(args) => run(args),
         Command::Evaluate(args) => crate::evaluate::evaluate(args),
@@ -164,30 +184,17 @@ fn dispatch(cli: Cli) -> anyhow::Result<i32> {
     }
 }
 
-/// Appends the run to the IOHprofiler log in `dir`.
-fn write_ioh(
-    dir: &std::path::Path,
-    cfg: &crate::config::RunConfig,
-    result: &tmdopt_algorithms::RunResult,
-) -> anyhow::Result<()> {
-    use crate::ioh::{instance_of, IohFunction, IohLog, IohRun};
-    let mut problem_params = cfg.raw.problem.clone();
-    problem_params.remove("name");
-    let mut optimizer_params = cfg.raw.optimizer.clone();
-    optimizer_params.remove("name");
-    let info = format!(
-        "tmdopt {} {} {}",
-        crate::VERSION,
-        cfg.optimizer_name,
-        serde_json::to_string(&optimizer_params)?,
-    );
-    let mut log = IohLog::new(&cfg.optimizer_name, &info);
-    let function = IohFunction::of_problem(&cfg.problem_name);
-    let instance = instance_of(&problem_params);
-    if let Some(run) = IohRun::from_result(result, cfg.problem.known_optimum(), instance) {
-        log.add(&function, cfg.problem.dim(), run);
+/// The output places of `run`, checked before any work.
+fn check_outputs(args: &RunArgs) -> Result<(), InputError> {
+    if let Some(dir) = &args.out {
+        check_writable_dir("--out", dir)?;
     }
-    log.write(dir)?;
+    if let Some(dir) = &args.ioh {
+        check_writable_dir("--ioh", dir)?;
+    }
+    if let Some(path) = &args.checkpoint {
+        check_writable_file("--checkpoint", path)?;
+    }
     Ok(())
 }
 
@@ -203,21 +210,23 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         .into());
     }
     let progress = Progress::of(args.progress)?;
+    let worker = crate::cluster::role() == crate::cluster::Role::Worker;
     // Outputs are checked before any work (building a robust problem already takes
-    // seconds), so that an unwritable place fails at once.
-    if let Some(dir) = &args.out {
-        check_writable_dir("--out", dir)?;
-    }
-    if let Some(dir) = &args.ioh {
-        check_writable_dir("--ioh", dir)?;
-    }
-    if let Some(path) = &args.checkpoint {
-        check_writable_file("--checkpoint", path)?;
+    // seconds), so that an unwritable place fails at once; by rank 0 only under MPI.
+    if !worker {
+        check_outputs(&args)?;
     }
     let origin = args.config.display().to_string();
     let mut cfg = raw
         .check()
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    #[cfg(feature = "mpi")]
+    if worker {
+        return crate::cluster::serve(cfg.problem.as_ref());
+    }
+    // On rank 0 of several, batches go to every rank (and the workers stop when this
+    // goes out of scope, on every path out of `run`).
+    let evaluation = crate::cluster::Evaluation::of(cfg.problem.as_ref());
     for w in &cfg.warnings {
         eprintln!("warning: {origin}: {w}");
     }
@@ -289,7 +298,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         ))
         .into());
     }
-    let mut exec = Executor::new(cfg.problem.as_ref(), cfg.budget.clone(), cfg.raw.seed)
+    let mut exec = Executor::new(evaluation.problem(), cfg.budget.clone(), cfg.raw.seed)
         .reference_point(cfg.raw.reference_point.clone())
         .observe(&mut progress);
     if args.checkpoint.is_some() {
@@ -303,6 +312,9 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let mut result = exec
         .run(cfg.optimizer.as_mut())
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    if let Some(t) = evaluation.traffic() {
+        eprintln!("{t}");
+    }
     if multi {
         crate::front::complete(&mut result)?;
     }
@@ -320,7 +332,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         }
     }
     if let Some(dir) = &args.ioh {
-        write_ioh(dir, &cfg, &result)?;
+        crate::ioh::write_run(dir, &cfg, &result)?;
     }
     if args.json {
         println!("{json}");

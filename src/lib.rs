@@ -9,6 +9,7 @@
 pub mod assess;
 pub mod bench;
 pub mod cli;
+mod cluster;
 pub mod config;
 pub mod crossing;
 pub mod design;

@@ -11,6 +11,7 @@
 
 use std::path::PathBuf;
 
+use crate::cluster::Role;
 use crate::config::read_toml;
 use crate::error::InputError;
 use crate::output::check_writable_dir;
@@ -19,6 +20,8 @@ mod config;
 mod folder;
 mod ioh;
 mod plots;
+#[cfg(feature = "mpi")]
+mod queue;
 mod report;
 mod runner;
 mod shard;
@@ -105,17 +108,26 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let (Some(config), Some(out)) = (args.config, args.out) else {
         anyhow::bail!("bench: --config and --out are required");
     };
+    let role = crate::cluster::role();
     let raw: RawBenchConfig = read_toml(&config)?;
     let origin = config.display().to_string();
     let progress = crate::progress::Progress::of(args.progress)?;
     let dir = args.shard.map_or(out.clone(), |s| s.dir(&out));
     // Before any work: building the plan's problems can take a while.
-    if !args.dry_run {
+    if !args.dry_run && role != Role::Worker {
         check_writable_dir("--out", &dir)?;
     }
     let plan = raw
         .check()
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+    #[cfg(feature = "mpi")]
+    if role == Role::Worker {
+        return if args.dry_run {
+            Ok(0)
+        } else {
+            queue::work(&plan)
+        };
+    }
     for w in &plan.warnings {
         eprintln!("warning: {origin}: {w}");
     }
@@ -141,7 +153,11 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         .filter(|&(k, _)| owned(k))
         .map(|(_, cell)| cell)
         .collect();
-    runner::run_cells(&plan, &jobs, cells - jobs.len(), cells, &jsonl, progress)?;
+    match role {
+        #[cfg(feature = "mpi")]
+        Role::Root { .. } => queue::hand_out(&jobs, cells - jobs.len(), cells, &jsonl, progress)?,
+        _ => runner::run_cells(&plan, &jobs, cells - jobs.len(), cells, &jsonl, progress)?,
+    }
     if let Some(s) = args.shard {
         eprintln!(
             "bench: shard {s}: {cells} runs ({} new) written to {}; when every shard is done: tmdopt bench merge --out {}",

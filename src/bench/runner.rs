@@ -171,6 +171,40 @@ pub(crate) fn missing_cells(
     jobs
 }
 
+/// Runs one cell `(problem, optimiser, run)` of the plan: its record, or why it failed
+/// (naming the cell).
+pub(crate) fn run_cell(
+    plan: &BenchPlan,
+    (pi, oi, run): (usize, usize, usize),
+) -> Result<RunRecord, String> {
+    let (p, problem) = &plan.problems[pi];
+    let (instance, problem) = match p.instance(run) {
+        Some((i, q)) => (Some(*i), q),
+        None => (None, problem),
+    };
+    let o = &plan.optimizers[oi];
+    let seed = run_seed(plan.raw.master_seed, &p.label, run);
+    let result = build_optimizer(&o.name, &o.params, "optimizer")
+        .map_err(|e| e.to_string())
+        .and_then(|mut opt| {
+            Executor::new(problem.as_ref(), plan.budget.clone(), seed)
+                .reference_point(p.reference_point.clone())
+                .run(opt.as_mut())
+                .map_err(|e| e.to_string())
+        })
+        .map_err(|e| format!("{} / {} run {run}: {e}", p.label, o.label))?;
+    Ok(RunRecord {
+        problem: p.label.clone(),
+        label: o.label.clone(),
+        optimizer: o.name.clone(),
+        run,
+        seed,
+        instance,
+        known_optimum: instance.and_then(|_| problem.known_optimum()),
+        result,
+    })
+}
+
 /// Runs `jobs` in parallel, appending each record to `jsonl` as soon as it finishes.
 /// `already` of `total` runs are done; the progress counts from there.
 pub(crate) fn run_cells(
@@ -189,37 +223,12 @@ pub(crate) fn run_cells(
             .map_err(|e| path_error("cannot write", jsonl, &e))?,
     );
     let failure: Mutex<Option<String>> = Mutex::new(None);
-    jobs.par_iter().for_each(|&(pi, oi, run)| {
+    jobs.par_iter().for_each(|&cell| {
         if failure.lock().expect("no panics hold it").is_some() {
             return;
         }
-        let (p, problem) = &plan.problems[pi];
-        let (instance, problem) = match p.instance(run) {
-            Some((i, q)) => (Some(*i), q),
-            None => (None, problem),
-        };
-        let o = &plan.optimizers[oi];
-        let seed = run_seed(plan.raw.master_seed, &p.label, run);
-        let outcome = build_optimizer(&o.name, &o.params, "optimizer")
-            .map_err(|e| e.to_string())
-            .and_then(|mut opt| {
-                Executor::new(problem.as_ref(), plan.budget.clone(), seed)
-                    .reference_point(p.reference_point.clone())
-                    .run(opt.as_mut())
-                    .map_err(|e| e.to_string())
-            });
-        match outcome {
-            Ok(result) => {
-                let rec = RunRecord {
-                    problem: p.label.clone(),
-                    label: o.label.clone(),
-                    optimizer: o.name.clone(),
-                    run,
-                    seed,
-                    instance,
-                    known_optimum: instance.and_then(|_| problem.known_optimum()),
-                    result,
-                };
+        match run_cell(plan, cell) {
+            Ok(rec) => {
                 let line = serde_json::to_string(&rec).expect("records serialise") + "\n";
                 let mut f = sink.lock().expect("no panics hold it");
                 if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
@@ -227,10 +236,7 @@ pub(crate) fn run_cells(
                         Some(path_error("cannot write", jsonl, &e).to_string());
                 }
             }
-            Err(e) => {
-                *failure.lock().expect("no panics hold it") =
-                    Some(format!("{} / {} run {run}: {e}", p.label, o.label))
-            }
+            Err(e) => *failure.lock().expect("no panics hold it") = Some(e),
         }
         bar.inc();
     });

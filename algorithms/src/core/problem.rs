@@ -85,6 +85,34 @@ pub trait Problem: Send + Sync {
             .for_each(|(x, o)| *o = self.evaluate(x));
     }
 
+    /// Independent parts of every evaluation, so that one population can be spread
+    /// over more processes than it has points (MPI): the members of a Monte Carlo
+    /// sample. The default, 1, makes an evaluation one piece. A problem with more parts
+    /// implements [`Problem::evaluate_part`] and [`Problem::combine_parts`] so that
+    /// combining the parts of `x`, in part order, gives exactly [`Problem::evaluate`]`(x)`
+    /// (bit for bit: a distributed run equals a run in one process).
+    fn parts(&self) -> usize {
+        1
+    }
+
+    /// The numbers of design `x` on part `part` (`0 <= part < parts()`) that
+    /// [`Problem::combine_parts`] turns into its cost; the default is the cost itself.
+    fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError> {
+        let _ = part;
+        Ok(vec![self.evaluate(x)?])
+    }
+
+    /// The cost of `x` from the numbers of each of its parts, in part order (every part
+    /// evaluated without error); the default takes the one part's cost.
+    fn combine_parts(&self, x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {
+        let _ = x;
+        parts
+            .first()
+            .and_then(|p| p.first())
+            .copied()
+            .ok_or_else(|| EvalError::new("combine_parts: no part was evaluated"))
+    }
+
     /// Known global minimum, where one is known (test functions).
     fn known_optimum(&self) -> Option<f64> {
         None

@@ -643,6 +643,18 @@ impl RobustBridgeTmd {
             .collect()
     }
 
+    /// The cost from each member's d_max (m), in member order: the statistic of the
+    /// sample's d_max and DAF. [`Problem::evaluate_batch`] and
+    /// [`Problem::combine_parts`] both end here, so they agree bit for bit.
+    fn cost_of(&self, members: &[Member], d_max: Vec<f64>) -> f64 {
+        let daf = d_max
+            .iter()
+            .zip(members)
+            .map(|(d, m)| d / m.d_static)
+            .collect();
+        self.statistic.of(&SampleStats { d_max, daf })
+    }
+
     /// d_max (m) of design `x` (`None`: no TMD) on one member.
     fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ConfigError> {
         m.crossing.d_max(&self.tmds_on(m, x))
@@ -696,17 +708,11 @@ impl Problem for RobustBridgeTmd {
             .map(|m| xs.iter().map(|x| self.d_max_on(m, Some(x))).collect())
             .collect();
         for (i, o) in out.iter_mut().enumerate() {
-            let mut s = SampleStats {
-                d_max: Vec::with_capacity(members.len()),
-                daf: Vec::with_capacity(members.len()),
-            };
+            let mut d_max = Vec::with_capacity(members.len());
             let mut failed = None;
-            for (m, results) in members.iter().zip(&per_member) {
+            for results in &per_member {
                 match &results[i] {
-                    Ok(d) => {
-                        s.d_max.push(*d);
-                        s.daf.push(d / m.d_static);
-                    }
+                    Ok(d) => d_max.push(*d),
                     Err(e) => {
                         failed = Some(EvalError::new(e.to_string()));
                         break;
@@ -715,9 +721,36 @@ impl Problem for RobustBridgeTmd {
             }
             *o = match failed {
                 Some(e) => Err(e),
-                None => Ok(self.statistic.of(&s)),
+                None => Ok(self.cost_of(&members, d_max)),
             };
         }
+    }
+
+    /// One part per member of the current sample: a design's d_max on it.
+    fn parts(&self) -> usize {
+        self.current().len()
+    }
+
+    fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError> {
+        let members = self.current();
+        let m = members
+            .get(part)
+            .ok_or_else(|| EvalError::new(format!("no member {part} in the sample")))?;
+        self.d_max_on(m, Some(x))
+            .map(|d| vec![d])
+            .map_err(|e| EvalError::new(e.to_string()))
+    }
+
+    fn combine_parts(&self, _x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {
+        let members = self.current();
+        if parts.len() != members.len() || parts.iter().any(|p| p.len() != 1) {
+            return Err(EvalError::new(format!(
+                "combine_parts: expected one d_max for each of {} members, got {} parts",
+                members.len(),
+                parts.len()
+            )));
+        }
+        Ok(self.cost_of(&members, parts.iter().map(|p| p[0]).collect()))
     }
 
     fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {

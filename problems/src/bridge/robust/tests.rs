@@ -146,8 +146,8 @@ fn problem(statistic: Statistic, samples: usize, refresh: bool) -> RobustBridgeT
 
 const DESIGNS: [[f64; 2]; 3] = [[1.7e7, 8e4], [1.5e7, 2e4], [2e7, 1.5e5]];
 
-/// `evaluate` and `evaluate_batch` (samples outer, candidates inner) give the same cost,
-/// bit for bit, for every statistic; and every candidate of one iteration sees the same
+/// `evaluate`, `evaluate_batch` (samples outer, candidates inner) and the combined
+/// per-member parts give the same cost, bit for bit, for every statistic; and every candidate of one iteration sees the same
 /// members: the static deflection d_max/DAF of each member is the same whichever design
 /// is evaluated (common random numbers).
 #[test]
@@ -162,6 +162,7 @@ fn candidates_of_one_iteration_share_one_sample() {
         let xs: Vec<Vec<f64>> = DESIGNS.iter().map(|d| d.to_vec()).collect();
         let mut batch = vec![Ok(0.0); xs.len()];
         p.evaluate_batch(&xs, &mut batch);
+        assert_eq!(p.parts(), 4);
         for (x, b) in xs.iter().zip(&batch) {
             let one = p.evaluate(x).unwrap();
             assert_eq!(
@@ -169,7 +170,13 @@ fn candidates_of_one_iteration_share_one_sample() {
                 b.as_ref().unwrap().to_bits(),
                 "{statistic:?}"
             );
+            // The parts an MPI run spreads over ranks (one per member) combine to it.
+            let parts: Vec<Vec<f64>> = (0..4).map(|m| p.evaluate_part(x, m).unwrap()).collect();
+            let combined = p.combine_parts(x, &parts).unwrap();
+            assert_eq!(combined.to_bits(), one.to_bits(), "{statistic:?}");
+            assert!(p.combine_parts(x, &parts[..3]).is_err());
         }
+        assert!(p.evaluate_part(&xs[0], 4).is_err());
     }
     let p = problem(Statistic::Mean, 4, false);
     let statics = |x: Option<&[f64]>| -> Vec<f64> {
