@@ -67,7 +67,7 @@ fn share(
     cmd: u64,
     xs: &[Vec<f64>],
     items: usize,
-) -> Result<Option<Items>, String> {
+) -> Result<Option<(Items, usize)>, String> {
     let (rank, size) = (world.rank() as usize, world.size() as usize);
     let mine = local(problem, cmd, xs, block(items, rank, size));
     let mut bytes = Vec::new();
@@ -104,7 +104,7 @@ fn share(
             out.len()
         ));
     }
-    Ok(Some(out))
+    Ok(Some((out, total)))
 }
 
 /// Broadcasts a command from rank 0 (the values are rank 0's; other ranks pass zeros).
@@ -161,6 +161,7 @@ pub(crate) struct Distributed<'a> {
     main: std::thread::ThreadId,
     batches: AtomicU64,
     bytes_out: AtomicU64,
+    bytes_in: AtomicU64,
 }
 
 impl<'a> Distributed<'a> {
@@ -172,6 +173,7 @@ impl<'a> Distributed<'a> {
             main: std::thread::current().id(),
             batches: AtomicU64::new(0),
             bytes_out: AtomicU64::new(0),
+            bytes_in: AtomicU64::new(0),
         }
     }
 
@@ -199,17 +201,21 @@ impl<'a> Distributed<'a> {
             xs.len()
         };
         let r = share(world, self.inner, cmd, &xs, items).map_err(EvalError::new)?;
+        let (results, gathered) = r.unwrap_or_default();
         self.batches.fetch_add(1, Ordering::Relaxed);
         self.bytes_out
             .fetch_add((32 + 8 * xs.len() * dim) as u64, Ordering::Relaxed);
-        Ok(r.unwrap_or_default())
+        self.bytes_in.fetch_add(gathered as u64, Ordering::Relaxed);
+        Ok(results)
     }
 
-    /// `batches (collective rounds of 4), bytes broadcast per rank` so far.
-    pub(crate) fn traffic(&self) -> (u64, u64) {
+    /// So far: batches (rounds of 4 collectives), bytes broadcast (to every rank) and
+    /// bytes gathered (from all ranks together, rank 0's own share included).
+    pub(crate) fn traffic(&self) -> (u64, u64, u64) {
         (
             self.batches.load(Ordering::Relaxed),
             self.bytes_out.load(Ordering::Relaxed),
+            self.bytes_in.load(Ordering::Relaxed),
         )
     }
 

@@ -126,11 +126,12 @@ impl<'a> Evaluation<'a> {
             Self::Local(_) => None,
             #[cfg(feature = "mpi")]
             Self::Distributed(d) => {
-                let (batches, bytes) = d.traffic();
+                let (batches, out, gathered) = d.traffic();
                 Some(format!(
-                    "mpi: {} ranks; {batches} batches, each 4 collectives (2 broadcasts, 2 gathers); {:.3} MB of points broadcast",
+                    "mpi: {} ranks; {batches} batches, each 4 collectives (2 broadcasts, 2 gathers); {:.3} MB broadcast, {:.3} MB of results gathered",
                     d.size(),
-                    bytes as f64 / 1e6
+                    out as f64 / 1e6,
+                    gathered as f64 / 1e6
                 ))
             }
         }
