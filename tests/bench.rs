@@ -3,7 +3,7 @@
 use std::path::Path;
 mod common;
 
-use common::tmdopt;
+use common::{timeless_summary, tmdopt};
 
 const CONFIG: &str = r#"
 master_seed = 7
@@ -42,23 +42,6 @@ fn run_bench(cfg: &str, out: &Path, resume: bool) {
     }
     let o = tmdopt(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-}
-
-/// Summary columns that do not depend on timing.
-fn timeless_summary(dir: &Path) -> Vec<Vec<String>> {
-    let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
-    let mut rdr = csv::Reader::from_reader(text.as_bytes());
-    let h = rdr.headers().unwrap().clone();
-    let keep: Vec<usize> = (0..h.len())
-        .filter(|&i| !["median_wall_s", "time_per_eval_us"].contains(&&h[i]))
-        .collect();
-    rdr.records()
-        .map(|r| {
-            keep.iter()
-                .map(|&i| r.as_ref().unwrap()[i].to_string())
-                .collect()
-        })
-        .collect()
 }
 
 #[test]

@@ -42,19 +42,10 @@ fn points(dim: usize) -> Vec<Vec<f64>> {
 }
 
 fn files(root: &Path) -> BTreeSet<String> {
-    let mut out = BTreeSet::new();
-    let mut stack = vec![root.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                out.insert(p.strip_prefix(root).unwrap().display().to_string());
-            }
-        }
-    }
-    out
+    common::files_under(root)
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect()
 }
 
 /// Same keys at every level (objects), same lengths (arrays); numbers to `rel`

@@ -134,7 +134,9 @@ fn a_bench_on_3_ranks_has_the_records_of_one_process() {
         .args(["bench", "--config", &cfg, "--out", many.to_str().unwrap()])
         .output()
         .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("mpi: 3 ranks; rank 0 ran"), "{err}");
     let (a, b) = (records(&one), records(&many));
     assert_eq!(b.len(), 12);
     assert!(a == b, "the records of 3 ranks differ from one process's");

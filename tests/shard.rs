@@ -5,7 +5,7 @@
 use std::path::Path;
 mod common;
 
-use common::{assert_input_error, command, tmdopt, write};
+use common::{assert_input_error, command, files_under, timeless_summary, tmdopt, write};
 
 const CONFIG: &str = r#"
 master_seed = 11
@@ -42,40 +42,15 @@ fn timeless_records(dir: &Path) -> Vec<serde_json::Value> {
         .collect()
 }
 
-/// summary.csv without its timing columns.
-fn timeless_summary(dir: &Path) -> Vec<Vec<String>> {
-    let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
-    let mut rdr = csv::Reader::from_reader(text.as_bytes());
-    let h = rdr.headers().unwrap().clone();
-    let keep: Vec<usize> = (0..h.len())
-        .filter(|&i| !["median_wall_s", "time_per_eval_us"].contains(&&h[i]))
-        .collect();
-    rdr.records()
-        .map(|r| {
-            keep.iter()
-                .map(|&i| r.as_ref().unwrap()[i].to_string())
-                .collect()
+/// Every file under `dir`, by relative path, with its text.
+fn tree(dir: &Path) -> Vec<(std::path::PathBuf, String)> {
+    files_under(dir)
+        .into_iter()
+        .map(|f| {
+            let text = std::fs::read_to_string(dir.join(&f)).unwrap();
+            (f, text)
         })
         .collect()
-}
-
-/// Every file under `dir`, by relative path, with its text.
-fn tree(dir: &Path) -> Vec<(String, String)> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let rel = p.strip_prefix(dir).unwrap().display().to_string();
-                out.push((rel, std::fs::read_to_string(&p).unwrap()));
-            }
-        }
-    }
-    out.sort();
-    out
 }
 
 fn run_shards(cfg: &str, out: &Path, count: usize) {

@@ -155,7 +155,9 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         .collect();
     match role {
         #[cfg(feature = "mpi")]
-        Role::Root { .. } => queue::hand_out(&jobs, cells - jobs.len(), cells, &jsonl, progress)?,
+        Role::Root { .. } => {
+            queue::hand_out(&plan, &jobs, cells - jobs.len(), cells, &jsonl, progress)?
+        }
         _ => runner::run_cells(&plan, &jobs, cells - jobs.len(), cells, &jsonl, progress)?,
     }
     if let Some(s) = args.shard {

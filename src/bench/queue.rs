@@ -1,12 +1,14 @@
 //! `bench` under MPI: rank 0 is the queue. Every other rank asks for a cell, runs it
 //! (its evaluations on its rayon threads) and sends the record back with its next
 //! request; rank 0 appends each record to `runs.jsonl` as it arrives and answers with
-//! the next cell, or with "stop" when none is left (or a cell failed). The cells are the
+//! the next cell, or with "stop" when none is left (or a cell failed). Rank 0 runs cells
+//! from the same queue on a second thread meanwhile, so P ranks are P workers. The cells are the
 //! unsharded bench's, with its seeds, so the records are the same whichever rank ran
 //! them; only their order in `runs.jsonl` differs, and every summary sorts them.
 
 use std::io::Write as _;
 use std::path::Path;
+use std::sync::Mutex;
 
 use mpi::topology::SimpleCommunicator;
 use mpi::traits::{Communicator, Destination, Source};
@@ -21,9 +23,55 @@ const RECORD: u8 = 1;
 const FAILED: u8 = 2;
 const NONE: u64 = u64::MAX;
 
-/// Rank 0: hands `jobs` out to the other ranks and appends their records to `jsonl`.
-/// `already` of `total` runs are done (for the progress bar).
+/// What rank 0's two hands share: the next cell to give out, the records file and the
+/// first failure.
+struct Shared<'a> {
+    jobs: &'a [(usize, usize, usize)],
+    next: Mutex<usize>,
+    sink: Mutex<std::fs::File>,
+    failure: Mutex<Option<String>>,
+    jsonl: &'a Path,
+}
+
+impl Shared<'_> {
+    /// The next cell to run, none once all are out or a cell failed.
+    fn take(&self) -> Option<(usize, usize, usize)> {
+        if self.failure.lock().expect("no panics hold it").is_some() {
+            return None;
+        }
+        let mut next = self.next.lock().expect("no panics hold it");
+        let cell = self.jobs.get(*next).copied()?;
+        *next += 1;
+        Some(cell)
+    }
+
+    fn fail(&self, why: String) {
+        self.failure
+            .lock()
+            .expect("no panics hold it")
+            .get_or_insert(why);
+    }
+
+    /// Appends one record line (its JSON, without the newline).
+    fn append(&self, json: &[u8]) {
+        let mut f = self.sink.lock().expect("no panics hold it");
+        if let Err(e) = f
+            .write_all(json)
+            .and_then(|_| f.write_all(b"\n"))
+            .and_then(|_| f.flush())
+        {
+            drop(f);
+            self.fail(path_error("cannot write", self.jsonl, &e).to_string());
+        }
+    }
+}
+
+/// Rank 0: hands `jobs` out to the other ranks from its main thread (the only one that
+/// calls MPI) and runs cells itself on a second thread, from the same queue; every
+/// record is appended to `jsonl` as it arrives. `already` of `total` runs are done (for
+/// the progress bar).
 pub(crate) fn hand_out(
+    plan: &BenchPlan,
     jobs: &[(usize, usize, usize)],
     already: usize,
     total: usize,
@@ -32,44 +80,66 @@ pub(crate) fn hand_out(
 ) -> anyhow::Result<()> {
     let world = SimpleCommunicator::world();
     let bar = Counter::new(progress, "bench", total as u64, "runs", already as u64);
-    let mut sink = std::fs::OpenOptions::new()
-        .append(true)
-        .open(jsonl)
-        .map_err(|e| path_error("cannot write", jsonl, &e))?;
-    let mut next = 0;
-    let mut working = world.size() - 1;
-    let mut failure: Option<String> = None;
-    while working > 0 {
-        let (msg, status) = world.any_process().receive_vec::<u8>();
-        let from = world.process_at_rank(status.source_rank());
-        match msg.first() {
-            Some(&RECORD) => {
-                let mut line = msg[1..].to_vec();
-                line.push(b'\n');
-                if let Err(e) = sink.write_all(&line).and_then(|_| sink.flush()) {
-                    failure.get_or_insert(path_error("cannot write", jsonl, &e).to_string());
+    let shared = Shared {
+        jobs,
+        next: Mutex::new(0),
+        sink: Mutex::new(
+            std::fs::OpenOptions::new()
+                .append(true)
+                .open(jsonl)
+                .map_err(|e| path_error("cannot write", jsonl, &e))?,
+        ),
+        failure: Mutex::new(None),
+        jsonl,
+    };
+    let mut remote = 0;
+    let local = std::thread::scope(|scope| {
+        let local = scope.spawn(|| {
+            let mut ran = 0;
+            while let Some(cell) = shared.take() {
+                ran += 1;
+                match run_cell(plan, cell) {
+                    Ok(rec) => {
+                        shared.append(&serde_json::to_vec(&rec).expect("records serialise"));
+                        bar.inc();
+                    }
+                    Err(e) => shared.fail(e),
                 }
-                bar.inc();
             }
-            Some(&FAILED) => {
-                failure.get_or_insert(String::from_utf8_lossy(&msg[1..]).into_owned());
+            ran
+        });
+        let mut working = world.size() - 1;
+        while working > 0 {
+            let (msg, status) = world.any_process().receive_vec::<u8>();
+            let from = world.process_at_rank(status.source_rank());
+            match msg.first() {
+                Some(&RECORD) => {
+                    shared.append(&msg[1..]);
+                    bar.inc();
+                    remote += 1;
+                }
+                Some(&FAILED) => shared.fail(String::from_utf8_lossy(&msg[1..]).into_owned()),
+                _ => {}
             }
-            _ => {}
+            let cell = match shared.take() {
+                Some((pi, oi, run)) => [pi as u64, oi as u64, run as u64],
+                None => {
+                    working -= 1;
+                    [NONE; 3]
+                }
+            };
+            from.send(&cell[..]);
         }
-        let cell = match jobs.get(next).filter(|_| failure.is_none()) {
-            Some(&(pi, oi, run)) => {
-                next += 1;
-                [pi as u64, oi as u64, run as u64]
-            }
-            None => {
-                working -= 1;
-                [NONE; 3]
-            }
-        };
-        from.send(&cell[..]);
-    }
+        local
+            .join()
+            .unwrap_or_else(|p| std::panic::resume_unwind(p))
+    });
     bar.finish();
-    if let Some(e) = failure {
+    eprintln!(
+        "mpi: {} ranks; rank 0 ran {local} cells, the others {remote}",
+        world.size()
+    );
+    if let Some(e) = shared.failure.into_inner().expect("no panics hold it") {
         anyhow::bail!(e);
     }
     Ok(())

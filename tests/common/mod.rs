@@ -48,3 +48,39 @@ pub fn assert_input_error(args: &[&str], needles: &[&str]) {
         assert!(err.contains(n), "{args:?}: {err:?} lacks {n:?}");
     }
 }
+
+/// A bench's summary.csv without its timing columns (`median_wall_s`,
+/// `time_per_eval_us`): what two benches of the same config must agree on.
+pub fn timeless_summary(dir: &std::path::Path) -> Vec<Vec<String>> {
+    let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+    let mut rdr = csv::Reader::from_reader(text.as_bytes());
+    let h = rdr.headers().unwrap().clone();
+    let keep: Vec<usize> = (0..h.len())
+        .filter(|&i| !["median_wall_s", "time_per_eval_us"].contains(&&h[i]))
+        .collect();
+    rdr.records()
+        .map(|r| {
+            keep.iter()
+                .map(|&i| r.as_ref().unwrap()[i].to_string())
+                .collect()
+        })
+        .collect()
+}
+
+/// Every file under `root`, by path relative to it, sorted.
+pub fn files_under(root: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![root.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.push(p.strip_prefix(root).unwrap().to_path_buf());
+            }
+        }
+    }
+    out.sort();
+    out
+}
