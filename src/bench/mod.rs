@@ -182,8 +182,9 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
 
 /// Runs `tmdopt bench merge`.
 fn merge(args: MergeArgs) -> anyhow::Result<i32> {
-    check_writable_dir("--out", &args.out)?;
+    // The shards first: a merge that cannot happen leaves no folder behind.
     let (plan, records) = shard::gather(&args.out, &args.shards)?;
+    check_writable_dir("--out", &args.out)?;
     folder::prepare_merge(&args.out, &plan.raw, &records)?;
     let n = records.len();
     finish(&args.out, &plan, records)?;
