@@ -124,6 +124,17 @@ fn three_shards_merged_equal_the_unsharded_bench() {
         sorted == want,
         "the merged records differ from the unsharded bench's"
     );
+    // ... in config order: problems, then optimisers, then runs, as the config lists them.
+    let order: Vec<(String, String, u64)> = got.iter().map(key).collect();
+    let mut config_order = Vec::new();
+    for p in ["f1", "f9"] {
+        for o in ["woa", "random"] {
+            for run in 0..4 {
+                config_order.push((p.to_string(), o.to_string(), run));
+            }
+        }
+    }
+    assert_eq!(order, config_order);
     assert_eq!(timeless_summary(&sharded), timeless_summary(&full));
     assert_eq!(tree(&sharded.join("ioh")), tree(&full.join("ioh")));
     for f in [
@@ -148,6 +159,12 @@ fn three_shards_merged_equal_the_unsharded_bench() {
     args.extend(shards.iter().map(String::as_str));
     ok(&args);
     assert!(timeless_records(&merged2) == got);
+    // Merging into the same folder again (it now holds the merged bench, its figures and
+    // IOH logs) gives the same; folders that only look like shards are not read.
+    std::fs::create_dir(sharded.join("shard-old")).unwrap();
+    std::fs::create_dir(sharded.join("notes-of-runs")).unwrap();
+    ok(&["bench", "merge", "--out", sharded.to_str().unwrap()]);
+    assert!(timeless_records(&sharded) == got);
 }
 
 #[test]
