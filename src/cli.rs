@@ -109,12 +109,7 @@ pub fn main() -> i32 {
     match outcome {
         Ok(code) => code,
         // Every rank checks the same input: rank 0 says what is wrong.
-        Err(e)
-            if crate::cluster::role() == crate::cluster::Role::Worker
-                && e.downcast_ref::<InputError>().is_some() =>
-        {
-            2
-        }
+        Err(e) if crate::cluster::is_worker() && e.downcast_ref::<InputError>().is_some() => 2,
         Err(e) => {
             if let Some(input) = e.downcast_ref::<InputError>() {
                 eprintln!("error: {input}");
@@ -166,7 +161,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<i32> {
         &cli.command,
         Command::Run(_) | Command::Bench(crate::bench::BenchArgs { action: None, .. })
     );
-    if crate::cluster::role() == crate::cluster::Role::Worker && !shared {
+    if crate::cluster::is_worker() && !shared {
         return Ok(0);
     }
     match cli.command {
@@ -210,7 +205,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         .into());
     }
     let progress = Progress::of(args.progress)?;
-    let worker = crate::cluster::role() == crate::cluster::Role::Worker;
+    let worker = crate::cluster::is_worker();
     // Outputs are checked before any work (building a robust problem already takes
     // seconds), so that an unwritable place fails at once; by rank 0 only under MPI.
     if !worker {

@@ -204,6 +204,17 @@ fn a_shard_resumes_on_its_own() {
     ok(&["bench", "merge", "--out", o]);
 }
 
+/// `bench merge --out OUT DIRS...` fails as bad input must, saying every needle.
+fn refused_merge(out: &Path, dirs: &[&Path], needles: &[&str]) {
+    let mut args = vec!["bench".to_string(), "merge".into(), "--out".into()];
+    args.push(out.display().to_string());
+    args.extend(dirs.iter().map(|d| d.display().to_string()));
+    assert_input_error(
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        needles,
+    );
+}
+
 #[test]
 fn shards_that_are_not_one_bench_are_refused() {
     let dir = tempfile::tempdir().unwrap();
@@ -232,57 +243,25 @@ fn shards_that_are_not_one_bench_are_refused() {
     let b = mixed.join("shard-1-of-3");
     let c = out.join("shard-2-of-3");
     let m = dir.path().join("m");
-    assert_input_error(
-        &[
-            "bench",
-            "merge",
-            "--out",
-            m.to_str().unwrap(),
-            a.to_str().unwrap(),
-            b.to_str().unwrap(),
-            c.to_str().unwrap(),
-        ],
+    refused_merge(
+        &m,
+        &[&a, &b, &c],
         &["shard 1/3 is of another config", "hash"],
     );
     // The same shard twice: its cells are doubled.
-    assert_input_error(
-        &[
-            "bench",
-            "merge",
-            "--out",
-            m.to_str().unwrap(),
-            a.to_str().unwrap(),
-            a.to_str().unwrap(),
-            c.to_str().unwrap(),
-        ],
+    refused_merge(
+        &m,
+        &[&a, &a, &c],
         &["held more than once", "f1 / woa run 0"],
     );
     // Not a shard at all.
-    assert_input_error(
-        &[
-            "bench",
-            "merge",
-            "--out",
-            m.to_str().unwrap(),
-            dir.path().to_str().unwrap(),
-        ],
-        &["holds no shard"],
-    );
+    refused_merge(&m, &[dir.path()], &["holds no shard"]);
     // A merge into a folder holding another bench.
     let full = dir.path().join("full");
     ok(&["bench", "--config", &other, "--out", full.to_str().unwrap()]);
     let whole = dir.path().join("whole");
     run_shards(&cfg, &whole, 3);
-    assert_input_error(
-        &[
-            "bench",
-            "merge",
-            "--out",
-            full.to_str().unwrap(),
-            whole.to_str().unwrap(),
-        ],
-        &["another bench"],
-    );
+    refused_merge(&full, &[&whole], &["another bench"]);
 }
 
 /// A stand-in for `sbatch` that runs what it is given at once, in submission order: the

@@ -169,11 +169,12 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         );
         return Ok(0);
     }
-    let records = runner::read_records(&jsonl)?;
-    let n = records.len();
-    finish(&out, &plan, records)?;
+    let mut records = runner::read_records(&jsonl)?;
+    in_config_order(&plan, &mut records);
+    finish(&out, &plan, &records)?;
     eprintln!(
-        "bench: {n} runs ({} new) written to {}",
+        "bench: {} runs ({} new) written to {}",
+        records.len(),
         jobs.len(),
         out.display()
     );
@@ -183,22 +184,22 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
 /// Runs `tmdopt bench merge`.
 fn merge(args: MergeArgs) -> anyhow::Result<i32> {
     // The shards first: a merge that cannot happen leaves no folder behind.
-    let (plan, records) = shard::gather(&args.out, &args.shards)?;
+    let (plan, mut records) = shard::gather(&args.out, &args.shards)?;
     check_writable_dir("--out", &args.out)?;
+    in_config_order(&plan, &mut records);
     folder::prepare_merge(&args.out, &plan.raw, &records)?;
-    let n = records.len();
-    finish(&args.out, &plan, records)?;
-    eprintln!("bench merge: {n} runs written to {}", args.out.display());
+    finish(&args.out, &plan, &records)?;
+    eprintln!(
+        "bench merge: {} runs written to {}",
+        records.len(),
+        args.out.display()
+    );
     Ok(0)
 }
 
-/// Everything a bench writes from its records: runs.csv, the summary, the figures and
-/// the IOHprofiler logs, with the records in config order.
-fn finish(
-    out: &std::path::Path,
-    plan: &BenchPlan,
-    mut records: Vec<RunRecord>,
-) -> anyhow::Result<()> {
+/// Sorts records into config order: problem, then optimiser, as the config lists them,
+/// then run.
+fn in_config_order(plan: &BenchPlan, records: &mut [RunRecord]) {
     let order = |r: &RunRecord| {
         (
             plan.problems
@@ -213,12 +214,17 @@ fn finish(
         )
     };
     records.sort_by_key(order);
-    report::write_runs_csv(out, &records)?;
-    let summary = summarise(plan, &records);
+}
+
+/// Everything a bench writes from its records (in config order): runs.csv, the summary,
+/// the figures and the IOHprofiler logs.
+fn finish(out: &std::path::Path, plan: &BenchPlan, records: &[RunRecord]) -> anyhow::Result<()> {
+    report::write_runs_csv(out, records)?;
+    let summary = summarise(plan, records);
     report::write_summary(out, plan, &summary)?;
-    plots::write_plots(out, plan, &records)?;
+    plots::write_plots(out, plan, records)?;
     if plan.raw.ioh {
-        ioh::write_logs(out, plan, &records)?;
+        ioh::write_logs(out, plan, records)?;
     }
     Ok(())
 }

@@ -2,11 +2,10 @@
 //! (its evaluations on its rayon threads) and sends the record back with its next
 //! request; rank 0 appends each record to `runs.jsonl` as it arrives and answers with
 //! the next cell, or with "stop" when none is left (or a cell failed). Rank 0 runs cells
-//! from the same queue on a second thread meanwhile, so P ranks are P workers. The cells are the
-//! unsharded bench's, with its seeds, so the records are the same whichever rank ran
-//! them; only their order in `runs.jsonl` differs, and every summary sorts them.
+//! from the same queue on a second thread meanwhile, so P ranks are P workers. The cells
+//! are the unsharded bench's, with its seeds, so the records are the same whichever rank
+//! ran them; only their order in `runs.jsonl` differs, and every summary sorts them.
 
-use std::io::Write as _;
 use std::path::Path;
 use std::sync::Mutex;
 
@@ -14,8 +13,7 @@ use mpi::topology::SimpleCommunicator;
 use mpi::traits::{Communicator, Destination, Source};
 
 use super::config::BenchPlan;
-use super::runner::run_cell;
-use crate::output::path_error;
+use super::runner::{run_cell, Sink};
 use crate::progress::{Counter, Progress};
 
 const READY: u8 = 0;
@@ -23,46 +21,24 @@ const RECORD: u8 = 1;
 const FAILED: u8 = 2;
 const NONE: u64 = u64::MAX;
 
-/// What rank 0's two hands share: the next cell to give out, the records file and the
-/// first failure.
-struct Shared<'a> {
+/// What rank 0's two hands share: the cells and the next one to give out, and where
+/// the records go.
+struct Queue<'a> {
     jobs: &'a [(usize, usize, usize)],
     next: Mutex<usize>,
-    sink: Mutex<std::fs::File>,
-    failure: Mutex<Option<String>>,
-    jsonl: &'a Path,
+    sink: Sink<'a>,
 }
 
-impl Shared<'_> {
+impl Queue<'_> {
     /// The next cell to run, none once all are out or a cell failed.
     fn take(&self) -> Option<(usize, usize, usize)> {
-        if self.failure.lock().expect("no panics hold it").is_some() {
+        if self.sink.failed() {
             return None;
         }
         let mut next = self.next.lock().expect("no panics hold it");
         let cell = self.jobs.get(*next).copied()?;
         *next += 1;
         Some(cell)
-    }
-
-    fn fail(&self, why: String) {
-        self.failure
-            .lock()
-            .expect("no panics hold it")
-            .get_or_insert(why);
-    }
-
-    /// Appends one record line (its JSON, without the newline).
-    fn append(&self, json: &[u8]) {
-        let mut f = self.sink.lock().expect("no panics hold it");
-        if let Err(e) = f
-            .write_all(json)
-            .and_then(|_| f.write_all(b"\n"))
-            .and_then(|_| f.flush())
-        {
-            drop(f);
-            self.fail(path_error("cannot write", self.jsonl, &e).to_string());
-        }
     }
 }
 
@@ -80,30 +56,25 @@ pub(crate) fn hand_out(
 ) -> anyhow::Result<()> {
     let world = SimpleCommunicator::world();
     let bar = Counter::new(progress, "bench", total as u64, "runs", already as u64);
-    let shared = Shared {
+    let queue = Queue {
         jobs,
         next: Mutex::new(0),
-        sink: Mutex::new(
-            std::fs::OpenOptions::new()
-                .append(true)
-                .open(jsonl)
-                .map_err(|e| path_error("cannot write", jsonl, &e))?,
-        ),
-        failure: Mutex::new(None),
-        jsonl,
+        sink: Sink::open(jsonl)?,
     };
     let mut remote = 0;
     let local = std::thread::scope(|scope| {
         let local = scope.spawn(|| {
             let mut ran = 0;
-            while let Some(cell) = shared.take() {
+            while let Some(cell) = queue.take() {
                 ran += 1;
                 match run_cell(plan, cell) {
                     Ok(rec) => {
-                        shared.append(&serde_json::to_vec(&rec).expect("records serialise"));
+                        queue
+                            .sink
+                            .append(&serde_json::to_vec(&rec).expect("records serialise"));
                         bar.inc();
                     }
-                    Err(e) => shared.fail(e),
+                    Err(e) => queue.sink.fail(e),
                 }
             }
             ran
@@ -114,14 +85,16 @@ pub(crate) fn hand_out(
             let from = world.process_at_rank(status.source_rank());
             match msg.first() {
                 Some(&RECORD) => {
-                    shared.append(&msg[1..]);
+                    queue.sink.append(&msg[1..]);
                     bar.inc();
                     remote += 1;
                 }
-                Some(&FAILED) => shared.fail(String::from_utf8_lossy(&msg[1..]).into_owned()),
+                Some(&FAILED) => queue
+                    .sink
+                    .fail(String::from_utf8_lossy(&msg[1..]).into_owned()),
                 _ => {}
             }
-            let cell = match shared.take() {
+            let cell = match queue.take() {
                 Some((pi, oi, run)) => [pi as u64, oi as u64, run as u64],
                 None => {
                     working -= 1;
@@ -139,10 +112,7 @@ pub(crate) fn hand_out(
         "mpi: {} ranks; rank 0 ran {local} cells, the others {remote}",
         world.size()
     );
-    if let Some(e) = shared.failure.into_inner().expect("no panics hold it") {
-        anyhow::bail!(e);
-    }
-    Ok(())
+    queue.sink.finish()
 }
 
 /// Any other rank: asks rank 0 for cells and runs them until told to stop.

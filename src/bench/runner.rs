@@ -205,6 +205,64 @@ pub(crate) fn run_cell(
     })
 }
 
+/// Where finished runs go, from any thread: each record appended to `runs.jsonl` as one
+/// complete line and flushed at once; and the first failure, after which no new cell
+/// should start.
+pub(crate) struct Sink<'a> {
+    path: &'a Path,
+    file: Mutex<std::fs::File>,
+    failure: Mutex<Option<String>>,
+}
+
+impl<'a> Sink<'a> {
+    /// Appends to `path` (which exists: the folder was prepared).
+    pub(crate) fn open(path: &'a Path) -> std::io::Result<Self> {
+        let file = std::fs::OpenOptions::new()
+            .append(true)
+            .open(path)
+            .map_err(|e| path_error("cannot write", path, &e))?;
+        Ok(Self {
+            path,
+            file: Mutex::new(file),
+            failure: Mutex::new(None),
+        })
+    }
+
+    /// Appends one record, given as its JSON (without the newline).
+    pub(crate) fn append(&self, json: &[u8]) {
+        let mut f = self.file.lock().expect("no panics hold it");
+        let written = f
+            .write_all(json)
+            .and_then(|_| f.write_all(b"\n"))
+            .and_then(|_| f.flush());
+        drop(f);
+        if let Err(e) = written {
+            self.fail(path_error("cannot write", self.path, &e).to_string());
+        }
+    }
+
+    /// Records why the bench stops (the first reason is kept).
+    pub(crate) fn fail(&self, why: String) {
+        self.failure
+            .lock()
+            .expect("no panics hold it")
+            .get_or_insert(why);
+    }
+
+    /// Whether something failed.
+    pub(crate) fn failed(&self) -> bool {
+        self.failure.lock().expect("no panics hold it").is_some()
+    }
+
+    /// The first failure, if any, as the bench's error.
+    pub(crate) fn finish(self) -> anyhow::Result<()> {
+        match self.failure.into_inner().expect("no panics hold it") {
+            Some(e) => anyhow::bail!(e),
+            None => Ok(()),
+        }
+    }
+}
+
 /// Runs `jobs` in parallel, appending each record to `jsonl` as soon as it finishes.
 /// `already` of `total` runs are done; the progress counts from there.
 pub(crate) fn run_cells(
@@ -216,33 +274,17 @@ pub(crate) fn run_cells(
     progress: Progress,
 ) -> anyhow::Result<()> {
     let bar = Counter::new(progress, "bench", total as u64, "runs", already as u64);
-    let sink = Mutex::new(
-        std::fs::OpenOptions::new()
-            .append(true)
-            .open(jsonl)
-            .map_err(|e| path_error("cannot write", jsonl, &e))?,
-    );
-    let failure: Mutex<Option<String>> = Mutex::new(None);
+    let sink = Sink::open(jsonl)?;
     jobs.par_iter().for_each(|&cell| {
-        if failure.lock().expect("no panics hold it").is_some() {
+        if sink.failed() {
             return;
         }
         match run_cell(plan, cell) {
-            Ok(rec) => {
-                let line = serde_json::to_string(&rec).expect("records serialise") + "\n";
-                let mut f = sink.lock().expect("no panics hold it");
-                if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
-                    *failure.lock().expect("no panics hold it") =
-                        Some(path_error("cannot write", jsonl, &e).to_string());
-                }
-            }
-            Err(e) => *failure.lock().expect("no panics hold it") = Some(e),
+            Ok(rec) => sink.append(&serde_json::to_vec(&rec).expect("records serialise")),
+            Err(e) => sink.fail(e),
         }
         bar.inc();
     });
     bar.finish();
-    if let Some(e) = failure.into_inner().expect("no panics hold it") {
-        anyhow::bail!(e);
-    }
-    Ok(())
+    sink.finish()
 }

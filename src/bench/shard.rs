@@ -10,7 +10,7 @@
 //! with the shard and the config's hash, and its `runs.jsonl`): shards running at once
 //! on a shared filesystem never write the same file, and `--resume` works per shard.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 use super::config::{fnv, BenchPlan, RawBenchConfig};
@@ -113,7 +113,9 @@ struct ShardFolder {
     records: Vec<RunRecord>,
 }
 
-fn read_shard(dir: &Path) -> anyhow::Result<ShardFolder> {
+/// A shard folder's config record: its shard, config and the config's hash (the
+/// records are not read).
+fn read_manifest(dir: &Path) -> anyhow::Result<(Shard, serde_json::Value, String)> {
     let manifest = dir.join(MANIFEST);
     let text = std::fs::read_to_string(&manifest).map_err(|e| {
         InputError::new(format!(
@@ -147,11 +149,16 @@ fn read_shard(dir: &Path) -> anyhow::Result<ShardFolder> {
             manifest.display()
         ))
     })?;
+    Ok((shard, config, config_hash(&raw)))
+}
+
+fn read_shard(dir: &Path) -> anyhow::Result<ShardFolder> {
+    let (shard, config, hash) = read_manifest(dir)?;
     Ok(ShardFolder {
         dir: dir.to_path_buf(),
         shard,
-        hash: config_hash(&raw),
         config,
+        hash,
         records: read_records(&dir.join(RECORDS))?,
     })
 }
@@ -164,7 +171,7 @@ fn shard_dirs(dirs: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
         if !d.is_dir() {
             return Err(InputError::new(format!("{}: no such folder", d.display())).into());
         }
-        if d.join(MANIFEST).is_file() && read_shard(d).is_ok() {
+        if read_manifest(d).is_ok() {
             found.push(d.clone());
             continue;
         }
@@ -193,7 +200,7 @@ fn shard_dirs(dirs: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
 
 /// Reads the shards in `dirs` (or under `out` when `dirs` is empty), checks that they are
 /// of one config and hold every cell exactly once, and returns that config's plan with
-/// every record in config order.
+/// every record (in shard order).
 pub(crate) fn gather(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<(BenchPlan, Vec<RunRecord>)> {
     let given = if dirs.is_empty() {
         vec![out.to_path_buf()]
@@ -288,7 +295,8 @@ pub(crate) fn gather(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<(BenchPlan,
         ))
         .into());
     }
-    if let Some(extra) = seen.keys().find(|c| !cells.contains(c)) {
+    let known: BTreeSet<&(String, String, usize)> = cells.iter().collect();
+    if let Some(extra) = seen.keys().find(|c| !known.contains(c)) {
         return Err(InputError::new(format!(
             "{}: a record of {} is not a cell of the bench's config",
             folders[seen[extra][0]].dir.display(),
@@ -296,14 +304,7 @@ pub(crate) fn gather(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<(BenchPlan,
         ))
         .into());
     }
-    let mut records: Vec<RunRecord> = folders.into_iter().flat_map(|f| f.records).collect();
-    let position = |r: &RunRecord| {
-        cells
-            .iter()
-            .position(|c| c.0 == r.problem && c.1 == r.label && c.2 == r.run)
-            .unwrap_or(usize::MAX)
-    };
-    records.sort_by_cached_key(position);
+    let records = folders.into_iter().flat_map(|f| f.records).collect();
     Ok((plan, records))
 }
 

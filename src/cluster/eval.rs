@@ -112,22 +112,29 @@ fn command(world: &SimpleCommunicator, header: &mut [u64; 4]) {
     world.process_at_rank(0).broadcast_into(&mut header[..]);
 }
 
-/// The points of a command, broadcast from rank 0.
-fn points(
-    world: &SimpleCommunicator,
-    n: usize,
-    dim: usize,
-    xs: Option<&[Vec<f64>]>,
-) -> Vec<Vec<f64>> {
-    let mut flat: Vec<f64> = match xs {
-        Some(xs) => xs.iter().flatten().copied().collect(),
-        None => vec![0.0; n * dim],
-    };
+/// Rank 0: broadcasts the points of a command.
+fn send_points(world: &SimpleCommunicator, xs: &[Vec<f64>]) {
+    let mut flat: Vec<f64> = xs.iter().flatten().copied().collect();
+    world.process_at_rank(0).broadcast_into(&mut flat[..]);
+}
+
+/// Another rank: receives the `n` points of dimension `dim` of a command.
+fn receive_points(world: &SimpleCommunicator, n: usize, dim: usize) -> Vec<Vec<f64>> {
+    let mut flat = vec![0.0; n * dim];
     world.process_at_rank(0).broadcast_into(&mut flat[..]);
     if dim == 0 {
         return vec![Vec::new(); n];
     }
     flat.chunks(dim).map(<[f64]>::to_vec).collect()
+}
+
+/// How many items a command of `n` points has: one per point, or per point and part.
+fn items(cmd: u64, n: usize, arg: u64) -> usize {
+    if cmd == PARTS {
+        n * arg as usize
+    } else {
+        n
+    }
 }
 
 /// A worker rank's loop: evaluate what rank 0 sends until it says stop.
@@ -144,9 +151,9 @@ pub(crate) fn serve(problem: &dyn Problem) -> anyhow::Result<i32> {
                 let _ = problem.start_iteration(arg);
             }
             COSTS | MULTI | PARTS => {
-                let xs = points(&world, n as usize, dim as usize, None);
-                let items = if cmd == PARTS { n * arg } else { n } as usize;
-                share(&world, problem, cmd, &xs, items).map_err(anyhow::Error::msg)?;
+                let xs = receive_points(&world, n as usize, dim as usize);
+                share(&world, problem, cmd, &xs, items(cmd, xs.len(), arg))
+                    .map_err(anyhow::Error::msg)?;
             }
             c => anyhow::bail!("mpi: unknown command {c} from rank 0"),
         }
@@ -194,13 +201,9 @@ impl<'a> Distributed<'a> {
         let dim = xs.first().map_or(0, Vec::len);
         let mut header = [cmd, xs.len() as u64, dim as u64, arg];
         command(world, &mut header);
-        let xs = points(world, xs.len(), dim, Some(xs));
-        let items = if cmd == PARTS {
-            xs.len() * arg as usize
-        } else {
-            xs.len()
-        };
-        let r = share(world, self.inner, cmd, &xs, items).map_err(EvalError::new)?;
+        send_points(world, xs);
+        let r =
+            share(world, self.inner, cmd, xs, items(cmd, xs.len(), arg)).map_err(EvalError::new)?;
         let (results, gathered) = r.unwrap_or_default();
         self.batches.fetch_add(1, Ordering::Relaxed);
         self.bytes_out

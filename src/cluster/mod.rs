@@ -53,6 +53,11 @@ pub(crate) fn role() -> Role {
     ROLE.get().copied().unwrap_or(Role::Alone)
 }
 
+/// Whether this process only evaluates for rank 0 (no outputs, no messages).
+pub(crate) fn is_worker() -> bool {
+    role() == Role::Worker
+}
+
 /// Keeps MPI initialised while it lives (finalised on drop).
 pub(crate) struct Session {
     #[cfg(feature = "mpi")]
