@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 use tmdopt::problems::bridge::model::beam::{BeamConfig, Modes, DEFAULT_MODES};
 use tmdopt::problems::bridge::model::road::IsoProfile;
-use tmdopt::problems::bridge::model::system::{Crossing, Tmd};
+use tmdopt::problems::bridge::model::system::{Crossing, Tmd, LANES};
 use tmdopt::problems::bridge::model::vehicle::Vehicle;
 
 /// Median wall time of each of `paths`, timed in interleaved rounds (one call of each
@@ -76,14 +76,37 @@ fn main() {
                 .d_max(),
         );
     };
+    // A population's designs through the crossing LANES at a time (`d_max_batch`, what
+    // the robust and deterministic problems' batches run): the time per design.
+    let batch: Vec<Vec<Tmd>> = (0..LANES)
+        .map(|i| {
+            vec![Tmd {
+                k: tmd[0].k * (1.0 + 0.01 * i as f64),
+                ..tmd[0]
+            }]
+        })
+        .collect();
+    let mut lanes_default = || {
+        black_box(default.d_max_batch(black_box(&batch)));
+    };
+    let mut lanes_all = || {
+        black_box(all.d_max_batch(black_box(&batch)));
+    };
     // The dense path runs alone: its 73×73 factorisations would evict the fast paths'
     // per-crossing tables, which stay in cache while an optimiser evaluates a crossing.
     let dense = time(Duration::from_secs(3), &mut [&mut dense])[0];
     let t = time(
         Duration::from_secs(8),
-        &mut [&mut fast_all, &mut fast_default],
+        &mut [
+            &mut fast_all,
+            &mut fast_default,
+            &mut lanes_all,
+            &mut lanes_default,
+        ],
     );
     let (fast_all, fast_default) = (t[0], t[1]);
+    let per = |d: Duration| d / LANES as u32;
+    let (lanes_all, lanes_default) = (per(t[2]), per(t[3]));
     let us = |d: Duration| d.as_secs_f64() * 1e6;
     println!(
         "one crossing of the paper case ({} steps, one TMD), median of one core:",
@@ -101,5 +124,17 @@ fn main() {
         us(fast_default),
         us(dense) / us(fast_default),
         us(fast_all) / us(fast_default)
+    );
+    println!("{LANES} designs at once (d_max_batch), per design:");
+    println!(
+        "  lanes, modes = \"all\"        {:>10.1} µs   {:>6.1}× faster than one design at a time",
+        us(lanes_all),
+        us(fast_all) / us(lanes_all)
+    );
+    println!(
+        "  lanes, default             {:>10.1} µs   {:>6.1}× faster than one design at a time, {:.1}× than all modes alone",
+        us(lanes_default),
+        us(fast_default) / us(lanes_default),
+        us(fast_all) / us(lanes_default)
     );
 }

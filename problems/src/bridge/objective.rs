@@ -349,12 +349,50 @@ impl BridgeTmd {
             .collect::<Result<_, _>>()?;
         let mut best = (0, first);
         for (i, p) in rest.into_iter().enumerate() {
-            let (c, b) = (self.cost(&p), self.cost(&best.1));
-            if (c > b || c.is_nan()) && !b.is_nan() {
+            if replaces_worst(self.cost(&p), self.cost(&best.1)) {
                 best = (i + 1, p);
             }
         }
         Ok(best)
+    }
+
+    /// The costs of `xs` when the objective needs only d_max ([`Objective::MaxDeflection`],
+    /// [`Objective::Daf`]): each crossing runs the designs
+    /// [`LANES`](super::model::system::LANES) at a time ([`Crossing::d_max_batch`]), bit
+    /// for bit [`Problem::evaluate`]; `None` for the other objectives.
+    fn d_max_costs(&self, xs: &[Vec<f64>]) -> Option<Vec<Result<f64, EvalError>>> {
+        let per_d_max = match self.objective {
+            Objective::MaxDeflection => |d: f64, _d_static: f64| d * 1e3,
+            Objective::Daf => |d: f64, d_static: f64| d / d_static,
+            _ => return None,
+        };
+        let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_at(x)).collect();
+        let cases = std::iter::once((&self.crossing, self.d_static))
+            .chain(self.others.iter().map(|c| (&c.crossing, c.d_static)));
+        let mut worst: Vec<Result<f64, EvalError>> = Vec::new();
+        for (case, (crossing, d_static)) in cases.enumerate() {
+            let d = crossing.d_max_batch(&designs);
+            if case == 0 {
+                worst = d
+                    .into_iter()
+                    .map(|r| r.map(|d| per_d_max(d, d_static)).map_err(eval_error))
+                    .collect();
+                continue;
+            }
+            for (w, r) in worst.iter_mut().zip(d) {
+                match (&*w, r) {
+                    (Err(_), _) => {}
+                    (Ok(_), Err(e)) => *w = Err(eval_error(e)),
+                    (Ok(b), Ok(d)) => {
+                        let c = per_d_max(d, d_static);
+                        if replaces_worst(c, *b) {
+                            *w = Ok(c);
+                        }
+                    }
+                }
+            }
+        }
+        Some(worst)
     }
 
     /// d_static (m) of case `i` of [`BridgeTmd::worst`].
@@ -401,6 +439,16 @@ impl BridgeTmd {
             }
         }
     }
+}
+
+/// Whether a case of cost `c` replaces the worst so far, of cost `b`, in an envelope: a
+/// larger cost, or a NaN (the first NaN stays).
+fn replaces_worst(c: f64, b: f64) -> bool {
+    (c > b || c.is_nan()) && !b.is_nan()
+}
+
+fn eval_error(e: ConfigError) -> EvalError {
+    EvalError::new(e.to_string())
 }
 
 /// Names of the design variables of `n` TMDs: `tmd[0].k`, `tmd[0].c`, `tmd[1].k`, ….
@@ -509,10 +557,29 @@ impl Problem for BridgeTmd {
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let p = self
-            .performance(x)
-            .map_err(|e| EvalError::new(e.to_string()))?;
+        let p = self.performance(x).map_err(eval_error)?;
         Ok(self.cost(&p))
+    }
+
+    /// With an objective of d_max alone, [`LANES`](super::model::system::LANES) designs
+    /// at a time through each crossing (chunks of the population in parallel); the same
+    /// costs as [`Problem::evaluate`], bit for bit.
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
+        let chunk = super::model::system::LANES;
+        xs.par_chunks(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .for_each(|(xs, out)| match self.d_max_costs(xs) {
+                Some(costs) => {
+                    for (o, c) in out.iter_mut().zip(costs) {
+                        *o = c;
+                    }
+                }
+                None => {
+                    for (o, x) in out.iter_mut().zip(xs) {
+                        *o = self.evaluate(x);
+                    }
+                }
+            });
     }
 
     fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
@@ -645,6 +712,54 @@ mod tests {
             seed_classical,
         )
         .unwrap()
+    }
+
+    /// The batch (lanes of designs through each crossing) is bit for bit the one-design
+    /// evaluation, for the d_max objectives, on one crossing and on an envelope of three
+    /// speeds where different designs have their worst case on different crossings; the
+    /// other objectives keep the default batch.
+    #[test]
+    fn batch_costs_are_the_evaluations_bit_for_bit() {
+        let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();
+        let envelope = |objective| {
+            let crossings = [25.0, 13.89, 19.0]
+                .iter()
+                .map(|&v| (Crossing::paper(road.clone(), v).unwrap(), None))
+                .collect();
+            BridgeTmd::envelope(crossings, scenario(3).unwrap(), objective, false).unwrap()
+        };
+        let xs: Vec<Vec<f64>> = (0..11)
+            .map(|i| {
+                let f = 0.6 + 0.08 * i as f64;
+                vec![1.8e7 * f, 3e4 / f, 1.6e7 * f * f, 2e4, 1.5e7 / f, 4e4 * f]
+            })
+            .collect();
+        let stroke = Objective::StrokeLimited {
+            limit: 0.01,
+            weight: 1.0,
+        };
+        for p in [
+            paper(3, Objective::MaxDeflection, false),
+            paper(3, Objective::Daf, false),
+            envelope(Objective::MaxDeflection),
+            envelope(Objective::Daf),
+            paper(3, stroke, false),
+        ] {
+            let mut out = vec![Ok(0.0); xs.len()];
+            p.evaluate_batch(&xs, &mut out);
+            let mut worst_cases = std::collections::BTreeSet::new();
+            for (x, got) in xs.iter().zip(&out) {
+                let want = p.evaluate(x).unwrap();
+                assert_eq!(got.as_ref().unwrap().to_bits(), want.to_bits(), "{x:?}");
+                worst_cases.insert(p.worst(x, false).unwrap().0);
+            }
+            if !p.others.is_empty() {
+                assert!(
+                    worst_cases.len() > 1,
+                    "every design's worst case is the same"
+                );
+            }
+        }
     }
 
     #[test]

@@ -53,6 +53,7 @@ use super::vehicle::Vehicle;
 use crate::error::ConfigError;
 
 mod fast;
+pub use fast::LANES;
 
 /// How a tyre meets the surface (config key `contact`: `"bilateral"` or `"unilateral"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -697,15 +697,20 @@ impl Problem for RobustBridgeTmd {
     }
 
     /// Samples in the outer, parallel loop and candidates in the inner one: a member's
-    /// precomputed crossing data (megabytes) stays in cache while every candidate of the
-    /// population runs over it, instead of streaming all S members from memory for each
-    /// candidate. Each (candidate, member) result is the same as in [`Problem::evaluate`],
-    /// and the statistics are gathered in member order, so the costs are identical.
+    /// precomputed crossing data stays in cache while every candidate of the population
+    /// runs over it, [`LANES`](crate::bridge::model::system::LANES) candidates at a time
+    /// ([`Crossing::d_max_batch`]), instead of streaming all S members from memory for
+    /// each candidate. Each (candidate, member) result is bit for bit the one of
+    /// [`Problem::evaluate`], and the statistics are gathered in member order, so the
+    /// costs are identical.
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         let members = self.current();
         let per_member: Vec<Vec<Result<f64, ConfigError>>> = members
             .par_iter()
-            .map(|m| xs.iter().map(|x| self.d_max_on(m, Some(x))).collect())
+            .map(|m| {
+                let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_on(m, Some(x))).collect();
+                m.crossing.d_max_batch(&designs)
+            })
             .collect();
         for (i, o) in out.iter_mut().enumerate() {
             let mut d_max = Vec::with_capacity(members.len());

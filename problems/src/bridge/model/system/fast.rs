@@ -36,6 +36,9 @@ use super::{
 };
 use crate::error::ConfigError;
 
+mod lanes;
+pub use lanes::LANES;
+
 /// Above this many modes the tyre–TMD Woodbury couplings `Φ_d D⁻¹ψ` come from a table of
 /// every free DOF built with the crossing; at or below it they are computed in the step
 /// (a dot product of the kept modes), which keeps the crossing's tables small enough to

@@ -633,6 +633,7 @@ fn iso_profile_psd_follows_the_class_line() {
 mod closed_forms;
 mod contact;
 mod convergence;
+mod lanes;
 mod modes;
 mod rail;
 mod tmd;

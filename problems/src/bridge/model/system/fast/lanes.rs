@@ -1,0 +1,659 @@
+//! Several TMD designs through one crossing at once: the fast path's d_max with the
+//! designs in "lanes".
+//!
+//! The profile of the one-design kernel ([`Crossing::d_max`]) shows a fixed cost per step
+//! spent on loop and index overhead over vectors of 3 to 8 entries (the kept modes, the
+//! vehicle DOFs, the connections), not on floating-point work. Designs of one population
+//! share the crossing: the same tyre positions, the same tables, the same TMD nodes. Here
+//! [`LANES`] designs advance together: every quantity of the state is an array over the
+//! lanes, so each loop of the step runs once for all of them, its body is one vector
+//! operation, and the design-independent work of a step (table look-ups, the tyre–TMD
+//! Woodbury couplings, the static-correction coefficients) is done once instead of once
+//! per design.
+//!
+//! **Bit for bit the one-design kernel.** Every lane performs exactly the floating-point
+//! operations of [`Crossing::d_max`], in the same order (the same two-accumulator dot
+//! products, the same Cholesky, the same sums starting from −0.0 as `Iterator::sum`
+//! does); lanes never mix. A design's d_max therefore does not depend on which designs
+//! share its batch, on the batch size or on padding: a result is the same whether it
+//! was evaluated alone, in a population on one process or split over MPI ranks. A test
+//! compares every lane with [`Crossing::d_max`] by its bits.
+//!
+//! Lanes apply to bilateral contact without moving-force axles (the paper model); other
+//! crossings run the one-design kernel for each design.
+
+// Index loops over the lanes and the state mirror the one-design kernel's loops term by
+// term (the order of every sum is part of the contract above).
+#![allow(clippy::needless_range_loop)]
+
+use super::super::{check_tmds, Contact, Crossing, Tmd};
+use super::{DesignSetup, Residual, StepVectors, MAX_CONN};
+use crate::error::ConfigError;
+
+/// Designs advanced together through one crossing.
+pub const LANES: usize = 8;
+
+/// One value per lane.
+type V = [f64; LANES];
+
+const ZERO: V = [0.0; LANES];
+
+/// `Iterator::sum` of f64 starts from −0.0: the lanes' sums do too, so that they are
+/// bit-identical to the one-design kernel's.
+const SUM0: V = [-0.0; LANES];
+
+#[inline(always)]
+fn splat(x: f64) -> V {
+    [x; LANES]
+}
+
+/// `Σ a_i b_i` with a shared `a` and a lane vector `b`, with the two accumulators (even
+/// and odd terms) of the one-design `dot`.
+#[inline(always)]
+fn dot_sv(a: &[f64], b: &[V]) -> V {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut s0, mut s1) = (ZERO, ZERO);
+    let mut i = 0;
+    while i + 1 < n {
+        for l in 0..LANES {
+            s0[l] += a[i] * b[i][l];
+            s1[l] += a[i + 1] * b[i + 1][l];
+        }
+        i += 2;
+    }
+    if i < n {
+        for l in 0..LANES {
+            s0[l] += a[i] * b[i][l];
+        }
+    }
+    std::array::from_fn(|l| s0[l] + s1[l])
+}
+
+/// [`dot_sv`] of two lane vectors.
+#[inline(always)]
+fn dot_vv(a: &[V], b: &[V]) -> V {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut s0, mut s1) = (ZERO, ZERO);
+    let mut i = 0;
+    while i + 1 < n {
+        for l in 0..LANES {
+            s0[l] += a[i][l] * b[i][l];
+            s1[l] += a[i + 1][l] * b[i + 1][l];
+        }
+        i += 2;
+    }
+    if i < n {
+        for l in 0..LANES {
+            s0[l] += a[i][l] * b[i][l];
+        }
+    }
+    std::array::from_fn(|l| s0[l] + s1[l])
+}
+
+/// `(ψ·u, ψ·v)` in one pass with single accumulators, as the one-design `dot2`.
+#[inline(always)]
+fn dot2(psi: &[f64], u: &[V], v: &[V]) -> (V, V) {
+    let n = psi.len().min(u.len()).min(v.len());
+    let (mut su, mut sv) = (ZERO, ZERO);
+    for i in 0..n {
+        for l in 0..LANES {
+            su[l] += psi[i] * u[i][l];
+            sv[l] += psi[i] * v[i][l];
+        }
+    }
+    (su, sv)
+}
+
+/// `y += s x` with a shared `x`.
+#[inline(always)]
+fn axpy_sv(s: V, x: &[f64], y: &mut [V]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        for l in 0..LANES {
+            yi[l] += s[l] * xi;
+        }
+    }
+}
+
+/// The state of the lanes: as the one-design `Work`, one value per lane (bilateral
+/// contact: every connection is always on).
+struct LaneWork {
+    eta: [Vec<V>; 3],
+    y: [Vec<V>; 3],
+    eta_t: [Vec<V>; 2],
+    y_t: [Vec<V>; 2],
+    rb: Vec<V>,
+    ry: Vec<V>,
+    h: [[V; MAX_CONN]; MAX_CONN],
+    z: [V; MAX_CONN],
+    s: [V; MAX_CONN],
+    p: Vec<V>,
+}
+
+/// The designs of the lanes over one crossing: what their [`DesignSetup`]s share (the
+/// vehicle, the TMD nodes, the connection layout: taken from the first) and, per lane,
+/// what differs (the TMDs' k, c and mass).
+struct Lanes<'s, 'c> {
+    base: &'s DesignSetup<'c>,
+    /// k (N/m) and c (N·s/m) of every connection.
+    k: Vec<V>,
+    c: Vec<V>,
+    /// √σ of every connection.
+    sq: Vec<V>,
+    /// `A_y⁻¹` and `M_y⁻¹`, row-major `ny × ny`.
+    ay_inv: Vec<V>,
+    my_inv: Vec<V>,
+    /// The run-constant part of the Woodbury matrix (lower triangle).
+    h0: Box<[[V; MAX_CONN]; MAX_CONN]>,
+    /// Static correction per unit load at TMD t's node from a unit load under tyre j at
+    /// this step, `[j · nt + t]` (`res.at(g_j, d_t)`: shared by the lanes).
+    rat: Vec<f64>,
+}
+
+impl Crossing {
+    /// d_max (m) of each design (its TMDs) on this crossing, in order: the values of
+    /// [`Crossing::d_max`] for each, bit for bit, computed [`LANES`] designs at a time
+    /// where the crossing allows (bilateral contact, no moving-force axles; designs with
+    /// the same TMD nodes). A design whose TMDs are invalid gets its error.
+    pub fn d_max_batch(&self, designs: &[Vec<Tmd>]) -> Vec<Result<f64, ConfigError>> {
+        if self.contact != Contact::Bilateral || !self.force_axles.is_empty() {
+            return designs.iter().map(|t| self.d_max(t)).collect();
+        }
+        let mut out: Vec<Option<Result<f64, ConfigError>>> = vec![None; designs.len()];
+        let mut setups: Vec<(usize, DesignSetup<'_>)> = Vec::with_capacity(designs.len());
+        for (i, tmds) in designs.iter().enumerate() {
+            match check_tmds(&self.beam, tmds)
+                .and_then(|_| DesignSetup::new(self, tmds, false, false))
+            {
+                Ok(s) => setups.push((i, s)),
+                Err(e) => out[i] = Some(Err(e)),
+            }
+        }
+        // Lanes share the TMD nodes: group the designs by them, in order.
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for k in 0..setups.len() {
+            let dofs = &setups[k].1.tmd_dof;
+            match groups.iter_mut().find(|g| &setups[g[0]].1.tmd_dof == dofs) {
+                Some(g) => g.push(k),
+                None => groups.push(vec![k]),
+            }
+        }
+        for g in &groups {
+            for chunk in g.chunks(LANES) {
+                // A short chunk is padded with its first design (lanes never mix).
+                let lane: [&DesignSetup<'_>; LANES] =
+                    std::array::from_fn(|l| &setups[chunk[l.min(chunk.len() - 1)]].1);
+                let got = Lanes::new(lane).d_max(self);
+                for (l, &k) in chunk.iter().enumerate() {
+                    out[setups[k].0] = Some(got.as_ref().map(|v| v[l]).map_err(Clone::clone));
+                }
+            }
+        }
+        out.into_iter()
+            .map(|r| r.expect("every design has a result"))
+            .collect()
+    }
+}
+
+impl<'s, 'c> Lanes<'s, 'c> {
+    fn new(s: [&'s DesignSetup<'c>; LANES]) -> Self {
+        let base = s[0];
+        let (r, ny) = (base.conns.len(), base.ny);
+        let lane = |f: &dyn Fn(&DesignSetup<'c>) -> f64| -> V { std::array::from_fn(|l| f(s[l])) };
+        let mut h0 = Box::new([[ZERO; MAX_CONN]; MAX_CONN]);
+        for a in 0..r {
+            for b in 0..=a {
+                h0[a][b] = lane(&|d| d.h0[a][b]);
+            }
+        }
+        Self {
+            base,
+            k: (0..r).map(|a| lane(&|d| d.conns[a].k)).collect(),
+            c: (0..r).map(|a| lane(&|d| d.conns[a].c)).collect(),
+            sq: (0..r).map(|a| lane(&|d| d.sqrt_sigma[a])).collect(),
+            ay_inv: (0..ny * ny).map(|k| lane(&|d| d.ay_inv[k])).collect(),
+            my_inv: (0..ny * ny).map(|k| lane(&|d| d.my_inv[k])).collect(),
+            h0,
+            rat: vec![0.0; base.naxles * base.nt],
+        }
+    }
+
+    /// d_max (m) of every lane: the one-design kernel's time loop with `envelope`,
+    /// `details` and `deck` off and every connection on.
+    fn d_max(&mut self, cr: &Crossing) -> Result<V, ConfigError> {
+        let b = self.base;
+        let (nb, nv, ny) = (b.nb, b.nv, b.ny);
+        let (dt, hb, hg) = (b.dt, b.hb, b.hg);
+        let mut w = LaneWork {
+            eta: [vec![ZERO; nb], vec![ZERO; nb], vec![ZERO; nb]],
+            y: [vec![ZERO; ny], vec![ZERO; ny], vec![ZERO; ny]],
+            eta_t: [vec![ZERO; nb], vec![ZERO; nb]],
+            y_t: [vec![ZERO; ny], vec![ZERO; ny]],
+            rb: vec![ZERO; nb],
+            ry: vec![ZERO; ny],
+            h: [[ZERO; MAX_CONN]; MAX_CONN],
+            z: [ZERO; MAX_CONN],
+            s: [ZERO; MAX_CONN],
+            p: vec![ZERO; b.naxles + b.nt],
+        };
+        let start = cr.vehicle_start()?;
+        for (y, &s) in w.y[0][..nv].iter_mut().zip(start.iter()) {
+            *y = splat(s);
+        }
+        let at0 = b.at(0);
+        {
+            let LaneWork {
+                eta, y, rb, ry, s, ..
+            } = &mut w;
+            self.forces(cr, &at0, (&eta[0], &eta[1]), (&y[0], &y[1]), s, rb, ry);
+            eta[2].copy_from_slice(rb);
+            mat_vec(&self.my_inv, ry, &mut y[2]);
+        }
+        let res = cr.fast.residual.as_ref();
+        if let Some(res) = res {
+            self.couplings(cr, res, 0);
+            self.settle_loads(&at0, &mut w);
+        }
+        let mut d_max = splat(f64::NEG_INFINITY);
+        self.record(cr, res, 0, &w, &mut d_max);
+        for step in 1..=cr.steps {
+            predict(&mut w.eta, &mut w.eta_t, dt, hb, hg);
+            predict(&mut w.y, &mut w.y_t, dt, hb, hg);
+            let at = b.at(step);
+            if let Some(res) = res {
+                self.couplings(cr, res, step);
+                self.static_correction(res, step, &mut w);
+            }
+            self.solve(cr, &at, &mut w);
+            if res.is_some() {
+                self.settle_loads(&at, &mut w);
+            }
+            self.record(cr, res, step, &w, &mut d_max);
+        }
+        Ok(d_max)
+    }
+
+    /// The step's static-correction coefficients shared by the lanes: `res.at(g_j, d_t)`
+    /// for every tyre on the bridge and every TMD.
+    fn couplings(&mut self, cr: &Crossing, res: &Residual, step: usize) {
+        let b = self.base;
+        for j in 0..b.naxles {
+            if let Some(g) = cr.shape(step, j) {
+                for (t, &d) in b.tmd_dof.iter().enumerate() {
+                    self.rat[j * b.nt + t] = res.at(g, d);
+                }
+            }
+        }
+    }
+
+    /// `rb, ry = F − C v − K u` of every lane (the one-design `forces`, bilateral, no
+    /// moving forces).
+    #[allow(clippy::too_many_arguments)]
+    fn forces(
+        &self,
+        cr: &Crossing,
+        at: &StepVectors<'_>,
+        (u, v): (&[V], &[V]),
+        (uy, vy): (&[V], &[V]),
+        res: &[V; MAX_CONN],
+        rb: &mut [V],
+        ry: &mut [V],
+    ) {
+        let b = self.base;
+        let fd = &cr.fast;
+        let n = rb.len();
+        let (w2, cm, u, v) = (&fd.omega2[..n], &fd.cmodal[..n], &u[..n], &v[..n]);
+        for m in 0..n {
+            let (ui, vi) = (&u[m], &v[m]);
+            let mut r = ZERO;
+            for l in 0..LANES {
+                r[l] = -(w2[m] * ui[l] + cm[m] * vi[l]);
+            }
+            rb[m] = r;
+        }
+        let nv = b.nv;
+        for (i, r) in ry.iter_mut().enumerate() {
+            if i < nv {
+                let (k, c) = (&b.ky[i * nv..(i + 1) * nv], &b.cy[i * nv..(i + 1) * nv]);
+                let mut acc = SUM0;
+                for j in 0..nv {
+                    for l in 0..LANES {
+                        acc[l] += k[j] * uy[j][l] + c[j] * vy[j][l];
+                    }
+                }
+                *r = acc.map(|x| -x);
+            } else {
+                *r = ZERO;
+            }
+        }
+        let loads = &cr.vehicle.axles;
+        for (a, conn) in b.conns.iter().enumerate() {
+            let load = conn.axle.map_or(0.0, |i| loads[cr.tyre_axle(i)].load);
+            let psi = at.psi[a];
+            let (pu, pv) = dot2(psi, u, v);
+            let (rr, rdot) = conn.axle.map_or((0.0, 0.0), |i| cr.r[at.step][i]);
+            let (k, c, sa) = (self.k[a], self.c[a], res[a]);
+            let y = conn.y;
+            let (uyy, vyy) = (uy[y], vy[y]);
+            let (mut f, mut s) = (ZERO, ZERO);
+            for l in 0..LANES {
+                let (d, dd) = (uyy[l] - pu[l], vyy[l] - pv[l]);
+                f[l] = k[l] * (rr + sa[l] - d) + c[l] * (rdot - dd);
+                s[l] = -(f[l] + load);
+            }
+            let ryy = &mut ry[y];
+            for l in 0..LANES {
+                ryy[l] += f[l];
+            }
+            axpy_sv(s, psi, rb);
+        }
+    }
+
+    /// The one-design `solve` of every lane.
+    fn solve(&self, cr: &Crossing, at: &StepVectors<'_>, w: &mut LaneWork) {
+        let b = self.base;
+        let fd = &cr.fast;
+        let (nb, nf, ny, naxles) = (b.nb, fd.nf, b.ny, b.naxles);
+        let (r, nty) = (b.conns.len(), b.ntyres);
+        let step = at.step;
+        let LaneWork {
+            eta,
+            y,
+            eta_t,
+            y_t,
+            rb,
+            ry,
+            h,
+            z,
+            s,
+            ..
+        } = w;
+        self.forces(
+            cr,
+            at,
+            (&eta_t[0], &eta_t[1]),
+            (&y_t[0], &y_t[1]),
+            s,
+            rb,
+            ry,
+        );
+        let (ab, ay) = (&mut eta[2], &mut y[2]);
+        for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
+            for l in 0..LANES {
+                a[l] = r[l] * d;
+            }
+        }
+        mat_vec(&self.ay_inv, ry, ay);
+        let sq = &self.sq;
+        for a in 0..r {
+            h[a][..=a].copy_from_slice(&self.h0[a][..=a]);
+            let pa = dot_sv(at.psi[a], ab);
+            let ya = ay[b.conns[a].y];
+            for l in 0..LANES {
+                z[a][l] = sq[a][l] * (ya[l] - pa[l]);
+            }
+        }
+        let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
+        for bb in 0..nty {
+            let j = b.conn_axle[bb];
+            for a in bb..nty {
+                let g = gaa[b.conn_axle[a] * naxles + j];
+                for l in 0..LANES {
+                    h[a][bb][l] += sq[a][l] * g * sq[bb][l];
+                }
+            }
+            for (t, &d) in b.tmd_dof.iter().enumerate() {
+                let g = if fd.gad.is_empty() {
+                    super::dot(&b.tmd_psi[t * nb..(t + 1) * nb], at.dpsi[bb])
+                } else {
+                    fd.gad[(step * naxles + j) * nf + d]
+                };
+                let row = nty + t;
+                for l in 0..LANES {
+                    h[row][bb][l] += sq[row][l] * g * sq[bb][l];
+                }
+            }
+        }
+        solve_spd_lanes(h, z, r);
+        for a in 0..r {
+            let (za, sqa) = (z[a], sq[a]);
+            let mut nz = ZERO;
+            let mut zs = ZERO;
+            for l in 0..LANES {
+                zs[l] = za[l] * sqa[l];
+                nz[l] = -zs[l];
+            }
+            axpy_sv(zs, at.dpsi[a], ab);
+            let yrow = b.conns[a].y * ny;
+            for (ayi, m) in ay.iter_mut().zip(&self.ay_inv[yrow..yrow + ny]) {
+                for l in 0..LANES {
+                    ayi[l] += nz[l] * m[l];
+                }
+            }
+        }
+        correct(eta, eta_t, b.hb, b.hg);
+        correct(y, y_t, b.hb, b.hg);
+    }
+
+    /// The one-design `static_correction` of every lane.
+    fn static_correction(&self, res: &Residual, step: usize, w: &mut LaneWork) {
+        let b = self.base;
+        let (na, nt) = (b.naxles, b.nt);
+        let p = &w.p;
+        for (a, conn) in b.conns.iter().enumerate() {
+            w.s[a] = match conn.axle {
+                Some(i) => {
+                    if cr_shape_missing(b, step, i) {
+                        ZERO
+                    } else {
+                        let raa = &res.raa[(step * na + i) * na..(step * na + i + 1) * na];
+                        let mut v = dot_sv(raa, &p[..na]);
+                        let mut tsum = SUM0;
+                        for t in 0..nt {
+                            let at = self.rat[i * nt + t];
+                            for l in 0..LANES {
+                                tsum[l] += at * p[na + t][l];
+                            }
+                        }
+                        for l in 0..LANES {
+                            v[l] = (v[l] + tsum[l]) - -0.0;
+                        }
+                        v
+                    }
+                }
+                None => self.residual_dof(res, step, conn.tmd, p),
+            };
+        }
+    }
+
+    /// The one-design `residual_dof` at TMD `t`'s node for every lane.
+    fn residual_dof(&self, res: &Residual, step: usize, t: usize, p: &[V]) -> V {
+        let b = self.base;
+        let (na, nt, nf) = (b.naxles, b.nt, b.crossing.fast.nf);
+        let d = b.tmd_dof[t];
+        let mut axles = SUM0;
+        for j in 0..na {
+            if !cr_shape_missing(b, step, j) {
+                let at = self.rat[j * nt + t];
+                for l in 0..LANES {
+                    axles[l] += at * p[j][l];
+                }
+            }
+        }
+        let row = &res.full[d * nf..(d + 1) * nf];
+        let mut tsum = SUM0;
+        for (u, &du) in b.tmd_dof.iter().enumerate() {
+            for l in 0..LANES {
+                tsum[l] += row[du] * p[na + u][l];
+            }
+        }
+        std::array::from_fn(|l| (axles[l] + tsum[l]) - -0.0)
+    }
+
+    /// The one-design `settle_loads` of every lane (reduced basis only).
+    fn settle_loads(&self, at: &StepVectors<'_>, w: &mut LaneWork) {
+        let b = self.base;
+        let cr = b.crossing;
+        let (na, nv, nb) = (b.naxles, b.nv, b.nb);
+        for i in 0..na {
+            w.p[i] = match b.axle_conn[i] {
+                Some(a) => {
+                    let conn = &b.conns[a];
+                    let (ub, vb) = dot2(at.psi[a], &w.eta[0], &w.eta[1]);
+                    let (rr, rdot) = cr.r[at.step][i];
+                    let load = cr.vehicle.axles[cr.tyre_axle(i)].load;
+                    let (k, c, sa) = (self.k[a], self.c[a], w.s[a]);
+                    let (y0, y1) = (w.y[0][conn.y], w.y[1][conn.y]);
+                    let mut out = ZERO;
+                    for l in 0..LANES {
+                        let ub = ub[l] + sa[l];
+                        let f = load - k[l] * (y0[l] - ub - rr) - c[l] * (y1[l] - vb[l] - rdot);
+                        out[l] = -f;
+                    }
+                    out
+                }
+                None => ZERO,
+            };
+        }
+        for t in 0..b.nt {
+            let a = b.ntyres + t;
+            let psi = &b.tmd_psi[t * nb..(t + 1) * nb];
+            let (ub, vb) = dot2(psi, &w.eta[0], &w.eta[1]);
+            let (k, c, sa) = (self.k[a], self.c[a], w.s[a]);
+            let (y0, y1) = (w.y[0][nv + t], w.y[1][nv + t]);
+            let mut out = ZERO;
+            for l in 0..LANES {
+                let ub = ub[l] + sa[l];
+                let f = k[l] * (ub - y0[l]) + c[l] * (vb[l] - y1[l]);
+                out[l] = -f;
+            }
+            w.p[na + t] = out;
+        }
+    }
+
+    /// Raises every lane's d_max to its midspan deflection in `w` at `step`.
+    fn record(
+        &self,
+        cr: &Crossing,
+        res: Option<&Residual>,
+        step: usize,
+        w: &LaneWork,
+        d_max: &mut V,
+    ) {
+        let b = self.base;
+        let fd = &cr.fast;
+        let mid = dot_sv(&fd.psi_mid, &w.eta[0]);
+        let mid_res = match res {
+            None => ZERO,
+            Some(res) => {
+                let na = b.naxles;
+                let mut v = dot_sv(&res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
+                let mut tsum = SUM0;
+                for (t, &d) in b.tmd_dof.iter().enumerate() {
+                    for l in 0..LANES {
+                        tsum[l] += res.mid[d] * w.p[na + t][l];
+                    }
+                }
+                for l in 0..LANES {
+                    v[l] = (v[l] + tsum[l]) - -0.0;
+                }
+                v
+            }
+        };
+        for l in 0..LANES {
+            d_max[l] = f64::max(d_max[l], -(mid[l] + mid_res[l]));
+        }
+    }
+}
+
+/// Whether tyre `i` is off the bridge at `step` (no shape functions).
+fn cr_shape_missing(b: &DesignSetup<'_>, step: usize, i: usize) -> bool {
+    b.crossing.shape(step, i).is_none()
+}
+
+/// `out = m x` for the row-major square `m` of every lane, each entry summed from −0.0
+/// in column order (the one-design kernel's `(0..ny).map(..).sum()`).
+fn mat_vec(m: &[V], x: &[V], out: &mut [V]) {
+    let n = x.len();
+    for (i, o) in out.iter_mut().enumerate() {
+        let row = &m[i * n..(i + 1) * n];
+        let mut acc = SUM0;
+        for j in 0..n {
+            for l in 0..LANES {
+                acc[l] += row[j][l] * x[j][l];
+            }
+        }
+        *o = acc;
+    }
+}
+
+/// The one-design `solve_spd_small` of every lane.
+fn solve_spd_lanes(h: &mut [[V; MAX_CONN]; MAX_CONN], b: &mut [V; MAX_CONN], r: usize) {
+    for j in 0..r {
+        let (done, rest) = h.split_at_mut(j + 1);
+        let row_j = &mut done[j];
+        let d = dot_vv(&row_j[..j], &row_j[..j]);
+        let inv: V = std::array::from_fn(|l| 1.0 / (row_j[j][l] - d[l]).sqrt());
+        row_j[j] = inv;
+        for row_i in rest[..r - j - 1].iter_mut() {
+            let d = dot_vv(&row_i[..j], &row_j[..j]);
+            for l in 0..LANES {
+                row_i[j][l] = (row_i[j][l] - d[l]) * inv[l];
+            }
+        }
+    }
+    for i in 0..r {
+        let d = dot_vv(&h[i][..i], &b[..i]);
+        for l in 0..LANES {
+            b[i][l] = (b[i][l] - d[l]) * h[i][i][l];
+        }
+    }
+    for i in (0..r).rev() {
+        let mut acc = SUM0;
+        for k in i + 1..r {
+            for l in 0..LANES {
+                acc[l] += h[k][i][l] * b[k][l];
+            }
+        }
+        for l in 0..LANES {
+            b[i][l] = (b[i][l] - acc[l]) * h[i][i][l];
+        }
+    }
+}
+
+/// The one-design `predict` of every lane.
+fn predict(x: &mut [Vec<V>; 3], t: &mut [Vec<V>; 2], dt: f64, hb: f64, hg: f64) {
+    let n = x[0].len();
+    let (u, v, a) = (&x[0][..n], &x[1][..n], &x[2][..n]);
+    let [ut, vt] = t;
+    let (ut, vt) = (&mut ut[..n], &mut vt[..n]);
+    for i in 0..n {
+        let (ui, vi, ai) = (&u[i], &v[i], &a[i]);
+        let (mut pu, mut pv) = (ZERO, ZERO);
+        for l in 0..LANES {
+            pu[l] = ui[l] + dt * vi[l] + hb * ai[l];
+            pv[l] = vi[l] + hg * ai[l];
+        }
+        ut[i] = pu;
+        vt[i] = pv;
+    }
+}
+
+/// The one-design `correct` of every lane.
+fn correct(x: &mut [Vec<V>; 3], t: &[Vec<V>; 2], hb: f64, hg: f64) {
+    let [u, v, a] = x;
+    let n = a.len();
+    let (u, v, a) = (&mut u[..n], &mut v[..n], &a[..n]);
+    let (ut, vt) = (&t[0][..n], &t[1][..n]);
+    for i in 0..n {
+        let (ai, uti, vti) = (&a[i], &ut[i], &vt[i]);
+        let (mut cu, mut cv) = (ZERO, ZERO);
+        for l in 0..LANES {
+            cu[l] = uti[l] + hb * ai[l];
+            cv[l] = vti[l] + hg * ai[l];
+        }
+        u[i] = cu;
+        v[i] = cv;
+    }
+}
