@@ -679,6 +679,9 @@ impl BridgeTmd {
         out.insert("tmd_max_stroke_mm".into(), json!(mm));
         out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
         out.insert("contact_lost".into(), json!(p.contact_lost()));
+        // The resolved basis: a later change of the default cannot silently change what
+        // a recorded result meant.
+        out.insert("bridge_modes".into(), json!(self.crossing.modes()));
         let mut warnings = self.warnings.clone();
         warnings.extend(contact_warning(
             self.crossing.contact(),
@@ -760,6 +763,15 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// `run` records the basis the crossing resolved (the default: the lowest 8 modes).
+    #[test]
+    fn details_record_the_resolved_basis() {
+        let p = paper(1, Objective::MaxDeflection, false);
+        let d = p.details(&[1.7e7, 8e4]);
+        assert_eq!(d["bridge_modes"], serde_json::json!(8));
+        assert_eq!(p.crossing.modes(), 8);
     }
 
     #[test]

@@ -53,6 +53,8 @@ use super::vehicle::Vehicle;
 use crate::error::ConfigError;
 
 mod fast;
+#[cfg(test)]
+pub(crate) use fast::Simd;
 pub use fast::LANES;
 
 /// How a tyre meets the surface (config key `contact`: `"bilateral"` or `"unilateral"`).

@@ -800,6 +800,11 @@ impl Problem for RobustBridgeTmd {
             .into_iter()
             .map(|(k, v)| (k, Value::from(v)))
             .collect();
+        // The resolved basis (the most any member integrates: members differ only with
+        // `mode_cutoff_hz`), so that a later change of the default cannot silently change
+        // what a recorded result meant.
+        let modes = self.current().iter().map(|m| m.crossing.modes()).max();
+        out.insert("bridge_modes".into(), json!(modes));
         let mut warnings = self.warnings.clone();
         if let Ok((lost, validation)) = self.contact_lost_counts(x) {
             out.insert("samples_contact_lost".into(), json!(lost));

@@ -37,6 +37,8 @@ use super::{
 use crate::error::ConfigError;
 
 mod lanes;
+#[cfg(test)]
+pub(crate) use lanes::Simd;
 pub use lanes::LANES;
 
 /// Above this many modes the tyre–TMD Woodbury couplings `Φ_d D⁻¹ψ` come from a table of

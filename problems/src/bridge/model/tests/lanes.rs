@@ -10,7 +10,7 @@
 
 use super::super::beam::{BeamConfig, Modes};
 use super::super::road::IsoProfile;
-use super::super::system::{Contact, Crossing, Tmd, LANES};
+use super::super::system::{Contact, Crossing, Simd, Tmd, LANES};
 use super::super::vehicle::Vehicle;
 
 fn crossing(modes: Option<Modes>, speed: f64, seed: u64) -> Crossing {
@@ -43,18 +43,22 @@ fn designs(nodes: &[usize], n: usize) -> Vec<Vec<Tmd>> {
         .collect()
 }
 
+/// Both builds of the kernel (AVX2 where this CPU has it, and the portable one) give
+/// every design the one-design kernel's bits.
 fn assert_same_bits(crossing: &Crossing, designs: &[Vec<Tmd>]) {
-    let batch = crossing.d_max_batch(designs);
-    assert_eq!(batch.len(), designs.len());
-    for (i, (got, tmds)) in batch.iter().zip(designs).enumerate() {
-        let want = crossing.d_max(tmds).unwrap();
-        let got = *got.as_ref().unwrap();
-        assert_eq!(
-            got.to_bits(),
-            want.to_bits(),
-            "design {i} of {}: batch {got:e}, alone {want:e}",
-            designs.len()
-        );
+    for simd in [Simd::Detect, Simd::Portable] {
+        let batch = crossing.d_max_batch_with(designs, simd);
+        assert_eq!(batch.len(), designs.len());
+        for (i, (got, tmds)) in batch.iter().zip(designs).enumerate() {
+            let want = crossing.d_max(tmds).unwrap();
+            let got = *got.as_ref().unwrap();
+            assert_eq!(
+                got.to_bits(),
+                want.to_bits(),
+                "{simd:?}: design {i} of {}: batch {got:e}, alone {want:e}",
+                designs.len()
+            );
+        }
     }
 }
 

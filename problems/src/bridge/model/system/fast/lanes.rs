@@ -157,6 +157,15 @@ impl Crossing {
     /// where the crossing allows (bilateral contact, no moving-force axles; designs with
     /// the same TMD nodes). A design whose TMDs are invalid gets its error.
     pub fn d_max_batch(&self, designs: &[Vec<Tmd>]) -> Vec<Result<f64, ConfigError>> {
+        self.d_max_batch_with(designs, Simd::Detect)
+    }
+
+    /// [`Crossing::d_max_batch`] with the vector instructions `simd` allows.
+    pub(crate) fn d_max_batch_with(
+        &self,
+        designs: &[Vec<Tmd>],
+        simd: Simd,
+    ) -> Vec<Result<f64, ConfigError>> {
         if self.contact != Contact::Bilateral || !self.force_axles.is_empty() {
             return designs.iter().map(|t| self.d_max(t)).collect();
         }
@@ -184,7 +193,7 @@ impl Crossing {
                 // A short chunk is padded with its first design (lanes never mix).
                 let lane: [&DesignSetup<'_>; LANES] =
                     std::array::from_fn(|l| &setups[chunk[l.min(chunk.len() - 1)]].1);
-                let got = Lanes::new(lane).d_max(self);
+                let got = Lanes::new(lane).run(self, simd);
                 for (l, &k) in chunk.iter().enumerate() {
                     out[setups[k].0] = Some(got.as_ref().map(|v| v[l]).map_err(Clone::clone));
                 }
@@ -196,7 +205,39 @@ impl Crossing {
     }
 }
 
+/// Which vector instructions the lanes may use. The results are the same bits with any:
+/// Rust never fuses a multiplication and an addition, and every operation of a lane is
+/// the same IEEE operation whatever the width of the instruction that carries it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Simd {
+    /// AVX2 where the CPU has it (about 1.3× faster on the paper case), else portable.
+    Detect,
+    /// The target's baseline (SSE2 on x86-64); chosen by the tests, which check both.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Portable,
+}
+
 impl<'s, 'c> Lanes<'s, 'c> {
+    /// d_max (m) of every lane, the kernel compiled for AVX2 when `simd` allows it and the
+    /// CPU has it.
+    fn run(&mut self, cr: &Crossing, simd: Simd) -> Result<V, ConfigError> {
+        #[cfg(target_arch = "x86_64")]
+        if simd == Simd::Detect && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            return unsafe { self.d_max_avx2(cr) };
+        }
+        let _ = simd;
+        self.d_max(cr)
+    }
+
+    /// [`Lanes::d_max`] with AVX2: the kernel's functions are `inline(always)`, so all of
+    /// it is compiled here for the wider registers.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn d_max_avx2(&mut self, cr: &Crossing) -> Result<V, ConfigError> {
+        self.d_max(cr)
+    }
+
     fn new(s: [&'s DesignSetup<'c>; LANES]) -> Self {
         let base = s[0];
         let (r, ny) = (base.conns.len(), base.ny);
@@ -221,6 +262,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
 
     /// d_max (m) of every lane: the one-design kernel's time loop with `envelope`,
     /// `details` and `deck` off and every connection on.
+    #[inline(always)]
     fn d_max(&mut self, cr: &Crossing) -> Result<V, ConfigError> {
         let b = self.base;
         let (nb, nv, ny) = (b.nb, b.nv, b.ny);
@@ -276,6 +318,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
 
     /// The step's static-correction coefficients shared by the lanes: `res.at(g_j, d_t)`
     /// for every tyre on the bridge and every TMD.
+    #[inline(always)]
     fn couplings(&mut self, cr: &Crossing, res: &Residual, step: usize) {
         let b = self.base;
         for j in 0..b.naxles {
@@ -290,6 +333,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     /// `rb, ry = F − C v − K u` of every lane (the one-design `forces`, bilateral, no
     /// moving forces).
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn forces(
         &self,
         cr: &Crossing,
@@ -351,6 +395,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     }
 
     /// The one-design `solve` of every lane.
+    #[inline(always)]
     fn solve(&self, cr: &Crossing, at: &StepVectors<'_>, w: &mut LaneWork) {
         let b = self.base;
         let fd = &cr.fast;
@@ -437,6 +482,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     }
 
     /// The one-design `static_correction` of every lane.
+    #[inline(always)]
     fn static_correction(&self, res: &Residual, step: usize, w: &mut LaneWork) {
         let b = self.base;
         let (na, nt) = (b.naxles, b.nt);
@@ -468,6 +514,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     }
 
     /// The one-design `residual_dof` at TMD `t`'s node for every lane.
+    #[inline(always)]
     fn residual_dof(&self, res: &Residual, step: usize, t: usize, p: &[V]) -> V {
         let b = self.base;
         let (na, nt, nf) = (b.naxles, b.nt, b.crossing.fast.nf);
@@ -492,6 +539,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     }
 
     /// The one-design `settle_loads` of every lane (reduced basis only).
+    #[inline(always)]
     fn settle_loads(&self, at: &StepVectors<'_>, w: &mut LaneWork) {
         let b = self.base;
         let cr = b.crossing;
@@ -533,6 +581,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     }
 
     /// Raises every lane's d_max to its midspan deflection in `w` at `step`.
+    #[inline(always)]
     fn record(
         &self,
         cr: &Crossing,
@@ -568,12 +617,14 @@ impl<'s, 'c> Lanes<'s, 'c> {
 }
 
 /// Whether tyre `i` is off the bridge at `step` (no shape functions).
+#[inline(always)]
 fn cr_shape_missing(b: &DesignSetup<'_>, step: usize, i: usize) -> bool {
     b.crossing.shape(step, i).is_none()
 }
 
 /// `out = m x` for the row-major square `m` of every lane, each entry summed from −0.0
 /// in column order (the one-design kernel's `(0..ny).map(..).sum()`).
+#[inline(always)]
 fn mat_vec(m: &[V], x: &[V], out: &mut [V]) {
     let n = x.len();
     for (i, o) in out.iter_mut().enumerate() {
@@ -589,6 +640,7 @@ fn mat_vec(m: &[V], x: &[V], out: &mut [V]) {
 }
 
 /// The one-design `solve_spd_small` of every lane.
+#[inline(always)]
 fn solve_spd_lanes(h: &mut [[V; MAX_CONN]; MAX_CONN], b: &mut [V; MAX_CONN], r: usize) {
     for j in 0..r {
         let (done, rest) = h.split_at_mut(j + 1);
@@ -623,6 +675,7 @@ fn solve_spd_lanes(h: &mut [[V; MAX_CONN]; MAX_CONN], b: &mut [V; MAX_CONN], r: 
 }
 
 /// The one-design `predict` of every lane.
+#[inline(always)]
 fn predict(x: &mut [Vec<V>; 3], t: &mut [Vec<V>; 2], dt: f64, hb: f64, hg: f64) {
     let n = x[0].len();
     let (u, v, a) = (&x[0][..n], &x[1][..n], &x[2][..n]);
@@ -641,6 +694,7 @@ fn predict(x: &mut [Vec<V>; 3], t: &mut [Vec<V>; 2], dt: f64, hb: f64, hg: f64) 
 }
 
 /// The one-design `correct` of every lane.
+#[inline(always)]
 fn correct(x: &mut [Vec<V>; 3], t: &[Vec<V>; 2], hb: f64, hg: f64) {
     let [u, v, a] = x;
     let n = a.len();
