@@ -52,10 +52,29 @@ fn local(problem: &dyn Problem, cmd: u64, xs: &[Vec<f64>], range: std::ops::Rang
                 })
                 .collect()
         }
-        _ => range
-            .into_par_iter()
-            .map(|u| problem.evaluate_part(&xs[u % xs.len()], u / xs.len()))
-            .collect(),
+        _ => {
+            // Items are part-major (item u is design u mod n on part u div n), so the
+            // block is a run of designs on each of a few parts: each run is one
+            // `evaluate_part_batch`.
+            let n = xs.len();
+            let runs: Vec<(usize, std::ops::Range<usize>)> = (range.start / n
+                ..range.end.div_ceil(n))
+                .map(|part| {
+                    let lo = range.start.max(part * n);
+                    let hi = range.end.min((part + 1) * n);
+                    (part, lo - part * n..hi - part * n)
+                })
+                .collect();
+            let per_run: Vec<Items> = runs
+                .into_par_iter()
+                .map(|(part, designs)| {
+                    let mut out = vec![Ok(Vec::new()); designs.len()];
+                    problem.evaluate_part_batch(&xs[designs], part, &mut out);
+                    out
+                })
+                .collect();
+            per_run.into_iter().flatten().collect()
+        }
     }
 }
 

@@ -102,6 +102,22 @@ pub trait Problem: Send + Sync {
         Ok(vec![self.evaluate(x)?])
     }
 
+    /// [`Problem::evaluate_part`] of every one of `xs` on the same `part`, written to
+    /// `out` (same length as `xs`): a problem whose designs share the work of a part
+    /// (the robust bridge runs them through the member's crossing together) overrides
+    /// it, with results equal to [`Problem::evaluate_part`]'s bit for bit. The default
+    /// evaluates each in parallel with rayon.
+    fn evaluate_part_batch(
+        &self,
+        xs: &[Vec<f64>],
+        part: usize,
+        out: &mut [Result<Vec<f64>, EvalError>],
+    ) {
+        xs.par_iter()
+            .zip(out.par_iter_mut())
+            .for_each(|(x, o)| *o = self.evaluate_part(x, part));
+    }
+
     /// The cost of `x` from the numbers of each of its parts, in part order (every part
     /// evaluated without error); the default takes the one part's cost.
     fn combine_parts(&self, x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {

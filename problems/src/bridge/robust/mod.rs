@@ -746,6 +746,33 @@ impl Problem for RobustBridgeTmd {
             .map_err(|e| EvalError::new(e.to_string()))
     }
 
+    /// The designs through the member's crossing [`LANES`](crate::bridge::model::system::LANES)
+    /// at a time ([`Crossing::d_max_batch`]): bit for bit [`Problem::evaluate_part`].
+    fn evaluate_part_batch(
+        &self,
+        xs: &[Vec<f64>],
+        part: usize,
+        out: &mut [Result<Vec<f64>, EvalError>],
+    ) {
+        let members = self.current();
+        let Some(m) = members.get(part) else {
+            let e = EvalError::new(format!("no member {part} in the sample"));
+            out.iter_mut().for_each(|o| *o = Err(e.clone()));
+            return;
+        };
+        let chunk = crate::bridge::model::system::LANES;
+        xs.par_chunks(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .for_each(|(xs, out)| {
+                let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_on(m, Some(x))).collect();
+                for (o, d) in out.iter_mut().zip(m.crossing.d_max_batch(&designs)) {
+                    *o = d
+                        .map(|d| vec![d])
+                        .map_err(|e| EvalError::new(e.to_string()));
+                }
+            });
+    }
+
     fn combine_parts(&self, _x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {
         let members = self.current();
         if parts.len() != members.len() || parts.iter().any(|p| p.len() != 1) {

@@ -177,6 +177,18 @@ fn candidates_of_one_iteration_share_one_sample() {
             assert!(p.combine_parts(x, &parts[..3]).is_err());
         }
         assert!(p.evaluate_part(&xs[0], 4).is_err());
+        // The same parts, all designs of a member at once (what an MPI rank's block runs).
+        for m in 0..4 {
+            let mut out = vec![Ok(Vec::new()); xs.len()];
+            p.evaluate_part_batch(&xs, m, &mut out);
+            for (x, got) in xs.iter().zip(&out) {
+                let want = p.evaluate_part(x, m).unwrap()[0].to_bits();
+                assert_eq!(got.as_ref().unwrap()[0].to_bits(), want, "member {m}");
+            }
+        }
+        let mut out = vec![Ok(Vec::new()); 2];
+        p.evaluate_part_batch(&xs[..2], 4, &mut out);
+        assert!(out.iter().all(|o| o.is_err()));
     }
     let p = problem(Statistic::Mean, 4, false);
     let statics = |x: Option<&[f64]>| -> Vec<f64> {
