@@ -47,46 +47,43 @@ fn splat(x: f64) -> V {
     [x; LANES]
 }
 
-/// `Σ a_i b_i` with a shared `a` and a lane vector `b`, with the two accumulators (even
-/// and odd terms) of the one-design `dot`.
-#[inline(always)]
-fn dot_sv(a: &[f64], b: &[V]) -> V {
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let (mut s0, mut s1) = (ZERO, ZERO);
-    let mut i = 0;
-    while i + 1 < n {
-        for l in 0..LANES {
-            s0[l] += a[i] * b[i][l];
-            s1[l] += a[i + 1] * b[i + 1][l];
-        }
-        i += 2;
-    }
-    if i < n {
-        for l in 0..LANES {
-            s0[l] += a[i] * b[i][l];
-        }
-    }
-    std::array::from_fn(|l| s0[l] + s1[l])
+/// A value each lane reads: one shared by all lanes (f64), or one per lane (V).
+trait PerLane: Copy {
+    fn lane(&self, l: usize) -> f64;
 }
 
-/// [`dot_sv`] of two lane vectors.
+impl PerLane for f64 {
+    #[inline(always)]
+    fn lane(&self, _l: usize) -> f64 {
+        *self
+    }
+}
+
+impl PerLane for V {
+    #[inline(always)]
+    fn lane(&self, l: usize) -> f64 {
+        self[l]
+    }
+}
+
+/// `Σ a_i b_i` for every lane, with the two accumulators (even and odd terms) of the
+/// one-design `dot`; `a` is shared (a table) or per lane.
 #[inline(always)]
-fn dot_vv(a: &[V], b: &[V]) -> V {
+fn dot<A: PerLane>(a: &[A], b: &[V]) -> V {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
     let (mut s0, mut s1) = (ZERO, ZERO);
     let mut i = 0;
     while i + 1 < n {
         for l in 0..LANES {
-            s0[l] += a[i][l] * b[i][l];
-            s1[l] += a[i + 1][l] * b[i + 1][l];
+            s0[l] += a[i].lane(l) * b[i][l];
+            s1[l] += a[i + 1].lane(l) * b[i + 1][l];
         }
         i += 2;
     }
     if i < n {
         for l in 0..LANES {
-            s0[l] += a[i][l] * b[i][l];
+            s0[l] += a[i].lane(l) * b[i][l];
         }
     }
     std::array::from_fn(|l| s0[l] + s1[l])
@@ -433,7 +430,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
         let sq = &self.sq;
         for a in 0..r {
             h[a][..=a].copy_from_slice(&self.h0[a][..=a]);
-            let pa = dot_sv(at.psi[a], ab);
+            let pa = dot(at.psi[a], ab);
             let ya = ay[b.conns[a].y];
             for l in 0..LANES {
                 z[a][l] = sq[a][l] * (ya[l] - pa[l]);
@@ -494,7 +491,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
                         ZERO
                     } else {
                         let raa = &res.raa[(step * na + i) * na..(step * na + i + 1) * na];
-                        let mut v = dot_sv(raa, &p[..na]);
+                        let mut v = dot(raa, &p[..na]);
                         let mut tsum = SUM0;
                         for t in 0..nt {
                             let at = self.rat[i * nt + t];
@@ -592,12 +589,12 @@ impl<'s, 'c> Lanes<'s, 'c> {
     ) {
         let b = self.base;
         let fd = &cr.fast;
-        let mid = dot_sv(&fd.psi_mid, &w.eta[0]);
+        let mid = dot(&fd.psi_mid, &w.eta[0]);
         let mid_res = match res {
             None => ZERO,
             Some(res) => {
                 let na = b.naxles;
-                let mut v = dot_sv(&res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
+                let mut v = dot(&res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
                 let mut tsum = SUM0;
                 for (t, &d) in b.tmd_dof.iter().enumerate() {
                     for l in 0..LANES {
@@ -645,18 +642,18 @@ fn solve_spd_lanes(h: &mut [[V; MAX_CONN]; MAX_CONN], b: &mut [V; MAX_CONN], r: 
     for j in 0..r {
         let (done, rest) = h.split_at_mut(j + 1);
         let row_j = &mut done[j];
-        let d = dot_vv(&row_j[..j], &row_j[..j]);
+        let d = dot(&row_j[..j], &row_j[..j]);
         let inv: V = std::array::from_fn(|l| 1.0 / (row_j[j][l] - d[l]).sqrt());
         row_j[j] = inv;
         for row_i in rest[..r - j - 1].iter_mut() {
-            let d = dot_vv(&row_i[..j], &row_j[..j]);
+            let d = dot(&row_i[..j], &row_j[..j]);
             for l in 0..LANES {
                 row_i[j][l] = (row_i[j][l] - d[l]) * inv[l];
             }
         }
     }
     for i in 0..r {
-        let d = dot_vv(&h[i][..i], &b[..i]);
+        let d = dot(&h[i][..i], &b[..i]);
         for l in 0..LANES {
             b[i][l] = (b[i][l] - d[l]) * h[i][i][l];
         }
