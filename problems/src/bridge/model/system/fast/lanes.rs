@@ -207,7 +207,8 @@ impl Crossing {
 /// the same IEEE operation whatever the width of the instruction that carries it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Simd {
-    /// AVX2 where the CPU has it (about 1.3× faster on the paper case), else portable.
+    /// AVX2 where the CPU has it (about 1.7× faster than SSE2 on the paper case, 250
+    /// against about 440 µs per design), else portable.
     Detect,
     /// The target's baseline (SSE2 on x86-64); chosen by the tests, which check both.
     #[cfg_attr(not(test), allow(dead_code))]
