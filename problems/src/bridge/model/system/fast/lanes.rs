@@ -207,8 +207,8 @@ impl Crossing {
 /// the same IEEE operation whatever the width of the instruction that carries it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Simd {
-    /// AVX2 where the CPU has it (about 1.7× faster than SSE2 on the paper case, 250
-    /// against about 440 µs per design), else portable.
+    /// AVX2 where the CPU has it, else portable (8 lanes with AVX2: 250 µs per design on
+    /// the paper case, against 444 µs with 4 lanes on SSE2 alone).
     Detect,
     /// The target's baseline (SSE2 on x86-64); chosen by the tests, which check both.
     #[cfg_attr(not(test), allow(dead_code))]
