@@ -56,7 +56,7 @@ pub struct RunResult {
     /// Its cost (`+inf` if nothing was evaluated; `null` in JSON).
     #[serde(with = "finite_or_null")]
     pub best_cost: f64,
-    /// Evaluations spent, as counted by the [`Evaluator`].
+    /// Evaluations spent, as counted by the [`Evaluator`](crate::Evaluator).
     pub evaluations: u64,
     /// Completed iterations.
     pub iterations: u64,
