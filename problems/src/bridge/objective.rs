@@ -367,28 +367,19 @@ impl BridgeTmd {
             _ => return None,
         };
         let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_at(x)).collect();
-        let cases = std::iter::once((&self.crossing, self.d_static))
-            .chain(self.others.iter().map(|c| (&c.crossing, c.d_static)));
-        let mut worst: Vec<Result<f64, EvalError>> = Vec::new();
-        for (case, (crossing, d_static)) in cases.enumerate() {
-            let d = crossing.d_max_batch(&designs);
-            if case == 0 {
-                worst = d
-                    .into_iter()
-                    .map(|r| r.map(|d| per_d_max(d, d_static)).map_err(eval_error))
-                    .collect();
-                continue;
-            }
-            for (w, r) in worst.iter_mut().zip(d) {
-                match (&*w, r) {
+        let costs = |crossing: &Crossing, d_static: f64| {
+            crossing
+                .d_max_batch(&designs)
+                .into_iter()
+                .map(move |r| r.map(|d| per_d_max(d, d_static)).map_err(eval_error))
+        };
+        let mut worst: Vec<Result<f64, EvalError>> = costs(&self.crossing, self.d_static).collect();
+        for case in &self.others {
+            for (w, c) in worst.iter_mut().zip(costs(&case.crossing, case.d_static)) {
+                match (&*w, c) {
                     (Err(_), _) => {}
-                    (Ok(_), Err(e)) => *w = Err(eval_error(e)),
-                    (Ok(b), Ok(d)) => {
-                        let c = per_d_max(d, d_static);
-                        if replaces_worst(c, *b) {
-                            *w = Ok(c);
-                        }
-                    }
+                    (Ok(b), Ok(c)) if !replaces_worst(c, *b) => {}
+                    (Ok(_), c) => *w = c,
                 }
             }
         }
@@ -565,19 +556,19 @@ impl Problem for BridgeTmd {
     /// at a time through each crossing (chunks of the population in parallel); the same
     /// costs as [`Problem::evaluate`], bit for bit.
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
+        if !matches!(self.objective, Objective::MaxDeflection | Objective::Daf) {
+            xs.par_iter()
+                .zip(out.par_iter_mut())
+                .for_each(|(x, o)| *o = self.evaluate(x));
+            return;
+        }
         let chunk = super::model::system::LANES;
         xs.par_chunks(chunk)
             .zip(out.par_chunks_mut(chunk))
-            .for_each(|(xs, out)| match self.d_max_costs(xs) {
-                Some(costs) => {
-                    for (o, c) in out.iter_mut().zip(costs) {
-                        *o = c;
-                    }
-                }
-                None => {
-                    for (o, x) in out.iter_mut().zip(xs) {
-                        *o = self.evaluate(x);
-                    }
+            .for_each(|(xs, out)| {
+                let costs = self.d_max_costs(xs).expect("a d_max objective");
+                for (o, c) in out.iter_mut().zip(costs) {
+                    *o = c;
                 }
             });
     }

@@ -660,6 +660,14 @@ impl RobustBridgeTmd {
         m.crossing.d_max(&self.tmds_on(m, x))
     }
 
+    /// d_max (m) of every design of `xs` on one member,
+    /// [`LANES`](crate::bridge::model::system::LANES) at a time through its crossing
+    /// ([`Crossing::d_max_batch`]: bit for bit `d_max_on` of each).
+    fn d_max_batch_on(&self, m: &Member, xs: &[Vec<f64>]) -> Vec<Result<f64, ConfigError>> {
+        let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_on(m, Some(x))).collect();
+        m.crossing.d_max_batch(&designs)
+    }
+
     /// The TMDs of design `x` (`None`: none) on one member, its detuning applied.
     fn tmds_on(&self, m: &Member, x: Option<&[f64]>) -> Vec<Tmd> {
         match x {
@@ -707,10 +715,7 @@ impl Problem for RobustBridgeTmd {
         let members = self.current();
         let per_member: Vec<Vec<Result<f64, ConfigError>>> = members
             .par_iter()
-            .map(|m| {
-                let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_on(m, Some(x))).collect();
-                m.crossing.d_max_batch(&designs)
-            })
+            .map(|m| self.d_max_batch_on(m, xs))
             .collect();
         for (i, o) in out.iter_mut().enumerate() {
             let mut d_max = Vec::with_capacity(members.len());
@@ -764,8 +769,7 @@ impl Problem for RobustBridgeTmd {
         xs.par_chunks(chunk)
             .zip(out.par_chunks_mut(chunk))
             .for_each(|(xs, out)| {
-                let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_on(m, Some(x))).collect();
-                for (o, d) in out.iter_mut().zip(m.crossing.d_max_batch(&designs)) {
+                for (o, d) in out.iter_mut().zip(self.d_max_batch_on(m, xs)) {
                     *o = d
                         .map(|d| vec![d])
                         .map_err(|e| EvalError::new(e.to_string()));

@@ -492,18 +492,8 @@ impl<'s, 'c> Lanes<'s, 'c> {
                         ZERO
                     } else {
                         let raa = &res.raa[(step * na + i) * na..(step * na + i + 1) * na];
-                        let mut v = dot(raa, &p[..na]);
-                        let mut tsum = SUM0;
-                        for t in 0..nt {
-                            let at = self.rat[i * nt + t];
-                            for l in 0..LANES {
-                                tsum[l] += at * p[na + t][l];
-                            }
-                        }
-                        for l in 0..LANES {
-                            v[l] = (v[l] + tsum[l]) - -0.0;
-                        }
-                        v
+                        let rat = &self.rat[i * nt..(i + 1) * nt];
+                        plus_tmd_loads(dot(raa, &p[..na]), |t| rat[t], &p[na..])
                     }
                 }
                 None => self.residual_dof(res, step, conn.tmd, p),
@@ -527,13 +517,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
             }
         }
         let row = &res.full[d * nf..(d + 1) * nf];
-        let mut tsum = SUM0;
-        for (u, &du) in b.tmd_dof.iter().enumerate() {
-            for l in 0..LANES {
-                tsum[l] += row[du] * p[na + u][l];
-            }
-        }
-        std::array::from_fn(|l| (axles[l] + tsum[l]) - -0.0)
+        plus_tmd_loads(axles, |u| row[b.tmd_dof[u]], &p[na..])
     }
 
     /// The one-design `settle_loads` of every lane (reduced basis only).
@@ -595,23 +579,29 @@ impl<'s, 'c> Lanes<'s, 'c> {
             None => ZERO,
             Some(res) => {
                 let na = b.naxles;
-                let mut v = dot(&res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
-                let mut tsum = SUM0;
-                for (t, &d) in b.tmd_dof.iter().enumerate() {
-                    for l in 0..LANES {
-                        tsum[l] += res.mid[d] * w.p[na + t][l];
-                    }
-                }
-                for l in 0..LANES {
-                    v[l] = (v[l] + tsum[l]) - -0.0;
-                }
-                v
+                let axles = dot(&res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
+                plus_tmd_loads(axles, |t| res.mid[b.tmd_dof[t]], &w.p[na..])
             }
         };
         for l in 0..LANES {
             d_max[l] = f64::max(d_max[l], -(mid[l] + mid_res[l]));
         }
     }
+}
+
+/// `(v + Σ_t coef(t) p_t) − (−0.0)` for every lane, the TMD loads `p` (N, upward) summed
+/// from −0.0: the one-design static corrections' `axles + TMDs − moving forces` with no
+/// moving forces (their empty sum is −0.0).
+#[inline(always)]
+fn plus_tmd_loads(v: V, coef: impl Fn(usize) -> f64, p: &[V]) -> V {
+    let mut tsum = SUM0;
+    for (t, pt) in p.iter().enumerate() {
+        let k = coef(t);
+        for l in 0..LANES {
+            tsum[l] += k * pt[l];
+        }
+    }
+    std::array::from_fn(|l| (v[l] + tsum[l]) - -0.0)
 }
 
 /// Whether tyre `i` is off the bridge at `step` (no shape functions).
