@@ -7,7 +7,8 @@
 //! share the crossing: the same tyre positions, the same tables, the same TMD nodes. Here
 //! [`LANES`] designs advance together: every quantity of the state is an array over the
 //! lanes, so each loop of the step runs once for all of them, its body is one vector
-//! operation, and the design-independent work of a step (table look-ups, the tyre–TMD
+//! operation (stated explicitly as AVX registers where the CPU has them: see `arith`),
+//! and the design-independent work of a step (table look-ups, the tyre–TMD
 //! Woodbury couplings, the static-correction coefficients) is done once instead of once
 //! per design.
 //!
@@ -30,6 +31,11 @@ use super::super::{check_tmds, Contact, Crossing, Tmd};
 use super::{DesignSetup, Residual, StepVectors, MAX_CONN};
 use crate::error::ConfigError;
 
+mod arith;
+#[cfg(target_arch = "x86_64")]
+use arith::Avx;
+use arith::{Arith, Portable};
+
 /// Designs advanced together through one crossing.
 pub const LANES: usize = 8;
 
@@ -49,67 +55,66 @@ fn splat(x: f64) -> V {
 
 /// A value each lane reads: one shared by all lanes (f64), or one per lane (V).
 trait PerLane: Copy {
-    fn lane(&self, l: usize) -> f64;
+    fn lanes(&self) -> V;
 }
 
 impl PerLane for f64 {
     #[inline(always)]
-    fn lane(&self, _l: usize) -> f64 {
-        *self
+    fn lanes(&self) -> V {
+        splat(*self)
     }
 }
 
 impl PerLane for V {
     #[inline(always)]
-    fn lane(&self, l: usize) -> f64 {
-        self[l]
+    fn lanes(&self) -> V {
+        *self
     }
+}
+
+/// `acc + a·b` in every lane (a product, then a sum: never fused).
+#[inline(always)]
+fn mul_add<O: Arith>(o: O, acc: V, a: V, b: V) -> V {
+    o.add(acc, o.mul(a, b))
 }
 
 /// `Σ a_i b_i` for every lane, with the two accumulators (even and odd terms) of the
 /// one-design `dot`; `a` is shared (a table) or per lane.
 #[inline(always)]
-fn dot<A: PerLane>(a: &[A], b: &[V]) -> V {
+fn dot<O: Arith, A: PerLane>(o: O, a: &[A], b: &[V]) -> V {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
     let (mut s0, mut s1) = (ZERO, ZERO);
     let mut i = 0;
     while i + 1 < n {
-        for l in 0..LANES {
-            s0[l] += a[i].lane(l) * b[i][l];
-            s1[l] += a[i + 1].lane(l) * b[i + 1][l];
-        }
+        s0 = mul_add(o, s0, a[i].lanes(), b[i]);
+        s1 = mul_add(o, s1, a[i + 1].lanes(), b[i + 1]);
         i += 2;
     }
     if i < n {
-        for l in 0..LANES {
-            s0[l] += a[i].lane(l) * b[i][l];
-        }
+        s0 = mul_add(o, s0, a[i].lanes(), b[i]);
     }
-    std::array::from_fn(|l| s0[l] + s1[l])
+    o.add(s0, s1)
 }
 
 /// `(ψ·u, ψ·v)` in one pass with single accumulators, as the one-design `dot2`.
 #[inline(always)]
-fn dot2(psi: &[f64], u: &[V], v: &[V]) -> (V, V) {
+fn dot2<O: Arith>(o: O, psi: &[f64], u: &[V], v: &[V]) -> (V, V) {
     let n = psi.len().min(u.len()).min(v.len());
     let (mut su, mut sv) = (ZERO, ZERO);
     for i in 0..n {
-        for l in 0..LANES {
-            su[l] += psi[i] * u[i][l];
-            sv[l] += psi[i] * v[i][l];
-        }
+        let p = splat(psi[i]);
+        su = mul_add(o, su, p, u[i]);
+        sv = mul_add(o, sv, p, v[i]);
     }
     (su, sv)
 }
 
 /// `y += s x` with a shared `x`.
 #[inline(always)]
-fn axpy_sv(s: V, x: &[f64], y: &mut [V]) {
+fn axpy_sv<O: Arith>(o: O, s: V, x: &[f64], y: &mut [V]) {
     for (yi, xi) in y.iter_mut().zip(x) {
-        for l in 0..LANES {
-            yi[l] += s[l] * xi;
-        }
+        *yi = mul_add(o, *yi, s, splat(*xi));
     }
 }
 
@@ -203,12 +208,13 @@ impl Crossing {
 }
 
 /// Which vector instructions the lanes may use. The results are the same bits with any:
-/// Rust never fuses a multiplication and an addition, and every operation of a lane is
-/// the same IEEE operation whatever the width of the instruction that carries it.
+/// no multiplication and addition are ever fused, and every operation of a lane is the
+/// same IEEE operation whatever the width of the instruction that carries it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Simd {
-    /// AVX2 where the CPU has it, else portable (8 lanes with AVX2: 250 µs per design on
-    /// the paper case, against 444 µs with 4 lanes on SSE2 alone).
+    /// AVX2 where the CPU has it (the lanes as two 256-bit registers, `Avx`), else
+    /// portable. On the paper case with three TMDs, side by side: 61.5 µs per design,
+    /// against 98 µs with the same AVX2 build left to the compiler's auto-vectorisation.
     Detect,
     /// The target's baseline (SSE2 on x86-64); chosen by the tests, which check both.
     #[cfg_attr(not(test), allow(dead_code))]
@@ -220,20 +226,25 @@ impl<'s, 'c> Lanes<'s, 'c> {
     /// CPU has it.
     fn run(&mut self, cr: &Crossing, simd: Simd) -> Result<V, ConfigError> {
         #[cfg(target_arch = "x86_64")]
-        if simd == Simd::Detect && std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2, checked just above.
-            return unsafe { self.d_max_avx2(cr) };
+        if simd == Simd::Detect {
+            if let Some(avx) = Avx::detect() {
+                // SAFETY: the token exists, so the CPU has AVX2.
+                return unsafe { self.d_max_avx2(cr, avx) };
+            }
         }
         let _ = simd;
-        self.d_max(cr)
+        self.d_max(Portable, cr)
     }
 
-    /// [`Lanes::d_max`] with AVX2: the kernel's functions are `inline(always)`, so all of
-    /// it is compiled here for the wider registers.
+    /// [`Lanes::d_max`] with AVX2: the kernel's functions and [`Avx`]'s operations are
+    /// `inline(always)`, so all of it is compiled here, where the AVX intrinsics inline.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`avx` proves it).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn d_max_avx2(&mut self, cr: &Crossing) -> Result<V, ConfigError> {
-        self.d_max(cr)
+    unsafe fn d_max_avx2(&mut self, cr: &Crossing, avx: Avx) -> Result<V, ConfigError> {
+        self.d_max(avx, cr)
     }
 
     fn new(s: [&'s DesignSetup<'c>; LANES]) -> Self {
@@ -261,7 +272,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     /// d_max (m) of every lane: the one-design kernel's time loop with `envelope`,
     /// `details` and `deck` off and every connection on.
     #[inline(always)]
-    fn d_max(&mut self, cr: &Crossing) -> Result<V, ConfigError> {
+    fn d_max<O: Arith>(&mut self, o: O, cr: &Crossing) -> Result<V, ConfigError> {
         let b = self.base;
         let (nb, nv, ny) = (b.nb, b.nv, b.ny);
         let (dt, hb, hg) = (b.dt, b.hb, b.hg);
@@ -286,30 +297,30 @@ impl<'s, 'c> Lanes<'s, 'c> {
             let LaneWork {
                 eta, y, rb, ry, s, ..
             } = &mut w;
-            self.forces(cr, &at0, (&eta[0], &eta[1]), (&y[0], &y[1]), s, rb, ry);
+            self.forces(o, cr, &at0, (&eta[0], &eta[1]), (&y[0], &y[1]), s, rb, ry);
             eta[2].copy_from_slice(rb);
-            mat_vec(&self.my_inv, ry, &mut y[2]);
+            mat_vec(o, &self.my_inv, ry, &mut y[2]);
         }
         let res = cr.fast.residual.as_ref();
         if let Some(res) = res {
             self.couplings(cr, res, 0);
-            self.settle_loads(&at0, &mut w);
+            self.settle_loads(o, &at0, &mut w);
         }
         let mut d_max = splat(f64::NEG_INFINITY);
-        self.record(cr, res, 0, &w, &mut d_max);
+        self.record(o, cr, res, 0, &w, &mut d_max);
         for step in 1..=cr.steps {
-            predict(&mut w.eta, &mut w.eta_t, dt, hb, hg);
-            predict(&mut w.y, &mut w.y_t, dt, hb, hg);
+            predict(o, &mut w.eta, &mut w.eta_t, dt, hb, hg);
+            predict(o, &mut w.y, &mut w.y_t, dt, hb, hg);
             let at = b.at(step);
             if let Some(res) = res {
                 self.couplings(cr, res, step);
-                self.static_correction(res, step, &mut w);
+                self.static_correction(o, res, step, &mut w);
             }
-            self.solve(cr, &at, &mut w);
+            self.solve(o, cr, &at, &mut w);
             if res.is_some() {
-                self.settle_loads(&at, &mut w);
+                self.settle_loads(o, &at, &mut w);
             }
-            self.record(cr, res, step, &w, &mut d_max);
+            self.record(o, cr, res, step, &w, &mut d_max);
         }
         Ok(d_max)
     }
@@ -332,8 +343,9 @@ impl<'s, 'c> Lanes<'s, 'c> {
     /// moving forces).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn forces(
+    fn forces<O: Arith>(
         &self,
+        o: O,
         cr: &Crossing,
         at: &StepVectors<'_>,
         (u, v): (&[V], &[V]),
@@ -347,12 +359,8 @@ impl<'s, 'c> Lanes<'s, 'c> {
         let n = rb.len();
         let (w2, cm, u, v) = (&fd.omega2[..n], &fd.cmodal[..n], &u[..n], &v[..n]);
         for m in 0..n {
-            let (ui, vi) = (&u[m], &v[m]);
-            let mut r = ZERO;
-            for l in 0..LANES {
-                r[l] = -(w2[m] * ui[l] + cm[m] * vi[l]);
-            }
-            rb[m] = r;
+            let r = o.add(o.mul(splat(w2[m]), u[m]), o.mul(splat(cm[m]), v[m]));
+            rb[m] = o.neg(r);
         }
         let nv = b.nv;
         for (i, r) in ry.iter_mut().enumerate() {
@@ -360,11 +368,10 @@ impl<'s, 'c> Lanes<'s, 'c> {
                 let (k, c) = (&b.ky[i * nv..(i + 1) * nv], &b.cy[i * nv..(i + 1) * nv]);
                 let mut acc = SUM0;
                 for j in 0..nv {
-                    for l in 0..LANES {
-                        acc[l] += k[j] * uy[j][l] + c[j] * vy[j][l];
-                    }
+                    let t = o.add(o.mul(splat(k[j]), uy[j]), o.mul(splat(c[j]), vy[j]));
+                    acc = o.add(acc, t);
                 }
-                *r = acc.map(|x| -x);
+                *r = o.neg(acc);
             } else {
                 *r = ZERO;
             }
@@ -373,28 +380,21 @@ impl<'s, 'c> Lanes<'s, 'c> {
         for (a, conn) in b.conns.iter().enumerate() {
             let load = conn.axle.map_or(0.0, |i| loads[cr.tyre_axle(i)].load);
             let psi = at.psi[a];
-            let (pu, pv) = dot2(psi, u, v);
+            let (pu, pv) = dot2(o, psi, u, v);
             let (rr, rdot) = conn.axle.map_or((0.0, 0.0), |i| cr.r[at.step][i]);
-            let (k, c, sa) = (self.k[a], self.c[a], res[a]);
             let y = conn.y;
-            let (uyy, vyy) = (uy[y], vy[y]);
-            let (mut f, mut s) = (ZERO, ZERO);
-            for l in 0..LANES {
-                let (d, dd) = (uyy[l] - pu[l], vyy[l] - pv[l]);
-                f[l] = k[l] * (rr + sa[l] - d) + c[l] * (rdot - dd);
-                s[l] = -(f[l] + load);
-            }
-            let ryy = &mut ry[y];
-            for l in 0..LANES {
-                ryy[l] += f[l];
-            }
-            axpy_sv(s, psi, rb);
+            let (d, dd) = (o.sub(uy[y], pu), o.sub(vy[y], pv));
+            let spring = o.mul(self.k[a], o.sub(o.add(splat(rr), res[a]), d));
+            let f = o.add(spring, o.mul(self.c[a], o.sub(splat(rdot), dd)));
+            let s = o.neg(o.add(f, splat(load)));
+            ry[y] = o.add(ry[y], f);
+            axpy_sv(o, s, psi, rb);
         }
     }
 
     /// The one-design `solve` of every lane.
     #[inline(always)]
-    fn solve(&self, cr: &Crossing, at: &StepVectors<'_>, w: &mut LaneWork) {
+    fn solve<O: Arith>(&self, o: O, cr: &Crossing, at: &StepVectors<'_>, w: &mut LaneWork) {
         let b = self.base;
         let fd = &cr.fast;
         let (nb, nf, ny, naxles) = (b.nb, fd.nf, b.ny, b.naxles);
@@ -413,6 +413,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
             ..
         } = w;
         self.forces(
+            o,
             cr,
             at,
             (&eta_t[0], &eta_t[1]),
@@ -423,28 +424,22 @@ impl<'s, 'c> Lanes<'s, 'c> {
         );
         let (ab, ay) = (&mut eta[2], &mut y[2]);
         for ((a, r), d) in ab.iter_mut().zip(rb.iter()).zip(&fd.dinv) {
-            for l in 0..LANES {
-                a[l] = r[l] * d;
-            }
+            *a = o.mul(*r, splat(*d));
         }
-        mat_vec(&self.ay_inv, ry, ay);
+        mat_vec(o, &self.ay_inv, ry, ay);
         let sq = &self.sq;
         for a in 0..r {
             h[a][..=a].copy_from_slice(&self.h0[a][..=a]);
-            let pa = dot(at.psi[a], ab);
+            let pa = dot(o, at.psi[a], ab);
             let ya = ay[b.conns[a].y];
-            for l in 0..LANES {
-                z[a][l] = sq[a][l] * (ya[l] - pa[l]);
-            }
+            z[a] = o.mul(sq[a], o.sub(ya, pa));
         }
         let gaa = &fd.gaa[step * naxles * naxles..(step + 1) * naxles * naxles];
         for bb in 0..nty {
             let j = b.conn_axle[bb];
             for a in bb..nty {
                 let g = gaa[b.conn_axle[a] * naxles + j];
-                for l in 0..LANES {
-                    h[a][bb][l] += sq[a][l] * g * sq[bb][l];
-                }
+                h[a][bb] = mul_add(o, h[a][bb], o.mul(sq[a], splat(g)), sq[bb]);
             }
             for (t, &d) in b.tmd_dof.iter().enumerate() {
                 let g = if fd.gad.is_empty() {
@@ -453,35 +448,26 @@ impl<'s, 'c> Lanes<'s, 'c> {
                     fd.gad[(step * naxles + j) * nf + d]
                 };
                 let row = nty + t;
-                for l in 0..LANES {
-                    h[row][bb][l] += sq[row][l] * g * sq[bb][l];
-                }
+                h[row][bb] = mul_add(o, h[row][bb], o.mul(sq[row], splat(g)), sq[bb]);
             }
         }
-        solve_spd_lanes(h, z, r);
+        solve_spd_lanes(o, h, z, r);
         for a in 0..r {
-            let (za, sqa) = (z[a], sq[a]);
-            let mut nz = ZERO;
-            let mut zs = ZERO;
-            for l in 0..LANES {
-                zs[l] = za[l] * sqa[l];
-                nz[l] = -zs[l];
-            }
-            axpy_sv(zs, at.dpsi[a], ab);
+            let zs = o.mul(z[a], sq[a]);
+            let nz = o.neg(zs);
+            axpy_sv(o, zs, at.dpsi[a], ab);
             let yrow = b.conns[a].y * ny;
             for (ayi, m) in ay.iter_mut().zip(&self.ay_inv[yrow..yrow + ny]) {
-                for l in 0..LANES {
-                    ayi[l] += nz[l] * m[l];
-                }
+                *ayi = mul_add(o, *ayi, nz, *m);
             }
         }
-        correct(eta, eta_t, b.hb, b.hg);
-        correct(y, y_t, b.hb, b.hg);
+        correct(o, eta, eta_t, b.hb, b.hg);
+        correct(o, y, y_t, b.hb, b.hg);
     }
 
     /// The one-design `static_correction` of every lane.
     #[inline(always)]
-    fn static_correction(&self, res: &Residual, step: usize, w: &mut LaneWork) {
+    fn static_correction<O: Arith>(&self, o: O, res: &Residual, step: usize, w: &mut LaneWork) {
         let b = self.base;
         let (na, nt) = (b.naxles, b.nt);
         let p = &w.p;
@@ -493,36 +479,33 @@ impl<'s, 'c> Lanes<'s, 'c> {
                     } else {
                         let raa = &res.raa[(step * na + i) * na..(step * na + i + 1) * na];
                         let rat = &self.rat[i * nt..(i + 1) * nt];
-                        plus_tmd_loads(dot(raa, &p[..na]), |t| rat[t], &p[na..])
+                        plus_tmd_loads(o, dot(o, raa, &p[..na]), |t| rat[t], &p[na..])
                     }
                 }
-                None => self.residual_dof(res, step, conn.tmd, p),
+                None => self.residual_dof(o, res, step, conn.tmd, p),
             };
         }
     }
 
     /// The one-design `residual_dof` at TMD `t`'s node for every lane.
     #[inline(always)]
-    fn residual_dof(&self, res: &Residual, step: usize, t: usize, p: &[V]) -> V {
+    fn residual_dof<O: Arith>(&self, o: O, res: &Residual, step: usize, t: usize, p: &[V]) -> V {
         let b = self.base;
         let (na, nt, nf) = (b.naxles, b.nt, b.crossing.fast.nf);
         let d = b.tmd_dof[t];
         let mut axles = SUM0;
         for j in 0..na {
             if !cr_shape_missing(b, step, j) {
-                let at = self.rat[j * nt + t];
-                for l in 0..LANES {
-                    axles[l] += at * p[j][l];
-                }
+                axles = mul_add(o, axles, splat(self.rat[j * nt + t]), p[j]);
             }
         }
         let row = &res.full[d * nf..(d + 1) * nf];
-        plus_tmd_loads(axles, |u| row[b.tmd_dof[u]], &p[na..])
+        plus_tmd_loads(o, axles, |u| row[b.tmd_dof[u]], &p[na..])
     }
 
     /// The one-design `settle_loads` of every lane (reduced basis only).
     #[inline(always)]
-    fn settle_loads(&self, at: &StepVectors<'_>, w: &mut LaneWork) {
+    fn settle_loads<O: Arith>(&self, o: O, at: &StepVectors<'_>, w: &mut LaneWork) {
         let b = self.base;
         let cr = b.crossing;
         let (na, nv, nb) = (b.naxles, b.nv, b.nb);
@@ -530,18 +513,14 @@ impl<'s, 'c> Lanes<'s, 'c> {
             w.p[i] = match b.axle_conn[i] {
                 Some(a) => {
                     let conn = &b.conns[a];
-                    let (ub, vb) = dot2(at.psi[a], &w.eta[0], &w.eta[1]);
+                    let (ub, vb) = dot2(o, at.psi[a], &w.eta[0], &w.eta[1]);
                     let (rr, rdot) = cr.r[at.step][i];
                     let load = cr.vehicle.axles[cr.tyre_axle(i)].load;
-                    let (k, c, sa) = (self.k[a], self.c[a], w.s[a]);
+                    let ub = o.add(ub, w.s[a]);
                     let (y0, y1) = (w.y[0][conn.y], w.y[1][conn.y]);
-                    let mut out = ZERO;
-                    for l in 0..LANES {
-                        let ub = ub[l] + sa[l];
-                        let f = load - k[l] * (y0[l] - ub - rr) - c[l] * (y1[l] - vb[l] - rdot);
-                        out[l] = -f;
-                    }
-                    out
+                    let spring = o.mul(self.k[a], o.sub(o.sub(y0, ub), splat(rr)));
+                    let damper = o.mul(self.c[a], o.sub(o.sub(y1, vb), splat(rdot)));
+                    o.neg(o.sub(o.sub(splat(load), spring), damper))
                 }
                 None => ZERO,
             };
@@ -549,23 +528,20 @@ impl<'s, 'c> Lanes<'s, 'c> {
         for t in 0..b.nt {
             let a = b.ntyres + t;
             let psi = &b.tmd_psi[t * nb..(t + 1) * nb];
-            let (ub, vb) = dot2(psi, &w.eta[0], &w.eta[1]);
-            let (k, c, sa) = (self.k[a], self.c[a], w.s[a]);
+            let (ub, vb) = dot2(o, psi, &w.eta[0], &w.eta[1]);
+            let ub = o.add(ub, w.s[a]);
             let (y0, y1) = (w.y[0][nv + t], w.y[1][nv + t]);
-            let mut out = ZERO;
-            for l in 0..LANES {
-                let ub = ub[l] + sa[l];
-                let f = k[l] * (ub - y0[l]) + c[l] * (vb[l] - y1[l]);
-                out[l] = -f;
-            }
-            w.p[na + t] = out;
+            let spring = o.mul(self.k[a], o.sub(ub, y0));
+            let f = o.add(spring, o.mul(self.c[a], o.sub(vb, y1)));
+            w.p[na + t] = o.neg(f);
         }
     }
 
     /// Raises every lane's d_max to its midspan deflection in `w` at `step`.
     #[inline(always)]
-    fn record(
+    fn record<O: Arith>(
         &self,
+        o: O,
         cr: &Crossing,
         res: Option<&Residual>,
         step: usize,
@@ -574,17 +550,18 @@ impl<'s, 'c> Lanes<'s, 'c> {
     ) {
         let b = self.base;
         let fd = &cr.fast;
-        let mid = dot(&fd.psi_mid, &w.eta[0]);
+        let mid = dot(o, &fd.psi_mid, &w.eta[0]);
         let mid_res = match res {
             None => ZERO,
             Some(res) => {
                 let na = b.naxles;
-                let axles = dot(&res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
-                plus_tmd_loads(axles, |t| res.mid[b.tmd_dof[t]], &w.p[na..])
+                let axles = dot(o, &res.mid_axle[step * na..(step + 1) * na], &w.p[..na]);
+                plus_tmd_loads(o, axles, |t| res.mid[b.tmd_dof[t]], &w.p[na..])
             }
         };
+        let d = o.neg(o.add(mid, mid_res));
         for l in 0..LANES {
-            d_max[l] = f64::max(d_max[l], -(mid[l] + mid_res[l]));
+            d_max[l] = f64::max(d_max[l], d[l]);
         }
     }
 }
@@ -593,15 +570,12 @@ impl<'s, 'c> Lanes<'s, 'c> {
 /// from −0.0: the one-design static corrections' `axles + TMDs − moving forces` with no
 /// moving forces (their empty sum is −0.0).
 #[inline(always)]
-fn plus_tmd_loads(v: V, coef: impl Fn(usize) -> f64, p: &[V]) -> V {
+fn plus_tmd_loads<O: Arith>(o: O, v: V, coef: impl Fn(usize) -> f64, p: &[V]) -> V {
     let mut tsum = SUM0;
     for (t, pt) in p.iter().enumerate() {
-        let k = coef(t);
-        for l in 0..LANES {
-            tsum[l] += k * pt[l];
-        }
+        tsum = mul_add(o, tsum, splat(coef(t)), *pt);
     }
-    std::array::from_fn(|l| (v[l] + tsum[l]) - -0.0)
+    o.sub(o.add(v, tsum), splat(-0.0))
 }
 
 /// Whether tyre `i` is off the bridge at `step` (no shape functions).
@@ -613,89 +587,74 @@ fn cr_shape_missing(b: &DesignSetup<'_>, step: usize, i: usize) -> bool {
 /// `out = m x` for the row-major square `m` of every lane, each entry summed from −0.0
 /// in column order (the one-design kernel's `(0..ny).map(..).sum()`).
 #[inline(always)]
-fn mat_vec(m: &[V], x: &[V], out: &mut [V]) {
+fn mat_vec<O: Arith>(o: O, m: &[V], x: &[V], out: &mut [V]) {
     let n = x.len();
-    for (i, o) in out.iter_mut().enumerate() {
+    for (i, out) in out.iter_mut().enumerate() {
         let row = &m[i * n..(i + 1) * n];
         let mut acc = SUM0;
         for j in 0..n {
-            for l in 0..LANES {
-                acc[l] += row[j][l] * x[j][l];
-            }
+            acc = mul_add(o, acc, row[j], x[j]);
         }
-        *o = acc;
+        *out = acc;
     }
 }
 
 /// The one-design `solve_spd_small` of every lane.
 #[inline(always)]
-fn solve_spd_lanes(h: &mut [[V; MAX_CONN]; MAX_CONN], b: &mut [V; MAX_CONN], r: usize) {
+fn solve_spd_lanes<O: Arith>(
+    o: O,
+    h: &mut [[V; MAX_CONN]; MAX_CONN],
+    b: &mut [V; MAX_CONN],
+    r: usize,
+) {
     for j in 0..r {
         let (done, rest) = h.split_at_mut(j + 1);
         let row_j = &mut done[j];
-        let d = dot(&row_j[..j], &row_j[..j]);
-        let inv: V = std::array::from_fn(|l| 1.0 / (row_j[j][l] - d[l]).sqrt());
+        let d = dot(o, &row_j[..j], &row_j[..j]);
+        let inv = o.div(splat(1.0), o.sqrt(o.sub(row_j[j], d)));
         row_j[j] = inv;
         for row_i in rest[..r - j - 1].iter_mut() {
-            let d = dot(&row_i[..j], &row_j[..j]);
-            for l in 0..LANES {
-                row_i[j][l] = (row_i[j][l] - d[l]) * inv[l];
-            }
+            let d = dot(o, &row_i[..j], &row_j[..j]);
+            row_i[j] = o.mul(o.sub(row_i[j], d), inv);
         }
     }
     for i in 0..r {
-        let d = dot(&h[i][..i], &b[..i]);
-        for l in 0..LANES {
-            b[i][l] = (b[i][l] - d[l]) * h[i][i][l];
-        }
+        let d = dot(o, &h[i][..i], &b[..i]);
+        b[i] = o.mul(o.sub(b[i], d), h[i][i]);
     }
     for i in (0..r).rev() {
         let mut acc = SUM0;
         for k in i + 1..r {
-            for l in 0..LANES {
-                acc[l] += h[k][i][l] * b[k][l];
-            }
+            acc = mul_add(o, acc, h[k][i], b[k]);
         }
-        for l in 0..LANES {
-            b[i][l] = (b[i][l] - acc[l]) * h[i][i][l];
-        }
+        b[i] = o.mul(o.sub(b[i], acc), h[i][i]);
     }
 }
 
 /// The one-design `predict` of every lane.
 #[inline(always)]
-fn predict(x: &mut [Vec<V>; 3], t: &mut [Vec<V>; 2], dt: f64, hb: f64, hg: f64) {
+fn predict<O: Arith>(o: O, x: &mut [Vec<V>; 3], t: &mut [Vec<V>; 2], dt: f64, hb: f64, hg: f64) {
     let n = x[0].len();
     let (u, v, a) = (&x[0][..n], &x[1][..n], &x[2][..n]);
     let [ut, vt] = t;
     let (ut, vt) = (&mut ut[..n], &mut vt[..n]);
+    let (dt, hb, hg) = (splat(dt), splat(hb), splat(hg));
     for i in 0..n {
-        let (ui, vi, ai) = (&u[i], &v[i], &a[i]);
-        let (mut pu, mut pv) = (ZERO, ZERO);
-        for l in 0..LANES {
-            pu[l] = ui[l] + dt * vi[l] + hb * ai[l];
-            pv[l] = vi[l] + hg * ai[l];
-        }
-        ut[i] = pu;
-        vt[i] = pv;
+        ut[i] = mul_add(o, mul_add(o, u[i], dt, v[i]), hb, a[i]);
+        vt[i] = mul_add(o, v[i], hg, a[i]);
     }
 }
 
 /// The one-design `correct` of every lane.
 #[inline(always)]
-fn correct(x: &mut [Vec<V>; 3], t: &[Vec<V>; 2], hb: f64, hg: f64) {
+fn correct<O: Arith>(o: O, x: &mut [Vec<V>; 3], t: &[Vec<V>; 2], hb: f64, hg: f64) {
     let [u, v, a] = x;
     let n = a.len();
     let (u, v, a) = (&mut u[..n], &mut v[..n], &a[..n]);
     let (ut, vt) = (&t[0][..n], &t[1][..n]);
+    let (hb, hg) = (splat(hb), splat(hg));
     for i in 0..n {
-        let (ai, uti, vti) = (&a[i], &ut[i], &vt[i]);
-        let (mut cu, mut cv) = (ZERO, ZERO);
-        for l in 0..LANES {
-            cu[l] = uti[l] + hb * ai[l];
-            cv[l] = vti[l] + hg * ai[l];
-        }
-        u[i] = cu;
-        v[i] = cv;
+        u[i] = mul_add(o, ut[i], hb, a[i]);
+        v[i] = mul_add(o, vt[i], hg, a[i]);
     }
 }
