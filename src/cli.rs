@@ -108,8 +108,10 @@ pub fn main() -> i32 {
     };
     match outcome {
         Ok(code) => code,
-        // Every rank checks the same input: rank 0 says what is wrong.
-        Err(e) if crate::cluster::is_worker() && e.downcast_ref::<InputError>().is_some() => 2,
+        // Every rank checks the same input: rank 0 says what is wrong and its exit code 2
+        // is the job's. The other ranks leave quietly with 0: a launcher aborts the job at
+        // the first non-zero exit, which could otherwise kill rank 0 before its message.
+        Err(e) if crate::cluster::is_worker() && e.downcast_ref::<InputError>().is_some() => 0,
         Err(e) => {
             if let Some(input) = e.downcast_ref::<InputError>() {
                 eprintln!("error: {input}");

@@ -232,8 +232,10 @@ fn bad_input_under_mpirun_is_one_error_from_rank_0() {
         "seed = 1\n[problem]\nname = \"f9\"\n[optimizer]\nname = \"woa\"\npopulation = 30\n[budget]\nmax_evaluations = 10\n",
     );
     let o = mpirun(2).args(["run", "--config", &cfg]).output().unwrap();
-    assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
+    // The job's exit code is rank 0's: the other ranks leave with 0, so that mpirun does
+    // not abort rank 0 before it has written its message (a race seen in CI).
+    assert_eq!(o.status.code(), Some(2), "{err}");
     assert_eq!(err.matches("error: ").count(), 1, "{err}");
     assert!(err.contains("optimizer.population"), "{err}");
 }
