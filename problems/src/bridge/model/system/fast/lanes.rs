@@ -39,18 +39,30 @@ use arith::{Arith, Portable};
 /// Designs advanced together through one crossing.
 pub const LANES: usize = 8;
 
-/// One value per lane.
-type V = [f64; LANES];
+/// One value per lane, aligned so that each of its two 256-bit halves is one aligned load
+/// (a `[f64; 8]` in a `Vec` is only 8-byte aligned, and every other half would straddle
+/// two cache lines).
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(32))]
+struct V([f64; LANES]);
 
-const ZERO: V = [0.0; LANES];
+impl std::ops::Index<usize> for V {
+    type Output = f64;
+    #[inline(always)]
+    fn index(&self, l: usize) -> &f64 {
+        &self.0[l]
+    }
+}
+
+const ZERO: V = V([0.0; LANES]);
 
 /// `Iterator::sum` of f64 starts from −0.0: the lanes' sums do too, so that they are
 /// bit-identical to the one-design kernel's.
-const SUM0: V = [-0.0; LANES];
+const SUM0: V = V([-0.0; LANES]);
 
 #[inline(always)]
 fn splat(x: f64) -> V {
-    [x; LANES]
+    V([x; LANES])
 }
 
 /// A value each lane reads: one shared by all lanes (f64), or one per lane (V).
@@ -250,7 +262,8 @@ impl<'s, 'c> Lanes<'s, 'c> {
     fn new(s: [&'s DesignSetup<'c>; LANES]) -> Self {
         let base = s[0];
         let (r, ny) = (base.conns.len(), base.ny);
-        let lane = |f: &dyn Fn(&DesignSetup<'c>) -> f64| -> V { std::array::from_fn(|l| f(s[l])) };
+        let lane =
+            |f: &dyn Fn(&DesignSetup<'c>) -> f64| -> V { V(std::array::from_fn(|l| f(s[l]))) };
         let mut h0 = Box::new([[ZERO; MAX_CONN]; MAX_CONN]);
         for a in 0..r {
             for b in 0..=a {
@@ -561,7 +574,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
         };
         let d = o.neg(o.add(mid, mid_res));
         for l in 0..LANES {
-            d_max[l] = f64::max(d_max[l], d[l]);
+            d_max.0[l] = f64::max(d_max[l], d[l]);
         }
     }
 }

@@ -29,27 +29,27 @@ pub(super) struct Portable;
 impl Arith for Portable {
     #[inline(always)]
     fn add(self, a: V, b: V) -> V {
-        std::array::from_fn(|l| a[l] + b[l])
+        V(std::array::from_fn(|l| a[l] + b[l]))
     }
     #[inline(always)]
     fn sub(self, a: V, b: V) -> V {
-        std::array::from_fn(|l| a[l] - b[l])
+        V(std::array::from_fn(|l| a[l] - b[l]))
     }
     #[inline(always)]
     fn mul(self, a: V, b: V) -> V {
-        std::array::from_fn(|l| a[l] * b[l])
+        V(std::array::from_fn(|l| a[l] * b[l]))
     }
     #[inline(always)]
     fn div(self, a: V, b: V) -> V {
-        std::array::from_fn(|l| a[l] / b[l])
+        V(std::array::from_fn(|l| a[l] / b[l]))
     }
     #[inline(always)]
     fn sqrt(self, a: V) -> V {
-        a.map(f64::sqrt)
+        V(a.0.map(f64::sqrt))
     }
     #[inline(always)]
     fn neg(self, a: V) -> V {
-        a.map(|x| -x)
+        V(a.0.map(|x| -x))
     }
 }
 
@@ -71,31 +71,31 @@ impl Avx {
 mod avx {
     use super::{LANES, V};
     pub(super) use std::arch::x86_64::__m256d as R;
-    use std::arch::x86_64::{_mm256_loadu_pd, _mm256_storeu_pd};
+    use std::arch::x86_64::{_mm256_load_pd, _mm256_store_pd};
 
     const _: () = assert!(LANES == 8);
 
-    /// The two registers of `a`.
+    /// The two registers of `a` (aligned loads: `V` is 32-byte aligned).
     ///
     /// # Safety
     /// The CPU has AVX (the caller holds an [`super::Avx`]).
     #[inline(always)]
     pub(super) unsafe fn load(a: &V) -> (R, R) {
         (
-            _mm256_loadu_pd(a.as_ptr()),
-            _mm256_loadu_pd(a.as_ptr().add(4)),
+            _mm256_load_pd(a.0.as_ptr()),
+            _mm256_load_pd(a.0.as_ptr().add(4)),
         )
     }
 
-    /// The lanes of two registers.
+    /// The lanes of two registers (aligned stores).
     ///
     /// # Safety
     /// As [`load`].
     #[inline(always)]
     pub(super) unsafe fn store((lo, hi): (R, R)) -> V {
-        let mut out = [0.0; LANES];
-        _mm256_storeu_pd(out.as_mut_ptr(), lo);
-        _mm256_storeu_pd(out.as_mut_ptr().add(4), hi);
+        let mut out = V([0.0; LANES]);
+        _mm256_store_pd(out.0.as_mut_ptr(), lo);
+        _mm256_store_pd(out.0.as_mut_ptr().add(4), hi);
         out
     }
 }
@@ -142,6 +142,6 @@ impl Arith for Avx {
     }
     #[inline(always)]
     fn neg(self, a: V) -> V {
-        avx2!(_mm256_xor_pd, a, [-0.0; LANES])
+        avx2!(_mm256_xor_pd, a, V([-0.0; LANES]))
     }
 }
