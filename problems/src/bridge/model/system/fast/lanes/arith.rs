@@ -145,3 +145,18 @@ impl Arith for Avx {
         avx2!(_mm256_xor_pd, a, V([-0.0; LANES]))
     }
 }
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::Avx;
+
+    /// The AVX path only changes speed (the bit tests pass on either path), so nothing
+    /// else would notice if the lanes stopped taking it on a CPU that has AVX2.
+    #[test]
+    fn the_avx_token_exists_exactly_where_the_cpu_has_avx2() {
+        assert_eq!(
+            Avx::detect().is_some(),
+            std::arch::is_x86_feature_detected!("avx2")
+        );
+    }
+}
