@@ -57,6 +57,14 @@ impl ConfigError {
     }
 }
 
+/// A configuration that fails while a design is evaluated (its TMDs out of range, a node
+/// that cannot carry one) fails that evaluation, with the same message.
+impl From<ConfigError> for tmdopt_algorithms::EvalError {
+    fn from(e: ConfigError) -> Self {
+        Self::new(e.to_string())
+    }
+}
+
 impl From<tmdopt_algorithms::AlgoError> for ConfigError {
     fn from(e: tmdopt_algorithms::AlgoError) -> Self {
         match e {

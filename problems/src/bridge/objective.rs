@@ -371,7 +371,7 @@ impl BridgeTmd {
             crossing
                 .d_max_batch(&designs)
                 .into_iter()
-                .map(move |r| r.map(|d| per_d_max(d, d_static)).map_err(eval_error))
+                .map(move |r| r.map(|d| per_d_max(d, d_static)).map_err(EvalError::from))
         };
         let mut worst: Vec<Result<f64, EvalError>> = costs(&self.crossing, self.d_static).collect();
         for case in &self.others {
@@ -436,10 +436,6 @@ impl BridgeTmd {
 /// larger cost, or a NaN (the first NaN stays).
 fn replaces_worst(c: f64, b: f64) -> bool {
     (c > b || c.is_nan()) && !b.is_nan()
-}
-
-fn eval_error(e: ConfigError) -> EvalError {
-    EvalError::new(e.to_string())
 }
 
 /// Names of the design variables of `n` TMDs: `tmd[0].k`, `tmd[0].c`, `tmd[1].k`, ….
@@ -548,7 +544,7 @@ impl Problem for BridgeTmd {
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let p = self.performance(x).map_err(eval_error)?;
+        let p = self.performance(x)?;
         Ok(self.cost(&p))
     }
 

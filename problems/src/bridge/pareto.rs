@@ -314,7 +314,7 @@ impl Problem for BridgeTmdFront {
     fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
         self.values(x)
             .map(MultiValue::new)
-            .map_err(|e| EvalError::new(e.to_string()))
+            .map_err(EvalError::from)
     }
 
     fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {

@@ -687,6 +687,11 @@ impl RobustBridgeTmd {
     }
 }
 
+/// The error of a part beyond the current sample's members.
+fn no_member(part: usize) -> EvalError {
+    EvalError::new(format!("no member {part} in the sample"))
+}
+
 impl Problem for RobustBridgeTmd {
     /// The name the user wrote: a robust problem is a `bridge-tmd` with uncertainty.
     fn name(&self) -> String {
@@ -698,9 +703,7 @@ impl Problem for RobustBridgeTmd {
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let s = self
-            .sample_stats(Some(x))
-            .map_err(|e| EvalError::new(e.to_string()))?;
+        let s = self.sample_stats(Some(x))?;
         Ok(self.statistic.of(&s))
     }
 
@@ -724,7 +727,7 @@ impl Problem for RobustBridgeTmd {
                 match &results[i] {
                     Ok(d) => d_max.push(*d),
                     Err(e) => {
-                        failed = Some(EvalError::new(e.to_string()));
+                        failed = Some(EvalError::from(e.clone()));
                         break;
                     }
                 }
@@ -743,12 +746,10 @@ impl Problem for RobustBridgeTmd {
 
     fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError> {
         let members = self.current();
-        let m = members
-            .get(part)
-            .ok_or_else(|| EvalError::new(format!("no member {part} in the sample")))?;
+        let m = members.get(part).ok_or_else(|| no_member(part))?;
         self.d_max_on(m, Some(x))
             .map(|d| vec![d])
-            .map_err(|e| EvalError::new(e.to_string()))
+            .map_err(EvalError::from)
     }
 
     /// The designs through the member's crossing [`LANES`](crate::bridge::model::system::LANES)
@@ -761,8 +762,7 @@ impl Problem for RobustBridgeTmd {
     ) {
         let members = self.current();
         let Some(m) = members.get(part) else {
-            let e = EvalError::new(format!("no member {part} in the sample"));
-            out.iter_mut().for_each(|o| *o = Err(e.clone()));
+            out.iter_mut().for_each(|o| *o = Err(no_member(part)));
             return;
         };
         let chunk = crate::bridge::model::system::LANES;
@@ -772,7 +772,7 @@ impl Problem for RobustBridgeTmd {
                 for (o, d) in out.iter_mut().zip(self.d_max_batch_on(m, xs)) {
                     *o = d
                         .map(|d| vec![d])
-                        .map_err(|e| EvalError::new(e.to_string()));
+                        .map_err(EvalError::from);
                 }
             });
     }
@@ -797,8 +797,7 @@ impl Problem for RobustBridgeTmd {
             return Ok(());
         }
         let seed = r.seed ^ iteration.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        let fresh = build_members(&r.nominal, &r.variables, r.samples, seed)
-            .map_err(|e| EvalError::new(e.to_string()))?;
+        let fresh = build_members(&r.nominal, &r.variables, r.samples, seed)?;
         match self.members.write() {
             Ok(mut m) => *m = Arc::new(fresh),
             Err(e) => *e.into_inner() = Arc::new(fresh),
