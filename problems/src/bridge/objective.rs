@@ -356,16 +356,25 @@ impl BridgeTmd {
         Ok(best)
     }
 
-    /// The costs of `xs` when the objective needs only d_max ([`Objective::MaxDeflection`],
-    /// [`Objective::Daf`]): each crossing runs the designs
-    /// [`LANES`](super::model::system::LANES) at a time ([`Crossing::d_max_batch`]), bit
-    /// for bit [`Problem::evaluate`]; `None` for the other objectives.
-    fn d_max_costs(&self, xs: &[Vec<f64>]) -> Option<Vec<Result<f64, EvalError>>> {
-        let per_d_max = match self.objective {
-            Objective::MaxDeflection => |d: f64, _d_static: f64| d * 1e3,
-            Objective::Daf => |d: f64, d_static: f64| d / d_static,
-            _ => return None,
-        };
+    /// The cost of a crossing from its d_max and d_static (m) when the objective needs
+    /// only d_max ([`Objective::MaxDeflection`], [`Objective::Daf`]); `None` for the
+    /// other objectives.
+    fn d_max_cost(&self) -> Option<fn(f64, f64) -> f64> {
+        match self.objective {
+            Objective::MaxDeflection => Some(|d, _d_static| d * 1e3),
+            Objective::Daf => Some(|d, d_static| d / d_static),
+            _ => None,
+        }
+    }
+
+    /// The costs of `xs` by `per_d_max` ([`BridgeTmd::d_max_cost`]): each crossing runs
+    /// the designs [`LANES`](super::model::system::LANES) at a time
+    /// ([`Crossing::d_max_batch`]), bit for bit [`Problem::evaluate`].
+    fn d_max_costs(
+        &self,
+        xs: &[Vec<f64>],
+        per_d_max: fn(f64, f64) -> f64,
+    ) -> Vec<Result<f64, EvalError>> {
         let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_at(x)).collect();
         let costs = |crossing: &Crossing, d_static: f64| {
             crossing
@@ -383,7 +392,7 @@ impl BridgeTmd {
                 }
             }
         }
-        Some(worst)
+        worst
     }
 
     /// d_static (m) of case `i` of [`BridgeTmd::worst`].
@@ -552,18 +561,17 @@ impl Problem for BridgeTmd {
     /// at a time through each crossing (chunks of the population in parallel); the same
     /// costs as [`Problem::evaluate`], bit for bit.
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
-        if !matches!(self.objective, Objective::MaxDeflection | Objective::Daf) {
+        let Some(per_d_max) = self.d_max_cost() else {
             xs.par_iter()
                 .zip(out.par_iter_mut())
                 .for_each(|(x, o)| *o = self.evaluate(x));
             return;
-        }
+        };
         let chunk = super::model::system::LANES;
         xs.par_chunks(chunk)
             .zip(out.par_chunks_mut(chunk))
             .for_each(|(xs, out)| {
-                let costs = self.d_max_costs(xs).expect("a d_max objective");
-                for (o, c) in out.iter_mut().zip(costs) {
+                for (o, c) in out.iter_mut().zip(self.d_max_costs(xs, per_d_max)) {
                     *o = c;
                 }
             });

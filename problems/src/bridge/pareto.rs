@@ -312,9 +312,7 @@ impl Problem for BridgeTmdFront {
     }
 
     fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        self.values(x)
-            .map(MultiValue::new)
-            .map_err(EvalError::from)
+        self.values(x).map(MultiValue::new).map_err(EvalError::from)
     }
 
     fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {

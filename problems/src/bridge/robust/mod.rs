@@ -770,9 +770,7 @@ impl Problem for RobustBridgeTmd {
             .zip(out.par_chunks_mut(chunk))
             .for_each(|(xs, out)| {
                 for (o, d) in out.iter_mut().zip(self.d_max_batch_on(m, xs)) {
-                    *o = d
-                        .map(|d| vec![d])
-                        .map_err(EvalError::from);
+                    *o = d.map(|d| vec![d]).map_err(EvalError::from);
                 }
             });
     }
