@@ -23,10 +23,6 @@
 //! Lanes apply to bilateral contact without moving-force axles (the paper model); other
 //! crossings run the one-design kernel for each design.
 
-// Index loops over the lanes and the state mirror the one-design kernel's loops term by
-// term (the order of every sum is part of the contract above).
-#![allow(clippy::needless_range_loop)]
-
 use super::super::{check_tmds, Contact, Crossing, Tmd};
 use super::{DesignSetup, Residual, StepVectors, MAX_CONN};
 use crate::error::ConfigError;
@@ -507,9 +503,9 @@ impl<'s, 'c> Lanes<'s, 'c> {
         let (na, nt, nf) = (b.naxles, b.nt, b.crossing.fast.nf);
         let d = b.tmd_dof[t];
         let mut axles = SUM0;
-        for j in 0..na {
+        for (j, pj) in p[..na].iter().enumerate() {
             if !cr_shape_missing(b, step, j) {
-                axles = mul_add(o, axles, splat(self.rat[j * nt + t]), p[j]);
+                axles = mul_add(o, axles, splat(self.rat[j * nt + t]), *pj);
             }
         }
         let row = &res.full[d * nf..(d + 1) * nf];
