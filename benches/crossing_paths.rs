@@ -112,29 +112,49 @@ fn main() {
         "one crossing of the paper case ({} steps, one TMD), median of one core:",
         all.steps()
     );
-    println!("  dense reference           {:>10.1} µs", us(dense));
-    println!(
-        "  fast, modes = \"all\" ({:>2})  {:>10.1} µs   {:>6.1}× faster than dense",
-        all.modes(),
+    row("dense reference", us(dense), &[]);
+    row(
+        &format!("fast, modes = \"all\" ({})", all.modes()),
         us(fast_all),
-        us(dense) / us(fast_all)
+        &[(us(dense) / us(fast_all), "than dense")],
     );
-    println!(
-        "  fast, default ({DEFAULT_MODES:?}) {:>10.1} µs   {:>6.1}× faster than dense, {:.1}× than all modes",
+    row(
+        &format!("fast, default ({DEFAULT_MODES:?})"),
         us(fast_default),
-        us(dense) / us(fast_default),
-        us(fast_all) / us(fast_default)
+        &[
+            (us(dense) / us(fast_default), "than dense"),
+            (us(fast_all) / us(fast_default), "than all modes"),
+        ],
     );
     println!("{LANES} designs at once (d_max_batch), per design:");
-    println!(
-        "  lanes, modes = \"all\"        {:>10.1} µs   {:>6.1}× faster than one design at a time",
+    row(
+        "lanes, modes = \"all\"",
         us(lanes_all),
-        us(fast_all) / us(lanes_all)
+        &[(us(fast_all) / us(lanes_all), "than one design at a time")],
     );
-    println!(
-        "  lanes, default             {:>10.1} µs   {:>6.1}× faster than one design at a time, {:.1}× than all modes alone",
+    row(
+        "lanes, default",
         us(lanes_default),
-        us(fast_default) / us(lanes_default),
-        us(fast_all) / us(lanes_default)
+        &[
+            (
+                us(fast_default) / us(lanes_default),
+                "than one design at a time",
+            ),
+            (us(fast_all) / us(lanes_default), "than all modes alone"),
+        ],
     );
+}
+
+/// One line of the table: a path, its time (µs) and how many times faster it is than
+/// others (the first ratio spelt out, the rest after it).
+fn row(path: &str, us: f64, faster: &[(f64, &str)]) {
+    let ratios: Vec<String> = faster
+        .iter()
+        .enumerate()
+        .map(|(i, (r, than))| match i {
+            0 => format!("   {r:>6.1}× faster {than}"),
+            _ => format!(", {r:.1}× {than}"),
+        })
+        .collect();
+    println!("  {path:<26} {us:>10.1} µs{}", ratios.concat());
 }
