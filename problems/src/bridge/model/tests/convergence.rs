@@ -2,20 +2,15 @@
 //! what `dt` and `elements` buy. The table in docs/VALIDATION.md is this test's output.
 
 use super::super::beam::BeamConfig;
-use super::super::road::IsoProfile;
-use super::super::system::Crossing;
-use super::super::vehicle::Vehicle;
+use super::paper_crossing;
 
 /// d_max (mm) and peak midspan acceleration (m/s², either sign) of the paper crossing.
 fn crossing(dt: f64, elements: usize, seed: u64) -> (f64, f64) {
     let beam = BeamConfig {
         elements,
         ..Default::default()
-    }
-    .check()
-    .unwrap();
-    let road = IsoProfile::class('C', seed).unwrap().generate().unwrap();
-    let sim = Crossing::new(beam, Vehicle::paper(), road, 25.0, dt).unwrap();
+    };
+    let sim = paper_crossing(beam, seed, 25.0, dt);
     let r = sim.simulate(&[]).unwrap();
     let acc = r
         .midspan_acceleration

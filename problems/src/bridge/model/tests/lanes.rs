@@ -9,19 +9,15 @@
 //! tolerance, is the only check that says so.
 
 use super::super::beam::{BeamConfig, Modes};
-use super::super::road::IsoProfile;
 use super::super::system::{Contact, Crossing, Simd, Tmd, LANES};
-use super::super::vehicle::Vehicle;
+use super::paper_crossing;
 
 fn crossing(modes: Option<Modes>, speed: f64, seed: u64) -> Crossing {
     let beam = BeamConfig {
         modes,
         ..BeamConfig::default()
-    }
-    .check()
-    .unwrap();
-    let road = IsoProfile::class('C', seed).unwrap().generate().unwrap();
-    Crossing::new(beam, Vehicle::paper(), road, speed, 2e-3).unwrap()
+    };
+    paper_crossing(beam, seed, speed, 2e-3)
 }
 
 /// `n` different designs on `nodes` (k around the first mode's tuning, c, masses varied).

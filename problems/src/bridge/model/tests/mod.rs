@@ -155,6 +155,13 @@ pub(super) fn paper_all_modes() -> Beam {
     .unwrap()
 }
 
+/// The paper truck over the bridge `beam` (checked here) on class C road `seed` at
+/// `speed` (m/s) with time step `dt` (s).
+pub(super) fn paper_crossing(beam: BeamConfig, seed: u64, speed: f64, dt: f64) -> Crossing {
+    let road = IsoProfile::class('C', seed).unwrap().generate().unwrap();
+    Crossing::new(beam.check().unwrap(), Vehicle::paper(), road, speed, dt).unwrap()
+}
+
 fn vbi2d_beam() -> Beam {
     BeamConfig {
         span: 25.0,
