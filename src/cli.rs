@@ -7,8 +7,10 @@ use clap::{CommandFactory as _, Parser, Subcommand};
 use tmdopt_algorithms::{Executor, Termination};
 
 use crate::config::{read_toml, RawRunConfig};
-use crate::error::{io_message, InputError};
-use crate::output::{check_writable_dir, check_writable_file, trace_csv, write_atomic, RunReport};
+use crate::error::InputError;
+use crate::output::{
+    check_writable_dir, check_writable_file, claim_out_dir, trace_csv, write_atomic, RunReport,
+};
 use crate::progress::{Progress, ProgressArgs, ProgressObserver};
 use crate::registry;
 
@@ -19,6 +21,10 @@ pub struct Cli {
     /// What to do.
     #[command(subcommand)]
     pub command: Command,
+    /// The most memory a model may ask for (16G, 512M, bytes), checked before it is
+    /// allocated; also TMDOPT_MAX_MEMORY. Default 8G.
+    #[arg(long, global = true, value_name = "SIZE", value_parser = crate::environment::parse_size)]
+    pub max_memory: Option<u64>,
 }
 
 /// Subcommands. Flag values may be negative numbers (`--speed -5` reaches the check that
@@ -63,9 +69,13 @@ pub struct RunArgs {
     /// Print one JSON object on standard output.
     #[arg(long)]
     pub json: bool,
-    /// Write result.json and trace.csv into this folder.
+    /// Write result.json and trace.csv into this folder. A folder holding another run's
+    /// result (another config or seed) is refused unless --force.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Overwrite the results of another run in --out.
+    #[arg(long, requires = "out")]
+    pub force: bool,
     /// Append the run to an IOHprofiler log in DIR (IOHanalyzer's format: one JSON file
     /// per function, a data folder per function; see docs/OUTPUTS.md).
     #[arg(long, value_name = "DIR")]
@@ -87,14 +97,6 @@ pub struct RunArgs {
     pub progress: ProgressArgs,
 }
 
-/// A checkpoint file: the run's config and its [`tmdopt_algorithms::Checkpoint`].
-#[derive(serde::Serialize, serde::Deserialize)]
-struct CheckpointFile {
-    tmdopt_version: String,
-    config: RawRunConfig,
-    checkpoint: tmdopt_algorithms::Checkpoint,
-}
-
 /// Entry point of the binary; returns the process exit code.
 pub fn main() -> i32 {
     let cli = match Cli::try_parse() {
@@ -106,18 +108,23 @@ pub fn main() -> i32 {
         let _session = crate::cluster::start();
         dispatch(cli)
     };
+    // Whatever is still buffered (nothing: every write flushes) fails here, not at exit.
+    let outcome =
+        outcome.and_then(|code| crate::stdout::write("").map(|()| code).map_err(Into::into));
     match outcome {
         Ok(code) => code,
+        // A reader that closed the pipe (`| head`) ends the program quietly, as ripgrep.
+        Err(e) if matches!(e.downcast_ref(), Some(crate::stdout::StdoutError::Closed)) => 0,
         // Every rank checks the same input: rank 0 says what is wrong and its exit code 2
         // is the job's. The other ranks leave quietly with 0: a launcher aborts the job at
         // the first non-zero exit, which could otherwise kill rank 0 before its message.
         Err(e) if crate::cluster::is_worker() && e.downcast_ref::<InputError>().is_some() => 0,
         Err(e) => {
             if let Some(input) = e.downcast_ref::<InputError>() {
-                eprintln!("error: {input}");
+                errln!("error: {input}");
                 2
             } else {
-                eprintln!("error: {e:#}");
+                errln!("error: {e:#}");
                 1
             }
         }
@@ -153,11 +160,12 @@ fn usage_error(e: &clap::Error) -> i32 {
         .map_or("tmdopt --help".to_string(), |s| {
             format!("tmdopt {s} --help")
         });
-    eprintln!("{}; see `{help}`", line.join(" "));
+    errln!("{}; see `{help}`", line.join(" "));
     2
 }
 
 fn dispatch(cli: Cli) -> anyhow::Result<i32> {
+    crate::environment::apply(cli.max_memory)?;
     // Under MPI only `run` and `bench` use the other ranks; rank 0 does the rest.
     let shared = matches!(
         &cli.command,
@@ -175,7 +183,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<i32> {
         Command::Study(args) => crate::study::study(args),
         Command::Bench(args) => crate::bench::bench(args),
         Command::List => {
-            print!("{}", registry::list());
+            out!("{}", registry::list())?;
             Ok(0)
         }
     }
@@ -196,6 +204,7 @@ fn check_outputs(args: &RunArgs) -> Result<(), InputError> {
 }
 
 fn run(args: RunArgs) -> anyhow::Result<i32> {
+    crate::config::expect_kind(&args.config, crate::config::FileKind::Run, "run")?;
     let mut raw: RawRunConfig = read_toml(&args.config)?;
     if let Some(seed) = args.seed {
         raw.seed = seed;
@@ -212,6 +221,10 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     // seconds), so that an unwritable place fails at once; by rank 0 only under MPI.
     if !worker {
         check_outputs(&args)?;
+        if let Some(dir) = &args.out {
+            let identity = [("config", serde_json::to_value(&raw)?)];
+            claim_out_dir(dir, "result.json", &identity, args.force)?;
+        }
     }
     let origin = args.config.display().to_string();
     let mut cfg = raw
@@ -225,33 +238,11 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     // goes out of scope, on every path out of `run`).
     let evaluation = crate::cluster::Evaluation::of(cfg.problem.as_ref());
     for w in &cfg.warnings {
-        eprintln!("warning: {origin}: {w}");
+        errln!("warning: {origin}: {w}");
     }
     let resume = match &args.resume {
         None => None,
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                InputError::new(format!(
-                    "--resume: cannot read {}: {}",
-                    path.display(),
-                    io_message(&e)
-                ))
-            })?;
-            let file: CheckpointFile = serde_json::from_str(&text).map_err(|e| {
-                InputError::new(format!(
-                    "--resume: {}: not a tmdopt checkpoint: {e}",
-                    path.display()
-                ))
-            })?;
-            if serde_json::to_value(&file.config)? != serde_json::to_value(&cfg.raw)? {
-                return Err(InputError::new(format!(
-                    "--resume: {} was written for another config or seed",
-                    path.display()
-                ))
-                .into());
-            }
-            Some(file.checkpoint)
-        }
+        Some(path) => Some(crate::checkpoint::read(path, &cfg.raw)?),
     };
     let interrupted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
     if args.checkpoint.is_some() {
@@ -268,19 +259,16 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let raw_for_ck = cfg.raw.clone();
     let mut sink = |c: &tmdopt_algorithms::Checkpoint| {
         if let Some(path) = &ck_path {
-            let file = CheckpointFile {
-                tmdopt_version: crate::VERSION.into(),
-                config: raw_for_ck.clone(),
-                checkpoint: c.clone(),
-            };
-            let text = serde_json::to_string(&file).expect("checkpoints serialise");
-            if let Err(e) = write_atomic(path, text.as_bytes()) {
-                write_error = Some(e.to_string());
+            let written = crate::checkpoint::to_text(&raw_for_ck, c)
+                .map_err(anyhow::Error::from)
+                .and_then(|text| write_atomic(path, text.as_bytes()).map_err(Into::into));
+            if let Err(e) = written {
+                write_error = Some(format!("{e:#}"));
             }
         }
     };
     for w in cfg.problem.warnings() {
-        eprintln!("warning: {w}");
+        errln!("warning: {w}");
     }
     let mut progress = ProgressObserver::new(
         &format!("{} on {}", cfg.optimizer_name, cfg.problem_name),
@@ -310,7 +298,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         .run(cfg.optimizer.as_mut())
         .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
     if let Some(t) = evaluation.traffic() {
-        eprintln!("{t}");
+        errln!("{t}");
     }
     if multi {
         crate::front::complete(&mut result)?;
@@ -321,61 +309,63 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let report = RunReport::new(&cfg, &result);
     let json = serde_json::to_string_pretty(&report)?;
     if let Some(dir) = &args.out {
-        write_atomic(&dir.join("result.json"), json.as_bytes())?;
         if multi {
             crate::front::write_files(dir, cfg.problem.as_ref(), &result)?;
         } else {
             write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)?;
         }
+        // The index last: a failure before it leaves the folder's previous result.json
+        // (or none), never one describing files that were not written.
+        write_atomic(&dir.join("result.json"), json.as_bytes())?;
     }
     if let Some(dir) = &args.ioh {
         crate::ioh::write_run(dir, &cfg, &result)?;
     }
     if args.json {
-        println!("{json}");
+        outln!("{json}")?;
     } else if multi {
-        print!("{}", crate::front::text(&cfg, &result));
+        out!("{}", crate::front::text(&cfg, &result))?;
     } else {
-        println!(
+        outln!(
             "problem      {} (dim {})",
             cfg.problem_name,
             cfg.problem.dim()
-        );
-        println!("optimizer    {}", cfg.optimizer_name);
-        println!("seed         {}", cfg.raw.seed);
-        println!("best cost    {:.10e}", result.best_cost);
+        )?;
+        outln!("optimizer    {}", cfg.optimizer_name)?;
+        outln!("seed         {}", cfg.raw.seed)?;
+        outln!("best cost    {:.10e}", result.best_cost)?;
         if let Some(opt) = cfg.problem.known_optimum() {
-            println!(
+            outln!(
                 "optimum      {opt:.10e} (best - optimum = {:.3e})",
                 result.best_cost - opt
-            );
+            )?;
         }
         let names = cfg.problem.variable_names();
         let units = cfg.problem.variable_units();
         for (i, v) in result.best_x.iter().enumerate() {
             let unit = units.get(i).copied().unwrap_or("");
-            println!(
+            outln!(
                 "  {:<10} {} {unit}",
                 names.get(i).map_or("?", |n| n.as_str()),
                 crate::text::number(*v)
-            );
+            )?;
         }
         for line in crate::text::detail_lines(&report.metrics) {
-            println!("  {line}");
+            outln!("  {line}")?;
         }
-        println!("evaluations  {}", result.evaluations);
-        println!("iterations   {}", result.iterations);
-        println!("wall time    {:.3} s", result.wall_s);
-        println!("termination  {}", result.termination.as_str());
+        outln!("evaluations  {}", result.evaluations)?;
+        outln!("iterations   {}", result.iterations)?;
+        outln!("wall time    {:.3} s", result.wall_s)?;
+        outln!("termination  {}", result.termination.as_str())?;
     }
     let setup = cfg.problem.warnings();
     for w in crate::text::warnings_of(&report.metrics) {
         if !setup.contains(&w) {
-            eprintln!("warning: {w}");
+            errln!("warning: {w}");
         }
     }
     for a in &report.at_bounds {
-        eprintln!(
+        errln!(
             "warning: {} = {} is at its {} bound; the optimum may lie beyond it",
             a.variable,
             crate::text::number(a.value),
@@ -386,13 +376,13 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         );
     }
     if let Some(e) = &result.error {
-        eprintln!("error: run stopped: {e} (best result so far reported)");
+        errln!("error: run stopped: {e} (best result so far reported)");
     }
     Ok(match result.termination {
         Termination::ProblemError | Termination::OptimizerError => 1,
         Termination::Interrupted => {
             if let Some(p) = &args.checkpoint {
-                eprintln!("interrupted; continue with: --resume {}", p.display());
+                errln!("interrupted; continue with: --resume {}", p.display());
             }
             130
         }

@@ -71,6 +71,70 @@ pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, Input
     parse_toml(&text, &path.display().to_string())
 }
 
+/// The kinds of config file, told apart by their sections.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// `tmdopt run` / `evaluate`: a `[problem]` and an `[optimizer]` table.
+    Run,
+    /// `tmdopt bench`: `[[problem]]` and `[[optimizer]]` lists.
+    Bench,
+    /// `tmdopt simulate` / `assess` / `design`: a crossing (`[bridge]`, `[vehicle]`, …)
+    /// or a building (`[building]`), no `[problem]`.
+    Simulation,
+}
+
+impl FileKind {
+    fn of(t: &toml::Table) -> Self {
+        match (t.get("problem"), t.get("optimizer")) {
+            (Some(toml::Value::Array(_)), _) | (_, Some(toml::Value::Array(_))) => Self::Bench,
+            (Some(_), _) | (_, Some(_)) => Self::Run,
+            _ => Self::Simulation,
+        }
+    }
+
+    /// What the kind is.
+    fn what(self) -> &'static str {
+        match self {
+            Self::Run => "a run config ([problem] and [optimizer])",
+            Self::Bench => "a bench config ([[problem]] and [[optimizer]] lists)",
+            Self::Simulation => "a simulation config (a crossing or a building, no [problem])",
+        }
+    }
+
+    /// Which commands read it.
+    fn readers(self) -> &'static str {
+        match self {
+            Self::Run => "`tmdopt run` and `tmdopt evaluate` read",
+            Self::Bench => "`tmdopt bench` reads",
+            Self::Simulation => "`tmdopt simulate`, `assess` and `design` read",
+        }
+    }
+}
+
+/// Refuses a config file of another kind than `want` for `command`, on one line that
+/// says which kind it is and which command reads it (instead of the first key the
+/// command does not know). A file that cannot be read or parsed passes: the command's
+/// own reading reports that with its line.
+pub fn expect_kind(path: &Path, want: FileKind, command: &str) -> Result<(), InputError> {
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return Ok(());
+    };
+    let Ok(table) = text.parse::<toml::Table>() else {
+        return Ok(());
+    };
+    let kind = FileKind::of(&table);
+    if kind == want {
+        return Ok(());
+    }
+    Err(InputError::new(format!(
+        "{}: this is {}, which {}; `tmdopt {command}` takes {}",
+        path.display(),
+        kind.what(),
+        kind.readers(),
+        want.what()
+    )))
+}
+
 /// Parses TOML text; `origin` names the source in errors.
 pub fn parse_toml<T: serde::de::DeserializeOwned>(
     text: &str,
@@ -129,6 +193,13 @@ impl RawRunConfig {
                 .collect();
         let problem =
             registry::build_problem(&problem_name, &problem_params, self.seed, "problem")?;
+        registry::check_memory(
+            &optimizer_name,
+            &optimizer_params,
+            problem.dim(),
+            "optimizer",
+            "problem",
+        )?;
         // A per-variable budget is known once the problem's dimension is.
         let mut warnings = warnings;
         if budget.max_evaluations_per_dim.is_some() {
@@ -140,6 +211,8 @@ impl RawRunConfig {
             )?);
         }
         optimizer.set_initial_points(problem.initial_points());
+        let (optimizer_name, problem_name) =
+            registry::canonical_names(&optimizer_name, &problem_name);
         Ok(RunConfig {
             raw: self,
             problem_name,

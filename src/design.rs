@@ -119,6 +119,29 @@ fn section_of<T: serde::de::DeserializeOwned>(
     )))
 }
 
+/// A config that describes no bridge: a run config of another problem (`f1`) or a file
+/// that is neither a run nor a simulate config (a bench's). A simulate config or a
+/// `bridge-tmd` run config without `[bridge]` is the paper's bridge.
+fn refuse_without_bridge(table: &toml::Table, path: &Path) -> Result<(), InputError> {
+    let file = path.display();
+    let problem = match table.get("problem") {
+        Some(toml::Value::Table(p)) => p.get("name").and_then(|n| n.as_str()).unwrap_or("bridge-tmd"),
+        // `[[problem]]`: a bench's list of problems.
+        Some(_) => {
+            return Err(InputError::new(format!(
+                "--config: {file} is a bench config; design takes a simulate config or a run config of bridge-tmd or building-tmd"
+            )))
+        }
+        None => return Ok(()),
+    };
+    if problem == "bridge-tmd" {
+        return Ok(());
+    }
+    Err(InputError::new(format!(
+        "--config: {file}: problem {problem} has no bridge or building; design takes a simulate config or a run config of bridge-tmd or building-tmd"
+    )))
+}
+
 /// A section's check error as an input error naming the file, with the section's parent
 /// (`problem` in a run config) in front of the field path.
 fn in_file<'a>(path: &'a Path, parent: &'a str) -> impl Fn(ConfigError) -> InputError + 'a {
@@ -158,6 +181,7 @@ pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
     };
     let beam = match (&args.config, &table) {
         (Some(path), Some(t)) => {
+            refuse_without_bridge(t, path)?;
             // BeamConfig's errors name `bridge.…`; a run config nests it in `problem`.
             let (cfg, parent) =
                 section_of::<BeamConfig>(t, path, "bridge")?.unwrap_or((BeamConfig::default(), ""));
@@ -180,7 +204,7 @@ pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
         .into());
     }
     if d.mu > 0.1 {
-        eprintln!(
+        errln!(
             "warning: --mass: {mass} kg gives mu = {:.3} > 0.1; the classical rules are meant for light TMDs (mu <= 0.1, at most {light:.0} kg here)",
             d.mu
         );
@@ -200,12 +224,12 @@ pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
             omega: d.omega,
             tmdopt_version: crate::VERSION,
         };
-        println!("{}", serde_json::to_string_pretty(&r)?);
+        outln!("{}", serde_json::to_string_pretty(&r)?)?;
     } else {
-        println!(
+        outln!(
             "{name} TMD at node {}: m = {:.1} kg, k = {:.6e} N/m, c = {:.6e} N s/m (mu = {:.5}, f = {:.5}, zeta = {:.5})",
             d.node, d.mass, d.k, d.c, d.mu, d.f, d.zeta
-        );
+        )?;
     }
     Ok(0)
 }
@@ -231,7 +255,7 @@ fn building_design(
     let floor = args.floor.unwrap_or(building.floors());
     let t = tune(&building, rule, mass, floor).map_err(|e| InputError::new(format!("--{e}")))?;
     if t.mu > 0.1 {
-        eprintln!(
+        errln!(
             "warning: --mass: {mass} kg gives mu = {:.3} > 0.1; the classical rules are meant for light TMDs",
             t.mu
         );
@@ -251,12 +275,12 @@ fn building_design(
             omega: t.omega,
             tmdopt_version: crate::VERSION,
         };
-        println!("{}", serde_json::to_string_pretty(&r)?);
+        outln!("{}", serde_json::to_string_pretty(&r)?)?;
     } else {
-        println!(
+        outln!(
             "{name} TMD on floor {}: m = {:.1} kg, k = {:.6e} N/m, c = {:.6e} N s/m (mu = {:.5}, f = {:.5}, zeta = {:.5})",
             t.tmd.floor, t.tmd.mass, t.tmd.k, t.tmd.c, t.mu, t.f, t.zeta
-        );
+        )?;
     }
     Ok(0)
 }

@@ -106,6 +106,7 @@ pub fn parse_points(
         .from_reader(text.as_bytes());
     let mut points = Vec::new();
     let mut first_row = 1;
+    let mut header_line = None;
     for (i, record) in reader.records().enumerate() {
         let record =
             record.map_err(|e| InputError::new(format!("{origin}: not valid CSV: {e}")))?;
@@ -113,6 +114,7 @@ pub fn parse_points(
         let header = i == 0 && record.iter().all(|f| f.parse::<f64>().is_err());
         if header {
             first_row = row + 1;
+            header_line = Some(record.iter().collect::<Vec<_>>().join(","));
         }
         if record.len() != dim {
             return Err(InputError::new(format!(
@@ -144,6 +146,11 @@ pub fn parse_points(
         }
         points.push(x);
     }
+    if let (true, Some(h)) = (points.is_empty(), &header_line) {
+        return Err(InputError::new(format!(
+            "{origin}: no points: its only row (\"{h}\") has no number, so it was read as a header of names; give one row of {dim} numbers per point"
+        )));
+    }
     if points.is_empty() {
         return Err(InputError::new(format!(
             "{origin}: no points (an empty file)"
@@ -154,6 +161,7 @@ pub fn parse_points(
 
 /// Runs `tmdopt evaluate`.
 pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
+    crate::config::expect_kind(&args.config, crate::config::FileKind::Run, "evaluate")?;
     let raw: RawEvaluateConfig = read_toml(&args.config)?;
     let origin = args.config.display().to_string();
     let points_origin = args.points.display().to_string();
@@ -176,7 +184,7 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
         .into());
     }
     for w in problem.warnings() {
-        eprintln!("warning: {w}");
+        errln!("warning: {w}");
     }
     let (first_row, points) = parse_points(&text, &points_origin, problem.as_ref())?;
     let mut results: Vec<Result<f64, EvalError>> = vec![Ok(f64::NAN); points.len()];
@@ -208,24 +216,14 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
             errors,
             config: &raw,
         };
-        print_or_pipe_closed(&format!("{}\n", serde_json::to_string_pretty(&report)?))?;
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
         return Ok(if report.errors.is_empty() { 0 } else { 1 });
     }
     // Shortest representation that reads back to the same f64.
     let lines: String = costs.iter().map(|c| format!("{c:?}\n")).collect();
-    print_or_pipe_closed(&lines)?;
+    out!("{lines}")?;
     for e in &errors {
-        eprintln!("error: {points_origin}: row {}: {}", e.row, e.error);
+        errln!("error: {points_origin}: row {}: {}", e.row, e.error);
     }
     Ok(if errors.is_empty() { 0 } else { 1 })
-}
-
-/// Writes to standard output; a reader that closed the pipe (`| head`) is not an error.
-fn print_or_pipe_closed(text: &str) -> std::io::Result<()> {
-    use std::io::Write as _;
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => other,
-    }
 }

@@ -6,13 +6,19 @@
 //! - [`problems`]: test functions and the bridge model.
 #![warn(missing_docs)]
 
+// First: its macros (`out!`, `outln!`, `errln!`) are used by the modules below.
+#[macro_use]
+pub mod stdout;
+
 pub mod assess;
 pub mod bench;
+pub mod checkpoint;
 pub mod cli;
 mod cluster;
 pub mod config;
 pub mod crossing;
 pub mod design;
+pub mod environment;
 pub mod error;
 pub mod evaluate;
 pub mod front;

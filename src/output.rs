@@ -89,6 +89,50 @@ pub fn check_writable_dir(flag: &str, dir: &Path) -> Result<(), InputError> {
     })
 }
 
+/// Refuses, before any work, an output folder `dir` whose `index` file (`result.json`,
+/// `assess.json`, `results.json`) holds the results of another command, config or seed:
+/// every `(key, value)` of `identity` must be in it as it is now, else the folder is
+/// refused unless `force` (`--force`), naming the folder, the file and the difference.
+/// A folder without `index` is free; the same command on the same config overwrites its
+/// own (deterministic) results.
+pub fn claim_out_dir(
+    dir: &Path,
+    index: &str,
+    identity: &[(&str, serde_json::Value)],
+    force: bool,
+) -> Result<(), InputError> {
+    let path = dir.join(index);
+    if force {
+        return Ok(());
+    }
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => {
+            return Err(InputError::new(format!(
+                "--out: cannot read {}: {}",
+                path.display(),
+                io_message(&e)
+            )))
+        }
+    };
+    let old: Option<serde_json::Value> = serde_json::from_str(&text).ok();
+    let why = match &old {
+        None => Some(format!("{} is not a tmdopt result", path.display())),
+        Some(old) => identity
+            .iter()
+            .find(|(k, v)| old.get(k) != Some(v))
+            .map(|(k, _)| format!("{} records a different {k}", path.display())),
+    };
+    match why {
+        None => Ok(()),
+        Some(why) => Err(InputError::new(format!(
+            "--out: {} already holds other results ({why}); use --force to overwrite them, or a new --out",
+            dir.display()
+        ))),
+    }
+}
+
 /// Checks, before any work, that the file `path` can be written (`--checkpoint FILE`):
 /// it is not a folder, and its folder passes [`check_writable_dir`].
 pub fn check_writable_file(flag: &str, path: &Path) -> Result<(), InputError> {

@@ -141,7 +141,7 @@ impl Lines {
     /// Prints `line()` if the interval has passed since the last one (or the start).
     fn tick(&mut self, line: impl FnOnce() -> String) {
         if self.last.elapsed() >= self.every {
-            eprintln!("{}", line());
+            errln!("{}", line());
             self.last = Instant::now();
             self.printed = true;
         }
@@ -231,7 +231,7 @@ impl Counter {
             Show::Lines(m) => {
                 let g = m.lock().expect("no panics hold it");
                 if g.1.printed {
-                    eprintln!("{}", self.line(g.0, true));
+                    errln!("{}", self.line(g.0, true));
                 }
             }
             Show::Quiet => {}
@@ -341,7 +341,7 @@ impl Observer for ProgressObserver {
         match &mut self.show {
             RunShow::Bar(bar) => bar.finish_and_clear(),
             RunShow::Lines(lines) if lines.printed => {
-                eprintln!("{}", run_line(&self.label, info, true));
+                errln!("{}", run_line(&self.label, info, true));
             }
             RunShow::Lines(_) | RunShow::Quiet => {}
         }

@@ -26,8 +26,32 @@ impl Files for DiskFiles {
 }
 
 fn to_json(params: &Params, section: &str) -> Result<serde_json::Value, InputError> {
+    // JSON has no NaN or infinity: TOML's `nan` and `inf` would arrive as null ("invalid
+    // type: null, expected f64"). Name them here.
+    for (k, v) in params {
+        if let Some((path, x)) = non_finite(v, k) {
+            return Err(InputError::new(format!(
+                "{section}.{path}: not a finite number ({x})"
+            )));
+        }
+    }
     serde_json::to_value(params)
         .map_err(|e| InputError::new(format!("{section}: not a parameter table: {e}")))
+}
+
+/// The first non-finite float in `v` (at `path`) and its path: `speed`, `tmd[1].mass`.
+fn non_finite(v: &toml::Value, path: &str) -> Option<(String, f64)> {
+    match v {
+        toml::Value::Float(x) if !x.is_finite() => Some((path.to_string(), *x)),
+        toml::Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| non_finite(x, &format!("{path}[{i}]"))),
+        toml::Value::Table(t) => t
+            .iter()
+            .find_map(|(k, x)| non_finite(x, &format!("{path}.{k}"))),
+        _ => None,
+    }
 }
 
 /// Builds the optimiser named `name` from its parameters; `section` (`optimizer`,
@@ -82,6 +106,69 @@ pub fn check_population(
     }))
 }
 
+/// Refuses, before the run allocates it, an optimiser state beyond the memory limit
+/// ([`tmdopt_problems::memory`]): about 8 vectors of `dim` values per member of the
+/// population (points, trials, archives, velocities), and CMA-ES's covariance, its
+/// eigenvectors and their copies (6 matrices of dim²). `section` names the optimiser's
+/// table and `problem_section` the problem's in the error.
+pub fn check_memory(
+    name: &str,
+    params: &Params,
+    dim: usize,
+    section: &str,
+    problem_section: &str,
+) -> Result<(), InputError> {
+    let Some(entry) = solver::find(name) else {
+        return Ok(());
+    };
+    let d = dim as f64;
+    let given = params.get("population").and_then(toml::Value::as_integer);
+    let default = entry.defaults()["population"].as_u64();
+    let population = match (given, default) {
+        (Some(p), _) => p.max(1) as f64,
+        (None, Some(p)) => p as f64,
+        // CMA-ES's default λ = 4 + ⌊3 ln n⌋; a simplex has n + 1 points; SA one.
+        (None, None) => match entry.name {
+            "cma-es" => 4.0 + (3.0 * d.max(1.0).ln()).floor(),
+            "nelder-mead" => d + 1.0,
+            _ => 1.0,
+        },
+    };
+    let quadratic = if entry.name == "cma-es" {
+        6.0 * 8.0 * d * d
+    } else {
+        0.0
+    };
+    let bytes = 8.0 * 8.0 * d * population + quadratic;
+    let what = format!(
+        "{dim} variables × {population} points{}",
+        if quadratic > 0.0 {
+            " and CMA-ES's dim × dim matrices"
+        } else {
+            ""
+        }
+    );
+    tmdopt_problems::memory::check(&what, bytes).map_err(|e| {
+        let field = if given.is_some_and(|p| p as f64 > d) {
+            format!("{section}.population")
+        } else {
+            format!("{problem_section}.dim")
+        };
+        InputError::new(format!(
+            "{field}: {e}; lower {problem_section}.dim or {section}.population"
+        ))
+    })
+}
+
+/// The catalogue's name of the optimiser or problem a config calls `name` (an alias such
+/// as `cmaes`, any case): what outputs record. `name` itself when it is unknown.
+pub fn canonical_names(optimizer: &str, problem: &str) -> (String, String) {
+    (
+        solver::find(optimizer).map_or(optimizer.to_string(), |e| e.name.to_string()),
+        catalogue::find(problem).map_or(problem.to_string(), |e| e.name.to_string()),
+    )
+}
+
 /// Builds the problem named `name` from its parameters. `seed` is the run's seed (a
 /// robust bridge problem draws its sample from it unless its config gives
 /// `uncertainty.seed`); `section` is put in front of field paths in errors.
@@ -116,7 +203,12 @@ pub fn list() -> String {
         } else {
             " (no checkpoints)"
         };
-        let _ = writeln!(s, "  {:<14} {}{caps}", o.name, o.summary);
+        let aliases = if o.aliases.is_empty() {
+            String::new()
+        } else {
+            format!(" (also: {})", o.aliases.join(", "))
+        };
+        let _ = writeln!(s, "  {:<14} {}{caps}{aliases}", o.name, o.summary);
     }
     s.push_str("problems:\n");
     for p in catalogue::catalogue() {

@@ -66,13 +66,20 @@ fn value_text(key: &str, v: &Value) -> String {
     }
 }
 
-/// Lines `name   value unit` for every field of `details` but its warnings, names
+/// Lines `name   value unit` for every field of `details` but its warnings and the
+/// quantities that do not apply (null: a road-bridge code limit under a train), names
 /// padded to one column.
 pub fn detail_lines(details: &Map<String, Value>) -> Vec<String> {
-    let width = details.keys().map(|k| k.len()).max().unwrap_or(0);
+    let shown = |(k, v): &(&String, &Value)| *k != "warnings" && !v.is_null();
+    let width = details
+        .iter()
+        .filter(shown)
+        .map(|(k, _)| k.len())
+        .max()
+        .unwrap_or(0);
     details
         .iter()
-        .filter(|(k, _)| *k != "warnings")
+        .filter(shown)
         .map(|(k, v)| format!("{k:<width$}  {}", value_text(k, v)))
         .collect()
 }
@@ -101,7 +108,7 @@ mod tests {
         assert_eq!(number(-0.0), "0");
         let d: Map<String, Value> = serde_json::from_str(
             r#"{"dynamic_max_mm": 0.38381, "daf": 1.2257, "min_contact_force_n": [2600.7, -3.2e4],
-                "contact_lost": true, "warnings": ["x"]}"#,
+                "contact_lost": true, "code_limit_daf": null, "warnings": ["x"]}"#,
         )
         .unwrap();
         let lines = detail_lines(&d);

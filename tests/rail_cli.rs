@@ -283,8 +283,8 @@ fn first_two_trains(text: &str) -> String {
     )
 }
 
-/// Every shipped simulation config (`configs/simulate/`) and design (`configs/designs/`)
-/// simulates; the convoy's two trucks report six axles.
+/// Every shipped simulation config (`configs/simulate/`, bridges and buildings) and
+/// design (`configs/designs/`) simulates; the convoy's two trucks report six axles.
 #[test]
 fn shipped_simulation_configs_simulate() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
@@ -293,16 +293,18 @@ fn shipped_simulation_configs_simulate() {
         for e in std::fs::read_dir(root.join(sub)).unwrap() {
             let p = e.unwrap().path();
             let v = json(&["simulate", "--config", p.to_str().unwrap(), "--json"]);
-            assert!(
-                v["dynamic_max_mm"].as_f64().unwrap() > 0.0,
-                "{}",
-                p.display()
-            );
+            // A building reports per-floor responses, a bridge its d_max.
+            let response = if v["domain"].is_string() {
+                v["frequencies_hz"][0].as_f64().unwrap()
+            } else {
+                v["dynamic_max_mm"].as_f64().unwrap()
+            };
+            assert!(response > 0.0, "{}", p.display());
             if p.ends_with("convoy-two-trucks.toml") {
                 assert_eq!(v["min_contact_force_n"].as_array().unwrap().len(), 6);
             }
             n += 1;
         }
     }
-    assert!(n >= 4, "{n}");
+    assert!(n >= 6, "{n}");
 }

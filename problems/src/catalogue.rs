@@ -184,7 +184,7 @@ static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
     let mut all = vec![ProblemEntry::of::<BridgeTmdConfig>(
         "bridge-tmd",
         &[],
-        "TMD design for the vehicle-bridge model (SPEC.md); robust with [problem.uncertainty]",
+        "TMD design for the vehicle-bridge model (docs/MODEL.md); robust with [problem.uncertainty]",
     )];
     all.extend(Function::ALL.iter().map(|&f| test_function(f, false)));
     all.extend(

@@ -5,7 +5,7 @@
 //!   shifted F1–F13;
 //! - [`bbob`]: the 24 noiseless BBOB functions of COCO's `bbob` suite (`bbob-f1` …
 //!   `bbob-f24`), any dimension ≥ 2, numbered instances;
-//! - [`bridge`]: the vehicle–pavement–bridge–TMD model of SPEC.md (`bridge-tmd`,
+//! - [`bridge`]: the vehicle–pavement–bridge–TMD model of docs/MODEL.md (`bridge-tmd`,
 //!   deterministic or robust), with its config schema in [`bridge::config`];
 //! - [`building`]: shear buildings with TMDs under earthquake ground motion
 //!   (`building-tmd`), with its config schema in [`building::config`];
@@ -22,6 +22,7 @@ pub mod bridge;
 pub mod building;
 pub mod catalogue;
 pub mod error;
+pub mod memory;
 pub mod multi;
 pub mod testfns;
 

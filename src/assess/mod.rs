@@ -47,6 +47,10 @@ pub struct AssessArgs {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Overwrite the results of another assessment in --out (a folder whose assess.json
+    /// records another config is refused without it).
+    #[arg(long, requires = "out")]
+    pub force: bool,
 }
 
 /// The track of a railway bridge, for the deck acceleration limit of EN 1990 A2.4.4.2.1.
@@ -74,6 +78,9 @@ pub struct AssessConfig {
     pub seed: u64,
     /// Track (rail): `ballasted` (3.5 m/s², default) or `direct-fastening` (5.0 m/s²).
     pub track: Track,
+    /// Whether the file gave `track` (refused on a road bridge, where no limit uses it).
+    #[serde(skip)]
+    pub track_given: bool,
 }
 
 impl Default for AssessConfig {
@@ -84,6 +91,7 @@ impl Default for AssessConfig {
             roads: 20,
             seed: 1,
             track: Track::Ballasted,
+            track_given: false,
         }
     }
 }
@@ -204,8 +212,10 @@ pub(crate) fn read(path: &std::path::Path) -> Result<(SimulateConfig, AssessConf
         // Without the section the file is parsed as written: errors keep their lines.
         return Ok((parse_toml(&text, &file)?, AssessConfig::default()));
     };
-    let assess = parse_toml(&toml_text(&section, &file)?, &format!("{file}: assess"))
-        .map_err(without_line(&format!("{file}: assess")))?;
+    let mut assess: AssessConfig =
+        parse_toml(&toml_text(&section, &file)?, &format!("{file}: assess"))
+            .map_err(without_line(&format!("{file}: assess")))?;
+    assess.track_given = section.get("track").is_some();
     let rest = toml_text(&table, &file)?;
     let cfg = parse_toml(&rest, &file).map_err(without_line(&file))?;
     Ok((cfg, assess))
@@ -234,6 +244,7 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
     if let Some(dir) = &args.out {
         check_writable_dir("--out", dir)?;
     }
+    crate::config::expect_kind(&args.config, crate::config::FileKind::Simulation, "assess")?;
     let (cfg, mut a) = read(&args.config)?;
     let file = args.config.display().to_string();
     let in_file = |e: ConfigError| InputError::new(format!("{file}: {e}"));
@@ -254,6 +265,19 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
             "{file}: assess.trains: the design's vehicle is not a train"
         ))
         .into());
+    }
+    if !rail && a.track_given {
+        return Err(InputError::new(format!(
+            "{file}: assess.track: applies to railway bridges (EN 1990 A2's deck acceleration limit); the design's vehicle is not a train"
+        ))
+        .into());
+    }
+    if let Some(dir) = &args.out {
+        let identity = [
+            ("config", serde_json::to_value(&cfg)?),
+            ("assess", serde_json::to_value(&a)?),
+        ];
+        crate::output::claim_out_dir(dir, "assess.json", &identity, args.force)?;
     }
     let speeds = match &a.speeds {
         Some(s) => s.speeds("assess.speeds").map_err(in_file)?,
@@ -376,16 +400,18 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
         config: cfg,
     };
     if let Some(dir) = &args.out {
+        // The figures, then the data, then report.md (which links both) last.
+        report::write_figures(dir, &report)?;
         write_atomic(
             &dir.join("assess.json"),
             serde_json::to_string_pretty(&report)?.as_bytes(),
         )?;
-        report::write(dir, &report)?;
+        report::write_index(dir, &report)?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
-        println!("{}", report::markdown(&report));
+        outln!("{}", report::markdown(&report))?;
     }
     Ok(0)
 }

@@ -108,9 +108,8 @@ pub fn markdown(r: &AssessReport) -> String {
     s
 }
 
-/// `report.md`, `speed.svg`, `detuning.svg` and, for road bridges, `roads.svg`.
-pub fn write(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
-    write_atomic(&dir.join("report.md"), markdown(r).as_bytes())?;
+/// `speed.svg`, `detuning.svg` and, for road bridges, `roads.svg`.
+pub fn write_figures(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
     let rail = r.kind == "rail";
     let judged = |x: &super::Responses| {
         if rail {
@@ -225,5 +224,12 @@ pub fn write(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
             &groups,
         )?;
     }
+    Ok(())
+}
+
+/// Writes `report.md`, which links the figures: after them, so that a failure before it
+/// leaves no report linking missing figures.
+pub fn write_index(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
+    write_atomic(&dir.join("report.md"), markdown(r).as_bytes())?;
     Ok(())
 }

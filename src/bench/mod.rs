@@ -16,7 +16,7 @@ use crate::config::read_toml;
 use crate::error::InputError;
 use crate::output::check_writable_dir;
 
-mod config;
+pub mod config;
 mod folder;
 mod ioh;
 mod plots;
@@ -106,9 +106,13 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         return merge(m);
     }
     let (Some(config), Some(out)) = (args.config, args.out) else {
-        anyhow::bail!("bench: --config and --out are required");
+        return Err(InputError::new(
+            "bench: --config and --out are required (or `bench merge`); see `tmdopt bench --help`",
+        )
+        .into());
     };
     let role = crate::cluster::role();
+    crate::config::expect_kind(&config, crate::config::FileKind::Bench, "bench")?;
     let raw: RawBenchConfig = read_toml(&config)?;
     let origin = config.display().to_string();
     let progress = crate::progress::Progress::of(args.progress)?;
@@ -129,7 +133,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         };
     }
     for w in &plan.warnings {
-        eprintln!("warning: {origin}: {w}");
+        errln!("warning: {origin}: {w}");
     }
     let total = plan.problems.len() * plan.optimizers.len() * plan.raw.runs;
     let owned = |k: usize| args.shard.map_or(true, |s| s.owns(k));
@@ -138,12 +142,12 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         let share = args.shard.map_or(String::new(), |s| {
             format!("; shard {s} runs {cells} of them")
         });
-        println!(
+        outln!(
             "{origin}: {} problems x {} optimisers x {} runs = {total} runs{share}",
             plan.problems.len(),
             plan.optimizers.len(),
             plan.raw.runs,
-        );
+        )?;
         return Ok(0);
     }
     let done = folder::prepare(&dir, &plan.raw, args.shard, args.resume, args.force)?;
@@ -161,7 +165,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         _ => runner::run_cells(&plan, &jobs, cells - jobs.len(), cells, &jsonl, progress)?,
     }
     if let Some(s) = args.shard {
-        eprintln!(
+        errln!(
             "bench: shard {s}: {cells} runs ({} new) written to {}; when every shard is done: tmdopt bench merge --out {}",
             jobs.len(),
             dir.display(),
@@ -172,7 +176,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
     let mut records = runner::read_records(&jsonl)?;
     in_config_order(&plan, &mut records);
     finish(&out, &plan, &records)?;
-    eprintln!(
+    errln!(
         "bench: {} runs ({} new) written to {}",
         records.len(),
         jobs.len(),
@@ -189,7 +193,7 @@ fn merge(args: MergeArgs) -> anyhow::Result<i32> {
     in_config_order(&plan, &mut records);
     folder::prepare_merge(&args.out, &plan.raw, &records)?;
     finish(&args.out, &plan, &records)?;
-    eprintln!(
+    errln!(
         "bench merge: {} runs written to {}",
         records.len(),
         args.out.display()
@@ -216,15 +220,17 @@ fn in_config_order(plan: &BenchPlan, records: &mut [RunRecord]) {
     records.sort_by_key(order);
 }
 
-/// Everything a bench writes from its records (in config order): runs.csv, the summary,
-/// the figures and the IOHprofiler logs.
+/// Everything a bench writes from its records (in config order): runs.csv, the figures,
+/// the IOHprofiler logs and the summary, last.
 fn finish(out: &std::path::Path, plan: &BenchPlan, records: &[RunRecord]) -> anyhow::Result<()> {
     report::write_runs_csv(out, records)?;
-    let summary = summarise(plan, records);
-    report::write_summary(out, plan, &summary)?;
     plots::write_plots(out, plan, records)?;
     if plan.raw.ioh {
         ioh::write_logs(out, plan, records)?;
     }
+    // The summary (summary.md names the figures) last: a failure before it leaves no
+    // summary of files that were not written.
+    let summary = summarise(plan, records);
+    report::write_summary(out, plan, &summary)?;
     Ok(())
 }

@@ -108,7 +108,7 @@ pub(crate) fn hand_out(
             .unwrap_or_else(|p| std::panic::resume_unwind(p))
     });
     bar.finish();
-    eprintln!(
+    errln!(
         "mpi: {} ranks; rank 0 ran {local} cells, the others {remote}",
         world.size()
     );

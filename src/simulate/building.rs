@@ -199,6 +199,7 @@ fn bridge_only_flag(args: &SimulateArgs) -> Option<&'static str> {
         (!args.tmd.is_empty(), "--tmd"),
         (args.dense, "--dense"),
         (args.modes.is_some(), "--modes"),
+        (args.speed_range.is_some(), "--speed-range"),
     ]
     .into_iter()
     .find(|(set, _)| *set)
@@ -215,21 +216,25 @@ pub fn simulate_building(args: &SimulateArgs, path: &Path) -> anyhow::Result<i32
         .into());
     }
     let cfg: SimulateBuildingConfig = read_toml(path)?;
+    if let Some(dir) = &args.out {
+        let identity = [("config", serde_json::to_value(&cfg)?)];
+        crate::output::claim_out_dir(dir, "result.json", &identity, args.force)?;
+    }
     let start = Instant::now();
     let sim = simulate(&cfg, &DiskFiles)
         .map_err(|e| InputError::new(format!("{}: {e}", path.display())))?;
     let wall_s = start.elapsed().as_secs_f64();
     for w in &sim.warnings {
-        eprintln!("warning: {w}");
+        errln!("warning: {w}");
     }
     let report = BuildingReport::new(&sim, cfg, wall_s);
     if let Some(dir) = &args.out {
         write_files(dir, &report, &sim)?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
-        println!("{}", report.text());
+        outln!("{}", report.text())?;
     }
     Ok(0)
 }
@@ -254,10 +259,6 @@ fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow:
         })
         .collect();
     write_atomic(&dir.join("floors.csv"), &csv_bytes(&rows)?)?;
-    write_atomic(
-        &dir.join("result.json"),
-        serde_json::to_string_pretty(report)?.as_bytes(),
-    )?;
     let by_floor = |v: &[f64]| -> Vec<(f64, f64)> {
         v.iter()
             .enumerate()
@@ -330,5 +331,11 @@ fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow:
             &[],
         )?;
     }
+    // The index last: a failure before it leaves no result.json for files that are
+    // missing (and the folder's previous result.json, if any, stays whole).
+    write_atomic(
+        &dir.join("result.json"),
+        serde_json::to_string_pretty(report)?.as_bytes(),
+    )?;
     Ok(())
 }

@@ -26,7 +26,8 @@ struct EnvelopeRow {
     max_deflection_mm: f64,
 }
 
-/// `midspan.csv`, `envelope.csv`, `result.json` and the figures.
+/// `midspan.csv`, `envelope.csv`, the figures, with a sweep `sweep.csv` and its figures,
+/// and `result.json` last.
 pub(super) fn write_files(
     dir: &Path,
     report: &SimulateReport,
@@ -59,11 +60,16 @@ pub(super) fn write_files(
         })
         .collect();
     write_atomic(&dir.join("envelope.csv"), &csv_bytes(&env)?)?;
+    write_figures(dir, resp, stat, node_x)?;
+    if let Some(rows) = &report.sweep {
+        super::sweep::write_sweep(dir, rows)?;
+    }
+    // The index last: a failure before it leaves no result.json for files that are
+    // missing (and the folder's previous result.json, if any, stays whole).
     write_atomic(
         &dir.join("result.json"),
         serde_json::to_string_pretty(report)?.as_bytes(),
     )?;
-    write_figures(dir, resp, stat, node_x)?;
     Ok(())
 }
 

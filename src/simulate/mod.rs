@@ -17,6 +17,7 @@ use tmdopt_problems::bridge::model::system::Contact;
 use tmdopt_problems::bridge::model::timestep::check_time_step;
 use tmdopt_problems::bridge::objective::{contact_warning, summarise, tuning};
 use tmdopt_problems::bridge::speeds::SpeedRange;
+use tmdopt_problems::bridge::time_step::TimeStep;
 
 use crate::error::InputError;
 use crate::output::check_writable_dir;
@@ -58,9 +59,10 @@ pub struct SimulateArgs {
     /// Vehicle speed (m/s).
     #[arg(long)]
     pub speed: Option<f64>,
-    /// Time step (s); checked against the bridge's, vehicle's and TMDs' frequencies.
-    #[arg(long)]
-    pub dt: Option<f64>,
+    /// Time step (s), or `auto` (the largest step with 40 steps per period of every mode
+    /// that matters); checked against the bridge's, vehicle's and TMDs' frequencies.
+    #[arg(long, value_name = "SECONDS|auto", value_parser = parse_dt)]
+    pub dt: Option<TimeStep>,
     /// Tyre contact: `bilateral` (the paper's: tyres may pull the road) or `unilateral`
     /// (a tyre carries no tension: it leaves the road and lands again).
     #[arg(long, value_name = "MODEL", value_parser = parse_contact)]
@@ -87,6 +89,10 @@ pub struct SimulateArgs {
     /// this folder (see below).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Overwrite the results of another simulation in --out (a folder whose result.json
+    /// records another config is refused without it).
+    #[arg(long, requires = "out")]
+    pub force: bool,
     /// Use the dense reference integrator (slow; for cross-checking the fast path).
     #[arg(long)]
     pub dense: bool,
@@ -121,6 +127,11 @@ fn parse_tmd(s: &str) -> Result<TmdConfig, String> {
         k: num(parts[2])?,
         c: num(parts[3])?,
     })
+}
+
+/// `--dt`: seconds or `auto`.
+fn parse_dt(s: &str) -> Result<TimeStep, String> {
+    s.parse()
 }
 
 /// `--contact`: the config's values, case-insensitive.
@@ -200,17 +211,33 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         check_writable_dir("--out", dir)?;
     }
     if let Some(path) = &args.config {
+        crate::config::expect_kind(path, crate::config::FileKind::Simulation, "simulate")?;
         if building::is_building_config(path)? {
             return building::simulate_building(&args, path);
         }
     }
     let (cfg, origin, design) = effective_config(&args)?;
+    if let Some(dir) = &args.out {
+        let identity = [("config", serde_json::to_value(&cfg)?)];
+        crate::output::claim_out_dir(dir, "result.json", &identity, args.force)?;
+    }
     let in_file = |e: tmdopt_problems::ConfigError| match &origin {
         Some(o) => InputError::new(format!("{o}: {e}")),
         None => InputError::from(e),
     };
     let (sim, tmds) = cfg.build(&DiskFiles).map_err(in_file)?;
     let mut warnings = check_time_step(&sim, &tmds).map_err(in_file)?;
+    if let (_, Some(why)) = cfg
+        .parts()
+        .resolve_dt(cfg.dt, &DiskFiles)
+        .map_err(in_file)?
+    {
+        errln!("{why}");
+    }
+    // Before the crossing: a long one says so before it starts.
+    for w in &warnings {
+        errln!("warning: {w}");
+    }
     let beam = sim.beam();
     let start = Instant::now();
     let resp = if args.dense {
@@ -224,19 +251,20 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     let d_static = stat.d_static();
     let stat = stat.midspan;
     let perf = summarise(&resp, d_static);
-    warnings.extend(contact_warning(sim.contact(), &perf.min_contact_force));
-    for w in &warnings {
-        eprintln!("warning: {w}");
+    let contact = contact_warning(sim.contact(), &perf.min_contact_force);
+    if let Some(w) = &contact {
+        errln!("warning: {w}");
     }
+    warnings.extend(contact);
     if let Some(expected) = design.as_ref().and_then(|d| d.expected_dynamic_max_mm) {
         let got = resp.d_max() * 1e3;
         if got == expected {
-            eprintln!(
+            errln!(
                 "design: d_max {} mm, as in the run's result",
                 crate::text::number(got)
             );
         } else {
-            eprintln!(
+            errln!(
                 "design: d_max {} mm on this crossing, {} mm in the run's result (the flags changed the crossing)",
                 crate::text::number(got),
                 crate::text::number(expected)
@@ -283,6 +311,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         warnings,
         design,
         steps: sim.steps(),
+        dt_s: sim.dt(),
         dofs: sim.dofs(tmds.len()),
         bridge_modes: if args.dense {
             beam.free_dofs()
@@ -293,18 +322,16 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         sweep_maxima: sweep_rows.as_deref().map(sweep::maxima),
         sweep: sweep_rows,
         config: cfg,
+        on_tyres: sim.vehicle().axles.iter().any(|a| a.tyre.is_some()),
     };
     if let Some(dir) = &args.out {
         let node_x: Vec<f64> = (1..=beam.nodes()).map(|n| beam.node_x(n)).collect();
         files::write_files(dir, &report, &resp, &stat, &node_x)?;
-        if let Some(rows) = &report.sweep {
-            sweep::write_sweep(dir, rows)?;
-        }
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
-        println!("{}", report.text());
+        outln!("{}", report.text())?;
     }
     Ok(0)
 }

@@ -47,7 +47,7 @@ pub struct SimulateReport {
     /// Each TMD's damping ratio ζ = c/(2√(k·m)) (null for c > 0 without spring).
     pub tmd_damping_ratio: Vec<f64>,
     /// Smallest tyre contact force of each axle during the crossing (N, compression
-    /// positive; front axle first).
+    /// positive; in config order: the truck's rear tandem first).
     pub min_contact_force_n: Vec<f64>,
     /// Whether any tyre force went below zero (the tyre would pull the road).
     pub contact_lost: bool,
@@ -58,6 +58,8 @@ pub struct SimulateReport {
     pub design: Option<DesignSource>,
     /// Time steps.
     pub steps: usize,
+    /// The time step used (s): `config.dt`, or the step `dt = "auto"` chose.
+    pub dt_s: f64,
     /// Coupled DOFs.
     pub dofs: usize,
     /// Bridge modes the fast path integrated (the rest by their static correction); all
@@ -73,7 +75,15 @@ pub struct SimulateReport {
     pub sweep_maxima: Option<super::sweep::SweepMaxima>,
     /// The config as simulated.
     pub config: SimulateConfig,
+    /// Whether the vehicle stands on tyres: only then do NBR 7187's DAF limit and the
+    /// contact forces go into the text (a train of moving forces has neither).
+    #[serde(skip)]
+    pub on_tyres: bool,
 }
+
+/// EN 1990 A2.4.4.2.1(4)P: the deck acceleration limits of a railway bridge (m/s²),
+/// ballasted and directly fastened track.
+const EN1990_DECK_LIMITS: [(f64, &str); 2] = [(3.5, "ballasted"), (5.0, "direct fastening")];
 
 fn list(v: &[f64], unit: &str) -> String {
     let items: Vec<String> = v.iter().map(|x| number(*x)).collect();
@@ -111,16 +121,23 @@ impl SimulateReport {
         lines.extend([
             format!("d_static             {} mm", number(self.static_max_mm)),
             format!("d_max                {} mm", number(self.dynamic_max_mm)),
-            format!(
-                "DAF                  {} (NBR 7187 limit {}: {})",
-                number(self.daf),
-                number(self.code_limit_daf),
-                if self.daf <= self.code_limit_daf {
-                    "meets it"
-                } else {
-                    "exceeds it"
-                }
-            ),
+            if self.on_tyres {
+                format!(
+                    "DAF                  {} (NBR 7187 limit {}: {})",
+                    number(self.daf),
+                    number(self.code_limit_daf),
+                    if self.daf <= self.code_limit_daf {
+                        "meets it"
+                    } else {
+                        "exceeds it"
+                    }
+                )
+            } else {
+                format!(
+                    "DAF                  {} (d_max / d_static)",
+                    number(self.daf)
+                )
+            },
             format!(
                 "max acceleration     {} m/s² (midspan)",
                 number(self.max_acceleration_m_s2)
@@ -135,24 +152,51 @@ impl SimulateReport {
                 }
             ),
         ]);
+        if !self.on_tyres && self.acceleration_cutoff_hz.is_some() {
+            let verdicts: Vec<String> = EN1990_DECK_LIMITS
+                .iter()
+                .map(|(limit, track)| {
+                    let v = if self.max_deck_acceleration <= *limit {
+                        "meets"
+                    } else {
+                        "exceeds"
+                    };
+                    format!("{v} {} m/s² ({track})", number(*limit))
+                })
+                .collect();
+            lines.push(format!(
+                "EN 1990 A2.4.4.2.1   deck acceleration {}",
+                verdicts.join(", ")
+            ));
+        }
         if !self.tmd_max_stroke_mm.is_empty() {
             lines.push(format!(
                 "max TMD stroke       {}",
                 list(&self.tmd_max_stroke_mm, "mm")
             ));
         }
+        if self.on_tyres {
+            lines.push(format!(
+                "min contact force    {} (per axle{})",
+                list(&self.min_contact_force_n, "N"),
+                if self.contact_lost {
+                    ", contact lost"
+                } else {
+                    ""
+                }
+            ));
+        }
         lines.push(format!(
-            "min contact force    {} (per axle{})",
-            list(&self.min_contact_force_n, "N"),
-            if self.contact_lost {
-                ", contact lost"
+            "steps / dofs         {} / {} (dt = {} s{}, {} bridge modes)",
+            self.steps,
+            self.dofs,
+            self.dt_s,
+            if self.config.dt.seconds().is_none() {
+                ", auto"
             } else {
                 ""
-            }
-        ));
-        lines.push(format!(
-            "steps / dofs         {} / {} (dt = {} s, {} bridge modes)",
-            self.steps, self.dofs, self.config.dt, self.bridge_modes
+            },
+            self.bridge_modes
         ));
         lines.push(format!(
             "wall time            {} ms",

@@ -1,7 +1,7 @@
 //! `tmdopt study NAME`: whole case studies, end to end, with a report.
 //!
 //! - `paper` ([`paper`]): the source paper's case study at 90 and 50 km/h, classical
-//!   designs, out-of-sample checks, and the robust design of SPEC §6 ([`robust`]).
+//!   designs, out-of-sample checks, and the robust design of docs/MODEL.md §6 ([`robust`]).
 //! - `pareto` ([`pareto`]): the fronts of TMD mass vs robust d_max vs stroke of
 //!   scenarios 1–3.
 //!
@@ -26,7 +26,7 @@ pub mod robust;
 /// A study `tmdopt study` can run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum StudyName {
-    /// The source paper's case study (SPEC §4–§6).
+    /// The source paper's case study (docs/MODEL.md §4–§6).
     Paper,
     /// TMD mass vs robust d_max vs stroke fronts of scenarios 1–3 (NSGA-II).
     Pareto,
@@ -47,12 +47,25 @@ pub struct StudyArgs {
     /// Seed of every optimisation run.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Overwrite another study's results in the output folder (one of another seed or
+    /// budget is refused without it).
+    #[arg(long)]
+    pub force: bool,
     /// Progress on standard error.
     #[command(flatten)]
     pub progress: ProgressArgs,
 }
 
 impl StudyArgs {
+    /// What the study's results record of its arguments: a folder holding other values is
+    /// another study's ([`crate::output::claim_out_dir`]).
+    pub fn identity(&self) -> [(&'static str, serde_json::Value); 2] {
+        [
+            ("seed", serde_json::Value::from(self.seed)),
+            ("quick", serde_json::Value::from(self.quick)),
+        ]
+    }
+
     /// The output folder: `--out`, or `study-NAME`.
     pub fn out_dir(&self) -> PathBuf {
         self.out.clone().unwrap_or_else(|| {

@@ -20,7 +20,7 @@ use super::recommend::{recommend, Candidate, OutOfSample};
 use super::report::{write_json, write_report, Ctx};
 use super::{figures, optimise, robust, StudyArgs};
 use crate::error::InputError;
-use crate::output::{check_writable_dir, write_atomic};
+use crate::output::{check_writable_dir, claim_out_dir, write_atomic};
 use crate::progress::Progress;
 use crate::registry::DiskFiles;
 use crate::text::number;
@@ -123,6 +123,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
     let start = Instant::now();
     let out = args.out_dir();
     check_writable_dir("--out", &out)?;
+    claim_out_dir(&out, "results.json", &args.identity(), args.force)?;
 
     // Problems: scenarios 1–3 at both speeds, the paper's road (class C, seed 0).
     let fast: Vec<BridgeTmd> = (1..=3)
@@ -288,8 +289,10 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         Some((_, section)) => format!("{report}\n{section}"),
         None => report,
     };
-    let path = out.join("report.md");
-    write_atomic(&path, report.as_bytes())?;
+    // The figures, then the data, then report.md (which links both) last: a failure on
+    // the way leaves no report linking files that were never written.
+    let span = fast[0].crossing().beam().span();
+    figures::write_figures(&out, &rows, &no_tmd_fast, &static_fast, span)?;
     write_json(
         &out,
         &ctx,
@@ -300,8 +303,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         robust.map(|r| r.1),
         recommendation.map(|r| r.0),
     )?;
-    let span = fast[0].crossing().beam().span();
-    figures::write_figures(&out, &rows, &no_tmd_fast, &static_fast, span)?;
-    eprintln!("study written to {} in {:.1} s", out.display(), wall);
+    write_atomic(&out.join("report.md"), report.as_bytes())?;
+    errln!("study written to {} in {:.1} s", out.display(), wall);
     Ok(0)
 }

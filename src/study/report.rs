@@ -58,7 +58,7 @@ pub(crate) fn write_report(
     if ctx.quick {
         let _ = writeln!(s, "> **Quick run**: {} agents × {} iterations per optimisation and {} validation profiles, far below the paper's 100 × 300. The numbers show that the pipeline works, not the optimum.\n", ctx.b.population, ctx.b.iterations, ctx.b.validation_profiles);
     }
-    let _ = writeln!(s, "Bridge: 17 m simply supported, 34 elements; truck: 5-DOF three-axle; road: ISO 8608 class C, seed 0; the front axle starts at the entrance (no approach road, `approach_m = 0`: SPEC §5). Objective: d_max, the largest downward midspan deflection. NBR 7187 limit on the DAF: φ = 1.4 − 0.007·L = {:.3}. Optimisers: WOA and GA with {} agents × {} iterations each.\n", ctx.limit, ctx.b.population, ctx.b.iterations);
+    let _ = writeln!(s, "Bridge: 17 m simply supported, 34 elements; truck: 5-DOF three-axle; road: ISO 8608 class C, seed 0; the front axle starts at the entrance (no approach road, `approach_m = 0`: docs/MODEL.md §5). Objective: d_max, the largest downward midspan deflection. NBR 7187 limit on the DAF: φ = 1.4 − 0.007·L = {:.3}. Optimisers: WOA and GA with {} agents × {} iterations each.\n", ctx.limit, ctx.b.population, ctx.b.iterations);
     for (speed, title, (resp, d_static)) in [(FAST, "90 km/h", fast), (SLOW, "50 km/h", slow)] {
         let _ = writeln!(s, "## {title}\n");
         let _ = writeln!(s, "| case | design | TMD masses (kg) | k (N/m) | c (N·s/m) | f = ω_TMD/ω₁ | ζ | d_max (mm) | DAF | DAF ≤ {:.3} on this road | max stroke (mm) | at a bound | evaluations | wall (s) |", ctx.limit);

@@ -1,4 +1,4 @@
-//! The robust part of `tmdopt study paper` (SPEC §6): the robust design of
+//! The robust part of `tmdopt study paper` (docs/MODEL.md §6): the robust design of
 //! `configs/paper-robust.toml`, the deterministic optimum of the same TMD layout, and the
 //! bridge without TMD, compared on a fresh validation sample.
 

@@ -14,17 +14,19 @@ use serde::{Deserialize, Serialize};
 use super::model::beam::{Beam, BeamConfig};
 use super::model::road::{class_gd0, IsoProfile, Road};
 use super::model::system::{Contact, Crossing, Extent, Tmd};
+use super::model::timestep::auto_dt;
 use super::model::train::Hslm;
 use super::model::vehicle::{Vehicle, VehicleConfig};
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
 use super::pareto::{BridgeTmdFront, FrontSettings, Inner, ParetoObjective};
 use super::robust::{Distribution, Nominal, Parameter, RobustBridgeTmd, Statistic, Variable};
 use super::speeds::Speeds;
+use super::time_step::TimeStep;
 use crate::catalogue::Files;
 use crate::error::ConfigError;
 
 /// The NBR 7187 dynamic amplification limit of a road bridge of span `span` (m):
-/// `1.4 − 0.007·L` (SPEC §1); 1.281 for the paper's 17 m.
+/// `1.4 − 0.007·L` (docs/MODEL.md §5); 1.281 for the paper's 17 m.
 ///
 /// ```
 /// assert!((tmdopt_problems::bridge::config::code_limit_daf(17.0) - 1.281).abs() < 1e-12);
@@ -204,7 +206,7 @@ pub enum ObjectiveName {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BridgeTmdConfig {
-    /// SPEC §4 layout 1, 2 or 3; unset with `[[problem.tmd]]`, else 1.
+    /// docs/MODEL.md §4 layout 1, 2 or 3; unset with `[[problem.tmd]]`, else 1.
     pub scenario: Option<u32>,
     /// An explicit TMD list instead of a scenario.
     pub tmd: Vec<TmdDesignConfig>,
@@ -218,8 +220,9 @@ pub struct BridgeTmdConfig {
     /// cost is the largest over all trains (and `speeds`).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub trains: Vec<Hslm>,
-    /// Time step (s). Defaults to 0.002.
-    pub dt: f64,
+    /// Time step (s), or `"auto"`: the largest step that resolves every mode that
+    /// matters ([`crate::bridge::model::timestep::auto_dt`]). Defaults to 0.002.
+    pub dt: TimeStep,
     /// Tyre contact: `bilateral` (default, the paper's model: a tyre may pull on the
     /// surface) or `unilateral` (a tyre carries no tension and leaves the surface while
     /// its force (N) would be negative). Also used by the robust problem's sample.
@@ -280,7 +283,7 @@ impl Default for BridgeTmdConfig {
             speed: 25.0,
             speeds: None,
             trains: Vec::new(),
-            dt: 2e-3,
+            dt: TimeStep::Seconds(2e-3),
             contact: Contact::Bilateral,
             objective: ObjectiveName::DMax,
             stroke_limit: None,
@@ -514,12 +517,16 @@ impl BridgeTmdConfig {
             ));
         }
         let beam = self.bridge.check()?;
+        // `auto` from the nominal bridge and truck: every member keeps that step.
+        let (dt, _) = self
+            .parts()
+            .resolve_dt(self.dt, &crate::catalogue::NoFiles)?;
         let nominal = Nominal {
             bridge: self.bridge.clone(),
             vehicle: self.vehicle.clone(),
             road,
             speed: self.speed,
-            dt: self.dt,
+            dt,
             contact: self.contact,
             extent: extent(self.approach_m, self.tail_s, &beam, self.vehicle.is_train()),
         };
@@ -650,8 +657,7 @@ impl BridgeTmdConfig {
             None => vec![self.speed],
         };
         if !self.trains.is_empty()
-            && (!self.vehicles.is_empty()
-                || (self.vehicle != VehicleConfig::default() && !self.vehicle.is_train()))
+            && (!self.vehicles.is_empty() || self.vehicle != VehicleConfig::default())
         {
             return Err(ConfigError::param(
                 "trains",
@@ -736,8 +742,9 @@ impl From<TmdConfig> for Tmd {
 pub struct SimulateConfig {
     /// Vehicle speed (m/s). Defaults to 25.
     pub speed: f64,
-    /// Time step (s). Defaults to 0.002.
-    pub dt: f64,
+    /// Time step (s), or `"auto"`: the largest step that resolves every mode that
+    /// matters ([`crate::bridge::model::timestep::auto_dt`]). Defaults to 0.002.
+    pub dt: TimeStep,
     /// Tyre contact: `bilateral` (default, the paper's model: a tyre may pull on the
     /// surface) or `unilateral` (a tyre carries no tension and leaves the surface while
     /// its force (N) would be negative).
@@ -750,7 +757,7 @@ pub struct SimulateConfig {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub vehicles: Vec<VehicleEntry>,
     /// Road before the bridge on which the first axle starts, the vehicle at rest in
-    /// static equilibrium there (m). Defaults to 0 (SPEC: the front axle at the entrance).
+    /// static equilibrium there (m). Defaults to 0 (docs/MODEL.md §5: the front axle at the entrance).
     #[serde(skip_serializing_if = "is_zero")]
     pub approach_m: f64,
     /// Free vibration after the last axle leaves the bridge (s). Defaults to 0, and to two
@@ -767,7 +774,7 @@ impl Default for SimulateConfig {
     fn default() -> Self {
         Self {
             speed: 25.0,
-            dt: 2e-3,
+            dt: TimeStep::Seconds(2e-3),
             contact: Contact::Bilateral,
             bridge: BeamConfig::default(),
             vehicle: VehicleConfig::default(),
@@ -890,26 +897,56 @@ impl Parts<'_> {
         Ok((Vehicle::convoy(parts), train))
     }
 
-    /// The crossing on `road` at `speed` (m/s) with step `dt` (s).
+    /// The crossing on `road` at `speed` (m/s) with step `dt` (s, or `auto`: resolved
+    /// from this bridge and vehicle by [`auto_dt`], whatever the speed and road).
     pub fn crossing(
         &self,
         road: Road,
         speed: f64,
-        dt: f64,
+        dt: TimeStep,
         files: &dyn Files,
     ) -> Result<Crossing, ConfigError> {
         let beam = self.bridge.check()?;
         let (vehicle, train) = self.vehicle(files)?;
         let extent = extent(self.approach_m, self.tail_s, &beam, train);
-        let cutoff = match (self.bridge.acceleration_cutoff_hz, train) {
-            (Some(f), _) => Some(f),
-            (None, true) => Some(Crossing::en1991_acceleration_cutoff_hz(&beam)),
-            (None, false) => None,
+        let cutoff = cutoff(self.bridge.acceleration_cutoff_hz, &beam, train);
+        let dt = match dt {
+            TimeStep::Seconds(s) => s,
+            TimeStep::Auto => auto_dt(&beam, &vehicle, cutoff).0,
         };
         Ok(
             Crossing::with_extent(beam, vehicle, road, speed, dt, extent)?
                 .with_acceleration_cutoff(cutoff),
         )
+    }
+
+    /// The step (s) that `dt` stands for on this bridge and vehicle, and for `auto` the
+    /// account of the choice ([`auto_dt`]).
+    pub fn resolve_dt(
+        &self,
+        dt: TimeStep,
+        files: &dyn Files,
+    ) -> Result<(f64, Option<String>), ConfigError> {
+        Ok(match dt {
+            TimeStep::Seconds(s) => (s, None),
+            TimeStep::Auto => {
+                let beam = self.bridge.check()?;
+                let (vehicle, train) = self.vehicle(files)?;
+                let c = cutoff(self.bridge.acceleration_cutoff_hz, &beam, train);
+                let (s, why) = auto_dt(&beam, &vehicle, c);
+                (s, Some(why))
+            }
+        })
+    }
+}
+
+/// The deck accelerations' cut-off (Hz): `acceleration_cutoff_hz` if given, EN 1991-2's
+/// with a train, else none (every mode of the basis).
+fn cutoff(given: Option<f64>, beam: &Beam, train: bool) -> Option<f64> {
+    match (given, train) {
+        (Some(f), _) => Some(f),
+        (None, true) => Some(Crossing::en1991_acceleration_cutoff_hz(beam)),
+        (None, false) => None,
     }
 }
 
@@ -1003,11 +1040,11 @@ mod tests {
         let cfg = BridgeTmdConfig {
             scenario: Some(2),
             speed: 20.0,
-            dt: 1e-3,
+            dt: TimeStep::Seconds(1e-3),
             ..BridgeTmdConfig::default()
         };
         let s = cfg.design(&[1.0, 2.0, 3.0, 4.0]).unwrap();
-        assert_eq!((s.speed, s.dt), (20.0, 1e-3));
+        assert_eq!((s.speed, s.dt), (20.0, TimeStep::Seconds(1e-3)));
         assert_eq!(s.road, cfg.road);
         assert_eq!(
             s.tmd,

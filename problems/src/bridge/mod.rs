@@ -1,4 +1,4 @@
-//! The vehicle–pavement–bridge–TMD problem (SPEC.md). [`model`] is the physics and knows
+//! The vehicle–pavement–bridge–TMD problem (docs/MODEL.md). [`model`] is the physics and knows
 //! nothing about optimisation; [`objective`] turns it into a [`tmdopt_algorithms::Problem`],
 //! [`robust`] into a robust one over a random sample, [`pareto`] into one of several
 //! objectives (TMD mass, response, stroke), and [`config`] is the TOML schema of all.
@@ -9,3 +9,4 @@ pub mod objective;
 pub mod pareto;
 pub mod robust;
 pub mod speeds;
+pub mod time_step;

@@ -1,5 +1,5 @@
 //! The `bridge-tmd` optimisation problem: find the stiffness and damping of every TMD that
-//! minimise the bridge's response to one crossing (SPEC §6).
+//! minimise the bridge's response to one crossing (docs/MODEL.md §6).
 //!
 //! Design vector `x = (k₁, c₁, k₂, c₂, …)` (N/m, N·s/m), bounded per TMD. Objectives:
 //! - `d_max` (default): largest downward midspan deflection (mm);
@@ -42,7 +42,7 @@ pub struct TmdSpec {
     pub c_bounds: [f64; 2],
 }
 
-/// The case study's TMD layouts (SPEC §4): 3% of the bridge mass in 1, 2 or 3 TMDs.
+/// The case study's TMD layouts (docs/MODEL.md §4): 3% of the bridge mass in 1, 2 or 3 TMDs.
 pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ConfigError> {
     let t = |node, mass, k: f64, c: f64| TmdSpec {
         node,
@@ -198,6 +198,21 @@ impl BridgeTmd {
         let warnings = check_time_step(&crossing, &[])?;
         let d_static = crossing.static_crossing()?.d_static();
         if d_static.is_nan() || d_static <= 0.0 {
+            // Too fast for the step: the vehicle is on the bridge for less than a step or
+            // two, so no step sees it there.
+            let on_bridge = crossing.beam().length() / crossing.speed() / crossing.dt();
+            if on_bridge < 10.0 {
+                return Err(ConfigError::param(
+                    "speed",
+                    format!(
+                        "{} m/s crosses the {} m bridge in {on_bridge:.2} steps of dt = {} s, \
+                         so the static crossing does not deflect it; lower speed or dt",
+                        crossing.speed(),
+                        crossing.beam().length(),
+                        crossing.dt()
+                    ),
+                ));
+            }
             return Err(ConfigError::param(
                 "vehicle",
                 "the static crossing does not deflect the bridge",
@@ -617,6 +632,17 @@ impl Problem for BridgeTmd {
 }
 
 impl BridgeTmd {
+    /// Whether the vehicle stands on tyres (a road vehicle): only then do the road-bridge
+    /// quantities (NBR 7187's DAF limit, tyre contact forces) apply; a train of moving
+    /// forces has neither.
+    fn on_tyres(&self) -> bool {
+        self.crossing
+            .vehicle()
+            .axles
+            .iter()
+            .any(|a| a.tyre.is_some())
+    }
+
     /// The metrics of the worst crossing `i` with performance `p`.
     fn metrics_of(&self, i: usize, p: &Performance) -> Vec<(String, f64)> {
         vec![
@@ -624,8 +650,13 @@ impl BridgeTmd {
             ("static_max_mm".into(), self.case_d_static(i) * 1e3),
             ("daf".into(), p.daf),
             (
+                // A road-bridge code (NBR 7187): NaN (null in JSON) for moving forces.
                 "code_limit_daf".into(),
-                super::config::code_limit_daf(self.crossing.beam().span()),
+                if self.on_tyres() {
+                    super::config::code_limit_daf(self.crossing.beam().span())
+                } else {
+                    f64::NAN
+                },
             ),
             ("max_acceleration".into(), p.max_acceleration),
             (
@@ -672,11 +703,19 @@ impl BridgeTmd {
         out.insert("tmd_frequency_ratio".into(), json!(f));
         out.insert("tmd_damping_ratio".into(), json!(zeta));
         out.insert("tmd_max_stroke_mm".into(), json!(mm));
-        out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
-        out.insert("contact_lost".into(), json!(p.contact_lost()));
+        if self.on_tyres() {
+            out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
+            out.insert("contact_lost".into(), json!(p.contact_lost()));
+        } else {
+            // Moving forces have no tyres: no contact force to report.
+            out.insert("min_contact_force_n".into(), Value::Null);
+            out.insert("contact_lost".into(), Value::Null);
+        }
         // The resolved basis: a later change of the default cannot silently change what
         // a recorded result meant.
         out.insert("bridge_modes".into(), json!(self.crossing.modes()));
+        // The step used: the resolved one when the config says `dt = "auto"`.
+        out.insert("dt_s".into(), json!(self.crossing.dt()));
         let mut warnings = self.warnings.clone();
         warnings.extend(contact_warning(
             self.crossing.contact(),

@@ -1,5 +1,5 @@
 //! `tmdopt study pareto`: how much TMD mass the paper bridge needs, and what each extra
-//! tonne buys. For scenarios 1–3 (SPEC §4 layouts) NSGA-II finds the front of total TMD
+//! tonne buys. For scenarios 1–3 (docs/MODEL.md §4 layouts) NSGA-II finds the front of total TMD
 //! mass (0.5–10% of the bridge's mass) against the mean d_max over the robust sample of
 //! `configs/paper-robust.toml` (random bridge, truck, speed and road) and the largest
 //! TMD stroke over the sample. The report gives the fronts (figures), each front's knee,
@@ -13,7 +13,7 @@ use tmdopt_algorithms::{Budget, Executor, FrontPoint, OptimizerConfig, Problem};
 use tmdopt_problems::bridge::config::BridgeTmdConfig;
 
 use crate::error::InputError;
-use crate::output::{check_writable_dir, write_atomic};
+use crate::output::{check_writable_dir, claim_out_dir, write_atomic};
 use crate::progress::{Progress, ProgressObserver};
 use crate::registry::DiskFiles;
 use crate::study::robust::PAPER_ROBUST;
@@ -70,7 +70,7 @@ pub struct ReportedPoint {
 /// One scenario's result.
 #[derive(Debug, Clone, Serialize)]
 pub struct ScenarioFront {
-    /// SPEC §4 layout.
+    /// docs/MODEL.md §4 layout.
     pub scenario: u32,
     /// The non-dominated designs, by mass.
     pub front: Vec<ReportedPoint>,
@@ -186,6 +186,7 @@ fn knee(front: &[&FrontPoint]) -> Option<usize> {
 pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
     let out = args.out_dir();
     check_writable_dir("--out", &out)?;
+    claim_out_dir(&out, "pareto.json", &args.identity(), args.force)?;
     let sizes = if args.quick { QUICK } else { FULL };
     let limit = tmdopt_problems::bridge::config::code_limit_daf(17.0);
     let start = std::time::Instant::now();
@@ -295,15 +296,16 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         paper_design,
         lighter_equal_design,
     };
+    // The figures, then the data, then report.md (which links the figures) last.
+    report::figures(&out, &results)?;
     write_atomic(
         &out.join("pareto.json"),
         serde_json::to_string_pretty(&results)?.as_bytes(),
     )?;
-    report::figures(&out, &results)?;
     let report = report::report(&results, start.elapsed().as_secs_f64());
     write_atomic(&out.join("report.md"), report.as_bytes())?;
-    print!("{report}");
-    eprintln!(
+    out!("{report}")?;
+    errln!(
         "study written to {} in {:.1} s",
         out.display(),
         start.elapsed().as_secs_f64()

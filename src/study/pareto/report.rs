@@ -51,7 +51,7 @@ pub(super) fn report(r: &ParetoResults, wall: f64) -> String {
         s += "**Quick run** (`--quick`): tiny sample and budget; the numbers show the format only.\n\n";
     }
     s += &format!(
-        "Paper bridge (SPEC.md), random bridge, truck, speed and class-C road of `configs/paper-robust.toml`: \
+        "Paper bridge (docs/MODEL.md), random bridge, truck, speed and class-C road of `configs/paper-robust.toml`: \
          {} members for the optimisation, {} fresh members for validation. NSGA-II, population {}, {} generations, seed {}; \
          total TMD mass 0.5–10% of the bridge's mass, shared equally by the TMDs of a layout. Wall time {:.1} s.\n\n",
         r.sizes.samples, r.sizes.validation_samples, r.sizes.population, r.sizes.generations, r.seed, wall

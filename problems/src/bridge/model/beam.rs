@@ -250,6 +250,24 @@ impl BeamConfig {
                 (spans.clone(), per)
             }
         };
+        // Dense stiffness, mass, damping and mode-shape matrices of n = 2·(elements + 1)
+        // DOFs, and the eigensolver's copies: about 8 of n² values.
+        let elements: usize = per_span.iter().sum();
+        let dofs = 2.0 * (elements as f64 + 1.0);
+        if let Err(e) = crate::memory::check(
+            &format!("a beam of {elements} elements ({dofs:.0} DOFs, dense matrices)"),
+            8.0 * 8.0 * dofs * dofs,
+        ) {
+            let field = if self.spans.is_some() {
+                "bridge.elements_per_span"
+            } else {
+                "bridge.elements"
+            };
+            return Err(ConfigError::param(
+                field,
+                format!("{e}; use fewer elements"),
+            ));
+        }
         positive("bridge.youngs_modulus", self.youngs_modulus, "Pa")?;
         positive("bridge.inertia", self.inertia, "m^4")?;
         positive("bridge.area", self.area, "m^2")?;

@@ -1,4 +1,4 @@
-//! Classical single-TMD designs (SPEC §4), with the Rana–Soong modal mass: the first
+//! Classical single-TMD designs (docs/MODEL.md §4), with the Rana–Soong modal mass: the first
 //! bridge mode normalised to 1 at the TMD node; its modal mass is the structure mass M,
 //! μ = m/M, ω the bridge's first circular frequency.
 //!

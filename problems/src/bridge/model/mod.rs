@@ -1,4 +1,4 @@
-//! The physical model (SPEC.md): beam, vehicle, road, TMDs, coupled time integration,
+//! The physical model (docs/MODEL.md): beam, vehicle, road, TMDs, coupled time integration,
 //! classical TMD designs. It knows nothing about optimisation.
 
 pub mod beam;

@@ -1,4 +1,4 @@
-//! The coupled vehicle–bridge–TMD system and its time integration (SPEC §5).
+//! The coupled vehicle–bridge–TMD system and its time integration (docs/MODEL.md §5).
 //!
 //! DOF vector `q = [bridge free DOFs, vehicle DOFs, TMD DOFs]`, `M q̈ + C q̇ + K q = F`.
 //! Tyre i at `x_i(t)` couples the vehicle DOF `s_i` to the surface: with `N_i` the Hermite
@@ -9,7 +9,7 @@
 //!
 //! **Contact.** The tyre's contact force (N, compression positive) is
 //! `F_i = P_i − k_i (w_i·q − r_i) − c_i (w_i·q̇ − ṙ_i)`. With [`Contact::Bilateral`] (the
-//! default, SPEC §5) the tyre is glued to the surface and `F_i` may go negative (the tyre
+//! default, docs/MODEL.md §5) the tyre is glued to the surface and `F_i` may go negative (the tyre
 //! pulls). With [`Contact::Unilateral`] a tyre carries no tension: while `F_i` would be
 //! negative it is off the surface, its spring and damper leave K, C and F, its static
 //! load no longer acts on the bridge, and its vehicle DOF `s_i` carries the unbalanced
@@ -62,7 +62,7 @@ pub use fast::LANES;
 #[serde(rename_all = "kebab-case")]
 pub enum Contact {
     /// The tyre stays on the surface and its force may go negative (tension): the paper's
-    /// model (SPEC §5), the default.
+    /// model (docs/MODEL.md §5), the default.
     #[default]
     Bilateral,
     /// The tyre carries no tension: while its force would be negative it is off the
@@ -173,6 +173,82 @@ pub struct Extent {
 /// Four (free DOF index, value) pairs; a fixed DOF is `(0, 0.0)`.
 pub(crate) type Shape = [(usize, f64); 4];
 
+/// The most steps a crossing may have: the static crossing of a vehicle on tyres costs
+/// about 0.1 ms a step (a dense solve of the coupled stiffness), so 2·10⁶ steps are
+/// minutes before the first design is evaluated.
+pub const MAX_STEPS: f64 = 2e6;
+
+/// Bytes a crossing of `steps` steps holds and writes (an estimate from above): per
+/// step and tyre its shape functions and road (88 B), the fast path's tables (two of
+/// `nb` modes, the tyres' coupling, the static correction's `nf` DOFs beyond
+/// [`fast::GAD_TABLE_MODES`] modes); per step the road's row and a [`Response`]'s
+/// histories (time, midspan, acceleration, every axle, up to 8 TMDs).
+fn history_bytes(steps: f64, nt: usize, axles: usize, nb: usize, nf: usize) -> f64 {
+    let nb = nb.clamp(1, nf.max(1)) as f64;
+    let gad = if nb as usize > fast::GAD_TABLE_MODES {
+        nf as f64
+    } else {
+        0.0
+    };
+    let per_tyre = 88.0 + 8.0 * (2.0 * nb + nt as f64 + gad);
+    let per_step = 24.0 + nt as f64 * per_tyre + 8.0 * (3.0 + axles as f64 + 8.0);
+    (steps + 1.0) * per_step
+}
+
+/// Refuses a crossing whose histories exceed the memory limit
+/// ([`crate::memory`]), naming the field that makes it long: `tail_s`,
+/// `approach_m`, the slow `speed` (over `travel` m of bridge and vehicle) or a small `dt`.
+fn check_history(
+    extent: &Extent,
+    speed: f64,
+    dt: f64,
+    t_end: f64,
+    travel: f64,
+    bytes: impl FnOnce() -> f64,
+) -> Result<(), ConfigError> {
+    let steps = t_end / dt;
+    let what = format!("{steps:.1e} steps of dt = {dt} s over {t_end:.3e} s, whose history");
+    let e = if steps > MAX_STEPS {
+        format!(
+            "{steps:.1e} steps of dt = {dt:e} s over {t_end:.3e} s; a crossing has at most \
+             {MAX_STEPS:.0e} (one of 10⁶ steps already takes minutes)"
+        )
+    } else {
+        match crate::memory::check(&what, bytes()) {
+            Ok(()) => return Ok(()),
+            Err(e) => e,
+        }
+    };
+    let parts = [
+        ("tail_s", extent.tail_s, format!("{} s", extent.tail_s)),
+        (
+            "approach_m",
+            extent.approach_m / speed,
+            format!("{} m", extent.approach_m),
+        ),
+        ("speed", travel / speed, format!("{speed} m/s")),
+    ];
+    let (field, share, value) = parts
+        .iter()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("three parts");
+    // A step far below the paper's 2 ms is the cause when no part is long.
+    let (field, value) = if *share < 10.0 && dt < 1e-4 {
+        ("dt", format!("{dt:e} s"))
+    } else {
+        (*field, value.clone())
+    };
+    let verb = if matches!(field, "speed" | "dt") {
+        "raise"
+    } else {
+        "lower"
+    };
+    Err(ConfigError::param(
+        field,
+        format!("{value} gives {e}; {verb} {field}"),
+    ))
+}
+
 fn dense_shape(sh: [(Option<usize>, f64); 4]) -> Shape {
     sh.map(|(d, v)| match d {
         Some(d) => (d, v),
@@ -193,7 +269,7 @@ pub struct Response {
     pub node_max: Vec<f64>,
     /// Contact force of every axle at every step, compression positive (N): the static
     /// load minus the tyre's spring and damper forces,
-    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (SPEC §5); exactly 0 while a
+    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (docs/MODEL.md §5); exactly 0 while a
     /// tyre with [`Contact::Unilateral`] is off the surface; the static load of an axle
     /// without a tyre. `[axle][step]`; empty vectors on the d_max-only path.
     pub contact: Vec<Vec<f64>>,
@@ -415,12 +491,16 @@ impl Crossing {
         let cmodal = beam.modal_damping(&omega);
         let length = beam.length();
         let t_end = (extent.approach_m + length + vehicle.length()) / speed + extent.tail_s;
-        let steps = ((t_end / dt) - 1e-9).ceil().max(1.0) as usize;
-        let front = vehicle.front_offset();
         let tyred: Vec<usize> = (0..vehicle.axles.len())
             .filter(|&i| vehicle.axles[i].tyre.is_some())
             .collect();
         let nt = tyred.len();
+        let kept = beam.kept_modes(&omega);
+        check_history(&extent, speed, dt, t_end, length + vehicle.length(), || {
+            history_bytes(t_end / dt, nt, vehicle.axles.len(), kept, omega.len())
+        })?;
+        let steps = ((t_end / dt) - 1e-9).ceil().max(1.0) as usize;
+        let front = vehicle.front_offset();
         let mut r = Vec::with_capacity(steps + 1);
         let mut shapes = Vec::with_capacity((steps + 1) * nt);
         for n in 0..=steps {
@@ -446,7 +526,6 @@ impl Crossing {
             .collect();
         force_axles.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mid = dense_shape(beam.shape_at(beam.reference_x()));
-        let kept = beam.kept_modes(&omega);
         let fast = fast::FastData::new(&omega, &phi, &kb, kept, &cmodal, dt, &shapes, &mid, nt);
         Ok(Self {
             shapes,
@@ -521,7 +600,7 @@ impl Crossing {
         self.contact
     }
 
-    /// The paper case (SPEC): its bridge and truck, `road`, `speed`, Δt = 2 ms.
+    /// The paper case (docs/MODEL.md): its bridge and truck, `road`, `speed`, Δt = 2 ms.
     pub fn paper(road: Road, speed: f64) -> Result<Self, ConfigError> {
         Self::new(Beam::paper(), Vehicle::paper(), road, speed, 2e-3)
     }

@@ -54,7 +54,7 @@ pub struct Vehicle {
     pub axles: Vec<Axle>,
 }
 
-/// The paper's truck (SPEC §2); every field can be changed in a config.
+/// The paper's truck (docs/MODEL.md §2); every field can be changed in a config.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TruckConfig {

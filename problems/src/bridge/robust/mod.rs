@@ -1,4 +1,4 @@
-//! Robust TMD design under uncertainty (SPEC §6): the objective is a statistic of d_max
+//! Robust TMD design under uncertainty (docs/MODEL.md §6): the objective is a statistic of d_max
 //! over a sample of random bridges, vehicles, speeds and roads.
 //!
 //! **Common random numbers.** The sample (S bridges, vehicles, speeds and road profiles)
@@ -236,7 +236,7 @@ impl Variable {
 /// The statistic of d_max over the sample that is minimised.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Statistic {
-    /// Mean of d_max (mm) (SPEC §6).
+    /// Mean of d_max (mm) (docs/MODEL.md §6).
     Mean,
     /// Mean + κ·std of d_max (mm).
     MeanPlusStd(f64),

@@ -45,7 +45,7 @@ pub use lanes::LANES;
 /// every free DOF built with the crossing; at or below it they are computed in the step
 /// (a dot product of the kept modes), which keeps the crossing's tables small enough to
 /// stay in cache when a robust problem cycles through its samples.
-const GAD_TABLE_MODES: usize = 16;
+pub(crate) const GAD_TABLE_MODES: usize = 16;
 
 /// Most connections (tyres + TMDs) the fixed-size Woodbury system holds.
 const MAX_CONN: usize = 16;

@@ -36,7 +36,7 @@ fn positions(sim: &Crossing, n: usize) -> Vec<f64> {
 /// point loads anywhere, and midspan is a node): 1e-9 of the peak is rounding. The truck
 /// is coupled to the bridge through its tyres, so while the rear axles stand on the rigid
 /// road its suspension carries a little of the front axle's share: below 1e-4 of the
-/// peak (observed 1.4e-5; misplacing an axle by one 5 cm step of travel gives 1e-3). The paper's d_static is 0.3132 mm (SPEC §5 case, 25 m/s).
+/// peak (observed 1.4e-5; misplacing an axle by one 5 cm step of travel gives 1e-3). The paper's d_static is 0.3132 mm (docs/MODEL.md §5 case, 25 m/s).
 #[test]
 fn static_crossing_follows_the_influence_lines() {
     let force = VehicleConfig::Force { load: 1e5 }.check().unwrap();
@@ -126,7 +126,7 @@ fn rigid_beam() -> Beam {
 /// The amplitude is measured over the last 4 s (20 whole periods, after 6 s in which the
 /// slowest transient decays by e^{-11}). Why 1e-4 of the amplitude: the error is
 /// Newmark's, second order in Δt (observed 1.6e-4 at Δt = 1 ms, 3.9e-5 at 0.5 ms), and
-/// the beam's deflection is 6e-5 of the road; dropping the tyre damper's c_t·ṙ input (SPEC §5) changes the force by 8% for
+/// the beam's deflection is 6e-5 of the road; dropping the tyre damper's c_t·ṙ input (docs/MODEL.md §5) changes the force by 8% for
 /// the quarter car and 47% for the sprung mass, and a wrong sign of ṙ by twice that.
 #[test]
 fn vehicles_on_a_sinusoidal_road_follow_their_frequency_response() {

@@ -18,7 +18,7 @@ fn undamped_paper_beam() -> Beam {
     .unwrap()
 }
 
-/// SPEC §1 gives the paper's first three frequencies to 5 digits; 0.05% is the acceptance
+/// docs/MODEL.md §1 gives the paper's first three frequencies to 5 digits; 0.05% is the acceptance
 /// tolerance (the 5th digit is ±0.005%).
 #[test]
 fn paper_bridge_frequencies() {
@@ -302,7 +302,7 @@ fn harmonics_file_reproduces_the_profile() {
     assert!(Road::parse_samples_csv("x,elevation\n0,0\n0,0.01\n", "s.csv").is_err());
 }
 
-/// Den Hartog and Warburton for the paper case (SPEC §4: one TMD of 4498.2 kg at node 18),
+/// Den Hartog and Warburton for the paper case (docs/MODEL.md §4: one TMD of 4498.2 kg at node 18),
 /// every parameter against values worked out by hand to 5 significant digits, so
 /// 5e-5 relative is the tolerance. The hand arithmetic:
 /// - ω₁ = (π/L)²·√(EI/ρA) = 0.0341509 · √(3.204e10 / 8820) = 0.0341509 · 1905.952
