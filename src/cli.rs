@@ -229,7 +229,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     let origin = args.config.display().to_string();
     let mut cfg = raw
         .check()
-        .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        .map_err(|e| crate::config::in_file(&args.config, e))?;
     #[cfg(feature = "mpi")]
     if worker {
         return crate::cluster::serve(cfg.problem.as_ref());

@@ -135,6 +135,65 @@ pub fn expect_kind(path: &Path, want: FileKind, command: &str) -> Result<(), Inp
     )))
 }
 
+/// `origin: e`, with the line of the key `e` names where the file `path` has it: a
+/// section's parameters reach their checks as a table without positions, so an unknown
+/// or bad key under `[problem]` or `[optimizer]` (`problem.bridge.spann: unknown field
+/// …`) would otherwise have no line, unlike the rest of the file's errors.
+pub fn in_file(path: &Path, e: impl std::fmt::Display) -> InputError {
+    let origin = path.display();
+    let msg = e.to_string();
+    let line = msg
+        .split_once(": ")
+        .filter(|(p, _)| p.starts_with("problem.") || p.starts_with("optimizer."))
+        .and_then(|(p, _)| {
+            let text = std::fs::read_to_string(path).ok()?;
+            line_of_key(&text, p)
+        });
+    match line {
+        Some(l) => InputError::new(format!("{origin}:{l}: {msg}")),
+        None => InputError::new(format!("{origin}: {msg}")),
+    }
+}
+
+/// The 1-based line of the key at `path` (`problem.bridge.spann`, `problem.tmd[1].mass`)
+/// in TOML `text`: the line `spann = …` under the header `[problem.bridge]` (for an
+/// array of tables, the n-th `[[problem.tmd]]`). `None` if the file does not have it on
+/// a line of its own (an inline table, a dotted key).
+fn line_of_key(text: &str, path: &str) -> Option<usize> {
+    let (table, key) = path.rsplit_once('.')?;
+    // `problem.tmd[1]` is the second `[[problem.tmd]]`.
+    let (table, index) = match table.strip_suffix(']').and_then(|t| t.rsplit_once('[')) {
+        Some((t, i)) => (t, i.parse::<usize>().ok()?),
+        None => (table, 0),
+    };
+    let mut seen = 0usize;
+    let mut in_table = false;
+    for (n, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if let Some(h) = line.strip_prefix('[') {
+            let array = h.starts_with('[');
+            let name = h.trim_start_matches('[');
+            let name = name.split(']').next().unwrap_or_default().trim();
+            in_table = name == table && {
+                if array {
+                    seen += 1;
+                    seen == index + 1
+                } else {
+                    index == 0
+                }
+            };
+            continue;
+        }
+        if in_table {
+            let k = line.split('=').next().unwrap_or_default().trim();
+            if line.contains('=') && k.trim_matches('"') == key {
+                return Some(n + 1);
+            }
+        }
+    }
+    None
+}
+
 /// Parses TOML text; `origin` names the source in errors.
 pub fn parse_toml<T: serde::de::DeserializeOwned>(
     text: &str,

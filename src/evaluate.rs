@@ -175,7 +175,7 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
     let name =
         take_name(&mut params, "problem").map_err(|e| InputError::new(format!("{origin}: {e}")))?;
     let problem = registry::build_problem(&name, &params, raw.seed, "problem")
-        .map_err(|e| InputError::new(format!("{origin}: {e}")))?;
+        .map_err(|e| crate::config::in_file(&args.config, e))?;
     if problem.objectives() > 1 {
         return Err(InputError::new(format!(
             "{origin}: problem: {name} has {} objectives; evaluate prints one cost per point",

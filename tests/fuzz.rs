@@ -286,8 +286,8 @@ fn fuzz_bench_configs() {
 fn fuzz_tables_and_records() {
     small_limit();
     let samples = vec![
-        "x,z\n0,0\n0.01,0.001\n0.02,-0.002\n0.03,0.0005\n".to_string(),
-        "# distance (m), elevation (m)\n0.0, 0.0\n1.0, 1e-3\n2.0, -2e-3\n".to_string(),
+        "x,elevation\n0,0\n0.01,0.001\n0.02,-0.002\n0.03,0.0005\n".to_string(),
+        "x, elevation\n0.0, 0.0\n1.0, 1e-3\n2.0, -2e-3\n".to_string(),
     ];
     fuzz("samples", &samples, |t| {
         if let Ok(road) = Road::parse_samples_csv(t, "fuzz") {
@@ -300,7 +300,7 @@ fn fuzz_tables_and_records() {
             let _ = road.at(3.0);
         }
     });
-    let axles = vec!["x_m,load_n\n0,170000\n3,170000\n14.5,170000\n17.5,170000\n".to_string()];
+    let axles = vec!["position,load\n0,170000\n3,170000\n14.5,170000\n17.5,170000\n".to_string()];
     fuzz("axles", &axles, |t| {
         let _ = parse_axles_csv(t, "fuzz");
     });

@@ -248,3 +248,59 @@ fn aliases_are_listed_and_runs_report_the_catalogue_name() {
     assert_eq!(v["optimizer"], "cma-es");
     assert_eq!(v["problem"], "f1");
 }
+
+/// `bench --dry-run` says how many evaluations the bench makes and about how long it
+/// takes, not only the number of runs: 2 problems × 1 optimiser × 3 runs of 50
+/// evaluations are 300; a budget of iterations counts population × iterations.
+#[test]
+fn a_dry_run_estimates_evaluations_and_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = write(
+        dir.path(),
+        "b.toml",
+        "runs = 3\n[budget]\nmax_evaluations = 50\n[[problem]]\nnames = [\"f1\", \"f2\"]\ndim = 2\n[[optimizer]]\nname = \"woa\"\npopulation = 10\n",
+    );
+    let o = tmdopt(&["bench", "--config", &cfg, "--out", "unused", "--dry-run"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(text.contains("= 6 runs"), "{text}");
+    assert!(text.contains(": at most 300 evaluations, about "), "{text}");
+    let cfg = write(
+        dir.path(),
+        "c.toml",
+        "runs = 2\n[budget]\nmax_iterations = 5\n[[problem]]\nname = \"f1\"\ndim = 2\n[[optimizer]]\nname = \"woa\"\npopulation = 10\n",
+    );
+    let o = tmdopt(&["bench", "--config", &cfg, "--out", "unused", "--dry-run"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains(": at most 100 evaluations, about "), "{text}");
+    assert!(!std::path::Path::new("unused").exists());
+}
+
+/// Unknown or bad keys under `[problem]`, `[problem.bridge]`, `[[problem.tmd]]` and
+/// `[optimizer]` of a run config name their line, as the rest of the file's errors do.
+#[test]
+fn keys_of_run_config_sections_name_their_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "seed = 1\n[problem]\nname = \"bridge-tmd\"\n[problem.bridge]\nspann = 3\n[optimizer]\nname = \"woa\"\n[budget]\nmax_iterations = 3\n",
+            ":5: problem.bridge.spann: unknown field `spann`",
+        ),
+        (
+            "seed = 1\n[problem]\nname = \"bridge-tmd\"\n[optimizer]\nname = \"woa\"\npopulaton = 3\n[budget]\nmax_iterations = 3\n",
+            ":6: optimizer.populaton: unknown field `populaton`",
+        ),
+        (
+            "[problem]\nname = \"f1\"\ndims = 3\n[optimizer]\nname = \"woa\"\n[budget]\nmax_iterations = 3\n",
+            ":3: problem.dims: unknown field `dims`",
+        ),
+        (
+            "[problem]\nname = \"bridge-tmd\"\n[[problem.tmd]]\nnode = 18\nmass = 1000.0\nk_bounds = [0.0, 1e7]\nc_bounds = [0.0, 1e5]\n[[problem.tmd]]\nnode = 9\nmass = -1.0\nk_bounds = [0.0, 1e7]\nc_bounds = [0.0, 1e5]\n[optimizer]\nname = \"woa\"\n[budget]\nmax_iterations = 3\n",
+            ":10: problem.tmd[1].mass",
+        ),
+    ];
+    for (i, (text, needle)) in cases.iter().enumerate() {
+        let cfg = write(dir.path(), &format!("{i}.toml"), text);
+        assert_input_error(&["run", "--config", &cfg], &[&format!("{cfg}{needle}")]);
+    }
+}

@@ -17,6 +17,7 @@ use crate::error::InputError;
 use crate::output::check_writable_dir;
 
 pub mod config;
+mod estimate;
 mod folder;
 mod ioh;
 mod plots;
@@ -147,6 +148,10 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
             plan.problems.len(),
             plan.optimizers.len(),
             plan.raw.runs,
+        )?;
+        outln!(
+            "{origin}: {}",
+            estimate::line(&plan, owned, rayon::current_num_threads())
         )?;
         return Ok(0);
     }

@@ -301,6 +301,16 @@ pub struct ExcitationConfig {
     pub frequencies: usize,
     /// `synthetic`: seed of the phases. Defaults to the run's seed.
     pub seed: Option<u64>,
+    /// `record` and `synthetic`: responses read N times per sample interval (the record
+    /// interpolated linearly between its samples, as the first-order-hold propagation
+    /// assumes, so the substeps are exact), so that peaks between samples are not
+    /// missed. Defaults to 1 (peaks at the samples).
+    #[serde(skip_serializing_if = "is_one")]
+    pub output_substeps: usize,
+}
+
+fn is_one(n: &usize) -> bool {
+    *n == 1
 }
 
 impl Default for ExcitationConfig {
@@ -328,6 +338,7 @@ impl Default for ExcitationConfig {
             omega_max: 100.0,
             frequencies: 2000,
             seed: None,
+            output_substeps: 1,
         }
     }
 }
@@ -396,7 +407,7 @@ impl ExcitationConfig {
         let cp = spectrum == Some(SpectrumName::CloughPenzien);
         let jennings = synthetic && self.envelope == EnvelopeName::Jennings;
         let sh = synthetic && self.envelope == EnvelopeName::SaragoniHart;
-        let checks: [(bool, bool, &str, &str); 12] = [
+        let checks: [(bool, bool, &str, &str); 13] = [
             (
                 self.s0.is_some(),
                 spectrum.is_some(),
@@ -449,6 +460,12 @@ impl ExcitationConfig {
             ),
             (self.seed.is_some(), synthetic, "seed", "type \"synthetic\""),
             (
+                self.output_substeps != 1,
+                k == Record || synthetic,
+                "output_substeps",
+                "type \"record\" or \"synthetic\"",
+            ),
+            (
                 self.spectrum != SpectrumName::KanaiTajimi,
                 synthetic,
                 "spectrum",
@@ -498,6 +515,12 @@ impl ExcitationConfig {
                 ),
             ));
         }
+        let e = self.unsampled(files, seed)?;
+        self.substepped(e)
+    }
+
+    /// The excitation with its records as given (no substeps).
+    fn unsampled(&self, files: &dyn Files, seed: u64) -> Result<Excitation, ConfigError> {
         match self.kind {
             ExcitationType::WhiteNoise => Ok(Excitation::Stationary(
                 self.spectrum(SpectrumName::WhiteNoise)?,
@@ -517,6 +540,46 @@ impl ExcitationConfig {
                 })
             }
         }
+    }
+
+    /// Records read `output_substeps` times per interval: each interpolated linearly
+    /// between its samples (what the first-order-hold propagation assumes, so the
+    /// response at the samples is unchanged but for rounding) at dt / N.
+    fn substepped(&self, e: Excitation) -> Result<Excitation, ConfigError> {
+        let n = self.output_substeps;
+        if n == 0 {
+            return Err(ConfigError::param(
+                "excitation.output_substeps",
+                "must be at least 1, got 0",
+            ));
+        }
+        let Excitation::Records { dt, records } = e else {
+            return Ok(e);
+        };
+        if n == 1 {
+            return Ok(Excitation::Records { dt, records });
+        }
+        let values: f64 = records.iter().map(|r| r.len() as f64).sum::<f64>() * n as f64;
+        crate::memory::check(
+            &format!("{values:.2e} substep values of the records"),
+            8.0 * values,
+        )
+        .map_err(|e| ConfigError::param("excitation.output_substeps", format!("{n}: {e}")))?;
+        let records = records
+            .iter()
+            .map(|a| {
+                let mut out = Vec::with_capacity((a.len() - 1) * n + 1);
+                for w in a.windows(2) {
+                    out.extend((0..n).map(|j| w[0] + (w[1] - w[0]) * (j as f64 / n as f64)));
+                }
+                out.extend(a.last());
+                out
+            })
+            .collect();
+        Ok(Excitation::Records {
+            dt: dt / n as f64,
+            records,
+        })
     }
 
     fn kind_name(&self) -> String {

@@ -161,8 +161,9 @@ pub fn simulate(
             let f_max = sim.frequencies_with_tmds_hz.last().copied().unwrap_or(0.0);
             if dt * f_max > 0.1 {
                 sim.warnings.push(format!(
-                    "excitation dt = {dt} s is more than a tenth of the shortest period ({:.3} s): peaks between samples are missed",
-                    1.0 / f_max
+                    "excitation dt = {dt} s is more than a tenth of the shortest period ({:.3} s): peaks between samples may be missed by up to {:.1}% (1 − cos(π·dt·f)); excitation.output_substeps = N reads them N times per sample exactly",
+                    1.0 / f_max,
+                    (1.0 - (std::f64::consts::PI * dt * f_max).cos()) * 100.0
                 ));
             }
         }

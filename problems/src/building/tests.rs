@@ -852,3 +852,90 @@ fn more_bad_input_names_the_field() {
         assert!(e.starts_with(want), "{e}");
     }
 }
+
+/// `output_substeps = N` reads the response N times per sample interval of a record,
+/// exactly: the first-order-hold propagation takes the ground motion as linear between
+/// samples, so interpolating it linearly and propagating dt/N at a time gives the same
+/// response at the samples (to rounding: 1e-9 of the peak; observed about 1e-13) and the
+/// response between them. Peaks read at the substeps are at least those read at the
+/// samples (OpenSees, integrating between samples, found the sampled peaks low by 3e-4
+/// to 2e-3), and they converge: 16 substeps are within 1e-4 of 64.
+#[test]
+fn output_substeps_read_the_response_between_samples_exactly() {
+    let sim = |n: usize| {
+        let cfg = SimulateBuildingConfig {
+            seed: 3,
+            building: BuildingConfig::default(),
+            tmd: vec![TmdConfig {
+                floor: 10,
+                mass: 41550.0,
+                k: 3.3e5,
+                c: 3.1e4,
+            }],
+            excitation: ExcitationConfig {
+                kind: ExcitationType::Synthetic,
+                records: 1,
+                duration: 8.0,
+                dt: Some(0.02),
+                frequencies: 400,
+                output_substeps: n,
+                ..ExcitationConfig::default()
+            },
+        };
+        super::simulate::simulate(&cfg, &NoFiles).unwrap()
+    };
+    let (one, eight) = (sim(1), sim(8));
+    let (h1, h8) = (one.histories.unwrap(), eight.histories.unwrap());
+    assert_eq!(h8.time.len(), 8 * (h1.time.len() - 1) + 1);
+    let peak = h1
+        .top_displacement
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    for (k, v) in h1.top_displacement.iter().enumerate() {
+        assert!(
+            (h8.top_displacement[8 * k] - v).abs() <= 1e-9 * peak,
+            "sample {k}: {} vs {v}",
+            h8.top_displacement[8 * k]
+        );
+    }
+    let (p1, p8) = (one.peak.unwrap(), eight.peak.unwrap());
+    for (a, b) in p1
+        .displacement
+        .iter()
+        .chain(&p1.drift)
+        .chain(&p1.acceleration)
+        .zip(
+            p8.displacement
+                .iter()
+                .chain(&p8.drift)
+                .chain(&p8.acceleration),
+        )
+    {
+        assert!(*b >= a * (1.0 - 1e-12), "{b} < {a}");
+    }
+    assert!(p8
+        .acceleration
+        .iter()
+        .zip(&p1.acceleration)
+        .any(|(b, a)| b > a));
+    let (p16, p64) = (sim(16).peak.unwrap(), sim(64).peak.unwrap());
+    for (a, b) in p16.acceleration.iter().zip(&p64.acceleration) {
+        assert_relative_eq!(*a, *b, max_relative = 1e-4);
+    }
+    // Only where there are records, and at least one substep.
+    let bad = ExcitationConfig {
+        output_substeps: 4,
+        ..ExcitationConfig::default()
+    };
+    let e = bad.check(&NoFiles, 0).unwrap_err().to_string();
+    assert!(
+        e.starts_with("excitation.output_substeps: only applies to"),
+        "{e}"
+    );
+    let zero = ExcitationConfig {
+        kind: ExcitationType::Synthetic,
+        output_substeps: 0,
+        ..ExcitationConfig::default()
+    };
+    assert!(zero.check(&NoFiles, 0).is_err());
+}

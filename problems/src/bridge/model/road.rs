@@ -110,6 +110,11 @@ impl IsoProfile {
     }
 }
 
+/// How close to a sample, as a share of the sample spacing, a position counts as on it
+/// ([`Road::at`]): far above rounding (1e-16 of x), far below any step a crossing takes
+/// (v·Δt is a good part of a spacing or more).
+pub const SAMPLE_SNAP: f64 = 1e-9;
+
 /// A profile as a sum of cosines.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Harmonics {
@@ -128,7 +133,12 @@ pub enum Road {
     Smooth,
     /// `r(x) = Σ a_k cos(2π n_k x + θ_k)`.
     Harmonics(Harmonics),
-    /// Linear interpolation of samples (x ascending); constant beyond the ends.
+    /// Linear interpolation of samples (x ascending); constant beyond the ends. Its slope
+    /// jumps at every sample: there (to rounding) [`Road::at`] gives the mean of both
+    /// sides', so that ṙ does not depend on how a wheel's position rounds. A wheel's
+    /// ṙ = v·slope is still piecewise constant, jumping at every sample it passes: with
+    /// samples Δx apart and a step of v·Δt, the tyre damper's force changes in jumps of
+    /// c_t·v·Δslope at a rate v/Δx, which a step resolves only when v·Δt < Δx.
     Samples {
         /// Positions (m), strictly ascending.
         x: Vec<f64>,
@@ -154,16 +164,44 @@ impl Road {
                 (r, s)
             }
             Road::Samples { x: xs, z } => {
+                let last = xs.len() - 1;
+                // Slope of interval j (from sample j to j + 1); 0 beyond the ends.
+                let slope = |j: usize| {
+                    if j >= last {
+                        0.0
+                    } else {
+                        (z[j + 1] - z[j]) / (xs[j + 1] - xs[j])
+                    }
+                };
+                let above = xs.partition_point(|&xi| xi <= x);
+                // A wheel on a sample, to rounding: the profile has a kink there, and the
+                // side a rounding of x falls on must not decide the slope (the tyre
+                // damper's ṙ). Within SAMPLE_SNAP of the spacing (and a few ulps of x) of
+                // sample k, the slope is the mean of both sides' and the elevation z_k.
+                for k in [above.wrapping_sub(1), above] {
+                    if k > last {
+                        continue;
+                    }
+                    let h = match (k.checked_sub(1), k < last) {
+                        (Some(l), true) => (xs[k] - xs[l]).min(xs[k + 1] - xs[k]),
+                        (Some(l), false) => xs[k] - xs[l],
+                        (None, _) => xs[1] - xs[0],
+                    };
+                    let tol = SAMPLE_SNAP * h + 8.0 * f64::EPSILON * x.abs();
+                    if (x - xs[k]).abs() <= tol {
+                        let left = k.checked_sub(1).map_or(0.0, slope);
+                        return (z[k], 0.5 * (left + slope(k)));
+                    }
+                }
                 if x <= xs[0] {
                     return (z[0], 0.0);
                 }
-                let last = xs.len() - 1;
                 if x >= xs[last] {
                     return (z[last], 0.0);
                 }
-                let i = xs.partition_point(|&xi| xi <= x) - 1;
-                let slope = (z[i + 1] - z[i]) / (xs[i + 1] - xs[i]);
-                (z[i] + slope * (x - xs[i]), slope)
+                let i = above - 1;
+                let s = slope(i);
+                (z[i] + s * (x - xs[i]), s)
             }
         }
     }

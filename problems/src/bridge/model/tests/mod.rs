@@ -643,4 +643,5 @@ mod convergence;
 mod lanes;
 mod modes;
 mod rail;
+mod sampled;
 mod tmd;
