@@ -295,3 +295,76 @@ fn a_full_disk_under_out_leaves_no_index_to_missing_files() {
         }
     }
 }
+
+/// A bench killed (SIGKILL) at 10 moments drawn from a fixed seed and resumed each time
+/// with `--resume` (which repairs a record cut mid-line) ends with the summary and the
+/// runs of the uninterrupted bench (timing columns aside).
+#[test]
+fn a_bench_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = common::write(
+        dir.path(),
+        "b.toml",
+        "runs = 6\nmaster_seed = 2\n[budget]\nmax_evaluations = 40000\n[[problem]]\nnames = [\"f1\", \"f9\"]\ndim = 10\n[[optimizer]]\nname = \"woa\"\npopulation = 20\n[[optimizer]]\nname = \"de\"\n",
+    );
+    let full = dir.path().join("full");
+    let o = bin()
+        .args(["bench", "--config", &cfg, "--out"])
+        .arg(&full)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let cut = dir.path().join("cut");
+    let mut state: u64 = 0x0123_4567_89ab_cdef;
+    let mut kills = 0;
+    let mut finished = false;
+    for attempt in 0..10 {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        let mut b = bin();
+        b.args(["bench", "--config", &cfg, "--out"]).arg(&cut);
+        if attempt > 0 {
+            b.arg("--resume");
+        }
+        let child = b.stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+        std::thread::sleep(Duration::from_millis(30 + (state >> 33) % 150));
+        let _ = Command::new("kill")
+            .args(["-KILL", &child.id().to_string()])
+            .status();
+        let o = child.wait_with_output().unwrap();
+        match o.status.code() {
+            Some(0) => {
+                finished = true;
+                break;
+            }
+            Some(c) => panic!("exit {c}: {}", String::from_utf8_lossy(&o.stderr)),
+            None => kills += 1,
+        }
+    }
+    if !finished {
+        let o = bin()
+            .args(["bench", "--config", &cfg, "--out"])
+            .arg(&cut)
+            .arg("--resume")
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    assert!(kills >= 3, "only {kills} kills landed");
+    assert_eq!(common::timeless_summary(&cut), common::timeless_summary(&full));
+    let runs = |d: &std::path::Path| {
+        let text = std::fs::read_to_string(d.join("runs.csv")).unwrap();
+        let mut rdr = csv::Reader::from_reader(text.as_bytes());
+        let h = rdr.headers().unwrap().clone();
+        let keep: Vec<usize> = (0..h.len()).filter(|&i| !h[i].contains("wall")).collect();
+        rdr.records()
+            .map(|r| {
+                let r = r.unwrap();
+                keep.iter().map(|&i| r[i].to_string()).collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(runs(&cut), runs(&full));
+    println!("{kills} kills");
+}

@@ -304,3 +304,30 @@ fn keys_of_run_config_sections_name_their_line() {
         assert_input_error(&["run", "--config", &cfg], &[&format!("{cfg}{needle}")]);
     }
 }
+
+/// What the fuzzer found (tests/data/fuzz/ replays the inputs every run): a span of
+/// 1e-320 m passed the "positive" check and the eigensolver panicked on a mass matrix
+/// that underflowed; an L-SHADE `memory_size` of 2⁶³ − 1 was a capacity-overflow panic.
+#[test]
+fn values_far_outside_engineering_ranges_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let sim = write(
+        dir.path(),
+        "tiny.toml",
+        "[bridge]\nspans = [15.0, 1e-320]\n[vehicle]\ntype = \"train\"\ntrain = \"HSLM-A4\"\n",
+    );
+    assert_input_error(
+        &["simulate", "--config", &sim],
+        &["bridge: the stiffness or mass matrix is not positive definite"],
+    );
+    let cfg = run_config(
+        dir.path(),
+        "h.toml",
+        "name = \"f9\"\ndim = 2",
+        "name = \"lshade\"\nmemory_size = 9223372036854775807",
+    );
+    assert_input_error(
+        &["run", "--config", &cfg],
+        &["optimizer.memory_size: must be at most 10000"],
+    );
+}

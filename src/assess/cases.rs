@@ -77,6 +77,7 @@ pub(super) fn road_rows(
                         road: RoadConfig {
                             class: RoadClass::Iso(class),
                             seed: a.seed + i,
+                            contact_patch_m: cfg.road.contact_patch_m,
                             ..RoadConfig::default()
                         },
                         ..cfg.clone()

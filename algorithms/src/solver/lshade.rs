@@ -86,6 +86,9 @@ use crate::solver::{
     OptimizerConfig,
 };
 
+/// The most memory slots `H` (the paper uses 6; CEC entries at most a few hundred).
+pub const MAX_MEMORY_SIZE: usize = 10_000;
+
 /// The initial value of every memory slot, `M_F` and `M_CR`.
 pub const INITIAL_MEMORY: f64 = 0.5;
 
@@ -125,7 +128,7 @@ impl OptimizerConfig for LshadeConfig {
     type Params = LshadeParams;
 
     /// Validates: `population_factor` in (0, 1e4], `min_population >= 4`,
-    /// `memory_size >= 1`, `p` in (0, 1], `archive_rate` in [0, 100].
+    /// `memory_size` in 1..=10000, `p` in (0, 1], `archive_rate` in [0, 100].
     fn check(&self) -> Result<LshadeParams, AlgoError> {
         let f = self.population_factor;
         if !(f.is_finite() && f > 0.0 && f <= 1e4) {
@@ -136,6 +139,17 @@ impl OptimizerConfig for LshadeConfig {
         }
         check_count("min_population", self.min_population, 4)?;
         check_count("memory_size", self.memory_size, 1)?;
+        // H pairs of means are kept; past this the memory only dilutes (the paper uses 6,
+        // CEC entries at most a few hundred) and a huge H is an allocation failure.
+        if self.memory_size > MAX_MEMORY_SIZE {
+            return Err(AlgoError::param(
+                "memory_size",
+                format!(
+                    "must be at most {MAX_MEMORY_SIZE}, got {}",
+                    self.memory_size
+                ),
+            ));
+        }
         if !(self.p.is_finite() && self.p > 0.0 && self.p <= 1.0) {
             return Err(AlgoError::param(
                 "p",

@@ -290,8 +290,18 @@ pub(crate) fn check_count(
             format!("must be at least {min}, got {value}"),
         ));
     }
+    if value > MAX_COUNT {
+        return Err(crate::AlgoError::param(
+            field,
+            format!("must be at most {MAX_COUNT}, got {value}"),
+        ));
+    }
     Ok(value)
 }
+
+/// The largest count a parameter may have (population, memory slots, restarts): beyond
+/// it a config is a typo, and its allocation would abort the process.
+pub const MAX_COUNT: usize = 100_000_000;
 
 /// Validation helper: a finite number in `[lo, hi]`.
 pub(crate) fn check_range(

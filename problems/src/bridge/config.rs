@@ -105,6 +105,11 @@ pub struct RoadConfig {
     pub harmonics_file: Option<PathBuf>,
     /// A samples table (CSV `x,elevation`), replacing the generated profile.
     pub samples_file: Option<PathBuf>,
+    /// The tyres' contact patch (m): every tyre sees the moving average of the profile
+    /// over this footprint ([`Road::averaged`]; VBI-2D's filter is 0.24 m). Defaults to
+    /// none (a point contact).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_patch_m: Option<f64>,
 }
 
 impl Default for RoadConfig {
@@ -114,6 +119,7 @@ impl Default for RoadConfig {
             seed: 0,
             harmonics_file: None,
             samples_file: None,
+            contact_patch_m: None,
         }
     }
 }
@@ -122,6 +128,15 @@ impl RoadConfig {
     /// The road: a table read through `files`, else the generated ISO profile or the
     /// smooth road. Errors name `harmonics_file`, `samples_file`, `class`.
     pub fn build(&self, files: &dyn Files) -> Result<Road, ConfigError> {
+        let road = self.point_contact(files)?;
+        Ok(match self.contact_patch_m {
+            None => road,
+            Some(l) => road.averaged(super::model::beam::positive("contact_patch_m", l, "m")?),
+        })
+    }
+
+    /// The road a point contact sees.
+    fn point_contact(&self, files: &dyn Files) -> Result<Road, ConfigError> {
         // A table's own errors (`r.csv: line 2: ...`) go under the key that named it.
         let table = |field: &str, p: &Path, parse: fn(&str, &str) -> Result<Road, ConfigError>| {
             let text = files.read_text(p).map_err(|e| {
@@ -144,6 +159,12 @@ impl RoadConfig {
 
     /// The ISO profile a robust problem scatters around (a smooth road: `G_d = 0`).
     fn profile(&self) -> Result<IsoProfile, ConfigError> {
+        if self.contact_patch_m.is_some() {
+            return Err(ConfigError::param(
+                "contact_patch_m",
+                "not supported with [problem.uncertainty] yet (its sample draws point-contact ISO 8608 profiles)",
+            ));
+        }
         if self.harmonics_file.is_some() || self.samples_file.is_some() {
             return Err(ConfigError::param(
                 "",

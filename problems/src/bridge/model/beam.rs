@@ -345,14 +345,28 @@ impl BeamConfig {
             }
             _ => {}
         }
-        Ok(Beam {
+        let beam = Beam {
             c: self.clone(),
             spans,
             elems,
             supports,
             free,
             dofs,
-        })
+        };
+        // Values each positive but far outside engineering ranges (a span of 1e-320 m, a
+        // density of 1e300) give matrices that underflow or overflow: refused here, not
+        // left to the eigensolver, which needs both positive definite.
+        let (k, m) = beam.assemble();
+        let finite = k.iter().chain(m.iter()).all(|v| v.is_finite());
+        if !finite || m.clone().cholesky().is_none() || k.clone().cholesky().is_none() {
+            return Err(ConfigError::param(
+                "bridge",
+                "the stiffness or mass matrix is not positive definite in floating point: a \
+                 span, section or material value is far outside engineering ranges (spans \
+                 in m, youngs_modulus in Pa, inertia in m^4, area in m^2, density in kg/m^3)",
+            ));
+        }
+        Ok(beam)
     }
 }
 

@@ -145,12 +145,92 @@ pub enum Road {
         /// Elevations (m).
         z: Vec<f64>,
     },
+    /// A road seen through a tyre's contact patch: the moving average of `road` over a
+    /// footprint of `length` (m) centred on the wheel ([`Road::averaged`]).
+    Averaged {
+        /// The road under the patch (not itself averaged).
+        road: Box<Road>,
+        /// Footprint length (m), > 0.
+        length: f64,
+        /// For samples: ∫ r from the first sample to each sample (m²); empty otherwise.
+        integral: Vec<f64>,
+    },
 }
 
 impl Road {
+    /// This road under a contact patch of `length` (m): r̄(x) = (1/L)∫ r over
+    /// [x − L/2, x + L/2], whose slope (r(x + L/2) − r(x − L/2))/L is continuous, so that
+    /// a piecewise-linear profile no longer gives the tyre damper's ṙ a jump at every
+    /// sample (VBI-2D filters its profiles over 0.24 m for the same reason). Harmonics
+    /// are averaged exactly (each amplitude times sin(πnL)/(πnL)), samples exactly by
+    /// their integral.
+    pub fn averaged(self, length: f64) -> Road {
+        let integral = match &self {
+            Road::Samples { x, z } => {
+                let mut acc = vec![0.0; x.len()];
+                for i in 1..x.len() {
+                    acc[i] = acc[i - 1] + 0.5 * (z[i] + z[i - 1]) * (x[i] - x[i - 1]);
+                }
+                acc
+            }
+            _ => Vec::new(),
+        };
+        Road::Averaged {
+            road: Box::new(self),
+            length,
+            integral,
+        }
+    }
+
+    /// ∫ r from the first sample to `x` (m²) of a samples road, with `integral` its
+    /// values at the samples; constant continuation beyond the ends.
+    fn samples_integral(xs: &[f64], z: &[f64], integral: &[f64], x: f64) -> f64 {
+        let last = xs.len() - 1;
+        if x <= xs[0] {
+            return z[0] * (x - xs[0]);
+        }
+        if x >= xs[last] {
+            return integral[last] + z[last] * (x - xs[last]);
+        }
+        let i = xs.partition_point(|&xi| xi <= x) - 1;
+        let d = x - xs[i];
+        let s = (z[i + 1] - z[i]) / (xs[i + 1] - xs[i]);
+        integral[i] + z[i] * d + 0.5 * s * d * d
+    }
+
     /// Elevation r(x) (m) and slope dr/dx (-).
     pub fn at(&self, x: f64) -> (f64, f64) {
         match self {
+            Road::Averaged {
+                road,
+                length,
+                integral,
+            } => {
+                let h = 0.5 * length;
+                match road.as_ref() {
+                    Road::Harmonics(hm) => {
+                        let mut r = 0.0;
+                        let mut s = 0.0;
+                        for k in 0..hm.n.len() {
+                            let w = 2.0 * std::f64::consts::PI * hm.n[k];
+                            let a = w * h;
+                            let sinc = if a == 0.0 { 1.0 } else { a.sin() / a };
+                            let (sin, cos) = (w * x + hm.phase[k]).sin_cos();
+                            r += hm.amplitude[k] * sinc * cos;
+                            s -= hm.amplitude[k] * sinc * w * sin;
+                        }
+                        (r, s)
+                    }
+                    Road::Samples { x: xs, z } => {
+                        let lo = Road::samples_integral(xs, z, integral, x - h);
+                        let hi = Road::samples_integral(xs, z, integral, x + h);
+                        let (r_lo, _) = road.at(x - h);
+                        let (r_hi, _) = road.at(x + h);
+                        ((hi - lo) / length, (r_hi - r_lo) / length)
+                    }
+                    other => other.at(x),
+                }
+            }
             Road::Smooth => (0.0, 0.0),
             Road::Harmonics(h) => {
                 let mut r = 0.0;

@@ -76,3 +76,83 @@ fn a_truck_alone_and_leading_a_convoy_agree_on_a_sampled_road() {
         assert!((a - b).abs() <= 1e-12 * peak, "step {k}: {a} vs {b}");
     }
 }
+
+/// Simpson's rule of the point-contact road over [x − L/2, x + L/2] on 2 000 panels: the
+/// patch's mean computed without its closed forms.
+fn patch_by_quadrature(road: &Road, x: f64, length: f64) -> f64 {
+    let n = 2000;
+    let h = length / n as f64;
+    let f = |k: usize| road.at(x - 0.5 * length + k as f64 * h).0;
+    let mut sum = f(0) + f(n);
+    for k in 1..n {
+        sum += if k % 2 == 1 { 4.0 } else { 2.0 } * f(k);
+    }
+    sum * h / 3.0 / length
+}
+
+/// The contact patch is the moving average of the road over the footprint: on samples
+/// (exact integral of the linear pieces) and on harmonics (each amplitude times
+/// sin(πnL)/(πnL)) it equals Simpson's rule of the point-contact road (2e-9 of the
+/// profile's scale: the quadrature's own error across the kinks), its slope is the
+/// difference quotient (r(x + L/2) − r(x − L/2))/L, and it is continuous: one ulp
+/// either side of a sample gives the same slope to 1e-9 of the slope's scale.
+#[test]
+fn the_contact_patch_is_the_moving_average_of_the_road() {
+    let length = 0.24;
+    let harmonics = IsoProfile::class('C', 0).unwrap().generate().unwrap();
+    for road in [sampled(), harmonics] {
+        let patched = road.clone().averaged(length);
+        let scale = (0..200)
+            .map(|k| road.at(k as f64 * 0.05).0.abs())
+            .fold(0.0, f64::max);
+        for x in [-9.991, 0.0, 0.123456, 3.005, 17.0, 25.5] {
+            let (r, s) = patched.at(x);
+            let q = patch_by_quadrature(&road, x, length);
+            assert!((r - q).abs() < 2e-9 * scale, "{x}: {r} vs {q}");
+            let quotient = (road.at(x + 0.5 * length).0 - road.at(x - 0.5 * length).0) / length;
+            assert!(
+                (s - quotient).abs() < 1e-9 * scale / length,
+                "{x}: {s} vs {quotient}"
+            );
+        }
+    }
+    let patched = sampled().averaged(length);
+    let x = 0.12 + 0.5 * length; // a window edge on a sample
+    let (a, b) = (patched.at(x.next_down()).1, patched.at(x.next_up()).1);
+    assert!((a - b).abs() < 1e-9 * a.abs().max(1e-3), "{a} vs {b}");
+}
+
+/// With the 0.24 m patch, moving every sample by 1e-7 m moves d_max by less than 1e-6
+/// relative; with point contact the same shift changes which side's slope a wheel that
+/// lands on a sample takes, and d_max by far more (observed about 1e-4 here).
+#[test]
+fn a_contact_patch_makes_d_max_continuous_in_the_samples() {
+    let road = sampled();
+    let Road::Samples { x, z } = &road else {
+        unreachable!()
+    };
+    let shifted = Road::Samples {
+        x: x.iter().map(|v| v + 1e-7).collect(),
+        z: z.clone(),
+    };
+    let d_max = |road: Road| {
+        Crossing::new(Beam::paper(), Vehicle::paper(), road, 12.5, 2e-3)
+            .unwrap()
+            .simulate(&[])
+            .unwrap()
+            .d_max()
+    };
+    let point = (d_max(road.clone()), d_max(shifted.clone()));
+    let patch = (d_max(road.averaged(0.24)), d_max(shifted.averaged(0.24)));
+    let rel = |(a, b): (f64, f64)| (a - b).abs() / a.abs();
+    println!(
+        "1e-7 m shift: point contact {:.2e}, patch {:.2e}",
+        rel(point),
+        rel(patch)
+    );
+    assert!(rel(patch) < 1e-6, "patch: {patch:?}");
+    assert!(
+        rel(point) > 10.0 * rel(patch),
+        "point {point:?} vs patch {patch:?}"
+    );
+}
