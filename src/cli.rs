@@ -44,7 +44,8 @@ pub enum Command {
     /// it, detuning, fresh roads (road bridges) or the HSLM envelope (rail), a verdict.
     #[command(allow_negative_numbers = true)]
     Assess(crate::assess::AssessArgs),
-    /// Classical TMD design (Den Hartog, Warburton) for the paper's bridge.
+    /// Classical TMD designs: Den Hartog and Warburton for a bridge (the paper's, or the
+    /// one of --config), also Sadek and Tsai–Lin for a building config.
     #[command(allow_negative_numbers = true)]
     Design(crate::design::DesignArgs),
     /// Benchmark optimisers × problems × runs: runs.csv/jsonl, summary.csv/md, figures.

@@ -305,7 +305,7 @@ fn a_bench_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
     let cfg = common::write(
         dir.path(),
         "b.toml",
-        "runs = 6\nmaster_seed = 2\n[budget]\nmax_evaluations = 40000\n[[problem]]\nnames = [\"f1\", \"f9\"]\ndim = 10\n[[optimizer]]\nname = \"woa\"\npopulation = 20\n[[optimizer]]\nname = \"de\"\n",
+        "runs = 6\nmaster_seed = 2\n[budget]\nmax_evaluations = 400000\n[[problem]]\nnames = [\"f1\", \"f9\"]\ndim = 10\n[[optimizer]]\nname = \"woa\"\npopulation = 20\n[[optimizer]]\nname = \"de\"\n",
     );
     let full = dir.path().join("full");
     let o = bin()
@@ -327,8 +327,12 @@ fn a_bench_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
         if attempt > 0 {
             b.arg("--resume");
         }
-        let child = b.stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
-        std::thread::sleep(Duration::from_millis(30 + (state >> 33) % 150));
+        let child = b
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(30 + (state >> 33) % 300));
         let _ = Command::new("kill")
             .args(["-KILL", &child.id().to_string()])
             .status();
@@ -352,7 +356,10 @@ fn a_bench_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     assert!(kills >= 3, "only {kills} kills landed");
-    assert_eq!(common::timeless_summary(&cut), common::timeless_summary(&full));
+    assert_eq!(
+        common::timeless_summary(&cut),
+        common::timeless_summary(&full)
+    );
     let runs = |d: &std::path::Path| {
         let text = std::fs::read_to_string(d.join("runs.csv")).unwrap();
         let mut rdr = csv::Reader::from_reader(text.as_bytes());

@@ -26,7 +26,9 @@ pub struct SimulateReport {
     pub code_limit_daf: f64,
     /// Largest |midspan acceleration| (m/s²); the same as `max_acceleration_m_s2`.
     pub max_acceleration: f64,
-    /// Largest |midspan acceleration| (m/s²).
+    /// Largest |midspan acceleration| (m/s²) of every mode the path integrates
+    /// (`bridge.modes`; all with `--dense`), unfiltered: it changes with the basis. The
+    /// code quantity is `max_deck_acceleration`.
     pub max_acceleration_m_s2: f64,
     /// Largest |vertical acceleration| of any deck node (m/s²), with the bridge modes up
     /// to `acceleration_cutoff_hz`.
@@ -139,7 +141,7 @@ impl SimulateReport {
                 )
             },
             format!(
-                "max acceleration     {} m/s² (midspan)",
+                "max acceleration     {} m/s² (midspan, every mode of the basis)",
                 number(self.max_acceleration_m_s2)
             ),
             format!(
