@@ -273,6 +273,8 @@ fn a_full_disk_under_out_leaves_no_index_to_missing_files() {
             "result.json",
             40,
         ),
+        (&["study", "paper", "--quick"], "report.md", 40),
+        (&["study", "pareto", "--quick"], "report.md", 40),
     ];
     for (args, index, kib) in cases {
         let Some((mnt, _unmount)) = small_filesystem(*kib) else {
@@ -374,4 +376,61 @@ fn a_bench_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
     };
     assert_eq!(runs(&cut), runs(&full));
     println!("{kills} kills");
+}
+
+/// A bench whose disk fills up while it appends its records stops with exit code 1 and
+/// one line naming the file, without a summary; once there is room again (the tmpfs
+/// remounted larger), `--resume` repairs the record cut mid-line and ends with the
+/// summary of the bench that never failed.
+#[test]
+fn a_bench_on_a_full_disk_resumes_once_there_is_room() {
+    let Some((mnt, _unmount)) = small_filesystem(24) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = common::write(
+        dir.path(),
+        "b.toml",
+        "runs = 10\n[budget]\nmax_evaluations = 2000\n[[problem]]\nnames = [\"f1\", \"f9\", \"f10\"]\ndim = 5\n[[optimizer]]\nname = \"woa\"\npopulation = 20\n[[optimizer]]\nname = \"random\"\n",
+    );
+    let full = dir.path().join("full");
+    let o = bin()
+        .args(["bench", "--config", &cfg, "--out"])
+        .arg(&full)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = mnt.path().join("out");
+    let o = bin()
+        .args(["bench", "--config", &cfg, "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.lines()
+            .last()
+            .unwrap_or_default()
+            .ends_with("no space left on device"),
+        "{err}"
+    );
+    assert!(!out.join("summary.md").exists());
+    let grown = Command::new("mount")
+        .args(["-o", "remount,size=4m"])
+        .arg(mnt.path())
+        .status()
+        .unwrap();
+    assert!(grown.success());
+    let o = bin()
+        .args(["bench", "--config", &cfg, "--out"])
+        .arg(&out)
+        .arg("--resume")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        common::timeless_summary(&out),
+        common::timeless_summary(&full)
+    );
 }

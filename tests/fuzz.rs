@@ -148,6 +148,24 @@ fn mutate(g: &mut Gen, seed: &str) -> String {
     String::from_utf8_lossy(&s).into_owned()
 }
 
+/// What a reader answered, for counting distinct outcomes: `ok`, or its error up to the
+/// first quote (which would quote the input), digits masked (`row #: expected #
+/// columns`), cut to 100 characters.
+fn outcome<T>(r: &Result<T, impl std::fmt::Display>) -> String {
+    match r {
+        Ok(_) => "ok".into(),
+        Err(e) => e
+            .to_string()
+            .split(['`', '"', '\''])
+            .next()
+            .unwrap_or_default()
+            .chars()
+            .map(|c| if c.is_ascii_digit() { '#' } else { c })
+            .take(100)
+            .collect(),
+    }
+}
+
 fn budget() -> Duration {
     let secs = std::env::var("FUZZ_SECONDS")
         .ok()
@@ -163,7 +181,7 @@ fn read(rel: &str) -> String {
 /// Runs `target` on the regression inputs named `name-*` in tests/data/fuzz, then on
 /// mutations of `seeds` for the time budget; panics (with the input) on a panic or a
 /// slow input.
-fn fuzz(name: &str, seeds: &[String], target: impl Fn(&str)) {
+fn fuzz(name: &str, seeds: &[String], target: impl Fn(&str) -> String) {
     let mut inputs: Vec<String> = Vec::new();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/fuzz");
     if let Ok(entries) = std::fs::read_dir(&dir) {
@@ -178,6 +196,7 @@ fn fuzz(name: &str, seeds: &[String], target: impl Fn(&str)) {
         }
     }
     let replayed = inputs.len();
+    let outcomes = std::cell::RefCell::new(std::collections::HashSet::new());
     let check = |input: &str| {
         let start = Instant::now();
         let outcome = catch_unwind(AssertUnwindSafe(|| target(input)));
@@ -187,6 +206,9 @@ fn fuzz(name: &str, seeds: &[String], target: impl Fn(&str)) {
             "{name}: {:?} on input:\n{input:?}",
             start.elapsed()
         );
+        if let Ok(o) = outcome {
+            outcomes.borrow_mut().insert(o);
+        }
     };
     for i in &inputs {
         check(i);
@@ -203,7 +225,13 @@ fn fuzz(name: &str, seeds: &[String], target: impl Fn(&str)) {
         check(&input);
         runs += 1;
     }
-    println!("fuzz {name}: {runs} executions, {replayed} regression inputs");
+    // The distinct outcomes (success, or each error message with its numbers masked): a
+    // measure of how many of the readers' checks the mutations reach, where stable Rust
+    // has no coverage instrumentation for a fuzzer.
+    println!(
+        "fuzz {name}: {runs} executions, {} distinct outcomes, {replayed} regression inputs",
+        outcomes.borrow().len()
+    );
 }
 
 /// Keeps checks cheap and bounded: 64 MiB per model, so that a mutated element count
@@ -228,8 +256,9 @@ fn fuzz_run_configs() {
     .collect();
     // A cheap budget: only the check runs (problems and optimisers built, none run).
     fuzz("run", &seeds, |text| {
-        if let Ok(raw) = parse_toml::<RawRunConfig>(text, "fuzz") {
-            let _ = raw.check();
+        match parse_toml::<RawRunConfig>(text, "fuzz") {
+            Ok(raw) => outcome(&raw.check().map(|_| ())),
+            Err(e) => outcome::<()>(&Err(e)),
         }
     });
 }
@@ -247,10 +276,14 @@ fn fuzz_simulation_configs() {
     .map(|p| read(p).replace("[assess]", "[extra]"))
     .collect();
     fuzz("simulate", &seeds, |text| {
-        if let Ok(cfg) = parse_toml::<SimulateConfig>(text, "fuzz") {
-            if let Ok((crossing, tmds)) = cfg.build(&NoFiles) {
-                let _ = tmdopt_problems::bridge::model::timestep::check_time_step(&crossing, &tmds);
-            }
+        match parse_toml::<SimulateConfig>(text, "fuzz") {
+            Ok(cfg) => match cfg.build(&NoFiles) {
+                Ok((crossing, tmds)) => outcome(
+                    &tmdopt_problems::bridge::model::timestep::check_time_step(&crossing, &tmds),
+                ),
+                Err(e) => outcome::<()>(&Err(e)),
+            },
+            Err(e) => outcome::<()>(&Err(e)),
         }
     });
     let buildings: Vec<String> = [
@@ -261,9 +294,11 @@ fn fuzz_simulation_configs() {
     .map(|p| read(p))
     .collect();
     fuzz("building", &buildings, |text| {
-        if let Ok(cfg) = parse_toml::<SimulateBuildingConfig>(text, "fuzz") {
-            let _ = cfg.building.check();
-            let _ = cfg.excitation.check(&NoFiles, cfg.seed);
+        match parse_toml::<SimulateBuildingConfig>(text, "fuzz") {
+            Ok(cfg) => {
+                outcome(&cfg.building.check()) + &outcome(&cfg.excitation.check(&NoFiles, cfg.seed))
+            }
+            Err(e) => outcome::<()>(&Err(e)),
         }
     });
 }
@@ -276,8 +311,9 @@ fn fuzz_bench_configs() {
         .map(|p| read(p))
         .collect();
     fuzz("bench", &seeds, |text| {
-        if let Ok(raw) = parse_toml::<tmdopt::bench::config::RawBenchConfig>(text, "fuzz") {
-            let _ = raw.check();
+        match parse_toml::<tmdopt::bench::config::RawBenchConfig>(text, "fuzz") {
+            Ok(raw) => outcome(&raw.check().map(|_| ())),
+            Err(e) => outcome::<()>(&Err(e)),
         }
     });
 }
@@ -290,34 +326,34 @@ fn fuzz_tables_and_records() {
         "x, elevation\n0.0, 0.0\n1.0, 1e-3\n2.0, -2e-3\n".to_string(),
     ];
     fuzz("samples", &samples, |t| {
-        if let Ok(road) = Road::parse_samples_csv(t, "fuzz") {
+        let r = Road::parse_samples_csv(t, "fuzz");
+        if let Ok(road) = &r {
             let _ = road.at(0.5);
+            let _ = road.clone().averaged(0.24).at(0.01);
         }
+        outcome(&r)
     });
     let harmonics = vec!["n,amplitude,phase\n1,0.001,0.5\n2,0.0005,1.0\n".to_string()];
     fuzz("harmonics", &harmonics, |t| {
-        if let Ok(road) = Road::parse_harmonics_csv(t, "fuzz") {
+        let r = Road::parse_harmonics_csv(t, "fuzz");
+        if let Ok(road) = &r {
             let _ = road.at(3.0);
         }
+        outcome(&r)
     });
     let axles = vec!["position,load\n0,170000\n3,170000\n14.5,170000\n17.5,170000\n".to_string()];
-    fuzz("axles", &axles, |t| {
-        let _ = parse_axles_csv(t, "fuzz");
-    });
+    fuzz("axles", &axles, |t| outcome(&parse_axles_csv(t, "fuzz")));
     let records = vec![
         "t,a\n0,0\n0.01,0.5\n0.02,-0.3\n0.03,0.1\n".to_string(),
         "0.0\n1.5\n-2.0\n".to_string(),
     ];
     fuzz("record", &records, |t| {
-        let _ = parse_csv(t, None);
-        let _ = parse_csv(t, Some(0.01));
+        outcome(&parse_csv(t, None)) + &outcome(&parse_csv(t, Some(0.01)))
     });
     let at2 = vec![
         "PEER NGA STRONG MOTION DATABASE RECORD\nTEST 1/1/2000, STATION, 000\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS=    4, DT=   .0050 SEC\n  .1E-02  .2E-02 -.1E-02  .5E-03\n".to_string(),
     ];
-    fuzz("at2", &at2, |t| {
-        let _ = parse_at2(t);
-    });
+    fuzz("at2", &at2, |t| outcome(&parse_at2(t)));
 }
 
 #[test]
@@ -331,7 +367,11 @@ fn fuzz_points_checkpoints_and_designs() {
     let cfg = raw.clone().check().unwrap();
     let points = vec!["x1,x2\n1,2\n-3.5,4e1\n".to_string(), "0,0\n".to_string()];
     fuzz("points", &points, |t| {
-        let _ = tmdopt::evaluate::parse_points(t, "fuzz", cfg.problem.as_ref());
+        outcome(&tmdopt::evaluate::parse_points(
+            t,
+            "fuzz",
+            cfg.problem.as_ref(),
+        ))
     });
     // A real checkpoint of that run.
     let dir = tempfile::tempdir().unwrap();
@@ -349,7 +389,7 @@ fn fuzz_points_checkpoints_and_designs() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let seeds = vec![std::fs::read_to_string(&ck).unwrap()];
     fuzz("checkpoint", &seeds, |t| {
-        let _ = tmdopt::checkpoint::parse(t, "fuzz", &raw);
+        outcome(&tmdopt::checkpoint::parse(t, "fuzz", &raw))
     });
     let designs = vec![
         "[[tmd]]\nnode = 18\nmass = 4498.2\nk = 2.0e7\nc = 5.0e3\n".to_string(),
@@ -358,7 +398,7 @@ fn fuzz_points_checkpoints_and_designs() {
     let file = dir.path().join("design.toml");
     fuzz("design", &designs, |t| {
         std::fs::write(&file, t).unwrap();
-        let _ = tmdopt::simulate::design::read(&file);
+        outcome(&tmdopt::simulate::design::read(&file))
     });
 }
 
