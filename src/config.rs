@@ -124,7 +124,7 @@ pub fn expect_kind(path: &Path, want: FileKind, command: &str) -> Result<(), Inp
     };
     let kind = FileKind::of(&table);
     if kind == want {
-        return Ok(());
+        return exclusive_keys(&table, path);
     }
     Err(InputError::new(format!(
         "{}: this is {}, which {}; `tmdopt {command}` takes {}",
@@ -192,6 +192,35 @@ fn line_of_key(text: &str, path: &str) -> Option<usize> {
         }
     }
     None
+}
+
+/// Keys that exclude each other but whose defaults make the typed check blind to one of
+/// them: `span` or `elements` beside `spans` in `[bridge]` / `[problem.bridge]` (`span =
+/// 17.0`, the paper's, was silently replaced by `spans`).
+fn exclusive_keys(table: &toml::Table, path: &Path) -> Result<(), InputError> {
+    let bridge = table
+        .get("bridge")
+        .or_else(|| table.get("problem").and_then(|p| p.get("bridge")));
+    let Some(toml::Value::Table(b)) = bridge else {
+        return Ok(());
+    };
+    let section = if table.contains_key("bridge") {
+        "bridge"
+    } else {
+        "problem.bridge"
+    };
+    if b.contains_key("spans") {
+        if let Some(k) = ["span", "elements"]
+            .into_iter()
+            .find(|k| b.contains_key(*k))
+        {
+            return Err(InputError::new(format!(
+                "{}: {section}.{k}: give either {k} (one span) or spans (several), not both",
+                path.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Parses TOML text; `origin` names the source in errors.

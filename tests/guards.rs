@@ -331,3 +331,30 @@ fn values_far_outside_engineering_ranges_are_refused() {
         &["optimizer.memory_size: must be at most 10000"],
     );
 }
+
+/// `span` (or `elements`) beside `spans` was silently replaced by `spans` when it held
+/// the default (the paper's 17 m): now one line naming the key, in simulate and run
+/// configs alike.
+#[test]
+fn span_beside_spans_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let sim = write(
+        dir.path(),
+        "s.toml",
+        "[bridge]\nspan = 17.0\nspans = [15.0, 15.0]\n",
+    );
+    assert_input_error(
+        &["simulate", "--config", &sim],
+        &["bridge.span: give either span (one span) or spans (several), not both"],
+    );
+    let cfg = run_config(
+        dir.path(),
+        "r.toml",
+        "name = \"bridge-tmd\"\n[problem.bridge]\nelements = 34\nspans = [15.0, 15.0]",
+        "name = \"woa\"",
+    );
+    assert_input_error(
+        &["run", "--config", &cfg],
+        &["problem.bridge.elements: give either elements"],
+    );
+}
