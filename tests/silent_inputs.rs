@@ -192,3 +192,35 @@ fn the_shipped_rail_step_resolves_the_deck_acceleration() {
     assert!(coarse / converged - 1.0 > 0.05, "{coarse} vs {converged}");
     assert_eq!(warned, 1);
 }
+
+/// `study` and `assess` guard their output folders as `run` and `simulate` do: another
+/// study's results (another seed) or another design's assessment are refused before any
+/// work unless `--force`.
+#[test]
+fn study_and_assess_folders_of_other_results_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("pareto");
+    let out_s = out.to_str().unwrap();
+    let o = tmdopt(&["study", "pareto", "--quick", "--out", out_s]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_input_error(
+        &["study", "pareto", "--quick", "--seed", "3", "--out", out_s],
+        &[
+            "already holds other results",
+            "pareto.json records a different seed",
+        ],
+    );
+    let assess = dir.path().join("assess");
+    std::fs::create_dir_all(&assess).unwrap();
+    std::fs::write(assess.join("assess.json"), "{\"config\": {}}").unwrap();
+    assert_input_error(
+        &[
+            "assess",
+            "--config",
+            "configs/designs/paper-s1-optimum.toml",
+            "--out",
+            assess.to_str().unwrap(),
+        ],
+        &["assess.json records a different config", "--force"],
+    );
+}

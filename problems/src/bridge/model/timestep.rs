@@ -153,6 +153,21 @@ fn period_error(hz: f64, dt: f64) -> f64 {
     w * w / 12.0
 }
 
+/// The warning for a crossing of more than [`LONG_CROSSING_STEPS`] steps of `dt` (s),
+/// with the time it will take.
+fn long_crossing(steps: usize, dt: f64) -> Option<String> {
+    (steps as f64 > LONG_CROSSING_STEPS).then(|| {
+        format!(
+            "the crossing has {:.2e} steps of dt = {dt:e} s: about {:.0} s per crossing and \
+             design (1 µs a step), and {:.0} s for the static crossing of a vehicle on \
+             tyres (0.1 ms a step)",
+            steps as f64,
+            steps as f64 * 1e-6,
+            steps as f64 * 1e-4
+        )
+    })
+}
+
 /// Checks the crossing's Δt against the modes that matter: the bridge's first mode, the
 /// vehicle's modes, the bridge modes inside the deck-acceleration cut-off (when the
 /// crossing has one) and the TMDs `tmds` (those with k > 0). An error names `dt`; the
@@ -183,17 +198,7 @@ pub fn check_time_step(crossing: &Crossing, tmds: &[Tmd]) -> Result<Vec<String>,
             ));
         }
     }
-    let mut warnings = Vec::new();
-    let steps = crossing.steps();
-    if steps as f64 > LONG_CROSSING_STEPS {
-        warnings.push(format!(
-            "the crossing has {steps:.2e} steps of dt = {dt} s: about {:.0} s per crossing \
-             and design (1 µs a step), and {:.0} s for the static crossing of a vehicle on \
-             tyres (0.1 ms a step)",
-            steps as f64 * 1e-6,
-            steps as f64 * 1e-4
-        ));
-    }
+    let mut warnings: Vec<String> = long_crossing(crossing.steps(), dt).into_iter().collect();
     for output in [Output::Deflection, Output::DeckAcceleration] {
         let Some(m) = modes
             .iter()
@@ -268,6 +273,21 @@ mod tests {
         // A TMD without a spring has no frequency to resolve.
         let loose = Tmd { k: 0.0, ..fast_tmd };
         assert!(check_time_step(&paper(2e-3), &[loose]).is_ok());
+    }
+
+    /// Above 10⁶ steps a crossing says how long it will take (a crossing that long costs
+    /// seconds to build, so the rule is tested on the count).
+    #[test]
+    fn a_long_crossing_says_how_long_it_takes() {
+        assert_eq!(long_crossing(1_000_000, 1e-6), None);
+        assert_eq!(
+            long_crossing(1_880_000, 5e-7).as_deref(),
+            Some(
+                "the crossing has 1.88e6 steps of dt = 5e-7 s: about 2 s per crossing \
+                 and design (1 µs a step), and 188 s for the static crossing of a vehicle \
+                 on tyres (0.1 ms a step)"
+            )
+        );
     }
 
     /// The 20 m railway span of `configs/rail-hslm-tmd.toml` (f₁ = 5.0 Hz, f₃ = 45 Hz).
