@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::{CommandFactory as _, Parser, Subcommand};
 use tmdopt_algorithms::{Executor, Termination};
 
-use crate::config::{read_toml, RawRunConfig};
+use crate::config::RawRunConfig;
 use crate::error::InputError;
 use crate::output::{
     check_writable_dir, check_writable_file, claim_out_dir, trace_csv, write_atomic, RunReport,
@@ -23,7 +23,7 @@ pub struct Cli {
     pub command: Command,
     /// The most memory a model may ask for (16G, 512M, bytes), checked before it is
     /// allocated; also TMDOPT_MAX_MEMORY. Default 8G.
-    #[arg(long, global = true, value_name = "SIZE", value_parser = crate::environment::parse_size)]
+    #[arg(long, global = true, value_name = "SIZE", value_parser = tmdopt_problems::memory::parse_size)]
     pub max_memory: Option<u64>,
 }
 
@@ -109,9 +109,6 @@ pub fn main() -> i32 {
         let _session = crate::cluster::start();
         dispatch(cli)
     };
-    // Whatever is still buffered (nothing: every write flushes) fails here, not at exit.
-    let outcome =
-        outcome.and_then(|code| crate::stdout::write("").map(|()| code).map_err(Into::into));
     match outcome {
         Ok(code) => code,
         // A reader that closed the pipe (`| head`) ends the program quietly, as ripgrep.
@@ -205,8 +202,8 @@ fn check_outputs(args: &RunArgs) -> Result<(), InputError> {
 }
 
 fn run(args: RunArgs) -> anyhow::Result<i32> {
-    crate::config::expect_kind(&args.config, crate::config::FileKind::Run, "run")?;
-    let mut raw: RawRunConfig = read_toml(&args.config)?;
+    let mut raw: RawRunConfig =
+        crate::config::read_config(&args.config, crate::config::FileKind::Run, "run")?;
     if let Some(seed) = args.seed {
         raw.seed = seed;
     }

@@ -61,14 +61,18 @@ pub struct RunConfig {
 
 /// Reads and parses a TOML file into `T`, with one-line errors naming file, line and key.
 pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, InputError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    parse_toml(&read_text(path)?, &path.display().to_string())
+}
+
+/// A config file's text; the error names the file.
+fn read_text(path: &Path) -> Result<String, InputError> {
+    std::fs::read_to_string(path).map_err(|e| {
         InputError::new(format!(
             "{}: cannot read config: {}",
             path.display(),
             crate::error::io_message(&e)
         ))
-    })?;
-    parse_toml(&text, &path.display().to_string())
+    })
 }
 
 /// The kinds of config file, told apart by their sections.
@@ -84,7 +88,8 @@ pub enum FileKind {
 }
 
 impl FileKind {
-    fn of(t: &toml::Table) -> Self {
+    /// The kind of the config file `t`.
+    pub fn of(t: &toml::Table) -> Self {
         match (t.get("problem"), t.get("optimizer")) {
             (Some(toml::Value::Array(_)), _) | (_, Some(toml::Value::Array(_))) => Self::Bench,
             (Some(_), _) | (_, Some(_)) => Self::Run,
@@ -114,17 +119,32 @@ impl FileKind {
 /// Refuses a config file of another kind than `want` for `command`, on one line that
 /// says which kind it is and which command reads it (instead of the first key the
 /// command does not know). A file that cannot be read or parsed passes: the command's
-/// own reading reports that with its line.
-pub fn expect_kind(path: &Path, want: FileKind, command: &str) -> Result<(), InputError> {
-    let Ok(text) = std::fs::read_to_string(path) else {
-        return Ok(());
-    };
+/// own reading reports that with its line. Returns the file's table when it parses.
+pub fn expect_kind(
+    path: &Path,
+    want: FileKind,
+    command: &str,
+) -> Result<Option<toml::Table>, InputError> {
+    match std::fs::read_to_string(path) {
+        Ok(text) => kind_of_text(&text, path, want, command),
+        Err(_) => Ok(None),
+    }
+}
+
+/// [`expect_kind`] of the file's `text`; its table when it parses.
+fn kind_of_text(
+    text: &str,
+    path: &Path,
+    want: FileKind,
+    command: &str,
+) -> Result<Option<toml::Table>, InputError> {
     let Ok(table) = text.parse::<toml::Table>() else {
-        return Ok(());
+        return Ok(None);
     };
     let kind = FileKind::of(&table);
     if kind == want {
-        return exclusive_keys(&table, path);
+        exclusive_keys(&table, path)?;
+        return Ok(Some(table));
     }
     Err(InputError::new(format!(
         "{}: this is {}, which {}; `tmdopt {command}` takes {}",
@@ -133,6 +153,17 @@ pub fn expect_kind(path: &Path, want: FileKind, command: &str) -> Result<(), Inp
         kind.readers(),
         want.what()
     )))
+}
+
+/// Reads a config of kind `want` for `command` once: [`expect_kind`], then [`parse_toml`].
+pub fn read_config<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    want: FileKind,
+    command: &str,
+) -> Result<T, InputError> {
+    let text = read_text(path)?;
+    kind_of_text(&text, path, want, command)?;
+    parse_toml(&text, &path.display().to_string())
 }
 
 /// `origin: e`, with the line of the key `e` names where the file `path` has it: a

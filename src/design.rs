@@ -10,7 +10,7 @@ use tmdopt_problems::building::classical::{tune, Rule};
 use tmdopt_problems::building::config::BuildingConfig;
 use tmdopt_problems::ConfigError;
 
-use crate::config::{parse_toml, read_toml};
+use crate::config::{parse_toml, read_toml, FileKind};
 use crate::error::InputError;
 
 /// A classical tuning rule.
@@ -124,15 +124,18 @@ fn section_of<T: serde::de::DeserializeOwned>(
 /// `bridge-tmd` run config without `[bridge]` is the paper's bridge.
 fn refuse_without_bridge(table: &toml::Table, path: &Path) -> Result<(), InputError> {
     let file = path.display();
-    let problem = match table.get("problem") {
-        Some(toml::Value::Table(p)) => p.get("name").and_then(|n| n.as_str()).unwrap_or("bridge-tmd"),
-        // `[[problem]]`: a bench's list of problems.
-        Some(_) => {
+    let problem = match FileKind::of(table) {
+        FileKind::Simulation => return Ok(()),
+        FileKind::Bench => {
             return Err(InputError::new(format!(
                 "--config: {file} is a bench config; design takes a simulate config or a run config of bridge-tmd or building-tmd"
             )))
         }
-        None => return Ok(()),
+        FileKind::Run => table
+            .get("problem")
+            .and_then(|p| p.get("name"))
+            .and_then(|n| n.as_str())
+            .unwrap_or("bridge-tmd"),
     };
     if problem == "bridge-tmd" {
         return Ok(());

@@ -3,11 +3,6 @@
 
 use crate::error::InputError;
 
-/// `--max-memory SIZE`.
-pub fn parse_size(s: &str) -> Result<u64, String> {
-    tmdopt_problems::memory::parse_size(s)
-}
-
 /// The environment's settings, checked before any work: `TMDOPT_MAX_MEMORY` (a size;
 /// `--max-memory` wins) and `RAYON_NUM_THREADS` (a number, which rayon would otherwise
 /// ignore without a word when it is not one).
@@ -15,9 +10,10 @@ pub fn apply(max_memory: Option<u64>) -> Result<(), InputError> {
     let env = |k: &str| std::env::var(k).ok().filter(|v| !v.is_empty());
     let limit = match (max_memory, env("TMDOPT_MAX_MEMORY")) {
         (Some(b), _) => Some(b),
-        (None, Some(v)) => {
-            Some(parse_size(&v).map_err(|e| InputError::new(format!("TMDOPT_MAX_MEMORY: {e}")))?)
-        }
+        (None, Some(v)) => Some(
+            tmdopt_problems::memory::parse_size(&v)
+                .map_err(|e| InputError::new(format!("TMDOPT_MAX_MEMORY: {e}")))?,
+        ),
         (None, None) => None,
     };
     if let Some(b) = limit {

@@ -16,7 +16,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::{EvalError, Problem};
 
-use crate::config::{read_toml, take_name};
+use crate::config::take_name;
 use crate::error::{io_message, InputError};
 use crate::registry::{self, Params};
 
@@ -161,8 +161,8 @@ pub fn parse_points(
 
 /// Runs `tmdopt evaluate`.
 pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
-    crate::config::expect_kind(&args.config, crate::config::FileKind::Run, "evaluate")?;
-    let raw: RawEvaluateConfig = read_toml(&args.config)?;
+    let raw: RawEvaluateConfig =
+        crate::config::read_config(&args.config, crate::config::FileKind::Run, "evaluate")?;
     let origin = args.config.display().to_string();
     let points_origin = args.points.display().to_string();
     let text = std::fs::read_to_string(&args.points).map_err(|e| {

@@ -72,6 +72,21 @@ pub fn build_optimizer(
         .map_err(|e| InputError::new(e.under(section).to_string()))
 }
 
+/// The `population` an optimiser's table gives (negative as 0).
+fn given_population(params: &Params) -> Option<u64> {
+    params
+        .get("population")
+        .and_then(toml::Value::as_integer)
+        .map(|p| p.max(0) as u64)
+}
+
+/// The population of the optimiser named `name` with `params`: given, else its default;
+/// `None` for an optimiser without a `population` parameter (CMA-ES, Nelder–Mead, SA).
+pub fn population(name: &str, params: &Params) -> Option<u64> {
+    given_population(params)
+        .or_else(|| solver::find(name).and_then(|e| e.defaults()["population"].as_u64()))
+}
+
 /// Whether the evaluation budget fits the population of the optimiser named `name`
 /// (WOA, GA, PSO, random search: every parameter table with a `population`, given or by
 /// default). A budget below one population is an error: not even the first population
@@ -87,9 +102,7 @@ pub fn check_population(
     let Some(evaluations) = budget.max_evaluations else {
         return Ok(None);
     };
-    let given = params.get("population").and_then(toml::Value::as_integer);
-    let default = solver::find(name).and_then(|e| e.defaults()["population"].as_u64());
-    let Some(population) = given.map(|p| p.max(0) as u64).or(default) else {
+    let Some(population) = population(name, params) else {
         return Ok(None);
     };
     if evaluations < population {
@@ -122,13 +135,11 @@ pub fn check_memory(
         return Ok(());
     };
     let d = dim as f64;
-    let given = params.get("population").and_then(toml::Value::as_integer);
-    let default = entry.defaults()["population"].as_u64();
-    let population = match (given, default) {
-        (Some(p), _) => p.max(1) as f64,
-        (None, Some(p)) => p as f64,
+    let given = given_population(params);
+    let population = match population(name, params) {
+        Some(p) => p.max(1) as f64,
         // CMA-ES's default λ = 4 + ⌊3 ln n⌋; a simplex has n + 1 points; SA one.
-        (None, None) => match entry.name {
+        None => match entry.name {
             "cma-es" => 4.0 + (3.0 * d.max(1.0).ln()).floor(),
             "nelder-mead" => d + 1.0,
             _ => 1.0,

@@ -158,44 +158,15 @@ fn a_run_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
         .unwrap();
     assert!(full.status.success());
     let full: serde_json::Value = serde_json::from_slice(&full.stdout).unwrap();
-    // A small LCG: the moments are the same on every machine and run.
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
-    let mut moment = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        Duration::from_millis(20 + (state >> 33) % 200)
-    };
-    let mut kills = 0;
-    let mut finished = None;
-    for _ in 0..20 {
+    let (kills, finished) = kill_and_resume(20, moments(0x2545_f491_4f6c_dd1d, 20, 200), || {
         let mut run = bin();
         run.args(["run", "--config", &cfg, "--json", "--checkpoint", ck_s])
             .args(["--checkpoint-every", "3"]);
         if ck.exists() {
             run.args(["--resume", ck_s]);
         }
-        let child = run
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        std::thread::sleep(moment());
-        let _ = Command::new("kill")
-            .args(["-KILL", &child.id().to_string()])
-            .status();
-        let o = child.wait_with_output().unwrap();
-        match o.status.code() {
-            // Finished before the kill.
-            Some(0) => {
-                finished = Some(o.stdout);
-                break;
-            }
-            // Anything else than the kill is a failure (an error resuming, a panic).
-            Some(c) => panic!("exit {c}: {}", String::from_utf8_lossy(&o.stderr)),
-            None => kills += 1,
-        }
-    }
+        run
+    });
     let out = match finished {
         Some(out) => out,
         None => {
@@ -203,7 +174,7 @@ fn a_run_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
                 .args(["run", "--config", &cfg, "--json", "--resume", ck_s])
                 .output()
                 .unwrap();
-            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            assert_success(&o);
             o.stdout
         }
     };
@@ -214,6 +185,62 @@ fn a_run_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
         "only {kills} kills landed before the run ended"
     );
     println!("{kills} kills");
+}
+
+/// Seeded moments (a small LCG), `base` + 0..`span` ms: the same on every machine and
+/// run.
+fn moments(seed: u64, base: u64, span: u64) -> impl FnMut() -> Duration {
+    let mut state = seed;
+    move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        Duration::from_millis(base + (state >> 33) % span)
+    }
+}
+
+/// Starts `start()` up to `times` times and SIGKILLs each at the next of `moment`: the
+/// kills that landed, and the standard output of an attempt that finished first. Any
+/// exit but 0 (an error resuming, a panic) fails the test.
+fn kill_and_resume(
+    times: usize,
+    mut moment: impl FnMut() -> Duration,
+    mut start: impl FnMut() -> Command,
+) -> (usize, Option<Vec<u8>>) {
+    let mut kills = 0;
+    for _ in 0..times {
+        let child = start()
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(moment());
+        let _ = Command::new("kill")
+            .args(["-KILL", &child.id().to_string()])
+            .status();
+        let o = child.wait_with_output().unwrap();
+        match o.status.code() {
+            Some(0) => return (kills, Some(o.stdout)),
+            Some(c) => panic!("exit {c}: {}", String::from_utf8_lossy(&o.stderr)),
+            None => kills += 1,
+        }
+    }
+    (kills, None)
+}
+
+/// `tmdopt bench --config CFG --out OUT` and `extra` flags, run to its end; fails the
+/// test unless it succeeds.
+fn bench_into(cfg: &str, out: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    bin()
+        .args(["bench", "--config", cfg, "--out"])
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+fn assert_success(o: &std::process::Output) {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 /// A tmpfs of `kib` KiB mounted on a fresh folder (as root); `None`, with the reason
@@ -310,52 +337,20 @@ fn a_bench_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
         "runs = 6\nmaster_seed = 2\n[budget]\nmax_evaluations = 400000\n[[problem]]\nnames = [\"f1\", \"f9\"]\ndim = 10\n[[optimizer]]\nname = \"woa\"\npopulation = 20\n[[optimizer]]\nname = \"de\"\n",
     );
     let full = dir.path().join("full");
-    let o = bin()
-        .args(["bench", "--config", &cfg, "--out"])
-        .arg(&full)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_success(&bench_into(&cfg, &full, &[]));
     let cut = dir.path().join("cut");
-    let mut state: u64 = 0x0123_4567_89ab_cdef;
-    let mut kills = 0;
-    let mut finished = false;
-    for attempt in 0..10 {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
+    let mut attempt = 0;
+    let (kills, finished) = kill_and_resume(10, moments(0x0123_4567_89ab_cdef, 30, 300), || {
         let mut b = bin();
         b.args(["bench", "--config", &cfg, "--out"]).arg(&cut);
         if attempt > 0 {
             b.arg("--resume");
         }
-        let child = b
-            .stdout(Stdio::null())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        std::thread::sleep(Duration::from_millis(30 + (state >> 33) % 300));
-        let _ = Command::new("kill")
-            .args(["-KILL", &child.id().to_string()])
-            .status();
-        let o = child.wait_with_output().unwrap();
-        match o.status.code() {
-            Some(0) => {
-                finished = true;
-                break;
-            }
-            Some(c) => panic!("exit {c}: {}", String::from_utf8_lossy(&o.stderr)),
-            None => kills += 1,
-        }
-    }
-    if !finished {
-        let o = bin()
-            .args(["bench", "--config", &cfg, "--out"])
-            .arg(&cut)
-            .arg("--resume")
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        attempt += 1;
+        b
+    });
+    if finished.is_none() {
+        assert_success(&bench_into(&cfg, &cut, &["--resume"]));
     }
     assert!(kills >= 3, "only {kills} kills landed");
     assert_eq!(
@@ -394,18 +389,9 @@ fn a_bench_on_a_full_disk_resumes_once_there_is_room() {
         "runs = 10\n[budget]\nmax_evaluations = 2000\n[[problem]]\nnames = [\"f1\", \"f9\", \"f10\"]\ndim = 5\n[[optimizer]]\nname = \"woa\"\npopulation = 20\n[[optimizer]]\nname = \"random\"\n",
     );
     let full = dir.path().join("full");
-    let o = bin()
-        .args(["bench", "--config", &cfg, "--out"])
-        .arg(&full)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_success(&bench_into(&cfg, &full, &[]));
     let out = mnt.path().join("out");
-    let o = bin()
-        .args(["bench", "--config", &cfg, "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = bench_into(&cfg, &out, &[]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
@@ -422,13 +408,7 @@ fn a_bench_on_a_full_disk_resumes_once_there_is_room() {
         .status()
         .unwrap();
     assert!(grown.success());
-    let o = bin()
-        .args(["bench", "--config", &cfg, "--out"])
-        .arg(&out)
-        .arg("--resume")
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_success(&bench_into(&cfg, &out, &["--resume"]));
     assert_eq!(
         common::timeless_summary(&out),
         common::timeless_summary(&full)

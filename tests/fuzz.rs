@@ -174,6 +174,11 @@ fn budget() -> Duration {
     Duration::from_secs_f64(secs)
 }
 
+/// The texts of the repository's files `rels`: a target's seeds.
+fn files(rels: &[&str]) -> Vec<String> {
+    rels.iter().map(|p| read(p)).collect()
+}
+
 fn read(rel: &str) -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)).unwrap()
 }
@@ -243,17 +248,14 @@ fn small_limit() {
 #[test]
 fn fuzz_run_configs() {
     small_limit();
-    let seeds: Vec<String> = [
+    let seeds = files(&[
         "configs/woa-f1.toml",
         "configs/paper-s1-woa.toml",
         "configs/cma-es-f9.toml",
         "configs/zdt1-nsga2.toml",
         "configs/building-sadek10.toml",
         "configs/lshade-f9.toml",
-    ]
-    .iter()
-    .map(|p| read(p))
-    .collect();
+    ]);
     // A cheap budget: only the check runs (problems and optimisers built, none run).
     fuzz("run", &seeds, |text| {
         match parse_toml::<RawRunConfig>(text, "fuzz") {
@@ -286,13 +288,10 @@ fn fuzz_simulation_configs() {
             Err(e) => outcome::<()>(&Err(e)),
         }
     });
-    let buildings: Vec<String> = [
+    let buildings = files(&[
         "configs/simulate/building-sadek10.toml",
         "configs/simulate/building-records.toml",
-    ]
-    .iter()
-    .map(|p| read(p))
-    .collect();
+    ]);
     fuzz("building", &buildings, |text| {
         match parse_toml::<SimulateBuildingConfig>(text, "fuzz") {
             Ok(cfg) => {
@@ -306,10 +305,7 @@ fn fuzz_simulation_configs() {
 #[test]
 fn fuzz_bench_configs() {
     small_limit();
-    let seeds: Vec<String> = ["configs/bench-zdt.toml", "configs/bench-classic.toml"]
-        .iter()
-        .map(|p| read(p))
-        .collect();
+    let seeds = files(&["configs/bench-zdt.toml", "configs/bench-classic.toml"]);
     fuzz("bench", &seeds, |text| {
         match parse_toml::<tmdopt::bench::config::RawBenchConfig>(text, "fuzz") {
             Ok(raw) => outcome(&raw.check().map(|_| ())),

@@ -60,6 +60,13 @@ pub fn check(what: &str, bytes: f64) -> Result<(), String> {
     Ok(())
 }
 
+/// [`check`] of a problem of `dim` variables (its bounds, a shift and a point: 32 bytes
+/// a variable), refused before they are allocated; the error names `dim`.
+pub fn check_dim(dim: usize) -> Result<(), crate::error::ConfigError> {
+    check(&format!("{dim} variables"), 32.0 * dim as f64)
+        .map_err(|e| crate::error::ConfigError::param("dim", e))
+}
+
 /// Parses a size: bytes (`1000000`), or a number with `k`, `M`, `G`, `T` (powers of 1024,
 /// `B`/`iB` optional, any case: `16G`, `512MiB`, `1.5t`).
 pub fn parse_size(s: &str) -> Result<u64, String> {

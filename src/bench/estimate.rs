@@ -26,10 +26,9 @@ fn evaluations_per_run(
         return Some(e);
     }
     let iterations = b.max_iterations?;
-    let given = o.params.get("population").and_then(toml::Value::as_integer);
-    let default =
-        tmdopt_algorithms::solver::find(&o.name).and_then(|e| e.defaults()["population"].as_u64());
-    let population = given.map(|p| p.max(1) as u64).or(default).unwrap_or(1);
+    let population = crate::registry::population(&o.name, &o.params)
+        .unwrap_or(1)
+        .max(1);
     Some(population.saturating_mul(iterations))
 }
 

@@ -12,7 +12,6 @@
 use std::path::PathBuf;
 
 use crate::cluster::Role;
-use crate::config::read_toml;
 use crate::error::InputError;
 use crate::output::check_writable_dir;
 
@@ -113,8 +112,8 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         .into());
     };
     let role = crate::cluster::role();
-    crate::config::expect_kind(&config, crate::config::FileKind::Bench, "bench")?;
-    let raw: RawBenchConfig = read_toml(&config)?;
+    let raw: RawBenchConfig =
+        crate::config::read_config(&config, crate::config::FileKind::Bench, "bench")?;
     let origin = config.display().to_string();
     let progress = crate::progress::Progress::of(args.progress)?;
     let dir = args.shard.map_or(out.clone(), |s| s.dir(&out));

@@ -16,12 +16,6 @@ use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
 use crate::text::number;
 
-/// Whether the TOML at `path` is a building config (has a `[building]` table).
-pub fn is_building_config(path: &Path) -> Result<bool, InputError> {
-    let t: toml::Table = read_toml(path)?;
-    Ok(t.contains_key("building"))
-}
-
 /// Responses of one kind per floor in report units: mm, m/s², kN.
 #[derive(Debug, Serialize)]
 struct Floors {

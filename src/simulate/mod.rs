@@ -14,7 +14,7 @@ use std::time::Instant;
 use tmdopt_problems::bridge::config::{code_limit_daf, RoadClass, SimulateConfig, TmdConfig};
 use tmdopt_problems::bridge::model::beam::Modes;
 use tmdopt_problems::bridge::model::system::Contact;
-use tmdopt_problems::bridge::model::timestep::check_time_step;
+use tmdopt_problems::bridge::model::timestep::{auto_dt, check_time_step};
 use tmdopt_problems::bridge::objective::{contact_warning, summarise, tuning};
 use tmdopt_problems::bridge::speeds::SpeedRange;
 use tmdopt_problems::bridge::time_step::TimeStep;
@@ -211,8 +211,9 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         check_writable_dir("--out", dir)?;
     }
     if let Some(path) = &args.config {
-        crate::config::expect_kind(path, crate::config::FileKind::Simulation, "simulate")?;
-        if building::is_building_config(path)? {
+        let table =
+            crate::config::expect_kind(path, crate::config::FileKind::Simulation, "simulate")?;
+        if table.is_some_and(|t| t.contains_key("building")) {
             return building::simulate_building(&args, path);
         }
     }
@@ -227,11 +228,8 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     };
     let (sim, tmds) = cfg.build(&DiskFiles).map_err(in_file)?;
     let mut warnings = check_time_step(&sim, &tmds).map_err(in_file)?;
-    if let (_, Some(why)) = cfg
-        .parts()
-        .resolve_dt(cfg.dt, &DiskFiles)
-        .map_err(in_file)?
-    {
+    if cfg.dt.seconds().is_none() {
+        let (_, why) = auto_dt(sim.beam(), sim.vehicle(), sim.acceleration_cutoff_hz());
         errln!("{why}");
     }
     // Before the crossing: a long one says so before it starts.

@@ -82,8 +82,8 @@ use crate::solver::de::{
     ranking, trim_randomly,
 };
 use crate::solver::{
-    check_count, check_range, evaluate_initial, initial_population, rescore_population,
-    OptimizerConfig,
+    check_count, check_count_in, check_range, evaluate_initial, initial_population,
+    rescore_population, OptimizerConfig,
 };
 
 /// The most memory slots `H` (the paper uses 6; CEC entries at most a few hundred).
@@ -138,18 +138,9 @@ impl OptimizerConfig for LshadeConfig {
             ));
         }
         check_count("min_population", self.min_population, 4)?;
-        check_count("memory_size", self.memory_size, 1)?;
-        // H pairs of means are kept; past this the memory only dilutes (the paper uses 6,
-        // CEC entries at most a few hundred) and a huge H is an allocation failure.
-        if self.memory_size > MAX_MEMORY_SIZE {
-            return Err(AlgoError::param(
-                "memory_size",
-                format!(
-                    "must be at most {MAX_MEMORY_SIZE}, got {}",
-                    self.memory_size
-                ),
-            ));
-        }
+        // H pairs of means are kept; past MAX_MEMORY_SIZE the memory only dilutes, and a
+        // huge H is an allocation failure.
+        check_count_in("memory_size", self.memory_size, 1, MAX_MEMORY_SIZE)?;
         if !(self.p.is_finite() && self.p > 0.0 && self.p <= 1.0) {
             return Err(AlgoError::param(
                 "p",

@@ -284,16 +284,26 @@ pub(crate) fn check_count(
     value: usize,
     min: usize,
 ) -> Result<usize, crate::AlgoError> {
+    check_count_in(field, value, min, MAX_COUNT)
+}
+
+/// Validation helper: a count in `min..=max`.
+pub(crate) fn check_count_in(
+    field: &str,
+    value: usize,
+    min: usize,
+    max: usize,
+) -> Result<usize, crate::AlgoError> {
     if value < min {
         return Err(crate::AlgoError::param(
             field,
             format!("must be at least {min}, got {value}"),
         ));
     }
-    if value > MAX_COUNT {
+    if value > max {
         return Err(crate::AlgoError::param(
             field,
-            format!("must be at most {MAX_COUNT}, got {value}"),
+            format!("must be at most {max}, got {value}"),
         ));
     }
     Ok(value)

@@ -539,7 +539,7 @@ impl BridgeTmdConfig {
         }
         let beam = self.bridge.check()?;
         // `auto` from the nominal bridge and truck: every member keeps that step.
-        let (dt, _) = self
+        let dt = self
             .parts()
             .resolve_dt(self.dt, &crate::catalogue::NoFiles)?;
         let nominal = Nominal {
@@ -705,9 +705,11 @@ impl BridgeTmdConfig {
                 vehicle,
                 ..self.parts()
             };
+            // `auto` depends on the bridge and the vehicle, not on the speed or road.
+            let dt = TimeStep::Seconds(parts.resolve_dt(self.dt, files)?);
             for &speed in &speeds {
                 let c = parts
-                    .crossing(road.clone(), speed, self.dt, files)?
+                    .crossing(road.clone(), speed, dt, files)?
                     .with_contact(self.contact);
                 crossings.push((c, name.clone()));
             }
@@ -941,21 +943,16 @@ impl Parts<'_> {
         )
     }
 
-    /// The step (s) that `dt` stands for on this bridge and vehicle, and for `auto` the
-    /// account of the choice ([`auto_dt`]).
-    pub fn resolve_dt(
-        &self,
-        dt: TimeStep,
-        files: &dyn Files,
-    ) -> Result<(f64, Option<String>), ConfigError> {
+    /// The step (s) that `dt` stands for on this bridge and vehicle ([`auto_dt`] for
+    /// `auto`): resolved once for the crossings that share them.
+    pub fn resolve_dt(&self, dt: TimeStep, files: &dyn Files) -> Result<f64, ConfigError> {
         Ok(match dt {
-            TimeStep::Seconds(s) => (s, None),
+            TimeStep::Seconds(s) => s,
             TimeStep::Auto => {
                 let beam = self.bridge.check()?;
                 let (vehicle, train) = self.vehicle(files)?;
                 let c = cutoff(self.bridge.acceleration_cutoff_hz, &beam, train);
-                let (s, why) = auto_dt(&beam, &vehicle, c);
-                (s, Some(why))
+                auto_dt(&beam, &vehicle, c).0
             }
         })
     }

@@ -159,8 +159,7 @@ impl MultiTest {
                 ),
             ));
         }
-        crate::memory::check(&format!("{dim} variables"), 32.0 * dim as f64)
-            .map_err(|e| ConfigError::param("dim", e))?;
+        crate::memory::check_dim(dim)?;
         let bounds = (0..dim)
             .map(|j| match (function, j) {
                 (MultiFunction::Zdt4, 1..) => Bounds {

@@ -90,9 +90,7 @@ impl TestFunction {
             (None, Some(0)) => return Err(ConfigError::param("dim", "must be at least 1, got 0")),
             (None, Some(g)) => g,
         };
-        // Bounds, a shift and a point of `dim` values: refuse before allocating them.
-        crate::memory::check(&format!("{dim} variables"), 32.0 * dim as f64)
-            .map_err(|e| ConfigError::param("dim", e))?;
+        crate::memory::check_dim(dim)?;
         if function == Function::F5 && dim < 2 {
             return Err(ConfigError::param(
                 "dim",
