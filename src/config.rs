@@ -306,8 +306,8 @@ impl RawRunConfig {
             .budget
             .check()
             .map_err(|e| InputError::algo("budget", e))?;
-        let warnings: Vec<String> =
-            registry::check_population(&optimizer_name, &optimizer_params, &budget, "optimizer")?
+        let mut warnings: Vec<String> =
+            registry::check_population(optimizer.as_ref(), None, &budget, "optimizer")?
                 .into_iter()
                 .collect();
         let problem =
@@ -319,15 +319,18 @@ impl RawRunConfig {
             "optimizer",
             "problem",
         )?;
-        // A per-variable budget is known once the problem's dimension is.
-        let mut warnings = warnings;
-        if budget.max_evaluations_per_dim.is_some() {
-            warnings.extend(registry::check_population(
-                &optimizer_name,
-                &optimizer_params,
-                &budget.for_dim(problem.dim()),
-                "optimizer",
-            )?);
+        // A per-variable budget, and a population per variable, are known once the
+        // problem's dimension is.
+        let dim = problem.dim();
+        if let Some(w) = registry::check_population(
+            optimizer.as_ref(),
+            Some(dim),
+            &budget.for_dim(dim),
+            "optimizer",
+        )? {
+            if !warnings.contains(&w) {
+                warnings.push(w);
+            }
         }
         optimizer.set_initial_points(problem.initial_points());
         let (optimizer_name, problem_name) =

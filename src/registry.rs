@@ -87,33 +87,42 @@ pub fn population(name: &str, params: &Params) -> Option<u64> {
         .or_else(|| solver::find(name).and_then(|e| e.defaults()["population"].as_u64()))
 }
 
-/// Whether the evaluation budget fits the population of the optimiser named `name`
-/// (WOA, GA, PSO, random search: every parameter table with a `population`, given or by
-/// default). A budget below one population is an error: not even the first population
-/// is evaluated, and the optimiser never moves. A budget below two populations is
-/// allowed with a warning (returned): it evaluates the first population and stops before
-/// the first full iteration. `section` (`optimizer`, `optimizer[1]`) names the table.
+/// Whether the evaluation budget fits the first population of `optimizer`, as the
+/// optimiser itself counts it ([`Optimizer::evaluations_per_iteration`]: WOA's, GA's,
+/// PSO's, random search's and NSGA-II's `population`, DE's `population` or 10 per
+/// variable, L-SHADE's `round(population_factor · dim)`, a given CMA-ES λ); `dim` is the
+/// problem's dimension once it is known. A budget below one population is an error: not
+/// even the first population is evaluated, and the optimiser never moves. A budget below
+/// two populations is allowed with a warning (returned): it evaluates the first
+/// population and stops before the first full iteration. `section` (`optimizer`,
+/// `optimizer[1]`) names the table.
 pub fn check_population(
-    name: &str,
-    params: &Params,
+    optimizer: &dyn Optimizer,
+    dim: Option<usize>,
     budget: &BudgetLimits,
     section: &str,
 ) -> Result<Option<String>, InputError> {
     let Some(evaluations) = budget.max_evaluations else {
         return Ok(None);
     };
-    let Some(population) = population(name, params) else {
+    let Some(cost) = optimizer.evaluations_per_iteration(dim) else {
         return Ok(None);
+    };
+    let (population, field) = (cost.evaluations, cost.field);
+    let value = if field == "population" {
+        population.to_string()
+    } else {
+        format!("a first population of {population}")
     };
     if evaluations < population {
         return Err(InputError::new(format!(
-            "{section}.population: {population} needs {population} evaluations for the first population alone, but budget.max_evaluations is {evaluations}; lower population or raise max_evaluations ({} or more lets the optimiser move)",
+            "{section}.{field}: {value} needs {population} evaluations for the first population alone, but budget.max_evaluations is {evaluations}; lower {field} or raise max_evaluations ({} or more lets the optimiser move)",
             2 * population
         )));
     }
     Ok((evaluations < 2 * population).then(|| {
         format!(
-            "budget.max_evaluations = {evaluations} allows only the first population of {section}.population = {population} and no full iteration; give at least {} evaluations for the optimiser to move",
+            "budget.max_evaluations = {evaluations} allows only the first population of {section}.{field} = {value} and no full iteration; give at least {} evaluations for the optimiser to move",
             2 * population
         )
     }))

@@ -327,7 +327,19 @@ impl RawBenchConfig {
                     )));
                 }
             }
-            warnings.extend(check_population(&name, &t, &budget, &field)?);
+            // Against every problem's dimension: a population per variable (L-SHADE,
+            // DE's default) and a budget per variable depend on it.
+            let dims: std::collections::BTreeSet<usize> =
+                problems.iter().map(|(_, p)| p.dim()).collect();
+            for dim in dims {
+                if let Some(w) =
+                    check_population(built.as_ref(), Some(dim), &budget.for_dim(dim), &field)?
+                {
+                    if !warnings.contains(&w) {
+                        warnings.push(w);
+                    }
+                }
+            }
             optimizers.push(Entry {
                 label,
                 name,

@@ -26,8 +26,11 @@ fn evaluations_per_run(
         return Some(e);
     }
     let iterations = b.max_iterations?;
-    let population = crate::registry::population(&o.name, &o.params)
-        .unwrap_or(1)
+    // The optimiser says what an iteration costs (one evaluation when it cannot).
+    let population = crate::registry::build_optimizer(&o.name, &o.params, "optimizer")
+        .ok()
+        .and_then(|opt| opt.evaluations_per_iteration(Some(problem.dim())))
+        .map_or(1, |c| c.evaluations)
         .max(1);
     Some(population.saturating_mul(iterations))
 }

@@ -30,6 +30,27 @@ pub enum StepStatus {
     Converged,
 }
 
+/// The evaluations an iteration costs, as [`Optimizer::evaluations_per_iteration`]
+/// answers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct IterationCost {
+    /// Evaluations of the first population.
+    pub evaluations: u64,
+    /// The parameter of the optimiser's table that sets them (`population`,
+    /// `population_factor`), for the error message.
+    pub field: &'static str,
+}
+
+impl IterationCost {
+    /// `evaluations` set by `field`.
+    pub fn new(evaluations: usize, field: &'static str) -> Option<Self> {
+        Some(Self {
+            evaluations: evaluations as u64,
+            field,
+        })
+    }
+}
+
 /// A seeded, budgeted, observable minimiser.
 ///
 /// The executor calls [`Optimizer::prepare`] and [`Optimizer::init`] once, then [`Optimizer::step`] until a budget
@@ -53,6 +74,17 @@ pub trait Optimizer: Send {
 
     /// One iteration (a generation, a move of the swarm, a simplex step).
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop>;
+
+    /// What one iteration costs on a problem of `dim` variables (`None`: not known yet),
+    /// for the budget check before a run: the evaluations of the first population and
+    /// the parameter that sets them. `None` when the cost is not fixed by the parameters
+    /// alone (Nelder–Mead's steps, SA's single moves, CMA-ES's default λ, which counts the
+    /// variables of nonzero range) or needs `dim` and `dim` is `None`. The default is
+    /// `None`.
+    fn evaluations_per_iteration(&self, dim: Option<usize>) -> Option<IterationCost> {
+        let _ = dim;
+        None
+    }
 
     /// Points the first population should contain (for example classical designs),
     /// clamped into the bounds by the optimiser. Methods without a population may use

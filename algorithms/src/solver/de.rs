@@ -64,7 +64,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
 use crate::solver::{
@@ -301,6 +301,15 @@ impl De {
 impl Optimizer for De {
     fn name(&self) -> &str {
         "de"
+    }
+
+    /// `population`, or 10 per variable by default (at least the variant's minimum).
+    fn evaluations_per_iteration(&self, dim: Option<usize>) -> Option<IterationCost> {
+        let np = match self.params.population {
+            Some(p) => p,
+            None => 10 * dim?,
+        };
+        IterationCost::new(np.max(self.params.variant.min_population()), "population")
     }
 
     fn prepare(&mut self, bounds: &[Bounds], _horizon: Horizon) -> Result<(), AlgoError> {

@@ -24,7 +24,7 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
 use crate::solver::{
@@ -311,6 +311,10 @@ impl Ga {
 impl Optimizer for Ga {
     fn name(&self) -> &str {
         "ga"
+    }
+
+    fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
+        IterationCost::new(self.params.0.population, "population")
     }
 
     fn init(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {

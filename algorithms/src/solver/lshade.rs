@@ -75,7 +75,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::solver::de::{
     binomial_trial, cauchy_scale_factor, current_to_pbest, distinct_index, normal_crossover_rate,
@@ -301,6 +301,12 @@ impl Lshade {
 impl Optimizer for Lshade {
     fn name(&self) -> &str {
         "lshade"
+    }
+
+    /// `N_init = round(population_factor · dim)`.
+    fn evaluations_per_iteration(&self, dim: Option<usize>) -> Option<IterationCost> {
+        let n_init = (self.params.0.population_factor * dim? as f64).round() as usize;
+        IterationCost::new(n_init, "population_factor")
     }
 
     fn prepare(&mut self, bounds: &[Bounds], horizon: Horizon) -> Result<(), AlgoError> {

@@ -16,7 +16,7 @@ use rand::{Rng as _, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::rng::Rng;
 use crate::solver::argmin_adapter::with_argmin;
 use crate::solver::{check_count, check_range, initial_population, OptimizerConfig};
@@ -91,6 +91,10 @@ impl Pso {
 impl Optimizer for Pso {
     fn name(&self) -> &str {
         "pso"
+    }
+
+    fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
+        IterationCost::new(self.params.0.population, "population")
     }
 
     fn init(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {

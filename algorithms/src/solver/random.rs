@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, OptimizerState, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, OptimizerState, StepStatus};
 use crate::solver::{check_count, initial_population, OptimizerConfig};
 
 /// Random-search parameters as written in a config file.
@@ -67,6 +67,10 @@ impl RandomSearch {
 impl Optimizer for RandomSearch {
     fn name(&self) -> &str {
         "random"
+    }
+
+    fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
+        IterationCost::new(self.params.population, "population")
     }
 
     fn init(&mut self, _ctx: &mut Context<'_, '_>) -> Result<(), Stop> {

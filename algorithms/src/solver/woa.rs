@@ -35,7 +35,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::solver::{check_count, check_range, clamp_point, initial_population, OptimizerConfig};
 
@@ -203,6 +203,10 @@ impl Woa {
 impl Optimizer for Woa {
     fn name(&self) -> &str {
         "woa"
+    }
+
+    fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
+        IterationCost::new(self.params.population, "population")
     }
 
     fn prepare(&mut self, _bounds: &[Bounds], horizon: Horizon) -> Result<(), AlgoError> {

@@ -86,7 +86,7 @@ use rand_distr::{Distribution as _, StandardNormal};
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::solver::{check_count, check_range, initial_population, uniform_point, OptimizerConfig};
 
@@ -325,6 +325,12 @@ impl CmaEs {
 impl Optimizer for CmaEs {
     fn name(&self) -> &str {
         "cma-es"
+    }
+
+    /// λ of the first run when `population` is given; the default counts the
+    /// variables of nonzero range, known at `init` only.
+    fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
+        IterationCost::new(self.params.population?, "population")
     }
 
     fn init(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {

@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
 use crate::core::multi::{crowding_distance, non_dominated_sort, MultiValue};
-use crate::core::optimizer::{Context, Optimizer, StepStatus};
+use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
 use crate::solver::{check_count, check_range, initial_population, OptimizerConfig};
@@ -233,6 +233,10 @@ impl Nsga2 {
 impl Optimizer for Nsga2 {
     fn name(&self) -> &str {
         "nsga2"
+    }
+
+    fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
+        IterationCost::new(self.params.0.population, "population")
     }
 
     fn multi_objective(&self) -> bool {
