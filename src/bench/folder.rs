@@ -12,15 +12,11 @@
 use std::path::Path;
 
 use super::config::RawBenchConfig;
+use super::layout::{config_hash, MANIFEST, RECORDS};
 use super::runner::{read_records, RunRecord};
-use super::shard::{config_hash, Shard};
+use super::shard::Shard;
 use crate::error::InputError;
 use crate::output::{path_error, write_atomic};
-
-/// The config record of a bench folder.
-pub(crate) const MANIFEST: &str = "bench-config.json";
-/// The records of a bench folder.
-pub(crate) const RECORDS: &str = "runs.jsonl";
 
 /// What a folder holds.
 enum Held {

@@ -19,6 +19,7 @@ pub mod config;
 mod estimate;
 mod folder;
 mod ioh;
+mod layout;
 mod plots;
 #[cfg(feature = "mpi")]
 mod queue;
@@ -155,7 +156,7 @@ pub fn bench(args: BenchArgs) -> anyhow::Result<i32> {
         return Ok(0);
     }
     let done = folder::prepare(&dir, &plan.raw, args.shard, args.resume, args.force)?;
-    let jsonl = dir.join(folder::RECORDS);
+    let jsonl = dir.join(layout::RECORDS);
     let jobs: Vec<_> = runner::missing_cells(&plan, &done)
         .into_iter()
         .filter(|&(k, _)| owned(k))

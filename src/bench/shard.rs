@@ -13,8 +13,8 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use super::config::{fnv, BenchPlan, RawBenchConfig};
-use super::folder::{MANIFEST, RECORDS};
+use super::config::{BenchPlan, RawBenchConfig};
+use super::layout::{config_hash, MANIFEST, RECORDS};
 use super::runner::{read_records, RunRecord};
 use crate::error::InputError;
 use crate::output::path_error;
@@ -66,16 +66,6 @@ impl Shard {
     pub fn owns(&self, k: usize) -> bool {
         k % self.count == self.index
     }
-}
-
-/// The hash of a bench config that shards and merged benches record: FNV-1a (64 bit)
-/// of its canonical JSON (keys sorted), in hex. An identity check between the shards of
-/// one bench, not a security measure (the merge compares the configs themselves too).
-pub(crate) fn config_hash(raw: &RawBenchConfig) -> String {
-    let canonical = serde_json::to_value(raw)
-        .map(|v| v.to_string())
-        .unwrap_or_default();
-    format!("{:016x}", fnv(&canonical))
 }
 
 /// Every cell of the plan in config order (problem, optimiser, run), as label triples.

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use tmdopt_problems::bridge::model::system::{Response, StaticResponse};
 
-use super::paper::{Row, FAST};
+use super::rows::{Row, FAST};
 use crate::plots::{line_chart, Chart, Series};
 
 /// Writes `envelope.svg`, `midspan.svg`, `convergence.svg`, `classical.svg`.

@@ -22,6 +22,7 @@ pub mod pareto;
 pub mod recommend;
 pub mod report;
 pub mod robust;
+mod rows;
 
 /// A study `tmdopt study` can run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

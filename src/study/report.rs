@@ -9,9 +9,9 @@ use serde::Serialize;
 use tmdopt_problems::bridge::model::system::Response;
 use tmdopt_problems::bridge::objective::Performance;
 
-use super::paper::{Budgets, Row, FAST, SLOW};
 use super::recommend::{OutOfSample, Recommendation};
 use super::robust::RobustResults;
+use super::rows::{Budgets, Row, FAST, SLOW};
 use crate::output::write_atomic;
 use crate::text::number;
 

@@ -265,7 +265,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
             .fold(None, |a: Option<f64>, m| Some(a.map_or(m, |a| a.min(m))));
         if scenario == 1 {
             let (m, k, c) = PAPER_S1;
-            let w1 = tmdopt_problems::bridge::model::beam::BeamConfig::default()
+            let w1 = tmdopt_problems::bridge::config::BeamConfig::default()
                 .check()?
                 .omega1();
             let wt = (k / m).sqrt();
