@@ -18,8 +18,8 @@
 //!
 //! Function ids: BBOB functions keep their BBOB id (1–24) and `ioh`'s names, in the
 //! suite `BBOB`. Every other problem is in the suite `tmdopt`, with an id above 1000: in
-//! `tmdopt run` 1000 + its position in the problem catalogue (`tmdopt list`; entries are
-//! only ever appended, so ids are stable), named by its catalogue name; in a bench
+//! `tmdopt run` the id its catalogue entry carries (`ProblemEntry::ioh_id`: fixed per
+//! entry, so a new entry renumbers nothing), named by its catalogue name; in a bench
 //! 1000 + its position among the bench's problems, named by its label (so that two
 //! labels of one problem, like the three paper scenarios, stay apart).
 
@@ -65,11 +65,8 @@ impl IohFunction {
     /// The function of a `tmdopt run` on the catalogue problem `problem_name`.
     pub fn of_problem(problem_name: &str) -> Self {
         Self::bbob(problem_name).unwrap_or_else(|| {
-            let catalogue = tmdopt_problems::catalogue::catalogue();
-            let id = catalogue
-                .iter()
-                .position(|e| e.is_named(problem_name))
-                .map_or(TMDOPT_IDS, |i| TMDOPT_IDS + i as u32 + 1);
+            let id =
+                tmdopt_problems::catalogue::find(problem_name).map_or(TMDOPT_IDS, |e| e.ioh_id);
             Self {
                 suite: "tmdopt".into(),
                 id,

@@ -44,8 +44,8 @@ fn rows_are_improvements_then_the_last_evaluation() {
     assert_eq!(r.rows, vec![(1, 9.0), (4, 3.0)]);
 }
 
-/// Catalogue ids are stable: pinned here, so that an entry inserted before existing
-/// ones (instead of appended) fails.
+/// The ids the catalogue entries carry are the ones logs have always had (they were
+/// catalogue positions once): pinned here, so that renumbering an entry fails.
 #[test]
 fn function_ids_are_stable() {
     let f = IohFunction::of_problem;
