@@ -1,7 +1,17 @@
-//! Layering invariants of ARCHITECTURE.md, checked on the sources: the bridge model knows
-//! nothing about optimisation, the framework knows no concrete problem, and only the
-//! application does file I/O.
+//! Layering invariants of ARCHITECTURE.md, checked on the sources and the manifests:
+//! - the crates depend on each other in one direction (application → problems →
+//!   {framework, physics}), and the physics on numerics only;
+//! - inside every crate, the modules import each other without a circle, file by file;
+//! - only the application does file I/O, and its files stay small.
+//!
+//! The module graph is drawn from the paths a file names (`use` trees, `crate::…`,
+//! `super::…`, a child module's name), not from a string search: a file depends on the
+//! file that defines the longest module prefix of each path. A module may use what
+//! encloses it (its ancestors' items, which Rust's scoping invites), so edges to an
+//! ancestor are not counted; every other edge is, and a circle fails the test with its
+//! files.
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 fn sources(dir: &Path, out: &mut Vec<(String, String)>) {
@@ -18,31 +28,65 @@ fn sources(dir: &Path, out: &mut Vec<(String, String)>) {
     }
 }
 
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
 fn files(rel: &str) -> Vec<(String, String)> {
     let mut v = Vec::new();
-    sources(&Path::new(env!("CARGO_MANIFEST_DIR")).join(rel), &mut v);
+    sources(&root().join(rel), &mut v);
     assert!(!v.is_empty(), "{rel} has sources");
+    v.sort();
     v
 }
 
-#[test]
-fn bridge_model_knows_nothing_about_optimisation() {
-    for (path, text) in files("problems/src/bridge/model") {
-        assert!(
-            !text.contains("tmdopt_algorithms"),
-            "{path} uses the framework"
-        );
-    }
+/// The library crates and the application, by their source folders.
+const CRATES: [&str; 4] = ["src", "algorithms/src", "problems/src", "structures/src"];
+
+/// The `[dependencies]` of a manifest (names only).
+fn dependencies(manifest: &str) -> BTreeSet<String> {
+    let text = std::fs::read_to_string(root().join(manifest)).unwrap();
+    let doc: toml::Table = text.parse().unwrap();
+    doc.get("dependencies")
+        .and_then(|d| d.as_table())
+        .map(|t| t.keys().cloned().collect())
+        .unwrap_or_default()
 }
 
+/// The crates depend on each other in one direction, and the physics crate on numerics
+/// only: Cargo then refuses a model that imports a config schema, a catalogue or an
+/// optimiser, which a source search could miss.
 #[test]
-fn framework_knows_no_concrete_problem() {
-    for (path, text) in files("algorithms/src") {
-        assert!(
-            !text.contains("tmdopt_problems"),
-            "{path} uses a problem crate"
-        );
-    }
+fn crates_depend_in_one_direction() {
+    let structures = dependencies("structures/Cargo.toml");
+    let allowed: BTreeSet<String> = [
+        "nalgebra",
+        "rand",
+        "rand_chacha",
+        "rayon",
+        "serde",
+        "thiserror",
+    ]
+    .map(String::from)
+    .into();
+    assert!(
+        structures.is_subset(&allowed),
+        "tmdopt-structures depends on {:?} beyond {allowed:?}",
+        structures.difference(&allowed).collect::<Vec<_>>()
+    );
+    let algorithms = dependencies("algorithms/Cargo.toml");
+    assert!(
+        !algorithms.iter().any(|d| d.starts_with("tmdopt")),
+        "the framework depends on {algorithms:?}"
+    );
+    let problems = dependencies("problems/Cargo.toml");
+    assert!(problems.contains("tmdopt-algorithms") && problems.contains("tmdopt-structures"));
+    assert!(
+        !problems.contains("tmdopt"),
+        "problems depend on the application"
+    );
+    let app = dependencies("Cargo.toml");
+    assert!(app.contains("tmdopt-problems"));
 }
 
 #[test]
@@ -50,6 +94,7 @@ fn library_crates_do_no_file_io() {
     for (path, text) in files("algorithms/src")
         .into_iter()
         .chain(files("problems/src"))
+        .chain(files("structures/src"))
     {
         for io in ["std::fs", "File::open", "File::create"] {
             assert!(!text.contains(io), "{path} does I/O ({io})");
@@ -57,63 +102,335 @@ fn library_crates_do_no_file_io() {
     }
 }
 
-/// The top-level module of `src/` that a file belongs to (`src/bench/runner.rs` → `bench`).
-fn module_of(path: &str) -> String {
-    let rel = path.split("/src/").last().unwrap();
-    rel.split('/')
-        .next()
-        .unwrap()
-        .trim_end_matches(".rs")
-        .to_string()
+/// The module path of a file inside its crate (`bridge/system/fast.rs` →
+/// `bridge::system::fast`; `lib.rs`, `main.rs` → the crate root, empty).
+fn module_path(rel: &str) -> Vec<String> {
+    let rel = rel.trim_end_matches(".rs");
+    let mut parts: Vec<String> = rel.split('/').map(String::from).collect();
+    if matches!(
+        parts.last().map(String::as_str),
+        Some("mod" | "lib" | "main")
+    ) {
+        parts.pop();
+    }
+    parts
 }
 
-/// No import cycle among the application's modules (`use crate::a` in module b is an edge
-/// b → a): each module can be read knowing only the ones below it.
-#[test]
-fn application_modules_have_no_import_cycle() {
-    use std::collections::{BTreeMap, BTreeSet};
-    let mut edges: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    let src = files("src");
-    let modules: BTreeSet<String> = src.iter().map(|(p, _)| module_of(p)).collect();
-    for (path, text) in &src {
-        let from = module_of(path);
-        for m in &modules {
-            if *m != from
-                && (text.contains(&format!("crate::{m}::"))
-                    || text.contains(&format!("crate::{m};"))
-                    || text.contains(&format!("crate::{m}::{{")))
+/// The text without comments (line comments, doc comments and block comments), so that
+/// a doc link does not count as a dependency.
+fn strip_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let b = text.as_bytes();
+    let (mut i, mut in_str) = (0, false);
+    while i < b.len() {
+        if in_str {
+            if b[i] == b'\\' {
+                i += 2;
+                continue;
+            }
+            if b[i] == b'"' {
+                in_str = false;
+            }
+            out.push(' ');
+            i += 1;
+        } else if b[i..].starts_with(b"r#\"") {
+            // A raw string: to its `"#`.
+            let end = text[i + 3..].find("\"#").map_or(b.len(), |e| i + 3 + e + 2);
+            out.extend(std::iter::repeat(' ').take(end - i));
+            i = end;
+        } else if b[i] == b'\'' && i + 2 < b.len() && (b[i + 2] == b'\'' || b[i + 1] == b'\\') {
+            // A character literal (`'"'`, `'\n'`), not a lifetime.
+            let end = text[i + 2..].find('\'').map_or(b.len(), |e| i + 2 + e + 1);
+            out.extend(std::iter::repeat(' ').take(end - i));
+            i = end;
+        } else if b[i] == b'"' {
+            in_str = true;
+            out.push(' ');
+            i += 1;
+        } else if b[i..].starts_with(b"//") {
+            while i < b.len() && b[i] != b'\n' {
+                i += 1;
+            }
+        } else if b[i..].starts_with(b"/*") {
+            while i + 1 < b.len() && !b[i..].starts_with(b"*/") {
+                i += 1;
+            }
+            i += 2;
+        } else {
+            out.push(b[i] as char);
+            i += 1;
+        }
+    }
+    out
+}
+
+/// Expands a `use` tree (`a::{b, c::{d, e}}`) into its paths.
+fn expand(tree: &str) -> Vec<String> {
+    let tree = tree.trim();
+    let Some(open) = tree.find('{') else {
+        return vec![tree.split(" as ").next().unwrap().trim().to_string()];
+    };
+    let prefix = &tree[..open];
+    let inner = &tree[open + 1..tree.rfind('}').unwrap()];
+    let (mut parts, mut depth, mut start) = (Vec::new(), 0, 0);
+    for (i, ch) in inner.char_indices() {
+        match ch {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(&inner[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(&inner[start..]);
+    parts
+        .into_iter()
+        .filter(|p| !p.trim().is_empty())
+        .flat_map(|p| expand(p).into_iter().map(move |s| format!("{prefix}{s}")))
+        .collect()
+}
+
+/// Every path a file names: its `use` trees and the `a::b` paths of its code.
+fn paths(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = code;
+    while let Some(i) = rest.find("use ") {
+        let boundary = i == 0
+            || !rest.as_bytes()[i - 1].is_ascii_alphanumeric() && rest.as_bytes()[i - 1] != b'_';
+        let after = &rest[i + 4..];
+        let end = after.find(';').unwrap_or(after.len());
+        if boundary {
+            out.extend(expand(&after[..end]));
+        }
+        rest = &after[if boundary { end } else { 0 }..];
+    }
+    let bytes = code.as_bytes();
+    let word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let mut i = 0;
+    while i < bytes.len() {
+        if word(bytes[i]) && (i == 0 || !word(bytes[i - 1]) && bytes[i - 1] != b':') {
+            let mut j = i;
+            while j < bytes.len()
+                && (word(bytes[j])
+                    || bytes[j..].starts_with(b"::") && j + 2 < bytes.len() && word(bytes[j + 2]))
             {
-                edges.entry(from.clone()).or_default().insert(m.clone());
+                j += if bytes[j] == b':' { 2 } else { 1 };
+            }
+            let p = &code[i..j];
+            if p.contains("::") {
+                out.push(p.to_string());
+            }
+            i = j.max(i + 1);
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
+/// The module a path of file `from` (module path `here`) lands in: the longest prefix
+/// of its absolute form that is a file of the crate, or `None` outside the crate.
+fn resolve(path: &str, here: &[String], modules: &BTreeSet<Vec<String>>) -> Option<Vec<String>> {
+    let segs: Vec<&str> = path.split("::").map(str::trim).collect();
+    let mut abs: Vec<String> = Vec::new();
+    let mut it = segs.into_iter().peekable();
+    // `super` of a file `a/b.rs` (module a::b) is `a`; of `a/b/mod.rs` (module a::b) is
+    // `a` as well: both are the module path's parent.
+    let mut base = here.to_vec();
+    match *it.peek()? {
+        "crate" => {
+            it.next();
+        }
+        "super" => {
+            while it.peek() == Some(&"super") {
+                it.next();
+                base.pop();
+            }
+            abs = base;
+        }
+        "self" => {
+            it.next();
+            abs = base;
+        }
+        first => {
+            // A child module of this file (`use fast::LANES` in system.rs).
+            let mut child = here.to_vec();
+            child.push(first.to_string());
+            if !modules.contains(&child) {
+                return None;
+            }
+            abs = here.to_vec();
+        }
+    }
+    abs.extend(it.map(|s| s.to_string()));
+    (0..=abs.len())
+        .rev()
+        .map(|n| abs[..n].to_vec())
+        .find(|p| modules.contains(p))
+}
+
+/// The file-level import graph of a crate: module → modules it uses (edges to its own
+/// ancestors left out).
+fn graph(dir: &str) -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
+    let base = root().join(dir);
+    let srcs: Vec<(Vec<String>, String)> = files(dir)
+        .into_iter()
+        .filter(|(p, _)| !p.contains("/tests/") && !p.ends_with("/tests.rs"))
+        .map(|(p, text)| {
+            let rel = Path::new(&p)
+                .strip_prefix(&base)
+                .unwrap()
+                .display()
+                .to_string();
+            (module_path(&rel), strip_comments(&text))
+        })
+        .collect();
+    let modules: BTreeSet<Vec<String>> = srcs.iter().map(|(m, _)| m.clone()).collect();
+    let mut edges: BTreeMap<Vec<String>, BTreeSet<Vec<String>>> = BTreeMap::new();
+    for (m, code) in &srcs {
+        let entry = edges.entry(m.clone()).or_default();
+        for p in paths(code) {
+            if let Some(to) = resolve(&p, m, &modules) {
+                if to != *m && !m.starts_with(&to) {
+                    entry.insert(to);
+                }
             }
         }
     }
-    // Depth-first search for a back edge.
-    fn visit(
-        m: &str,
-        edges: &BTreeMap<String, BTreeSet<String>>,
-        stack: &mut Vec<String>,
-        done: &mut BTreeSet<String>,
-    ) {
-        if done.contains(m) {
-            return;
-        }
-        if let Some(i) = stack.iter().position(|s| s == m) {
-            panic!("import cycle: {} -> {m}", stack[i..].join(" -> "));
-        }
-        stack.push(m.to_string());
-        for n in edges.get(m).into_iter().flatten() {
-            visit(n, edges, stack, done);
-        }
-        stack.pop();
-        done.insert(m.to_string());
+    edges
+}
+
+fn name(m: &[String]) -> String {
+    if m.is_empty() {
+        "crate".into()
+    } else {
+        m.join("::")
     }
-    let mut done = BTreeSet::new();
-    for m in &modules {
-        visit(m, &edges, &mut Vec::new(), &mut done);
+}
+
+/// The circles of the graph: every strongly connected component of more than one
+/// module (Tarjan's algorithm), each as its modules' names.
+fn circles(edges: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>) -> Vec<Vec<String>> {
+    struct Walk<'a> {
+        edges: &'a BTreeMap<Vec<String>, BTreeSet<Vec<String>>>,
+        index: BTreeMap<&'a Vec<String>, usize>,
+        low: BTreeMap<&'a Vec<String>, usize>,
+        stack: Vec<&'a Vec<String>>,
+        on_stack: BTreeSet<&'a Vec<String>>,
+        found: Vec<Vec<String>>,
+    }
+    fn visit<'a>(w: &mut Walk<'a>, m: &'a Vec<String>) {
+        let i = w.index.len();
+        w.index.insert(m, i);
+        w.low.insert(m, i);
+        w.stack.push(m);
+        w.on_stack.insert(m);
+        let edges = w.edges;
+        for n in edges.get(m).into_iter().flatten() {
+            let n = edges.get_key_value(n).map_or(n, |(k, _)| k);
+            if !w.index.contains_key(n) {
+                visit(w, n);
+                let l = w.low[n].min(w.low[m]);
+                w.low.insert(m, l);
+            } else if w.on_stack.contains(n) {
+                let l = w.index[n].min(w.low[m]);
+                w.low.insert(m, l);
+            }
+        }
+        if w.low[m] == w.index[m] {
+            let mut component = Vec::new();
+            while let Some(top) = w.stack.pop() {
+                w.on_stack.remove(top);
+                component.push(name(top));
+                if top == m {
+                    break;
+                }
+            }
+            if component.len() > 1 {
+                component.sort();
+                w.found.push(component);
+            }
+        }
+    }
+    let mut w = Walk {
+        edges,
+        index: BTreeMap::new(),
+        low: BTreeMap::new(),
+        stack: Vec::new(),
+        on_stack: BTreeSet::new(),
+        found: Vec::new(),
+    };
+    for m in edges.keys() {
+        if !w.index.contains_key(m) {
+            visit(&mut w, m);
+        }
+    }
+    w.found
+}
+
+/// No module of any crate imports, through any chain of files, a module that imports it
+/// back: each file can be read knowing only the ones below it.
+#[test]
+fn no_crate_has_an_import_circle() {
+    let mut found = Vec::new();
+    for dir in CRATES {
+        for c in circles(&graph(dir)) {
+            found.push(format!("{dir}: {}", c.join(", ")));
+        }
+    }
+    if !found.is_empty() {
+        for dir in CRATES {
+            for (m, to) in graph(dir) {
+                eprintln!(
+                    "{dir}: {} -> {}",
+                    name(&m),
+                    to.iter().map(|t| name(t)).collect::<Vec<_>>().join(", ")
+                );
+            }
+        }
     }
     assert!(
-        edges.get("config").is_some_and(|e| e.contains("registry")),
-        "the test sees edges"
+        found.is_empty(),
+        "import circles among:\n{}",
+        found.join("\n")
+    );
+}
+
+/// The graph sees real edges (so the test above cannot pass on an empty graph), and a
+/// circle put in on purpose is found.
+#[test]
+fn the_module_graph_sees_edges_and_circles() {
+    let app = graph("src");
+    let key = |s: &str| s.split("::").map(String::from).collect::<Vec<_>>();
+    assert!(
+        app[&key("config")].contains(&key("registry")),
+        "{:?}",
+        app[&key("config")]
+    );
+    assert!(app[&key("bench::runner")].contains(&key("bench::config")));
+    let structures = graph("structures/src");
+    assert!(structures[&key("bridge::system::fast::lanes")]
+        .contains(&key("bridge::system::fast::lanes::arith")));
+    assert!(structures[&key("bridge::timestep")].contains(&key("bridge::system")));
+    let mut broken = structures.clone();
+    broken
+        .get_mut(&key("bridge::beam"))
+        .unwrap()
+        .insert(key("bridge::timestep"));
+    let c = circles(&broken);
+    assert!(
+        c.iter().any(|c| c.contains(&"bridge::beam".to_string())),
+        "a circle put in on purpose: {c:?}"
+    );
+    assert_eq!(
+        expand("a::{b, c::{d, e as f}}"),
+        ["a::b", "a::c::d", "a::c::e"]
+    );
+    assert_eq!(
+        strip_comments("x // crate::y\n\"crate::z\" w"),
+        format!("x \n{}w", " ".repeat(11))
     );
 }
 
