@@ -7,7 +7,8 @@
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
-use tmdopt::problems::bridge::model::beam::{BeamConfig, Modes, DEFAULT_MODES};
+use tmdopt::problems::bridge::config::BeamConfig;
+use tmdopt::problems::bridge::model::beam::{Modes, DEFAULT_MODES};
 use tmdopt::problems::bridge::model::road::IsoProfile;
 use tmdopt::problems::bridge::model::system::{Crossing, Tmd, LANES};
 use tmdopt::problems::bridge::model::vehicle::Vehicle;

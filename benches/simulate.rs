@@ -9,11 +9,13 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
-use tmdopt::problems::bridge::model::beam::{Beam, BeamConfig, Modes};
+use tmdopt::problems::bridge::config::BeamConfig;
+use tmdopt::problems::bridge::config::VehicleConfig;
+use tmdopt::problems::bridge::model::beam::{Beam, Modes};
 use tmdopt::problems::bridge::model::road::{IsoProfile, Road};
 use tmdopt::problems::bridge::model::system::{Contact, Crossing, Tmd};
 use tmdopt::problems::bridge::model::train::Hslm;
-use tmdopt::problems::bridge::model::vehicle::{Vehicle, VehicleConfig};
+use tmdopt::problems::bridge::model::vehicle::Vehicle;
 
 fn paper_crossing(c: &mut Criterion) {
     let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();

@@ -8,7 +8,8 @@
 //! `cargo run --release --example modal_truncation [-- ROADS]` (default 100 roads).
 
 use rayon::prelude::*;
-use tmdopt::problems::bridge::model::beam::{BeamConfig, Modes};
+use tmdopt::problems::bridge::config::BeamConfig;
+use tmdopt::problems::bridge::model::beam::Modes;
 use tmdopt::problems::bridge::model::classical::{design, Method};
 use tmdopt::problems::bridge::model::road::IsoProfile;
 use tmdopt::problems::bridge::model::system::{Crossing, Response, Tmd};

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use serde::Serialize;
-use tmdopt_problems::bridge::model::beam::BeamConfig;
+use tmdopt_problems::bridge::config::BeamConfig;
 use tmdopt_problems::bridge::model::classical::{design, Method};
 use tmdopt_problems::building::classical::{tune, Rule};
 use tmdopt_problems::building::config::BuildingConfig;

@@ -16,11 +16,10 @@ use std::time::{Duration, Instant};
 
 use tmdopt::config::{parse_toml, RawRunConfig};
 use tmdopt_problems::bridge::config::SimulateConfig;
-use tmdopt_problems::bridge::model::road::Road;
-use tmdopt_problems::bridge::model::train::parse_axles_csv;
 use tmdopt_problems::building::config::SimulateBuildingConfig;
 use tmdopt_problems::building::record::{parse_at2, parse_csv};
 use tmdopt_problems::catalogue::NoFiles;
+use tmdopt_problems::tables;
 
 /// Longest one input may take: the slowest legitimate check here (a bridge of a few
 /// hundred elements under the fuzzer's memory limit) takes well under a second.
@@ -322,7 +321,7 @@ fn fuzz_tables_and_records() {
         "x, elevation\n0.0, 0.0\n1.0, 1e-3\n2.0, -2e-3\n".to_string(),
     ];
     fuzz("samples", &samples, |t| {
-        let r = Road::parse_samples_csv(t, "fuzz");
+        let r = tables::samples_csv(t, "fuzz");
         if let Ok(road) = &r {
             let _ = road.at(0.5);
             let _ = road.clone().averaged(0.24).at(0.01);
@@ -331,14 +330,14 @@ fn fuzz_tables_and_records() {
     });
     let harmonics = vec!["n,amplitude,phase\n1,0.001,0.5\n2,0.0005,1.0\n".to_string()];
     fuzz("harmonics", &harmonics, |t| {
-        let r = Road::parse_harmonics_csv(t, "fuzz");
+        let r = tables::harmonics_csv(t, "fuzz");
         if let Ok(road) = &r {
             let _ = road.at(3.0);
         }
         outcome(&r)
     });
     let axles = vec!["position,load\n0,170000\n3,170000\n14.5,170000\n17.5,170000\n".to_string()];
-    fuzz("axles", &axles, |t| outcome(&parse_axles_csv(t, "fuzz")));
+    fuzz("axles", &axles, |t| outcome(&tables::axles_csv(t, "fuzz")));
     let records = vec![
         "t,a\n0,0\n0.01,0.5\n0.02,-0.3\n0.03,0.1\n".to_string(),
         "0.0\n1.5\n-2.0\n".to_string(),

@@ -17,7 +17,6 @@
 //! assert_eq!(e.to_string(), "dim: must be at least 1, got 0");
 //! ```
 
-use std::path::Path;
 use std::sync::LazyLock;
 
 use serde::de::DeserializeOwned;
@@ -26,48 +25,11 @@ use tmdopt_algorithms::Problem;
 
 use crate::bbob::{self, Bbob, BbobConfig};
 use crate::bridge::config::BridgeTmdConfig;
+pub use crate::build::{params_from, BuildContext, Files, NoFiles, ProblemConfig};
 use crate::building::config::BuildingTmdConfig;
 use crate::error::ConfigError;
 use crate::multi::{MultiFunction, MultiTest, MultiTestConfig};
 use crate::testfns::{Function, TestFunction, TestFunctionConfig};
-
-/// Reads the data files a config names (road tables, records). The library never touches
-/// the file system: the application provides this.
-pub trait Files {
-    /// The text of the file at `path`, or why it cannot be read.
-    fn read_text(&self, path: &Path) -> Result<String, String>;
-}
-
-/// [`Files`] for contexts without a file system (tests, examples): every read fails.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct NoFiles;
-
-impl Files for NoFiles {
-    fn read_text(&self, path: &Path) -> Result<String, String> {
-        Err(format!("no file access here ({})", path.display()))
-    }
-}
-
-/// What a problem may need from its caller besides its config.
-pub struct BuildContext<'a> {
-    /// The run's seed (a random sample without a seed of its own is drawn from it).
-    pub seed: u64,
-    /// The data files the config names.
-    pub files: &'a dyn Files,
-}
-
-/// A problem's `[problem]` table as written (linfa's raw params): `build` validates it
-/// and builds the problem. `Default` is the documented default of every key.
-pub trait ProblemConfig: Default + Serialize + DeserializeOwned {
-    /// Validates and builds; errors name fields relative to `[problem]`.
-    fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError>;
-}
-
-impl ProblemConfig for BridgeTmdConfig {
-    fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError> {
-        self.build_problem(ctx.seed, ctx.files)
-    }
-}
 
 type Builder = Box<
     dyn Fn(&serde_json::Value, &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError>
@@ -83,6 +45,10 @@ pub struct ProblemEntry {
     pub aliases: Vec<String>,
     /// One line for `tmdopt list` and the README.
     pub summary: String,
+    /// Its function id in IOHprofiler logs of the suite `tmdopt` (above 1000), fixed
+    /// here so that a new entry never renumbers another (a BBOB function logs under its
+    /// BBOB id in the suite `BBOB` instead).
+    pub ioh_id: u32,
     build: Builder,
     defaults: fn() -> serde_json::Value,
 }
@@ -98,13 +64,19 @@ impl std::fmt::Debug for ProblemEntry {
 
 impl ProblemEntry {
     /// An entry whose config type is `C`.
-    pub fn of<C: ProblemConfig + 'static>(name: &str, aliases: &[&str], summary: &str) -> Self {
-        Self::with_builder::<C>(name, aliases, summary, |c: &C, ctx| c.build(ctx))
+    pub fn of<C: ProblemConfig + 'static>(
+        ioh_id: u32,
+        name: &str,
+        aliases: &[&str],
+        summary: &str,
+    ) -> Self {
+        Self::with_builder::<C>(ioh_id, name, aliases, summary, |c: &C, ctx| c.build(ctx))
     }
 
     /// An entry whose config type is `C`, built by `build` (for families of problems that
     /// share a config type, like the test functions).
     pub fn with_builder<C: Default + Serialize + DeserializeOwned + 'static>(
+        ioh_id: u32,
         name: &str,
         aliases: &[&str],
         summary: &str,
@@ -117,6 +89,7 @@ impl ProblemEntry {
             name: name.to_string(),
             aliases: aliases.iter().map(|a| a.to_string()).collect(),
             summary: summary.to_string(),
+            ioh_id,
             build: Box::new(move |v, ctx| build(&params_from::<C>(v)?, ctx)),
             defaults: || serde_json::to_value(C::default()).unwrap_or_default(),
         }
@@ -144,13 +117,14 @@ impl ProblemEntry {
     }
 }
 
-/// Deserialises a `[problem]` table into `T`, naming the offending key (the framework's
-/// [`tmdopt_algorithms::solver::params_from`], as a [`ConfigError`]).
-pub fn params_from<T: DeserializeOwned>(params: &serde_json::Value) -> Result<T, ConfigError> {
-    tmdopt_algorithms::solver::params_from(params).map_err(ConfigError::from)
-}
-
+/// F1–F23 log as 1002–1024, shifted F1–F13 as 1025–1037.
 fn test_function(f: Function, shifted: bool) -> ProblemEntry {
+    let number = f as u32 + 1;
+    let ioh_id = if shifted {
+        1024 + number
+    } else {
+        1001 + number
+    };
     let (name, alias, summary) = if shifted {
         (
             format!("shifted-{}", f.id()),
@@ -164,15 +138,21 @@ fn test_function(f: Function, shifted: bool) -> ProblemEntry {
             f.title().to_string(),
         )
     };
-    ProblemEntry::with_builder::<TestFunctionConfig>(&name, &[&alias], &summary, move |c, _| {
-        Ok(Box::new(TestFunction::build(f, shifted, c)?))
-    })
+    ProblemEntry::with_builder::<TestFunctionConfig>(
+        ioh_id,
+        &name,
+        &[&alias],
+        &summary,
+        move |c, _| Ok(Box::new(TestFunction::build(f, shifted, c)?)),
+    )
 }
 
-/// `bbob-f<id>` with alias `bbob-<alias>`.
+/// `bbob-f<id>` with alias `bbob-<alias>` (1038–1061 in the suite `tmdopt`, never used:
+/// they log under their BBOB ids).
 fn bbob_function(id: u32) -> ProblemEntry {
     let k = id as usize - 1;
     ProblemEntry::with_builder::<BbobConfig>(
+        1037 + id,
         &format!("bbob-f{id}"),
         &[&format!("bbob-{}", bbob::ALIASES[k])],
         bbob::SUMMARIES[k],
@@ -182,6 +162,7 @@ fn bbob_function(id: u32) -> ProblemEntry {
 
 static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
     let mut all = vec![ProblemEntry::of::<BridgeTmdConfig>(
+        1001,
         "bridge-tmd",
         &[],
         "TMD design for the vehicle-bridge model (docs/MODEL.md); robust with [problem.uncertainty]",
@@ -194,16 +175,21 @@ static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
             .map(|&f| test_function(f, true)),
     );
     all.extend((1..=bbob::COUNT).map(bbob_function));
-    // Appended, never inserted: a problem's position is its IOHprofiler function id.
     all.push(ProblemEntry::of::<BuildingTmdConfig>(
+        1062,
         "building-tmd",
         &[],
         "TMDs on a shear building under earthquake ground motion (stationary or records)",
     ));
-    all.extend(MultiFunction::ALL.iter().map(|&f| {
-        ProblemEntry::with_builder::<MultiTestConfig>(f.id(), &[], f.summary(), move |c, _| {
-            Ok(Box::new(MultiTest::build(f, c)?))
-        })
+    // ZDT1–4, ZDT6, DTLZ1, DTLZ2 log as 1063–1069.
+    all.extend(MultiFunction::ALL.iter().zip(1063..).map(|(&f, ioh_id)| {
+        ProblemEntry::with_builder::<MultiTestConfig>(
+            ioh_id,
+            f.id(),
+            &[],
+            f.summary(),
+            move |c, _| Ok(Box::new(MultiTest::build(f, c)?)),
+        )
     }));
     all
 });
@@ -231,11 +217,12 @@ pub fn known_names() -> String {
 mod tests {
     use super::*;
 
-    /// Names and aliases are unique case-insensitively, every entry builds from its
+    /// Names, aliases (case-insensitively) and IOH ids are unique, every entry builds from its
     /// defaults (bridge-tmd: the paper case), and its problem reports the entry's name.
     #[test]
     fn catalogue_is_consistent() {
         let mut seen = std::collections::HashSet::new();
+        let mut ids = std::collections::HashSet::new();
         let ctx = BuildContext {
             seed: 0,
             files: &NoFiles,
@@ -245,6 +232,12 @@ mod tests {
                 assert!(seen.insert(n.to_ascii_lowercase()), "{n} twice");
                 assert_eq!(find(&n.to_ascii_uppercase()).unwrap().name, e.name);
             }
+            assert!(
+                e.ioh_id > 1000 && ids.insert(e.ioh_id),
+                "{}: IOH id {}",
+                e.name,
+                e.ioh_id
+            );
             let p = e.build(&e.defaults(), &ctx).unwrap();
             assert_eq!(p.name(), e.name, "{}", e.name);
         }

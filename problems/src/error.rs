@@ -7,6 +7,7 @@
 
 use thiserror::Error;
 use tmdopt_algorithms::core::error::join_path;
+use tmdopt_structures::ModelError;
 
 /// An invalid problem configuration.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -49,6 +50,17 @@ impl ConfigError {
         }
     }
 
+    /// The same error naming `field` instead (a physics parameter as the config writes
+    /// it: a one-span beam's `spans[0]` is its `span`).
+    pub fn renamed(self, field: &str) -> Self {
+        match self {
+            Self::InvalidParameter { message, .. } => Self::InvalidParameter {
+                field: field.into(),
+                message,
+            },
+        }
+    }
+
     /// The path of the offending field.
     pub fn field(&self) -> &str {
         match self {
@@ -63,6 +75,25 @@ impl From<ConfigError> for tmdopt_algorithms::EvalError {
     fn from(e: ConfigError) -> Self {
         Self::new(e.to_string())
     }
+}
+
+/// A model's parameter out of range is a configuration error on the same field; a model
+/// that fails while it runs (only while a design is evaluated) keeps its message.
+impl From<ModelError> for ConfigError {
+    fn from(e: ModelError) -> Self {
+        match e {
+            ModelError::InvalidParameter { field, message } => {
+                Self::InvalidParameter { field, message }
+            }
+            other => Self::param("", other.to_string()),
+        }
+    }
+}
+
+/// The one place a model's error becomes an evaluation's: the message is kept, so a
+/// run that ends with `problem-error` says what the model said.
+pub fn eval_error(e: ModelError) -> tmdopt_algorithms::EvalError {
+    tmdopt_algorithms::EvalError::new(e.to_string())
 }
 
 impl From<tmdopt_algorithms::AlgoError> for ConfigError {

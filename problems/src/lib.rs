@@ -19,11 +19,15 @@
 
 pub mod bbob;
 pub mod bridge;
+pub mod build;
 pub mod building;
 pub mod catalogue;
 pub mod error;
-pub mod memory;
 pub mod multi;
+pub mod tables;
 pub mod testfns;
+
+/// The process's memory limit and the models' estimates (from the physics crate).
+pub use tmdopt_structures::memory;
 
 pub use error::ConfigError;

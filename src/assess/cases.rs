@@ -2,10 +2,10 @@
 //! envelope's trains), detuned TMDs, and fresh roads.
 
 use rayon::prelude::*;
+use tmdopt_problems::bridge::config::VehicleConfig;
 use tmdopt_problems::bridge::config::{RoadClass, RoadConfig, SimulateConfig};
 use tmdopt_problems::bridge::model::system::Tmd;
 use tmdopt_problems::bridge::model::train::Hslm;
-use tmdopt_problems::bridge::model::vehicle::VehicleConfig;
 use tmdopt_problems::ConfigError;
 
 use super::{AssessConfig, Responses, RoadRow};

@@ -227,7 +227,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         None => InputError::from(e),
     };
     let (sim, tmds) = cfg.build(&DiskFiles).map_err(in_file)?;
-    let mut warnings = check_time_step(&sim, &tmds).map_err(in_file)?;
+    let mut warnings = check_time_step(&sim, &tmds).map_err(|e| in_file(e.into()))?;
     if cfg.dt.seconds().is_none() {
         let (_, why) = auto_dt(sim.beam(), sim.vehicle(), sim.acceleration_cutoff_hz());
         errln!("{why}");
@@ -243,9 +243,9 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     } else {
         sim.simulate(&tmds)
     }
-    .map_err(in_file)?;
+    .map_err(|e| in_file(e.into()))?;
     let wall_s = start.elapsed().as_secs_f64();
-    let stat = sim.static_crossing().map_err(in_file)?;
+    let stat = sim.static_crossing().map_err(|e| in_file(e.into()))?;
     let d_static = stat.d_static();
     let stat = stat.midspan;
     let perf = summarise(&resp, d_static);

@@ -27,7 +27,18 @@ use tmdopt_algorithms::{Bounds, EvalError, Problem};
 use super::model::classical::{design, Method};
 use super::model::system::{check_tmd, Contact, Crossing, Response, Tmd};
 use super::model::timestep::check_time_step;
-use crate::error::ConfigError;
+use crate::error::{eval_error, ConfigError};
+use tmdopt_structures::ModelError;
+
+/// The NBR 7187 dynamic amplification limit of a road bridge of span `span` (m):
+/// `1.4 − 0.007·L` (docs/MODEL.md §5); 1.281 for the paper's 17 m.
+///
+/// ```
+/// assert!((tmdopt_problems::bridge::objective::code_limit_daf(17.0) - 1.281).abs() < 1e-12);
+/// ```
+pub fn code_limit_daf(span: f64) -> f64 {
+    1.4 - 0.007 * span
+}
 
 /// One TMD to design: where it hangs, its mass and the search box of (k, c).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -309,7 +320,7 @@ impl BridgeTmd {
     }
 
     /// The full response of design `x` (with the per-node envelope).
-    pub fn response(&self, x: &[f64]) -> Result<Response, ConfigError> {
+    pub fn response(&self, x: &[f64]) -> Result<Response, ModelError> {
         self.crossing.simulate(&self.tmds_at(x))
     }
 
@@ -395,7 +406,7 @@ impl BridgeTmd {
             crossing
                 .d_max_batch(&designs)
                 .into_iter()
-                .map(move |r| r.map(|d| per_d_max(d, d_static)).map_err(EvalError::from))
+                .map(move |r| r.map(|d| per_d_max(d, d_static)).map_err(eval_error))
         };
         let mut worst: Vec<Result<f64, EvalError>> = costs(&self.crossing, self.d_static).collect();
         for case in &self.others {
@@ -653,7 +664,7 @@ impl BridgeTmd {
                 // A road-bridge code (NBR 7187): NaN (null in JSON) for moving forces.
                 "code_limit_daf".into(),
                 if self.on_tyres() {
-                    super::config::code_limit_daf(self.crossing.beam().span())
+                    code_limit_daf(self.crossing.beam().span())
                 } else {
                     f64::NAN
                 },

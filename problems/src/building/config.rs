@@ -14,9 +14,10 @@ use super::model::{Building, Damping, Tmd};
 use super::record::{parse_at2, parse_csv, Record};
 use super::stationary::Spectrum;
 use super::synthetic::{Envelope, Synthetic};
-use crate::bridge::model::beam::{non_negative, positive};
-use crate::catalogue::Files;
+use crate::build::Files;
 use crate::error::ConfigError;
+use tmdopt_structures::building::model::check_floor;
+use tmdopt_structures::validate::{non_negative, positive};
 
 /// How the bare building is damped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -76,68 +77,22 @@ impl BuildingConfig {
     /// Validates (lengths, positive values, ζ in [0, 1), Rayleigh modes distinct and
     /// within the floors) and builds the building. Fields are named `building.…`.
     pub fn check(&self) -> Result<Building, ConfigError> {
-        let n = self.masses.len();
-        if n == 0 {
-            return Err(ConfigError::param(
-                "building.masses",
-                "needs at least one floor (kg, floor 1 to the roof)",
-            ));
-        }
-        if self.stiffnesses.len() != n {
-            return Err(ConfigError::param(
-                "building.stiffnesses",
-                format!(
-                    "has {} storeys but building.masses has {n} floors; give one stiffness per storey (N/m)",
-                    self.stiffnesses.len()
-                ),
-            ));
-        }
-        for (i, &m) in self.masses.iter().enumerate() {
-            positive(&format!("building.masses[{i}]"), m, "kg")?;
-        }
-        for (i, &k) in self.stiffnesses.iter().enumerate() {
-            positive(&format!("building.stiffnesses[{i}]"), k, "N/m")?;
-        }
-        if let Some(h) = &self.heights {
-            if h.len() != n {
-                return Err(ConfigError::param(
-                    "building.heights",
-                    format!("has {} storeys but the building has {n}", h.len()),
-                ));
-            }
-            for (i, &v) in h.iter().enumerate() {
-                positive(&format!("building.heights[{i}]"), v, "m")?;
-            }
-        }
-        let z = self.damping_ratio;
-        if !z.is_finite() || !(0.0..1.0).contains(&z) {
-            return Err(ConfigError::param(
-                "building.damping_ratio",
-                format!("must be in [0, 1), got {z}"),
-            ));
-        }
         let damping = match self.damping {
-            DampingName::Modal => Damping::Modal { zeta: z },
-            DampingName::Rayleigh => {
-                let [i, j] = self.rayleigh_modes;
-                if i == j || i == 0 || j == 0 || i > n || j > n {
-                    return Err(ConfigError::param(
-                        "building.rayleigh_modes",
-                        format!("must be two different modes in 1..={n}, got [{i}, {j}]"),
-                    ));
-                }
-                Damping::Rayleigh {
-                    zeta: z,
-                    modes: [i, j],
-                }
-            }
+            DampingName::Modal => Damping::Modal {
+                zeta: self.damping_ratio,
+            },
+            DampingName::Rayleigh => Damping::Rayleigh {
+                zeta: self.damping_ratio,
+                modes: self.rayleigh_modes,
+            },
         };
-        Ok(Building::new(
+        Building::new(
             self.masses.clone(),
             self.stiffnesses.clone(),
             self.heights.clone(),
             damping,
-        ))
+        )
+        .map_err(|e| ConfigError::from(e).under("building"))
     }
 }
 
@@ -171,17 +126,6 @@ pub struct TmdConfig {
     pub k: f64,
     /// Damping (N·s/m).
     pub c: f64,
-}
-
-/// Checks a floor number against an `n`-floor building.
-pub(crate) fn check_floor(field: &str, floor: usize, n: usize) -> Result<usize, ConfigError> {
-    if floor == 0 || floor > n {
-        return Err(ConfigError::param(
-            field,
-            format!("must be a floor in 1..={n} (1 = lowest, {n} = roof), got {floor}"),
-        ));
-    }
-    Ok(floor)
 }
 
 impl TmdConfig {
@@ -800,9 +744,9 @@ pub struct BuildingTmdConfig {
     pub seed_classical: bool,
     /// Several objectives instead of `objective` (2 or 3 of `tmd-mass`,
     /// `rms-top-displacement`, `rms-drift`, `peak-top-displacement`, `peak-drift`,
-    /// `peak-acceleration`, `stroke`; see [`super::pareto`]). Defaults to none.
+    /// `peak-acceleration`, `stroke`; see `building::pareto`). Defaults to none.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub objectives: Option<Vec<super::pareto::BuildingParetoObjective>>,
+    pub objectives: Option<Vec<BuildingParetoObjective>>,
 }
 
 impl Default for BuildingTmdConfig {
@@ -836,4 +780,48 @@ pub struct SimulateBuildingConfig {
     pub tmd: Vec<TmdConfig>,
     /// `[excitation]`.
     pub excitation: ExcitationConfig,
+}
+
+/// One objective of a multi-objective `building-tmd`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BuildingParetoObjective {
+    /// Total TMD mass (kg).
+    #[serde(alias = "tmd_mass")]
+    TmdMass,
+    /// RMS roof displacement (mm).
+    RmsTopDisplacement,
+    /// Largest RMS inter-storey drift (mm).
+    RmsDrift,
+    /// Peak roof displacement (mm), time domain.
+    PeakTopDisplacement,
+    /// Largest peak inter-storey drift (mm), time domain.
+    PeakDrift,
+    /// Largest peak absolute floor acceleration (m/s²), time domain.
+    PeakAcceleration,
+    /// Largest TMD stroke (mm): RMS (stationary) or peak (records).
+    #[serde(alias = "max-stroke")]
+    Stroke,
+}
+
+impl BuildingParetoObjective {
+    /// The name in outputs, with its unit.
+    pub fn output_name(self) -> &'static str {
+        match self {
+            Self::TmdMass => "tmd_mass_kg",
+            Self::RmsTopDisplacement => "rms_top_displacement_mm",
+            Self::RmsDrift => "rms_max_drift_mm",
+            Self::PeakTopDisplacement => "peak_top_displacement_mm",
+            Self::PeakDrift => "peak_max_drift_mm",
+            Self::PeakAcceleration => "peak_max_acceleration_m_s2",
+            Self::Stroke => "max_stroke_mm",
+        }
+    }
+
+    pub(crate) fn is_peak(self) -> bool {
+        matches!(
+            self,
+            Self::PeakTopDisplacement | Self::PeakDrift | Self::PeakAcceleration
+        )
+    }
 }

@@ -12,16 +12,15 @@
 //! - [`problem`]: the optimisation problem; [`pareto`]: the same with several objectives
 //!   (TMD mass, response, stroke); [`simulate`]: one analysis of a config.
 
-pub mod classical;
+pub mod build;
 pub mod config;
-pub mod history;
-pub mod model;
 pub mod pareto;
 pub mod problem;
 pub mod record;
 pub mod simulate;
-pub mod stationary;
-pub mod synthetic;
+
+/// The physics, from [`tmdopt_structures::building`].
+pub use tmdopt_structures::building::{classical, history, model, stationary, synthetic};
 
 #[cfg(test)]
 mod tests;

@@ -10,67 +10,24 @@
 //! stationary excitation, peak for records). Over several records each response is the
 //! configured `statistic` of the records' values, as for one objective.
 
-use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::{Bounds, EvalError, MultiValue, Problem};
 
+use super::config::BuildingParetoObjective;
 use super::problem::{BuildingTmd, Summary};
 use crate::error::ConfigError;
 
-/// One objective of a multi-objective `building-tmd`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum BuildingParetoObjective {
-    /// Total TMD mass (kg).
-    #[serde(alias = "tmd_mass")]
-    TmdMass,
-    /// RMS roof displacement (mm).
-    RmsTopDisplacement,
-    /// Largest RMS inter-storey drift (mm).
-    RmsDrift,
-    /// Peak roof displacement (mm), time domain.
-    PeakTopDisplacement,
-    /// Largest peak inter-storey drift (mm), time domain.
-    PeakDrift,
-    /// Largest peak absolute floor acceleration (m/s²), time domain.
-    PeakAcceleration,
-    /// Largest TMD stroke (mm): RMS (stationary) or peak (records).
-    #[serde(alias = "max-stroke")]
-    Stroke,
-}
-
-impl BuildingParetoObjective {
-    /// The name in outputs, with its unit.
-    pub fn output_name(self) -> &'static str {
-        match self {
-            Self::TmdMass => "tmd_mass_kg",
-            Self::RmsTopDisplacement => "rms_top_displacement_mm",
-            Self::RmsDrift => "rms_max_drift_mm",
-            Self::PeakTopDisplacement => "peak_top_displacement_mm",
-            Self::PeakDrift => "peak_max_drift_mm",
-            Self::PeakAcceleration => "peak_max_acceleration_m_s2",
-            Self::Stroke => "max_stroke_mm",
-        }
-    }
-
-    fn is_peak(self) -> bool {
-        matches!(
-            self,
-            Self::PeakTopDisplacement | Self::PeakDrift | Self::PeakAcceleration
-        )
-    }
-
-    /// The value of one record's (or the stationary) responses.
-    fn of(self, s: &Summary, time_domain: bool) -> f64 {
-        match self {
-            Self::TmdMass => f64::NAN, // not a response
-            Self::RmsTopDisplacement => s.rms.top * 1e3,
-            Self::RmsDrift => s.rms.drift * 1e3,
-            Self::PeakTopDisplacement => s.peak.top * 1e3,
-            Self::PeakDrift => s.peak.drift * 1e3,
-            Self::PeakAcceleration => s.peak.acceleration,
-            Self::Stroke if time_domain => s.peak.stroke * 1e3,
-            Self::Stroke => s.rms.stroke * 1e3,
-        }
+/// The value of objective `o` in one record's (or the stationary) responses.
+fn value_of(o: BuildingParetoObjective, s: &Summary, time_domain: bool) -> f64 {
+    use BuildingParetoObjective as O;
+    match o {
+        O::TmdMass => f64::NAN, // not a response
+        O::RmsTopDisplacement => s.rms.top * 1e3,
+        O::RmsDrift => s.rms.drift * 1e3,
+        O::PeakTopDisplacement => s.peak.top * 1e3,
+        O::PeakDrift => s.peak.drift * 1e3,
+        O::PeakAcceleration => s.peak.acceleration,
+        O::Stroke if time_domain => s.peak.stroke * 1e3,
+        O::Stroke => s.rms.stroke * 1e3,
     }
 }
 
@@ -160,7 +117,7 @@ impl Problem for BuildingTmdFront {
             .map(|o| match o {
                 BuildingParetoObjective::TmdMass => self.inner.tmds(x).iter().map(|t| t.mass).sum(),
                 o => {
-                    let v: Vec<f64> = summaries.iter().map(|s| o.of(s, time)).collect();
+                    let v: Vec<f64> = summaries.iter().map(|s| value_of(*o, s, time)).collect();
                     self.inner.statistic_of(&v)
                 }
             })
@@ -194,8 +151,8 @@ impl Problem for BuildingTmdFront {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::build::{BuildContext, NoFiles, ProblemConfig};
     use crate::building::config::BuildingTmdConfig;
-    use crate::catalogue::{BuildContext, NoFiles, ProblemConfig};
 
     fn build(v: serde_json::Value) -> Result<Box<dyn Problem>, ConfigError> {
         let cfg: BuildingTmdConfig = serde_json::from_value(v).unwrap();

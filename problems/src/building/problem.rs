@@ -19,15 +19,15 @@ use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::classical::{tune, Rule};
 use super::config::{
-    check_floor, BuildingTmdConfig, Excitation, ExcitationType, ObjectiveName, StatisticName,
-    TmdDesignConfig,
+    BuildingTmdConfig, Excitation, ExcitationType, ObjectiveName, StatisticName, TmdDesignConfig,
 };
 use super::history::Propagator;
 use super::model::{rows_of, Building, Quantity, Tmd};
 use super::stationary::rms;
-use crate::bridge::model::beam::{non_negative, positive};
-use crate::catalogue::{BuildContext, ProblemConfig};
+use crate::build::BuildContext;
 use crate::error::ConfigError;
+use tmdopt_structures::building::model::check_floor;
+use tmdopt_structures::validate::{non_negative, positive};
 
 /// The statistic over records.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -233,26 +233,6 @@ pub fn default_tmd_of(building: &Building) -> TmdDesignConfig {
         k_bounds: [0.0, 4.0 * mass * w1 * w1],
         c_bounds: [0.0, 2.0 * mass * w1],
         mass_bounds: None,
-    }
-}
-
-impl ProblemConfig for BuildingTmdConfig {
-    fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError> {
-        let Some(objectives) = &self.objectives else {
-            return Ok(Box::new(BuildingTmd::new(self, ctx)?));
-        };
-        if self.objective != ObjectiveName::default() {
-            return Err(ConfigError::param(
-                "objective",
-                "give either `objective` (one) or `objectives` (several), not both",
-            ));
-        }
-        let masses_vary = self.tmd.iter().any(|t| t.mass_bounds.is_some());
-        Ok(Box::new(super::pareto::BuildingTmdFront::new(
-            BuildingTmd::new(self, ctx)?,
-            objectives,
-            masses_vary,
-        )?))
     }
 }
 

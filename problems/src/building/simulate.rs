@@ -6,7 +6,7 @@ use super::config::{Excitation, SimulateBuildingConfig};
 use super::history::Propagator;
 use super::model::{Quantity, Tmd};
 use super::stationary::rms;
-use crate::catalogue::Files;
+use crate::build::Files;
 use crate::error::ConfigError;
 
 /// Per-floor responses (floor 1 first) and per-TMD strokes, in SI units (m, m/s², N).

@@ -20,7 +20,7 @@ use super::history::Propagator;
 use super::model::{Building, Damping, Quantity, Tmd};
 use super::problem::BuildingTmd;
 use super::stationary::{rms, Spectrum};
-use crate::catalogue::{BuildContext, NoFiles};
+use crate::build::{BuildContext, NoFiles};
 
 const REFERENCE: &str = include_str!("reference.json");
 
@@ -55,6 +55,7 @@ fn building_of(inputs: &Value) -> Building {
         None,
         damping,
     )
+    .unwrap()
 }
 
 fn tmds_of(inputs: &Value) -> Vec<Tmd> {
@@ -200,7 +201,7 @@ fn record_response_matches_the_independent_reference() {
 fn uniform_building_frequencies_are_the_closed_form() {
     for n in [1, 2, 5, 10, 20] {
         let (m, k) = (3.6e5, 6.5e8);
-        let b = Building::new(vec![m; n], vec![k; n], None, Damping::Modal { zeta: 0.02 });
+        let b = Building::new(vec![m; n], vec![k; n], None, Damping::Modal { zeta: 0.02 }).unwrap();
         for (j, w) in b.modes().omega.iter().enumerate() {
             let exact = 2.0
                 * (k / m).sqrt()
@@ -221,7 +222,8 @@ fn sdof_white_noise_rms_is_the_closed_form() {
             vec![1e3 * w0 * w0],
             None,
             Damping::Modal { zeta },
-        );
+        )
+        .unwrap();
         let v = rms(&b.with_tmds(&[]), &Spectrum::WhiteNoise { s0 });
         let sigma = (std::f64::consts::PI * s0 / (2.0 * zeta * w0.powi(3))).sqrt();
         assert_relative_eq!(v[0], sigma, max_relative = 1e-10);
@@ -249,7 +251,8 @@ fn stiff_tmd_is_a_floor_mass_and_a_tiny_tmd_is_nothing() {
             zeta: 0.03,
             modes: [1, 2],
         },
-    );
+    )
+    .unwrap();
     let s = Spectrum::KanaiTajimi {
         s0: 5e-3,
         omega_g: 15.6,
@@ -299,7 +302,8 @@ fn tmd_without_a_spring_leaves_the_building_finite() {
         vec![3e8, 2e8],
         None,
         Damping::Modal { zeta: 0.03 },
-    );
+    )
+    .unwrap();
     let s = Spectrum::WhiteNoise { s0: 1e-3 };
     let zero = rms(
         &b.with_tmds(&[Tmd {
@@ -343,7 +347,7 @@ fn tmd_without_a_spring_leaves_the_building_finite() {
 }
 
 fn problem(cfg: serde_json::Value) -> Result<BuildingTmd, crate::ConfigError> {
-    let c: BuildingTmdConfig = crate::catalogue::params_from(&cfg)?;
+    let c: BuildingTmdConfig = crate::build::params_from(&cfg)?;
     BuildingTmd::new(
         &c,
         &BuildContext {

@@ -3,7 +3,7 @@
 //! gives the bridge without TMD, and bad settings name their field.
 
 use crate::bridge::config::BridgeTmdConfig;
-use crate::catalogue::NoFiles;
+use crate::build::NoFiles;
 use tmdopt_algorithms::Problem;
 
 fn config(objectives: &[&str], mass_bounds: Option<[f64; 2]>) -> BridgeTmdConfig {

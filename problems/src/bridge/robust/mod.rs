@@ -41,12 +41,13 @@ use rayon::prelude::*;
 use tmdopt_algorithms::stats::{mean_std, quantile};
 use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
-use super::model::beam::BeamConfig;
+use super::config::beam::BeamConfig;
+use super::config::vehicle::{TruckConfig, VehicleConfig};
 use super::model::road::IsoProfile;
 use super::model::system::{Contact, Crossing, Extent, Tmd};
-use super::model::vehicle::VehicleConfig;
 use super::objective::{summarise, tmd_variable_names, tmd_variable_units, Performance, TmdSpec};
-use crate::error::ConfigError;
+use crate::error::{eval_error, ConfigError};
+use tmdopt_structures::ModelError;
 
 /// A model parameter that can be random; in configs by its snake-case name
 /// (`youngs_modulus`, `gd0`, `tmd_detuning`, ...).
@@ -348,9 +349,7 @@ fn build_members(
         .collect()
 }
 
-fn truck(
-    vehicle: &mut VehicleConfig,
-) -> Result<&mut super::model::vehicle::TruckConfig, ConfigError> {
+fn truck(vehicle: &mut VehicleConfig) -> Result<&mut TruckConfig, ConfigError> {
     match vehicle {
         VehicleConfig::Truck(t) => Ok(t),
         _ => Err(ConfigError::param(
@@ -656,14 +655,14 @@ impl RobustBridgeTmd {
     }
 
     /// d_max (m) of design `x` (`None`: no TMD) on one member.
-    fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ConfigError> {
+    fn d_max_on(&self, m: &Member, x: Option<&[f64]>) -> Result<f64, ModelError> {
         m.crossing.d_max(&self.tmds_on(m, x))
     }
 
     /// d_max (m) of every design of `xs` on one member,
     /// [`LANES`](crate::bridge::model::system::LANES) at a time through its crossing
     /// ([`Crossing::d_max_batch`]: bit for bit `d_max_on` of each).
-    fn d_max_batch_on(&self, m: &Member, xs: &[Vec<f64>]) -> Vec<Result<f64, ConfigError>> {
+    fn d_max_batch_on(&self, m: &Member, xs: &[Vec<f64>]) -> Vec<Result<f64, ModelError>> {
         let designs: Vec<Vec<Tmd>> = xs.iter().map(|x| self.tmds_on(m, Some(x))).collect();
         m.crossing.d_max_batch(&designs)
     }
@@ -716,7 +715,7 @@ impl Problem for RobustBridgeTmd {
     /// costs are identical.
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         let members = self.current();
-        let per_member: Vec<Vec<Result<f64, ConfigError>>> = members
+        let per_member: Vec<Vec<Result<f64, ModelError>>> = members
             .par_iter()
             .map(|m| self.d_max_batch_on(m, xs))
             .collect();
@@ -727,7 +726,7 @@ impl Problem for RobustBridgeTmd {
                 match &results[i] {
                     Ok(d) => d_max.push(*d),
                     Err(e) => {
-                        failed = Some(EvalError::from(e.clone()));
+                        failed = Some(eval_error(e.clone()));
                         break;
                     }
                 }
@@ -749,7 +748,7 @@ impl Problem for RobustBridgeTmd {
         let m = members.get(part).ok_or_else(|| no_member(part))?;
         self.d_max_on(m, Some(x))
             .map(|d| vec![d])
-            .map_err(EvalError::from)
+            .map_err(eval_error)
     }
 
     /// The designs through the member's crossing [`LANES`](crate::bridge::model::system::LANES)
@@ -770,7 +769,7 @@ impl Problem for RobustBridgeTmd {
             .zip(out.par_chunks_mut(chunk))
             .for_each(|(xs, out)| {
                 for (o, d) in out.iter_mut().zip(self.d_max_batch_on(m, xs)) {
-                    *o = d.map(|d| vec![d]).map_err(EvalError::from);
+                    *o = d.map(|d| vec![d]).map_err(eval_error);
                 }
             });
     }
@@ -860,7 +859,7 @@ impl Problem for RobustBridgeTmd {
         let Ok(s) = self.sample_stats(Some(x)) else {
             return Vec::new();
         };
-        let limit = super::config::code_limit_daf(self.current()[0].crossing.beam().span());
+        let limit = super::objective::code_limit_daf(self.current()[0].crossing.beam().span());
         let mut out = summary("", &s, limit);
         if let Some(Ok(v)) = self.validation_stats(Some(x)) {
             out.extend(summary("validation_", &v, limit));

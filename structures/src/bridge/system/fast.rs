@@ -34,7 +34,7 @@ use super::{
     check_tmds, contact_sweep, contact_unsettled, Contact, Crossing, Response, Shape, Tmd,
     FULL_SWEEPS, MAX_CONTACT_SWEEPS,
 };
-use crate::error::ConfigError;
+use crate::ModelError;
 
 mod lanes;
 #[cfg(test)]
@@ -324,7 +324,7 @@ struct Conn {
 }
 
 /// Small dense inverse (row-major) of a symmetric positive definite matrix.
-fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ConfigError> {
+fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ModelError> {
     let n = a.nrows();
     if n == 0 {
         return Ok(Vec::new());
@@ -333,7 +333,7 @@ fn small_inverse(a: &DMatrix<f64>) -> Result<Vec<f64>, ConfigError> {
         .clone()
         .cholesky()
         .ok_or_else(|| {
-            ConfigError::param("vehicle", "vehicle/TMD mass block is not positive definite")
+            ModelError::failed("vehicle: vehicle/TMD mass block is not positive definite")
         })?
         .inverse();
     Ok((0..n * n).map(|k| inv[(k / n, k % n)]).collect())
@@ -432,19 +432,19 @@ impl Crossing {
     /// maxima are skipped (`node_max` is empty), which saves a third of the time when
     /// only midspan results are needed.
     /// The deck accelerations are skipped (`node_max_acceleration` is empty).
-    pub fn simulate_with(&self, tmds: &[Tmd], envelope: bool) -> Result<Response, ConfigError> {
+    pub fn simulate_with(&self, tmds: &[Tmd], envelope: bool) -> Result<Response, ModelError> {
         self.simulate_fast(tmds, envelope, true, false)
     }
 
     /// [`Crossing::simulate_with`] without the envelope but with the deck accelerations
     /// ([`Response::node_max_acceleration`]).
-    pub fn simulate_deck(&self, tmds: &[Tmd]) -> Result<Response, ConfigError> {
+    pub fn simulate_deck(&self, tmds: &[Tmd]) -> Result<Response, ModelError> {
         self.simulate_fast(tmds, false, true, true)
     }
 
     /// d_max (m) only: the crossing records nothing but the midspan deflection (about 15%
     /// faster than [`Crossing::simulate_with`]; same value).
-    pub fn d_max(&self, tmds: &[Tmd]) -> Result<f64, ConfigError> {
+    pub fn d_max(&self, tmds: &[Tmd]) -> Result<f64, ModelError> {
         Ok(self.simulate_fast(tmds, false, false, false)?.d_max())
     }
 
@@ -456,7 +456,7 @@ impl Crossing {
         envelope: bool,
         details: bool,
         deck: bool,
-    ) -> Result<Response, ConfigError> {
+    ) -> Result<Response, ModelError> {
         check_tmds(&self.beam, tmds)?;
         let setup = DesignSetup::new(self, tmds, envelope, details)?;
         let deck_setup = deck.then(|| setup.deck());
@@ -569,7 +569,7 @@ impl Crossing {
     }
 
     /// Simulates the crossing with every output (fast path).
-    pub fn simulate(&self, tmds: &[Tmd]) -> Result<Response, ConfigError> {
+    pub fn simulate(&self, tmds: &[Tmd]) -> Result<Response, ModelError> {
         self.simulate_fast(tmds, true, true, true)
     }
 }
@@ -658,7 +658,7 @@ impl<'c> DesignSetup<'c> {
         tmds: &[Tmd],
         envelope: bool,
         details: bool,
-    ) -> Result<Self, ConfigError> {
+    ) -> Result<Self, ModelError> {
         let fd = &crossing.fast;
         let nb = fd.nb;
         let nv = crossing.vehicle.dofs();
@@ -733,7 +733,7 @@ impl<'c> DesignSetup<'c> {
             }
         }
         if conns.len() > MAX_CONN {
-            return Err(ConfigError::param(
+            return Err(ModelError::param(
                 "tmd",
                 format!("at most {MAX_CONN} tyres + TMDs, got {}", conns.len()),
             ));

@@ -8,14 +8,14 @@
 //! exactly the one-design kernel's floating-point operations. Equal bits, not a
 //! tolerance, is the only check that says so.
 
-use super::super::beam::{BeamConfig, Modes};
+use super::super::beam::{Basis, BeamParams, Modes};
 use super::super::system::{Contact, Crossing, Simd, Tmd, LANES};
 use super::paper_crossing;
 
 fn crossing(modes: Option<Modes>, speed: f64, seed: u64) -> Crossing {
-    let beam = BeamConfig {
-        modes,
-        ..BeamConfig::default()
+    let beam = BeamParams {
+        basis: modes.map_or(Basis::Default, Basis::Modes),
+        ..BeamParams::default()
     };
     paper_crossing(beam, seed, speed, 2e-3)
 }

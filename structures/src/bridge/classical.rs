@@ -2,8 +2,10 @@
 //! bridge mode normalised to 1 at the TMD node; its modal mass is the structure mass M,
 //! μ = m/M, ω the bridge's first circular frequency.
 //!
-//! - Den Hartog: f = 1/(1+μ), ζ = √(3μ / (8(1+μ))).
-//! - Warburton (white-noise base): f = √(1−μ/2)/(1+μ), ζ = √(μ(1−μ/4) / (4(1+μ)(1−μ/2))).
+//! - Den Hartog: f = 1/(1+μ), ζ = √(3μ / (8(1+μ))) (the paper's form,
+//!   [`crate::tmd::den_hartog_paper`]).
+//! - Warburton (white-noise base): f = √(1−μ/2)/(1+μ), ζ = √(μ(1−μ/4) / (4(1+μ)(1−μ/2)))
+//!   ([`crate::tmd::warburton`]).
 //! - k = m·ω²·f², c = 2ζ·m·f·ω.
 //!
 //! ## References
@@ -13,9 +15,11 @@
 //! - R. Rana, T. T. Soong (1998). Parametric study and simplified design of tuned mass
 //!   dampers. *Engineering Structures* 20(3), 193–204.
 
-use super::beam::{positive, Beam};
+use super::beam::Beam;
 use super::system::Tmd;
-use crate::error::ConfigError;
+use crate::tmd;
+use crate::validate::positive;
+use crate::ModelError;
 
 /// A classical design method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,16 +66,16 @@ impl From<Design> for Tmd {
 }
 
 /// Designs a TMD of `mass` (kg) at 1-based `node`.
-pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Design, ConfigError> {
+pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Design, ModelError> {
     positive("mass", mass, "kg")?;
     if beam.is_support(node) {
-        return Err(ConfigError::param(
+        return Err(ModelError::param(
             "node",
             format!("node {node} is a support and does not move"),
         ));
     }
     let d = beam.vertical_dof(node).ok_or_else(|| {
-        ConfigError::param(
+        ModelError::param(
             "node",
             format!(
                 "node {node} must be an interior node in 2..={}",
@@ -82,7 +86,7 @@ pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Des
     let (w, phi) = beam.modes();
     let phi_node = phi[(d, 0)];
     if phi_node.abs() < 1e-12 {
-        return Err(ConfigError::param(
+        return Err(ModelError::param(
             "node",
             format!("node {node} does not move in the first mode"),
         ));
@@ -91,11 +95,8 @@ pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Des
     let modal_mass = 1.0 / (phi_node * phi_node);
     let mu = mass / modal_mass;
     let (f, zeta) = match method {
-        Method::DenHartog => (1.0 / (1.0 + mu), (3.0 * mu / (8.0 * (1.0 + mu))).sqrt()),
-        Method::Warburton => (
-            (1.0 - mu / 2.0).sqrt() / (1.0 + mu),
-            (mu * (1.0 - mu / 4.0) / (4.0 * (1.0 + mu) * (1.0 - mu / 2.0))).sqrt(),
-        ),
+        Method::DenHartog => tmd::den_hartog_paper(mu),
+        Method::Warburton => tmd::warburton(mu),
     };
     let omega = w[0];
     Ok(Design {

@@ -15,6 +15,9 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
+use crate::validate::positive;
+use crate::ModelError;
+
 /// Structural damping of the bare building.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Damping {
@@ -95,14 +98,64 @@ pub struct Building {
 }
 
 impl Building {
-    /// A building from checked data (`masses` and `stiffnesses` positive and of the same
-    /// length ≥ 1; `heights` of that length too; Rayleigh modes within the floors).
-    pub(crate) fn new(
+    /// A building of `masses` (kg, floor 1 to the roof), storey `stiffnesses` (N/m) and
+    /// optional storey `heights` (m), damped by `damping`. Fails (naming the field) unless
+    /// the masses and stiffnesses are positive and of the same length ≥ 1, the heights of
+    /// that length too, ζ in [0, 1) and the Rayleigh modes two different floors' modes.
+    pub fn new(
         masses: Vec<f64>,
         stiffnesses: Vec<f64>,
         heights: Option<Vec<f64>>,
         damping: Damping,
-    ) -> Self {
+    ) -> Result<Self, ModelError> {
+        let n = masses.len();
+        if n == 0 {
+            return Err(ModelError::param(
+                "masses",
+                "needs at least one floor (kg, floor 1 to the roof)",
+            ));
+        }
+        if stiffnesses.len() != n {
+            return Err(ModelError::param(
+                "stiffnesses",
+                format!(
+                    "has {} storeys but building.masses has {n} floors; give one stiffness per storey (N/m)",
+                    stiffnesses.len()
+                ),
+            ));
+        }
+        for (i, &m) in masses.iter().enumerate() {
+            positive(&format!("masses[{i}]"), m, "kg")?;
+        }
+        for (i, &k) in stiffnesses.iter().enumerate() {
+            positive(&format!("stiffnesses[{i}]"), k, "N/m")?;
+        }
+        if let Some(h) = &heights {
+            if h.len() != n {
+                return Err(ModelError::param(
+                    "heights",
+                    format!("has {} storeys but the building has {n}", h.len()),
+                ));
+            }
+            for (i, &v) in h.iter().enumerate() {
+                positive(&format!("heights[{i}]"), v, "m")?;
+            }
+        }
+        let (Damping::Modal { zeta: z } | Damping::Rayleigh { zeta: z, .. }) = damping;
+        if !z.is_finite() || !(0.0..1.0).contains(&z) {
+            return Err(ModelError::param(
+                "damping_ratio",
+                format!("must be in [0, 1), got {z}"),
+            ));
+        }
+        if let Damping::Rayleigh { modes: [i, j], .. } = damping {
+            if i == j || i == 0 || j == 0 || i > n || j > n {
+                return Err(ModelError::param(
+                    "rayleigh_modes",
+                    format!("must be two different modes in 1..={n}, got [{i}, {j}]"),
+                ));
+            }
+        }
         let n = masses.len();
         let k_s = storey_stiffness(&stiffnesses, n);
         let modes = modes(&masses, &k_s);
@@ -126,7 +179,7 @@ impl Building {
                 &m_s * a0 + &k_s * a1
             }
         };
-        Self {
+        Ok(Self {
             masses,
             stiffnesses,
             heights,
@@ -134,7 +187,7 @@ impl Building {
             k_s,
             c_s,
             modes,
-        }
+        })
     }
 
     /// Number of floors.
@@ -432,4 +485,15 @@ impl System {
             tmds: nt,
         }
     }
+}
+
+/// Checks a floor number against an `n`-floor building.
+pub fn check_floor(field: &str, floor: usize, n: usize) -> Result<usize, ModelError> {
+    if floor == 0 || floor > n {
+        return Err(ModelError::param(
+            field,
+            format!("must be a floor in 1..={n} (1 = lowest, {n} = roof), got {floor}"),
+        ));
+    }
+    Ok(floor)
 }

@@ -26,7 +26,7 @@
 use super::beam::Beam;
 use super::system::{Crossing, Tmd};
 use super::vehicle::Vehicle;
-use crate::error::ConfigError;
+use crate::ModelError;
 
 /// Fewest steps per period of the bridge's first mode or of a TMD.
 pub const HARD_STEPS: f64 = 10.0;
@@ -173,7 +173,7 @@ fn long_crossing(steps: usize, dt: f64) -> Option<String> {
 /// crossing has one) and the TMDs `tmds` (those with k > 0). An error names `dt`; the
 /// warnings (one line per output: d_max, deck acceleration) say which mode is coarsely
 /// resolved and the period error to expect.
-pub fn check_time_step(crossing: &Crossing, tmds: &[Tmd]) -> Result<Vec<String>, ConfigError> {
+pub fn check_time_step(crossing: &Crossing, tmds: &[Tmd]) -> Result<Vec<String>, ModelError> {
     let dt = crossing.dt();
     let modes: Vec<Mode> = crossing_modes(
         crossing.beam(),
@@ -186,7 +186,7 @@ pub fn check_time_step(crossing: &Crossing, tmds: &[Tmd]) -> Result<Vec<String>,
     for m in modes.iter().filter(|m| m.hard) {
         let steps = 1.0 / (m.hz * dt);
         if steps < HARD_STEPS {
-            return Err(ConfigError::param(
+            return Err(ModelError::param(
                 "dt",
                 format!(
                     "{dt} s gives {steps:.1} steps per period of {} ({:.3} Hz); \
@@ -231,10 +231,10 @@ pub fn check_time_step(crossing: &Crossing, tmds: &[Tmd]) -> Result<Vec<String>,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bridge::model::beam::{Beam, BeamConfig, DampingModel, Modes};
-    use crate::bridge::model::road::Road;
-    use crate::bridge::model::train::Hslm;
-    use crate::bridge::model::vehicle::{Vehicle, VehicleConfig};
+    use crate::bridge::beam::{Basis, Beam, BeamParams, DampingModel, Modes};
+    use crate::bridge::road::Road;
+    use crate::bridge::train::Hslm;
+    use crate::bridge::vehicle::Vehicle;
 
     fn paper(dt: f64) -> Crossing {
         Crossing::new(Beam::paper(), Vehicle::paper(), Road::Smooth, 25.0, dt).unwrap()
@@ -292,29 +292,24 @@ mod tests {
 
     /// The 20 m railway span of `configs/rail-hslm-tmd.toml` (f₁ = 5.0 Hz, f₃ = 45 Hz).
     fn rail_span() -> Beam {
-        BeamConfig {
-            span: 20.0,
-            elements: 40,
+        BeamParams {
+            spans: vec![20.0],
+            elements_per_span: vec![40],
             youngs_modulus: 3.5e10,
             inertia: 0.695,
             area: 6.0,
             density: 2500.0,
             damping: DampingModel::Modal,
             damping_ratio: 0.01,
-            modes: Some(Modes::Lowest(3)),
-            ..BeamConfig::default()
+            basis: Basis::Modes(Modes::Lowest(3)),
+            ..BeamParams::default()
         }
         .check()
         .unwrap()
     }
 
     fn hslm_a3() -> Vehicle {
-        VehicleConfig::Train {
-            train: Some(Hslm::A3),
-            axles_file: None,
-        }
-        .check()
-        .unwrap()
+        Vehicle::hslm(Hslm::A3)
     }
 
     fn rail(dt: f64) -> Crossing {

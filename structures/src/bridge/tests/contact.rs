@@ -23,10 +23,10 @@
 
 use nalgebra::DVector;
 
-use super::super::beam::{Beam, BeamConfig, Modes};
+use super::super::beam::{Basis, Beam, BeamParams, Modes};
 use super::super::road::{IsoProfile, Road};
 use super::super::system::{contact_sweep, Contact, Crossing, Kinematics, Newmark, Response, Tmd};
-use super::super::vehicle::{Vehicle, VehicleConfig, G};
+use super::super::vehicle::{Vehicle, G};
 
 /// Largest |a − b| over two series, relative to the largest |a| (0 for a zero series).
 fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
@@ -73,16 +73,16 @@ fn paper(class: char, seed: u64, speed: f64, contact: Contact) -> Crossing {
 /// the car's 4.4 kN at midspan deflects it PL³/48EI = 0.8 nm, which moves the tyre
 /// force by k_t·0.8 nm = 2e-4 N.
 fn rigid_beam() -> Beam {
-    BeamConfig {
-        span: 30.0,
-        elements: 10,
+    BeamParams {
+        spans: vec![30.0],
+        elements_per_span: vec![10],
         youngs_modulus: 3e10,
         inertia: 1e5,
         area: 1.0,
         density: 1000.0,
         damping_ratio: 0.0,
-        modes: Some(Modes::All),
-        ..BeamConfig::default()
+        basis: Basis::Modes(Modes::All),
+        ..BeamParams::default()
     }
     .check()
     .unwrap()
@@ -112,16 +112,7 @@ impl QuarterCar {
     };
 
     fn vehicle(&self) -> Vehicle {
-        VehicleConfig::QuarterCar {
-            sprung_mass: self.ms,
-            unsprung_mass: self.mu,
-            suspension_k: self.ks,
-            suspension_c: self.cs,
-            tyre_k: self.kt,
-            tyre_c: self.ct,
-        }
-        .check()
-        .unwrap()
+        Vehicle::quarter_car(self.ms, self.mu, self.ks, self.cs, self.kt, self.ct).unwrap()
     }
 
     /// Static tyre load P (N).

@@ -15,7 +15,7 @@
 use rand::{Rng as _, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::error::ConfigError;
+use crate::ModelError;
 
 /// Spatial frequency of the ISO reference (cycle/m).
 pub const N0: f64 = 0.1;
@@ -47,9 +47,9 @@ impl IsoProfile {
     /// The paper's settings for a class and seed. Errors here and in
     /// [`IsoProfile::generate`] name fields relative to the road's section (`class`,
     /// `gd0`).
-    pub fn class(class: char, seed: u64) -> Result<Self, ConfigError> {
+    pub fn class(class: char, seed: u64) -> Result<Self, ModelError> {
         let gd0 = class_gd0(class).ok_or_else(|| {
-            ConfigError::param(
+            ModelError::param(
                 "class",
                 format!("unknown ISO 8608 class \"{class}\"; known: A, B, C, D, E, F, G, H"),
             )
@@ -76,15 +76,15 @@ impl IsoProfile {
     }
 
     /// The profile as harmonics.
-    pub fn generate(&self) -> Result<Road, ConfigError> {
+    pub fn generate(&self) -> Result<Road, ModelError> {
         if !(self.gd0.is_finite() && self.gd0 >= 0.0) {
-            return Err(ConfigError::param(
+            return Err(ModelError::param(
                 "gd0",
                 format!("must be a finite number >= 0 (m^3), got {}", self.gd0),
             ));
         }
         if !(self.n_min > 0.0 && self.n_max > self.n_min && self.n_max.is_finite()) {
-            return Err(ConfigError::param(
+            return Err(ModelError::param(
                 "n_min",
                 format!(
                     "need 0 < n_min < n_max, got {} and {}",
@@ -93,7 +93,7 @@ impl IsoProfile {
             ));
         }
         if self.harmonics == 0 {
-            return Err(ConfigError::param("harmonics", "must be at least 1, got 0"));
+            return Err(ModelError::param("harmonics", "must be at least 1, got 0"));
         }
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let dn = (self.n_max - self.n_min) / self.harmonics as f64;
@@ -285,108 +285,4 @@ impl Road {
             }
         }
     }
-
-    /// Parses a harmonics table: CSV with header `n,amplitude,phase` (cycle/m, m, rad).
-    /// `origin` (a file name) prefixes errors, with the line number.
-    pub fn parse_harmonics_csv(text: &str, origin: &str) -> Result<Road, ConfigError> {
-        let rows = parse_csv(text, origin, &["n", "amplitude", "phase"])?;
-        let mut h = Harmonics::default();
-        for (line, r) in rows {
-            if r[0] < 0.0 {
-                return Err(ConfigError::param(
-                    origin,
-                    format!("line {line}: n must be >= 0, got {}", r[0]),
-                ));
-            }
-            if r[1] < 0.0 {
-                return Err(ConfigError::param(
-                    origin,
-                    format!("line {line}: amplitude must be >= 0, got {}", r[1]),
-                ));
-            }
-            h.n.push(r[0]);
-            h.amplitude.push(r[1]);
-            h.phase.push(r[2]);
-        }
-        Ok(Road::Harmonics(h))
-    }
-
-    /// Parses a samples table: CSV with header `x,elevation` (m, m), x strictly ascending.
-    pub fn parse_samples_csv(text: &str, origin: &str) -> Result<Road, ConfigError> {
-        let rows = parse_csv(text, origin, &["x", "elevation"])?;
-        if rows.len() < 2 {
-            return Err(ConfigError::param(
-                origin,
-                format!("needs at least 2 samples, got {}", rows.len()),
-            ));
-        }
-        let mut x = Vec::new();
-        let mut z = Vec::new();
-        for (line, r) in rows {
-            if let Some(&prev) = x.last() {
-                if r[0] <= prev {
-                    return Err(ConfigError::param(
-                        origin,
-                        format!("line {line}: x must increase, got {} after {prev}", r[0]),
-                    ));
-                }
-            }
-            x.push(r[0]);
-            z.push(r[1]);
-        }
-        Ok(Road::Samples { x, z })
-    }
-}
-
-fn parse_csv(
-    text: &str,
-    origin: &str,
-    header: &[&str],
-) -> Result<Vec<(usize, Vec<f64>)>, ConfigError> {
-    let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(true)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let got: Vec<String> = rdr
-        .headers()
-        .map_err(|e| ConfigError::param(origin, format!("line 1: {e}")))?
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    if got != header {
-        return Err(ConfigError::param(
-            origin,
-            format!(
-                "line 1: header must be `{}`, got `{}`",
-                header.join(","),
-                got.join(",")
-            ),
-        ));
-    }
-    let mut rows = Vec::new();
-    for (i, rec) in rdr.records().enumerate() {
-        let line = i + 2;
-        let rec = rec.map_err(|e| ConfigError::param(origin, format!("line {line}: {e}")))?;
-        let mut vals = Vec::with_capacity(header.len());
-        for (j, cell) in rec.iter().enumerate() {
-            let v: f64 = cell.parse().map_err(|_| {
-                ConfigError::param(
-                    origin,
-                    format!("line {line}: {} is not a number: \"{cell}\"", header[j]),
-                )
-            })?;
-            if !v.is_finite() {
-                return Err(ConfigError::param(
-                    origin,
-                    format!("line {line}: {} must be finite, got {v}", header[j]),
-                ));
-            }
-            vals.push(v);
-        }
-        rows.push((line, vals));
-    }
-    if rows.is_empty() {
-        return Err(ConfigError::param(origin, "no data rows"));
-    }
-    Ok(rows)
 }

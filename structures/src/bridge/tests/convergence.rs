@@ -1,13 +1,13 @@
 //! Time-step and mesh convergence of the paper crossing (class C road, 25 m/s, no TMD):
 //! what `dt` and `elements` buy. The table in docs/VALIDATION.md is this test's output.
 
-use super::super::beam::BeamConfig;
+use super::super::beam::BeamParams;
 use super::paper_crossing;
 
 /// d_max (mm) and peak midspan acceleration (m/s², either sign) of the paper crossing.
 fn crossing(dt: f64, elements: usize, seed: u64) -> (f64, f64) {
-    let beam = BeamConfig {
-        elements,
+    let beam = BeamParams {
+        elements_per_span: vec![elements],
         ..Default::default()
     };
     let sim = paper_crossing(beam, seed, 25.0, dt);

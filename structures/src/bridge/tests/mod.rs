@@ -3,14 +3,14 @@
 use approx::assert_relative_eq;
 use nalgebra::DVector;
 
-use super::beam::{Beam, BeamConfig, Modes};
+use super::beam::{Basis, Beam, BeamParams, Modes};
 use super::classical::{design, Method};
 use super::road::{IsoProfile, Road};
 use super::system::{Crossing, Kinematics, Newmark, Tmd};
-use super::vehicle::{Vehicle, VehicleConfig};
+use super::vehicle::Vehicle;
 
 fn undamped_paper_beam() -> Beam {
-    BeamConfig {
+    BeamParams {
         damping_ratio: 0.0,
         ..Default::default()
     }
@@ -41,8 +41,8 @@ fn paper_bridge_frequencies() {
 fn frequencies_converge_to_the_analytic_ones() {
     let mut prev = f64::INFINITY;
     for ne in [4, 8, 16, 32, 64] {
-        let b = BeamConfig {
-            elements: ne,
+        let b = BeamParams {
+            elements_per_span: vec![ne],
             ..Default::default()
         }
         .check()
@@ -119,7 +119,7 @@ fn moving_force_matches_frybas_series() {
     for alpha in [0.1, 0.5, 1.0] {
         let v = 2.0 * alpha * f1 * beam.span();
         let dt = 1.0 / f1 / 400.0;
-        let force = VehicleConfig::Force { load: p }.check().unwrap();
+        let force = Vehicle::force(p).unwrap();
         let sim = Crossing::new(beam.clone(), force, Road::Smooth, v, dt).unwrap();
         let r = sim.simulate_dense(&[]).unwrap();
         let reference: Vec<f64> = r
@@ -147,9 +147,9 @@ fn moving_force_matches_frybas_series() {
 /// The paper's bridge with every mode in the fast path (`modes = "all"`): the basis in
 /// which the fast path is exact algebra on the dense path's equations.
 pub(super) fn paper_all_modes() -> Beam {
-    BeamConfig {
-        modes: Some(Modes::All),
-        ..BeamConfig::default()
+    BeamParams {
+        basis: Basis::Modes(Modes::All),
+        ..BeamParams::default()
     }
     .check()
     .unwrap()
@@ -157,22 +157,22 @@ pub(super) fn paper_all_modes() -> Beam {
 
 /// The paper truck over the bridge `beam` (checked here) on class C road `seed` at
 /// `speed` (m/s) with time step `dt` (s).
-pub(super) fn paper_crossing(beam: BeamConfig, seed: u64, speed: f64, dt: f64) -> Crossing {
+pub(super) fn paper_crossing(beam: BeamParams, seed: u64, speed: f64, dt: f64) -> Crossing {
     let road = IsoProfile::class('C', seed).unwrap().generate().unwrap();
     Crossing::new(beam.check().unwrap(), Vehicle::paper(), road, speed, dt).unwrap()
 }
 
 fn vbi2d_beam() -> Beam {
-    BeamConfig {
-        span: 25.0,
-        elements: 50,
+    BeamParams {
+        spans: vec![25.0],
+        elements_per_span: vec![50],
         youngs_modulus: 3.5e10,
         inertia: 1.3901,
         area: 1.0,
         density: 18_358.0,
         damping_ratio: 0.0,
-        modes: Some(Modes::All),
-        ..BeamConfig::default()
+        basis: Basis::Modes(Modes::All),
+        ..BeamParams::default()
     }
     .check()
     .unwrap()
@@ -185,13 +185,7 @@ fn vbi2d_beam() -> Beam {
 /// tolerance sees a missing or wrong tyre coupling (asserted below).
 #[test]
 fn moving_sprung_mass_matches_vbi2d() {
-    let car = VehicleConfig::SprungMass {
-        mass: 5750.0,
-        k: 1595e3,
-        c: 0.0,
-    }
-    .check()
-    .unwrap();
+    let car = Vehicle::sprung_mass(5750.0, 1595e3, 0.0).unwrap();
     let d_max = |vehicle| {
         let sim = Crossing::new(vbi2d_beam(), vehicle, Road::Smooth, 25.0, 1e-3).unwrap();
         sim.simulate_dense(&[]).unwrap().d_max() * 1e3
@@ -199,13 +193,7 @@ fn moving_sprung_mass_matches_vbi2d() {
     let sprung = d_max(car);
     eprintln!("sprung mass {sprung} mm");
     assert_relative_eq!(sprung, 0.4186, max_relative = 1e-3);
-    let force = d_max(
-        VehicleConfig::Force {
-            load: 5750.0 * super::vehicle::G,
-        }
-        .check()
-        .unwrap(),
-    );
+    let force = d_max(Vehicle::force(5750.0 * super::vehicle::G).unwrap());
     eprintln!("moving force {force} mm");
     assert!((force / 0.4186 - 1.0).abs() > 1e-3, "{force}");
 }
@@ -262,44 +250,6 @@ fn iso_profile_variance_and_psd() {
     let mean = z.iter().sum::<f64>() / z.len() as f64;
     let var = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
     assert_relative_eq!(var, theory, max_relative = 0.05);
-}
-
-/// A harmonics table written with full precision reproduces r(x) bit for bit.
-#[test]
-fn harmonics_file_reproduces_the_profile() {
-    let road = IsoProfile::class('D', 3).unwrap().generate().unwrap();
-    let Road::Harmonics(h) = &road else {
-        unreachable!()
-    };
-    let mut text = String::from("n,amplitude,phase\n");
-    for k in 0..h.n.len() {
-        text.push_str(&format!("{},{},{}\n", h.n[k], h.amplitude[k], h.phase[k]));
-    }
-    let back = Road::parse_harmonics_csv(&text, "road.csv").unwrap();
-    for x in [-3.0, 0.0, 1.234, 17.0, 250.5] {
-        assert_eq!(road.at(x), back.at(x));
-    }
-    let err = |t: &str| {
-        Road::parse_harmonics_csv(t, "road.csv")
-            .unwrap_err()
-            .to_string()
-    };
-    assert_eq!(
-        err("n,amp,phase\n0.1,0.01,0\n"),
-        "road.csv: line 1: header must be `n,amplitude,phase`, got `n,amp,phase`"
-    );
-    assert_eq!(
-        err("n,amplitude,phase\n0.1,x,0\n"),
-        "road.csv: line 2: amplitude is not a number: \"x\""
-    );
-    assert_eq!(
-        err("n,amplitude,phase\n0.1,0.01,0\n0.2,-0.01,0\n"),
-        "road.csv: line 3: amplitude must be >= 0, got -0.01"
-    );
-    assert!(err("n,amplitude,phase\n0.1,0.01\n").starts_with("road.csv: line 2"));
-    let s = Road::parse_samples_csv("x,elevation\n0,0\n1,0.01\n", "s.csv").unwrap();
-    assert_eq!(s.at(0.5), (0.005, 0.01));
-    assert!(Road::parse_samples_csv("x,elevation\n0,0\n0,0.01\n", "s.csv").is_err());
 }
 
 /// Den Hartog and Warburton for the paper case (docs/MODEL.md §4: one TMD of 4498.2 kg at node 18),
@@ -372,83 +322,9 @@ fn paper_crossing_is_sane() {
     );
 }
 
+/// TMDs out of range are one-line errors naming the TMD's field.
 #[test]
-fn bad_input_names_the_field() {
-    let e = |c: BeamConfig| c.check().unwrap_err().to_string();
-    // Every beam field at and just beyond its limits.
-    let d = BeamConfig::default;
-    let field = |c: BeamConfig| e(c).split(':').next().unwrap().to_string();
-    for (c, name) in [
-        (
-            BeamConfig {
-                inertia: 0.0,
-                ..d()
-            },
-            "bridge.inertia",
-        ),
-        (BeamConfig { area: -1.0, ..d() }, "bridge.area"),
-        (
-            BeamConfig {
-                span: f64::INFINITY,
-                ..d()
-            },
-            "bridge.span",
-        ),
-        (
-            BeamConfig {
-                damping_ratio: -0.01,
-                ..d()
-            },
-            "bridge.damping_ratio",
-        ),
-        (
-            BeamConfig {
-                damping_ratio: 1.0,
-                ..d()
-            },
-            "bridge.damping_ratio",
-        ),
-        (BeamConfig { elements: 1, ..d() }, "bridge.elements"),
-        (BeamConfig { elements: 0, ..d() }, "bridge.elements"),
-    ] {
-        assert_eq!(field(c), name);
-    }
-    for ok in [
-        BeamConfig { elements: 2, ..d() },
-        BeamConfig {
-            damping_ratio: 0.0,
-            ..d()
-        },
-        BeamConfig {
-            damping_ratio: 0.999,
-            ..d()
-        },
-    ] {
-        assert!(ok.check().is_ok(), "{ok:?}");
-    }
-    assert!(e(BeamConfig {
-        span: -1.0,
-        ..Default::default()
-    })
-    .starts_with("bridge.span: must be a positive"));
-    assert!(e(BeamConfig {
-        youngs_modulus: f64::NAN,
-        ..Default::default()
-    })
-    .starts_with("bridge.youngs_modulus"));
-    assert!(e(BeamConfig {
-        density: 0.0,
-        ..Default::default()
-    })
-    .starts_with("bridge.density"));
-    let v = VehicleConfig::SprungMass {
-        mass: -5.0,
-        k: 1.0,
-        c: 0.0,
-    }
-    .check()
-    .unwrap_err();
-    assert!(v.to_string().starts_with("vehicle.mass"));
+fn bad_tmds_name_the_field() {
     let sim = Crossing::paper(Road::Smooth, 25.0).unwrap();
     let tmd = |node, mass, k| {
         [Tmd {
@@ -500,24 +376,9 @@ fn fast_path_matches_dense_path() {
     let rough = IsoProfile::class('C', 0).unwrap().generate().unwrap();
     let vehicles = [
         Vehicle::paper(),
-        VehicleConfig::QuarterCar {
-            sprung_mass: 4000.0,
-            unsprung_mass: 400.0,
-            suspension_k: 2e5,
-            suspension_c: 1e4,
-            tyre_k: 1.6e6,
-            tyre_c: 500.0,
-        }
-        .check()
-        .unwrap(),
-        VehicleConfig::SprungMass {
-            mass: 5750.0,
-            k: 1595e3,
-            c: 100.0,
-        }
-        .check()
-        .unwrap(),
-        VehicleConfig::Force { load: 1e5 }.check().unwrap(),
+        Vehicle::quarter_car(4000.0, 400.0, 2e5, 1e4, 1.6e6, 500.0).unwrap(),
+        Vehicle::sprung_mass(5750.0, 1595e3, 100.0).unwrap(),
+        Vehicle::force(1e5).unwrap(),
     ];
     let tmd_sets: [&[Tmd]; 4] = [
         &[],

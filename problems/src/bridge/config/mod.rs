@@ -3,37 +3,36 @@
 //!
 //! Closed sets (road class, objective, statistic, distribution, random parameter) are
 //! serde enums. Paths to data files stay paths here: the library never reads files, it
-//! asks the application through [`Files`] (see [`crate::catalogue::BuildContext`]).
+//! asks the application through [`Files`] (see [`crate::build::BuildContext`]).
 //! Errors name fields relative to the problem's section (`tmd[1].mass`,
 //! `uncertainty.variable[0].cov`).
+
+pub mod beam;
+pub mod vehicle;
 
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
+use tmdopt_algorithms::Problem;
 
-use super::model::beam::{Beam, BeamConfig};
+pub use beam::BeamConfig;
+pub use vehicle::{TruckConfig, VehicleConfig};
+
+use super::model::beam::Beam;
 use super::model::road::{class_gd0, IsoProfile, Road};
 use super::model::system::{Contact, Crossing, Extent, Tmd};
 use super::model::timestep::auto_dt;
 use super::model::train::Hslm;
-use super::model::vehicle::{Vehicle, VehicleConfig};
+use super::model::vehicle::Vehicle;
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
 use super::pareto::{BridgeTmdFront, FrontSettings, Inner, ParetoObjective};
 use super::robust::{Distribution, Nominal, Parameter, RobustBridgeTmd, Statistic, Variable};
 use super::speeds::Speeds;
 use super::time_step::TimeStep;
-use crate::catalogue::Files;
+use crate::build::{BuildContext, Files, ProblemConfig};
 use crate::error::ConfigError;
 
-/// The NBR 7187 dynamic amplification limit of a road bridge of span `span` (m):
-/// `1.4 − 0.007·L` (docs/MODEL.md §5); 1.281 for the paper's 17 m.
-///
-/// ```
-/// assert!((tmdopt_problems::bridge::config::code_limit_daf(17.0) - 1.281).abs() < 1e-12);
-/// ```
-pub fn code_limit_daf(span: f64) -> f64 {
-    1.4 - 0.007 * span
-}
+pub use super::objective::code_limit_daf;
 
 /// A road surface: `smooth` or an ISO 8608 class `A`..`H` (case-insensitive).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -131,7 +130,11 @@ impl RoadConfig {
         let road = self.point_contact(files)?;
         Ok(match self.contact_patch_m {
             None => road,
-            Some(l) => road.averaged(super::model::beam::positive("contact_patch_m", l, "m")?),
+            Some(l) => road.averaged(tmdopt_structures::validate::positive(
+                "contact_patch_m",
+                l,
+                "m",
+            )?),
         })
     }
 
@@ -146,14 +149,14 @@ impl RoadConfig {
                 .map_err(|e| ConfigError::param(field, e.to_string()))
         };
         if let Some(p) = &self.harmonics_file {
-            return table("harmonics_file", p, Road::parse_harmonics_csv);
+            return table("harmonics_file", p, crate::tables::harmonics_csv);
         }
         if let Some(p) = &self.samples_file {
-            return table("samples_file", p, Road::parse_samples_csv);
+            return table("samples_file", p, crate::tables::samples_csv);
         }
         match self.class.letter() {
             None => Ok(Road::Smooth),
-            Some(c) => IsoProfile::class(c, self.seed)?.generate(),
+            Some(c) => Ok(IsoProfile::class(c, self.seed)?.generate()?),
         }
     }
 
@@ -443,6 +446,13 @@ impl VariableConfig {
     }
 }
 
+/// The catalogue's builder of `bridge-tmd`: deterministic, robust or a front.
+impl ProblemConfig for BridgeTmdConfig {
+    fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError> {
+        self.build_problem(ctx.seed, ctx.files)
+    }
+}
+
 impl BridgeTmdConfig {
     /// The problem the config asks for: robust when `[problem.uncertainty]` is given
     /// (its sample drawn from `uncertainty.seed`, else `run_seed`), else deterministic.
@@ -539,9 +549,7 @@ impl BridgeTmdConfig {
         }
         let beam = self.bridge.check()?;
         // `auto` from the nominal bridge and truck: every member keeps that step.
-        let dt = self
-            .parts()
-            .resolve_dt(self.dt, &crate::catalogue::NoFiles)?;
+        let dt = self.parts().resolve_dt(self.dt, &crate::build::NoFiles)?;
         let nominal = Nominal {
             bridge: self.bridge.clone(),
             vehicle: self.vehicle.clone(),
@@ -873,7 +881,7 @@ impl<'de> Deserialize<'de> for VehicleEntry {
                 .as_f64()
                 .ok_or_else(|| D::Error::custom(format!("gap: expected a number (m), got {g}")))?,
         };
-        let vehicle = crate::catalogue::params_from(&serde_json::Value::Object(m))
+        let vehicle = crate::build::params_from(&serde_json::Value::Object(m))
             .map_err(|e: ConfigError| D::Error::custom(e.to_string()))?;
         Ok(Self { vehicle, gap })
     }
@@ -913,7 +921,8 @@ impl Parts<'_> {
         let mut parts = Vec::with_capacity(self.vehicles.len());
         for (i, e) in self.vehicles.iter().enumerate() {
             let field = format!("vehicles[{i}]");
-            super::model::beam::non_negative("gap", e.gap, "m").map_err(|e| e.under(&field))?;
+            tmdopt_structures::validate::non_negative("gap", e.gap, "m")
+                .map_err(|e| e.under(&field))?;
             parts.push((e.vehicle.build(files).map_err(|e| e.under(&field))?, e.gap));
         }
         let train = self.vehicles.iter().any(|e| e.vehicle.is_train());
@@ -984,7 +993,7 @@ fn extent(approach_m: f64, tail_s: Option<f64>, beam: &Beam, train: bool) -> Ext
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::catalogue::{params_from, NoFiles};
+    use crate::build::{params_from, NoFiles};
 
     /// `contact` reaches every crossing the configs build: the deterministic problem's, a
     /// simulation's and the robust problem's sample (on a class E road, where tyres leave

@@ -5,10 +5,10 @@
 use approx::assert_relative_eq;
 use nalgebra::{DMatrix, DVector};
 
-use super::super::beam::{Beam, BeamConfig, Modes};
+use super::super::beam::{Basis, Beam, BeamParams, Modes};
 use super::super::road::{Harmonics, Road};
 use super::super::system::Crossing;
-use super::super::vehicle::{Vehicle, VehicleConfig};
+use super::super::vehicle::Vehicle;
 
 /// Midspan deflection of a simply supported beam under a point load `p` at `a`
 /// (influence line): P·a·(3L² − 4a²)/(48EI) for a ≤ L/2, symmetric beyond; 0 off the span.
@@ -39,7 +39,7 @@ fn positions(sim: &Crossing, n: usize) -> Vec<f64> {
 /// peak (observed 1.4e-5; misplacing an axle by one 5 cm step of travel gives 1e-3). The paper's d_static is 0.3132 mm (docs/MODEL.md §5 case, 25 m/s).
 #[test]
 fn static_crossing_follows_the_influence_lines() {
-    let force = VehicleConfig::Force { load: 1e5 }.check().unwrap();
+    let force = Vehicle::force(1e5).unwrap();
     for (vehicle, tol) in [(force, 1e-9), (Vehicle::paper(), 1e-4)] {
         let sim = Crossing::new(Beam::paper(), vehicle, Road::Smooth, 25.0, 2e-3).unwrap();
         let st = sim.static_crossing().unwrap();
@@ -103,16 +103,16 @@ pub(super) fn harmonic_response(
 /// A beam so stiff that it is a rigid road for the vehicles below (200 m, EI = 3e15 N·m²:
 /// a 5 kN axle at midspan deflects it 0.3 µm, against a 5 mm road amplitude).
 fn rigid_beam() -> Beam {
-    BeamConfig {
-        span: 200.0,
-        elements: 40,
+    BeamParams {
+        spans: vec![200.0],
+        elements_per_span: vec![40],
         youngs_modulus: 3e10,
         inertia: 1e5,
         area: 1.0,
         density: 1000.0,
         damping_ratio: 0.0,
-        modes: Some(Modes::All),
-        ..BeamConfig::default()
+        basis: Basis::Modes(Modes::All),
+        ..BeamParams::default()
     }
     .check()
     .unwrap()
@@ -138,22 +138,11 @@ fn vehicles_on_a_sinusoidal_road_follow_their_frequency_response() {
     });
     let omega = 2.0 * std::f64::consts::PI * v / lambda;
     let vehicles = [
-        VehicleConfig::QuarterCar {
-            sprung_mass: 400.0,
-            unsprung_mass: 50.0,
-            suspension_k: 2e4,
-            suspension_c: 1.5e3,
-            tyre_k: 2e5,
-            tyre_c: 500.0,
-        },
-        VehicleConfig::SprungMass {
-            mass: 500.0,
-            k: 2e5,
-            c: 3e3,
-        },
+        Vehicle::quarter_car(400.0, 50.0, 2e4, 1.5e3, 2e5, 500.0),
+        Vehicle::sprung_mass(500.0, 2e5, 3e3),
     ];
-    for config in vehicles {
-        let vehicle = config.check().unwrap();
+    for vehicle in vehicles {
+        let vehicle = vehicle.unwrap();
         let axle = vehicle.axles[0];
         let tyre = axle.tyre.unwrap();
         // Closed form.

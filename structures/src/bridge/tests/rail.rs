@@ -5,33 +5,33 @@
 
 use nalgebra::DMatrix;
 
-use super::super::beam::{Beam, BeamConfig, DampingModel, Modes};
+use super::super::beam::{Basis, Beam, BeamParams, DampingModel, Modes};
 use super::super::road::{IsoProfile, Road};
 use super::super::system::{check_tmd, Crossing, Extent, Response, Tmd};
 use super::super::train::Hslm;
-use super::super::vehicle::{Vehicle, VehicleConfig};
+use super::super::vehicle::Vehicle;
 
-fn continuous(spans: &[f64], per_span: usize) -> BeamConfig {
-    BeamConfig {
-        spans: Some(spans.to_vec()),
-        elements_per_span: Some(per_span),
-        ..BeamConfig::default()
+fn continuous(spans: &[f64], per_span: usize) -> BeamParams {
+    BeamParams {
+        spans: spans.to_vec(),
+        elements_per_span: vec![per_span; spans.len()],
+        ..BeamParams::default()
     }
 }
 
 /// A 15 m railway span (E = 35 GPa, I = 0.8 m⁴, 15 t/m: f₁ = 9.5 Hz), 30 elements, ζ =
 /// 1.5% with `damping`.
-fn rail_span(damping: DampingModel) -> BeamConfig {
-    BeamConfig {
-        span: 15.0,
-        elements: 30,
+fn rail_span(damping: DampingModel) -> BeamParams {
+    BeamParams {
+        spans: vec![15.0],
+        elements_per_span: vec![30],
         youngs_modulus: 3.5e10,
         inertia: 0.8,
         area: 6.0,
         density: 2500.0,
         damping,
         damping_ratio: 0.015,
-        ..BeamConfig::default()
+        ..BeamParams::default()
     }
 }
 
@@ -135,7 +135,7 @@ fn continuous_beams_have_the_exact_frequencies() {
 /// (|λ| of the Rayleigh case is off by 6e-9); a wrong α or β moves ζ by percent.
 #[test]
 fn damping_models_give_their_damping_ratios() {
-    let ratios = |cfg: BeamConfig| -> (Vec<f64>, Vec<f64>) {
+    let ratios = |cfg: BeamParams| -> (Vec<f64>, Vec<f64>) {
         let beam = cfg.check().unwrap();
         let (k, m) = beam.assemble();
         let (w, phi) = beam.modes();
@@ -156,7 +156,7 @@ fn damping_models_give_their_damping_ratios() {
         ev.into_iter().take(6).unzip()
     };
     let base = continuous(&[10.0, 12.0], 12);
-    let (_, z) = ratios(BeamConfig {
+    let (_, z) = ratios(BeamParams {
         damping: DampingModel::Modal,
         damping_ratio: 0.015,
         ..base.clone()
@@ -164,7 +164,7 @@ fn damping_models_give_their_damping_ratios() {
     for (j, z) in z.iter().enumerate() {
         assert!((z - 0.015).abs() < 1e-8, "modal, mode {}: {z}", j + 1);
     }
-    let (w, z) = ratios(BeamConfig {
+    let (w, z) = ratios(BeamParams {
         damping: DampingModel::StiffnessProportional,
         damping_ratio: 0.02,
         ..base.clone()
@@ -181,7 +181,7 @@ fn damping_models_give_their_damping_ratios() {
         hz(&base.check().unwrap(), 3)[0],
         hz(&base.check().unwrap(), 3)[2],
     );
-    let (w, z) = ratios(BeamConfig {
+    let (w, z) = ratios(BeamParams {
         damping: DampingModel::Rayleigh,
         damping_ratio: 0.02,
         rayleigh_frequencies_hz: Some([fa, fb]),
@@ -266,10 +266,10 @@ fn assert_paths_agree(sim: &Crossing, tmds: &[Tmd], what: &str) {
 #[test]
 fn fast_path_matches_dense_for_convoys_and_trains() {
     let road = IsoProfile::class('C', 3).unwrap().generate().unwrap();
-    let beam = BeamConfig {
+    let beam = BeamParams {
         damping: DampingModel::Modal,
         damping_ratio: 0.02,
-        modes: Some(Modes::All),
+        basis: Basis::Modes(Modes::All),
         ..continuous(&[12.0, 12.0], 12)
     }
     .check()
@@ -294,15 +294,10 @@ fn fast_path_matches_dense_for_convoys_and_trains() {
     assert_paths_agree(&sim, &[tmd], "convoy");
 
     let span = rail_span(DampingModel::Rayleigh);
-    let train = VehicleConfig::Train {
-        train: Some(Hslm::A1),
-        axles_file: None,
-    }
-    .check()
-    .unwrap();
+    let train = Vehicle::hslm(Hslm::A1);
     assert_eq!(train.axles.len(), 50);
-    let all = BeamConfig {
-        modes: Some(Modes::All),
+    let all = BeamParams {
+        basis: Basis::Modes(Modes::All),
         ..span.clone()
     };
     let tmd = Tmd {
@@ -349,13 +344,7 @@ fn fast_path_matches_dense_for_convoys_and_trains() {
 #[test]
 fn an_approach_road_delays_a_smooth_crossing_and_changes_a_rough_one() {
     let beam = Beam::paper();
-    let sprung = VehicleConfig::SprungMass {
-        mass: 5750.0,
-        k: 1595e3,
-        c: 1e3,
-    }
-    .check()
-    .unwrap();
+    let sprung = Vehicle::sprung_mass(5750.0, 1595e3, 1e3).unwrap();
     let run = |road: Road, approach_m: f64| -> Response {
         let e = Extent {
             approach_m,
@@ -390,8 +379,8 @@ fn an_approach_road_delays_a_smooth_crossing_and_changes_a_rough_one() {
 /// (second-order convergence).
 #[test]
 fn a_train_matches_modal_superposition() {
-    let cfg = BeamConfig {
-        modes: Some(Modes::All),
+    let cfg = BeamParams {
+        basis: Basis::Modes(Modes::All),
         ..rail_span(DampingModel::Modal)
     };
     let beam = cfg.check().unwrap();
@@ -399,12 +388,7 @@ fn a_train_matches_modal_superposition() {
     let axles = train.axles();
     let (speed, dt, tail) = (57.0, 2.5e-4, 0.5);
     let cutoff = Crossing::en1991_acceleration_cutoff_hz(&beam);
-    let vehicle = VehicleConfig::Train {
-        train: Some(train),
-        axles_file: None,
-    }
-    .check()
-    .unwrap();
+    let vehicle = Vehicle::hslm(train);
     let e = Extent {
         approach_m: 0.0,
         tail_s: tail,

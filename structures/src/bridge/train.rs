@@ -17,8 +17,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::ConfigError;
-
 /// One of the ten HSLM-A trains (`train = "HSLM-A1"` … `"HSLM-A10"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[allow(missing_docs)] // the standard's names
@@ -126,72 +124,6 @@ impl Hslm {
     }
 }
 
-/// Parses an axle table: CSV with header `position,load` (m behind the first axle, N),
-/// one axle per line, positions ascending from 0 and loads positive. `origin` (a file
-/// name) prefixes errors, with the line number.
-pub fn parse_axles_csv(text: &str, origin: &str) -> Result<Vec<(f64, f64)>, ConfigError> {
-    let err =
-        |line: usize, msg: String| ConfigError::param("", format!("{origin}: line {line}: {msg}"));
-    let mut rd = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let header: Vec<String> = rd
-        .headers()
-        .map_err(|e| err(1, e.to_string()))?
-        .iter()
-        .map(str::to_string)
-        .collect();
-    if header != ["position", "load"] {
-        return Err(err(
-            1,
-            format!(
-                "expected the header `position,load`, got `{}`",
-                header.join(",")
-            ),
-        ));
-    }
-    let mut axles: Vec<(f64, f64)> = Vec::new();
-    for (i, rec) in rd.records().enumerate() {
-        let line = i + 2;
-        let rec = rec.map_err(|e| err(line, e.to_string()))?;
-        let num = |k: usize, name: &str| -> Result<f64, ConfigError> {
-            let s = rec.get(k).unwrap_or("");
-            s.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| err(line, format!("{name} must be a finite number, got \"{s}\"")))
-        };
-        let (x, p) = (num(0, "position")?, num(1, "load")?);
-        if p <= 0.0 {
-            return Err(err(line, format!("load must be positive (N), got {p}")));
-        }
-        match axles.last() {
-            None if x != 0.0 => {
-                return Err(err(
-                    line,
-                    format!(
-                        "the first axle's position must be 0 (m behind the first axle), got {x}"
-                    ),
-                ))
-            }
-            Some(&(prev, _)) if x < prev => {
-                return Err(err(
-                    line,
-                    format!(
-                        "positions must be ascending (m behind the first axle): {x} after {prev}"
-                    ),
-                ))
-            }
-            _ => {}
-        }
-        axles.push((x, p));
-    }
-    if axles.is_empty() {
-        return Err(err(2, "no axles".into()));
-    }
-    Ok(axles)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -224,34 +156,5 @@ mod tests {
             assert_eq!(&t.name(), n);
         }
         assert!(serde_json::from_value::<Hslm>(serde_json::json!("HSLM-A11")).is_err());
-    }
-
-    #[test]
-    fn axle_tables_are_checked() {
-        let ok = parse_axles_csv("position,load\n0,1e5\n2.5,1e5\n", "a.csv").unwrap();
-        assert_eq!(ok, vec![(0.0, 1e5), (2.5, 1e5)]);
-        for (text, msg) in [
-            (
-                "position,load\n0,-1\n",
-                "a.csv: line 2: load must be positive",
-            ),
-            (
-                "position,load\n0,1\n3,1\n2,1\n",
-                "a.csv: line 4: positions must be ascending",
-            ),
-            (
-                "position,load\n1,1\n",
-                "a.csv: line 2: the first axle's position must be 0",
-            ),
-            ("x,p\n0,1\n", "a.csv: line 1: expected the header"),
-            ("position,load\n", "a.csv: line 2: no axles"),
-            (
-                "position,load\n0,abc\n",
-                "a.csv: line 2: load must be a finite number",
-            ),
-        ] {
-            let e = parse_axles_csv(text, "a.csv").unwrap_err().to_string();
-            assert!(e.starts_with(msg), "{e}");
-        }
     }
 }

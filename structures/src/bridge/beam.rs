@@ -20,59 +20,8 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use crate::error::ConfigError;
-
-/// Beam parameters as written in a config (`[bridge]`). Defaults: the paper's bridge.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct BeamConfig {
-    /// Span L (m) of a one-span bridge. Defaults to 17.
-    pub span: f64,
-    /// Number of equal elements of a one-span bridge. Defaults to 34.
-    pub elements: usize,
-    /// The spans of a continuous beam (m), from the entrance; replaces `span`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub spans: Option<Vec<f64>>,
-    /// Equal elements in every span of `spans`. Unset: each span gets the element length
-    /// of the default bridge (0.5 m), at least 2 elements.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub elements_per_span: Option<usize>,
-    /// How the bridge is damped: `stiffness-proportional` (default), `modal` or `rayleigh`.
-    #[serde(skip_serializing_if = "is_default")]
-    pub damping: DampingModel,
-    /// The two frequencies (Hz) at which `rayleigh` damping has the ratio
-    /// `damping_ratio`. Unset: the bridge's first two frequencies.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub rayleigh_frequencies_hz: Option<[f64; 2]>,
-    /// Young's modulus E (Pa). Defaults to 30e9.
-    pub youngs_modulus: f64,
-    /// Second moment of area I (m⁴). Defaults to 1.068.
-    pub inertia: f64,
-    /// Cross-section area A (m²). Defaults to 3.6.
-    pub area: f64,
-    /// Density ρ (kg/m³). Defaults to 2450.
-    pub density: f64,
-    /// Damping ratio ζ (of the first mode for `stiffness-proportional`, of every mode for
-    /// `modal`, at the two `rayleigh_frequencies_hz` for `rayleigh`). Defaults to 0.03.
-    pub damping_ratio: f64,
-    /// Bridge modes the fast path integrates: `"all"` (exact), or the lowest N with the
-    /// static correction of the rest ([`Modes`]). Unset: [`DEFAULT_MODES`].
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub modes: Option<Modes>,
-    /// Keep the modes up to this frequency (Hz), at least one, with the static
-    /// correction of the rest; exclusive with `modes`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub mode_cutoff_hz: Option<f64>,
-    /// The deck accelerations (`max_deck_acceleration`) contain the bridge modes up to
-    /// this frequency (Hz). Unset: with a train max(30 Hz, 1.5·f₁, f₃) (EN 1991-2
-    /// §6.4.6.5(3)), else every mode of the basis.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub acceleration_cutoff_hz: Option<f64>,
-}
-
-fn is_default<T: Default + PartialEq>(v: &T) -> bool {
-    *v == T::default()
-}
+use crate::validate::{non_negative, positive};
+use crate::ModelError;
 
 /// The damping model of the bridge alone (`[bridge] damping`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -153,160 +102,161 @@ impl From<Modes> for ModesRaw {
     }
 }
 
-impl Default for BeamConfig {
+/// A beam as the physics needs it: the spans and their elements, the section, the
+/// material, the damping and the modal basis of the fast path. [`Beam::new`] validates
+/// it; [`BeamParams::default`] is the paper's bridge.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamParams {
+    /// The spans (m), from the entrance; one for a simply supported beam.
+    pub spans: Vec<f64>,
+    /// Equal elements in each span, one count per span (at least 2 each).
+    pub elements_per_span: Vec<usize>,
+    /// Young's modulus E (Pa).
+    pub youngs_modulus: f64,
+    /// Second moment of area I (m⁴).
+    pub inertia: f64,
+    /// Cross-section area A (m²).
+    pub area: f64,
+    /// Density ρ (kg/m³).
+    pub density: f64,
+    /// How the bridge is damped.
+    pub damping: DampingModel,
+    /// Damping ratio ζ (of the first mode for `stiffness-proportional`, of every mode for
+    /// `modal`, at the two `rayleigh_frequencies_hz` for `rayleigh`), in [0, 1).
+    pub damping_ratio: f64,
+    /// The two frequencies (Hz) at which `rayleigh` damping has the ratio
+    /// `damping_ratio`. Unset: the bridge's first two frequencies.
+    pub rayleigh_frequencies_hz: Option<[f64; 2]>,
+    /// The modes the fast path integrates.
+    pub basis: Basis,
+}
+
+/// The modes the fast path integrates (`[bridge] modes` or `mode_cutoff_hz`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Basis {
+    /// [`DEFAULT_MODES`], or every mode of a beam with fewer.
+    Default,
+    /// A count or all of them ([`Modes`]).
+    Modes(Modes),
+    /// The modes up to this frequency (Hz), at least one.
+    CutoffHz(f64),
+}
+
+impl Default for BeamParams {
+    /// The paper's bridge: 17 m in 34 elements, E = 30 GPa, I = 1.068 m⁴, A = 3.6 m²,
+    /// ρ = 2450 kg/m³, ζ₁ = 3 % stiffness-proportional, the default basis.
     fn default() -> Self {
         Self {
-            span: 17.0,
-            elements: 34,
+            spans: vec![17.0],
+            elements_per_span: vec![34],
             youngs_modulus: 30e9,
             inertia: 1.068,
             area: 3.6,
             density: 2450.0,
-            damping_ratio: 0.03,
-            spans: None,
-            elements_per_span: None,
             damping: DampingModel::StiffnessProportional,
+            damping_ratio: 0.03,
             rayleigh_frequencies_hz: None,
-            modes: None,
-            mode_cutoff_hz: None,
-            acceleration_cutoff_hz: None,
+            basis: Basis::Default,
         }
     }
 }
 
-pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Result<f64, ConfigError> {
-    if !v.is_finite() || v <= 0.0 {
-        return Err(ConfigError::param(
-            field,
-            format!("must be a positive finite number ({unit}), got {v}"),
-        ));
+impl BeamParams {
+    /// [`Beam::new`] of these parameters.
+    pub fn check(&self) -> Result<Beam, ModelError> {
+        Beam::new(self.clone())
     }
-    Ok(v)
+
+    /// A one-span beam of `span` (m) in `elements` equal elements, the rest as the
+    /// paper's bridge.
+    pub fn simply_supported(span: f64, elements: usize) -> Self {
+        Self {
+            spans: vec![span],
+            elements_per_span: vec![elements],
+            ..Self::default()
+        }
+    }
 }
 
-pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Result<f64, ConfigError> {
-    if !v.is_finite() || v < 0.0 {
-        return Err(ConfigError::param(
-            field,
-            format!("must be a finite number >= 0 ({unit}), got {v}"),
-        ));
-    }
-    Ok(v)
-}
-
-impl BeamConfig {
-    /// Validates every field (positive spans, section and material; at least 2 elements
-    /// per span; damping ratio in [0, 1); Rayleigh frequencies positive and distinct)
-    /// and lays out the elements and supports.
-    pub fn check(&self) -> Result<Beam, ConfigError> {
-        let default = BeamConfig::default();
-        let (spans, per_span): (Vec<f64>, Vec<usize>) = match &self.spans {
-            None => {
-                positive("bridge.span", self.span, "m")?;
-                if self.elements < 2 {
-                    return Err(ConfigError::param(
-                        "bridge.elements",
-                        format!("must be at least 2, got {}", self.elements),
-                    ));
-                }
-                if self.elements_per_span.is_some() {
-                    return Err(ConfigError::param(
-                        "bridge.elements_per_span",
-                        "goes with bridge.spans; a one-span bridge sets bridge.elements",
-                    ));
-                }
-                (vec![self.span], vec![self.elements])
-            }
-            Some(spans) => {
-                if spans.is_empty() {
-                    return Err(ConfigError::param(
-                        "bridge.spans",
-                        "must list at least one span (m), got []",
-                    ));
-                }
-                if self.span != default.span || self.elements != default.elements {
-                    return Err(ConfigError::param(
-                        "bridge.spans",
-                        "replaces bridge.span and bridge.elements: set the spans and \
-                         elements_per_span only",
-                    ));
-                }
-                for (i, &l) in spans.iter().enumerate() {
-                    positive(&format!("bridge.spans[{i}]"), l, "m")?;
-                }
-                let per: Vec<usize> = match self.elements_per_span {
-                    Some(n) if n < 2 => {
-                        return Err(ConfigError::param(
-                            "bridge.elements_per_span",
-                            format!("must be at least 2, got {n}"),
-                        ))
-                    }
-                    Some(n) => vec![n; spans.len()],
-                    None => spans
-                        .iter()
-                        .map(|l| ((l / DEFAULT_ELEMENT_LENGTH).round() as usize).max(2))
-                        .collect(),
-                };
-                (spans.clone(), per)
-            }
-        };
+impl Beam {
+    /// Validates `p` (positive spans, section and material; at least 2 elements per
+    /// span; damping ratio in [0, 1); Rayleigh frequencies positive and distinct; a
+    /// basis of 1 to all modes) and lays out the elements and supports. Errors name the
+    /// field of [`BeamParams`] (`spans[1]`, `elements_per_span`, `youngs_modulus`).
+    pub fn new(p: BeamParams) -> Result<Beam, ModelError> {
+        if p.spans.is_empty() {
+            return Err(ModelError::param(
+                "spans",
+                "must list at least one span (m), got []",
+            ));
+        }
+        if p.elements_per_span.len() != p.spans.len() {
+            return Err(ModelError::param(
+                "elements_per_span",
+                format!(
+                    "must give one count per span ({}), got {}",
+                    p.spans.len(),
+                    p.elements_per_span.len()
+                ),
+            ));
+        }
+        for (i, &l) in p.spans.iter().enumerate() {
+            positive(&format!("spans[{i}]"), l, "m")?;
+        }
+        if let Some(&n) = p.elements_per_span.iter().find(|&&n| n < 2) {
+            return Err(ModelError::param(
+                "elements_per_span",
+                format!("must be at least 2, got {n}"),
+            ));
+        }
         // Dense stiffness, mass, damping and mode-shape matrices of n = 2·(elements + 1)
         // DOFs, and the eigensolver's copies: about 8 of n² values.
-        let elements: usize = per_span.iter().sum();
+        let elements: usize = p.elements_per_span.iter().sum();
         let dofs = 2.0 * (elements as f64 + 1.0);
         if let Err(e) = crate::memory::check(
             &format!("a beam of {elements} elements ({dofs:.0} DOFs, dense matrices)"),
             8.0 * 8.0 * dofs * dofs,
         ) {
-            let field = if self.spans.is_some() {
-                "bridge.elements_per_span"
-            } else {
-                "bridge.elements"
-            };
-            return Err(ConfigError::param(
-                field,
+            return Err(ModelError::param(
+                "elements_per_span",
                 format!("{e}; use fewer elements"),
             ));
         }
-        positive("bridge.youngs_modulus", self.youngs_modulus, "Pa")?;
-        positive("bridge.inertia", self.inertia, "m^4")?;
-        positive("bridge.area", self.area, "m^2")?;
-        positive("bridge.density", self.density, "kg/m^3")?;
-        non_negative("bridge.damping_ratio", self.damping_ratio, "-")?;
-        if self.damping_ratio >= 1.0 {
-            return Err(ConfigError::param(
-                "bridge.damping_ratio",
-                format!("must be below 1, got {}", self.damping_ratio),
+        positive("youngs_modulus", p.youngs_modulus, "Pa")?;
+        positive("inertia", p.inertia, "m^4")?;
+        positive("area", p.area, "m^2")?;
+        positive("density", p.density, "kg/m^3")?;
+        non_negative("damping_ratio", p.damping_ratio, "-")?;
+        if p.damping_ratio >= 1.0 {
+            return Err(ModelError::param(
+                "damping_ratio",
+                format!("must be below 1, got {}", p.damping_ratio),
             ));
         }
-        match (self.damping, self.rayleigh_frequencies_hz) {
+        match (p.damping, p.rayleigh_frequencies_hz) {
             (DampingModel::Rayleigh, Some([a, b])) => {
-                positive("bridge.rayleigh_frequencies_hz[0]", a, "Hz")?;
-                positive("bridge.rayleigh_frequencies_hz[1]", b, "Hz")?;
+                positive("rayleigh_frequencies_hz[0]", a, "Hz")?;
+                positive("rayleigh_frequencies_hz[1]", b, "Hz")?;
                 if a == b {
-                    return Err(ConfigError::param(
-                        "bridge.rayleigh_frequencies_hz",
+                    return Err(ModelError::param(
+                        "rayleigh_frequencies_hz",
                         format!("must be two different frequencies, got [{a}, {b}]"),
                     ));
                 }
             }
             (DampingModel::Rayleigh, None) => {}
             (_, Some(_)) => {
-                return Err(ConfigError::param(
-                    "bridge.rayleigh_frequencies_hz",
+                return Err(ModelError::param(
+                    "rayleigh_frequencies_hz",
                     "goes with damping = \"rayleigh\"",
                 ))
             }
             _ => {}
         }
-        if let Some(f) = self.acceleration_cutoff_hz {
-            positive("bridge.acceleration_cutoff_hz", f, "Hz")?;
-        }
-        let elements: usize = per_span.iter().sum();
         let mut elems = Vec::with_capacity(elements);
         let mut supports = vec![1];
         let mut x0 = 0.0;
-        for (&l, &n) in spans.iter().zip(&per_span) {
+        for (&l, &n) in p.spans.iter().zip(&p.elements_per_span) {
             let le = l / n as f64;
             for e in 0..n {
                 elems.push((x0 + e as f64 * le, le));
@@ -324,30 +274,24 @@ impl BeamConfig {
             }
         }
         let dofs = k;
-        match (self.modes, self.mode_cutoff_hz) {
-            (Some(_), Some(_)) => {
-                return Err(ConfigError::param(
-                    "bridge.mode_cutoff_hz",
-                    "set either bridge.modes or bridge.mode_cutoff_hz, not both",
-                ))
-            }
-            (Some(Modes::Lowest(n)), None) if n == 0 || n > dofs => {
-                return Err(ConfigError::param(
-                    "bridge.modes",
+        match p.basis {
+            Basis::Modes(Modes::Lowest(n)) if n == 0 || n > dofs => {
+                return Err(ModelError::param(
+                    "modes",
                     format!(
                         "must be \"all\" or 1 to {dofs} (one mode per free DOF of \
                          {elements} elements), got {n}"
                     ),
                 ))
             }
-            (None, Some(f)) => {
-                positive("bridge.mode_cutoff_hz", f, "Hz")?;
+            Basis::CutoffHz(f) => {
+                positive("mode_cutoff_hz", f, "Hz")?;
             }
             _ => {}
         }
         let beam = Beam {
-            c: self.clone(),
-            spans,
+            spans: p.spans.clone(),
+            p,
             elems,
             supports,
             free,
@@ -359,8 +303,8 @@ impl BeamConfig {
         let (k, m) = beam.assemble();
         let finite = k.iter().chain(m.iter()).all(|v| v.is_finite());
         if !finite || m.clone().cholesky().is_none() || k.clone().cholesky().is_none() {
-            return Err(ConfigError::param(
-                "bridge",
+            return Err(ModelError::param(
+                "",
                 "the stiffness or mass matrix is not positive definite in floating point: a \
                  span, section or material value is far outside engineering ranges (spans \
                  in m, youngs_modulus in Pa, inertia in m^4, area in m^2, density in kg/m^3)",
@@ -373,7 +317,7 @@ impl BeamConfig {
 /// A validated beam: simply supported, or continuous over several spans.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Beam {
-    c: BeamConfig,
+    p: BeamParams,
     /// Span lengths (m), from the entrance.
     spans: Vec<f64>,
     /// Start (m from the entrance) and length (m) of every element.
@@ -389,14 +333,12 @@ pub struct Beam {
 impl Beam {
     /// The paper's bridge.
     pub fn paper() -> Self {
-        BeamConfig::default()
-            .check()
-            .expect("paper bridge is valid")
+        Beam::new(BeamParams::default()).expect("paper bridge is valid")
     }
 
     /// Its parameters.
-    pub fn config(&self) -> &BeamConfig {
-        &self.c
+    pub fn params(&self) -> &BeamParams {
+        &self.p
     }
 
     /// The span (m): of a one-span bridge its span, of a continuous beam its longest span
@@ -460,12 +402,12 @@ impl Beam {
 
     /// Bending stiffness EI (N·m²).
     pub fn ei(&self) -> f64 {
-        self.c.youngs_modulus * self.c.inertia
+        self.p.youngs_modulus * self.p.inertia
     }
 
     /// Mass per length ρA (kg/m).
     pub fn mass_per_length(&self) -> f64 {
-        self.c.density * self.c.area
+        self.p.density * self.p.area
     }
 
     /// Total mass (kg).
@@ -599,7 +541,7 @@ impl Beam {
 
     /// Stiffness-proportional damping coefficient β = 2ζ₁/ω₁ (s).
     pub fn rayleigh_beta(&self) -> f64 {
-        2.0 * self.c.damping_ratio / self.omega1()
+        2.0 * self.p.damping_ratio / self.omega1()
     }
 
     /// The Rayleigh coefficients (α (1/s), β (s)) of the damping model for the bridge's
@@ -607,12 +549,12 @@ impl Beam {
     /// for `rayleigh` the pair with ratio ζ at both frequencies ω_a, ω_b,
     /// α = 2ζ ω_a ω_b/(ω_a + ω_b), β = 2ζ/(ω_a + ω_b); `None` for `modal`.
     pub fn rayleigh_coefficients(&self, omega: &DVector<f64>) -> Option<(f64, f64)> {
-        let z = self.c.damping_ratio;
-        match self.c.damping {
+        let z = self.p.damping_ratio;
+        match self.p.damping {
             DampingModel::StiffnessProportional => Some((0.0, 2.0 * z / omega[0])),
             DampingModel::Rayleigh => {
                 let tau = 2.0 * std::f64::consts::PI;
-                let (a, b) = match self.c.rayleigh_frequencies_hz {
+                let (a, b) = match self.p.rayleigh_frequencies_hz {
                     Some([a, b]) => (tau * a, tau * b),
                     None => (omega[0], omega[1.min(omega.len() - 1)]),
                 };
@@ -629,7 +571,7 @@ impl Beam {
             Some((a, b)) => omega.iter().map(|w| a + b * w * w).collect(),
             None => omega
                 .iter()
-                .map(|w| 2.0 * self.c.damping_ratio * w)
+                .map(|w| 2.0 * self.p.damping_ratio * w)
                 .collect(),
         }
     }
@@ -660,13 +602,17 @@ impl Beam {
     /// up to `mode_cutoff_hz` (at least one).
     pub fn kept_modes(&self, omega: &DVector<f64>) -> usize {
         let n = omega.len();
-        if let Some(f) = self.c.mode_cutoff_hz {
-            let w = 2.0 * std::f64::consts::PI * f;
-            return omega.iter().filter(|&&o| o <= w).count().max(1);
-        }
-        match self.c.modes.unwrap_or(DEFAULT_MODES) {
-            Modes::All => n,
-            Modes::Lowest(k) => k.min(n),
+        match self.p.basis {
+            Basis::CutoffHz(f) => {
+                let w = 2.0 * std::f64::consts::PI * f;
+                omega.iter().filter(|&&o| o <= w).count().max(1)
+            }
+            Basis::Modes(Modes::All) => n,
+            Basis::Modes(Modes::Lowest(k)) => k.min(n),
+            Basis::Default => match DEFAULT_MODES {
+                Modes::All => n,
+                Modes::Lowest(k) => k.min(n),
+            },
         }
     }
 

@@ -62,9 +62,9 @@ pub fn check(what: &str, bytes: f64) -> Result<(), String> {
 
 /// [`check`] of a problem of `dim` variables (its bounds, a shift and a point: 32 bytes
 /// a variable), refused before they are allocated; the error names `dim`.
-pub fn check_dim(dim: usize) -> Result<(), crate::error::ConfigError> {
+pub fn check_dim(dim: usize) -> Result<(), crate::error::ModelError> {
     check(&format!("{dim} variables"), 32.0 * dim as f64)
-        .map_err(|e| crate::error::ConfigError::param("dim", e))
+        .map_err(|e| crate::error::ModelError::param("dim", e))
 }
 
 /// Parses a size: bytes (`1000000`), or a number with `k`, `M`, `G`, `T` (powers of 1024,

@@ -10,16 +10,16 @@
 //! `examples/modal_truncation.rs`): the default basis is the smallest with worst d_max
 //! error ≤ 1e-4 and peak-acceleration error ≤ 1e-3 over 600 crossings.
 
-use super::super::beam::{BeamConfig, Modes, DEFAULT_MODES};
+use super::super::beam::{Basis, BeamParams, Modes, DEFAULT_MODES};
 use super::super::classical::{design, Method};
 use super::super::road::{IsoProfile, Road};
 use super::super::system::{Crossing, Response, Tmd};
 use super::super::vehicle::Vehicle;
 
 fn beam(modes: Modes) -> super::super::beam::Beam {
-    BeamConfig {
-        modes: Some(modes),
-        ..BeamConfig::default()
+    BeamParams {
+        basis: Basis::Modes(modes),
+        ..BeamParams::default()
     }
     .check()
     .unwrap()
@@ -44,7 +44,7 @@ fn errors(reduced: &Response, all: &Response) -> [f64; 3] {
 }
 
 fn layouts() -> Vec<Vec<Tmd>> {
-    let b = BeamConfig::default().check().unwrap();
+    let b = BeamParams::default().check().unwrap();
     let tmd = |node, mass| -> Tmd { design(&b, Method::DenHartog, mass, node).unwrap().into() };
     vec![
         Vec::new(),
@@ -130,9 +130,9 @@ fn one_mode_with_the_correction_is_exact_for_a_slow_crossing() {
 #[test]
 fn cutoff_keeps_the_modes_below_it() {
     for (f, n) in [(100.0, 3), (5.0, 1), (170.0, 4)] {
-        let b = BeamConfig {
-            mode_cutoff_hz: Some(f),
-            ..BeamConfig::default()
+        let b = BeamParams {
+            basis: Basis::CutoffHz(f),
+            ..BeamParams::default()
         }
         .check()
         .unwrap();
@@ -141,50 +141,4 @@ fn cutoff_keeps_the_modes_below_it() {
     }
     let all = Crossing::new(beam(Modes::All), Vehicle::paper(), Road::Smooth, 25.0, 2e-3).unwrap();
     assert_eq!(all.modes(), 68);
-}
-
-/// Bad bases are one-line errors naming the field.
-#[test]
-fn bad_bases_are_errors() {
-    let err = |c: BeamConfig| c.check().unwrap_err().to_string();
-    let d = BeamConfig::default;
-    for (c, field) in [
-        (
-            BeamConfig {
-                modes: Some(Modes::Lowest(0)),
-                ..d()
-            },
-            "bridge.modes",
-        ),
-        (
-            BeamConfig {
-                modes: Some(Modes::Lowest(69)),
-                ..d()
-            },
-            "bridge.modes",
-        ),
-        (
-            BeamConfig {
-                mode_cutoff_hz: Some(-1.0),
-                ..d()
-            },
-            "bridge.mode_cutoff_hz",
-        ),
-        (
-            BeamConfig {
-                modes: Some(Modes::All),
-                mode_cutoff_hz: Some(100.0),
-                ..d()
-            },
-            "bridge.mode_cutoff_hz",
-        ),
-    ] {
-        let e = err(c);
-        assert!(e.contains(field) && !e.contains('\n'), "{e}");
-    }
-    let parsed: Result<BeamConfig, _> = serde_json::from_str(r#"{"modes": "most"}"#);
-    assert!(parsed
-        .unwrap_err()
-        .to_string()
-        .contains("\"all\" or a number"));
 }

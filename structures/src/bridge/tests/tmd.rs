@@ -5,21 +5,21 @@
 use approx::assert_relative_eq;
 use nalgebra::{DMatrix, DVector};
 
-use super::super::beam::{generalized_eigen, Beam, BeamConfig};
+use super::super::beam::{generalized_eigen, Beam, BeamParams};
 use super::super::classical::{design, Method};
 use super::super::road::Road;
 use super::super::system::{Crossing, Tmd};
-use super::super::vehicle::VehicleConfig;
+use super::super::vehicle::Vehicle;
 use super::closed_forms::harmonic_response;
 
 fn undamped_bridge() -> Crossing {
-    let beam = BeamConfig {
+    let beam = BeamParams {
         damping_ratio: 0.0,
         ..Default::default()
     }
     .check()
     .unwrap();
-    let force = VehicleConfig::Force { load: 1.0 }.check().unwrap();
+    let force = Vehicle::force(1.0).unwrap();
     Crossing::new(beam, force, Road::Smooth, 25.0, 2e-3).unwrap()
 }
 

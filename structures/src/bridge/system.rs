@@ -47,10 +47,11 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use super::beam::{non_negative, positive, Beam};
+use super::beam::Beam;
 use super::road::Road;
 use super::vehicle::Vehicle;
-use crate::error::ConfigError;
+use crate::validate::{non_negative, positive};
+use crate::ModelError;
 
 mod fast;
 #[cfg(test)]
@@ -97,15 +98,12 @@ pub(crate) fn contact_sweep(force: &[f64], on: &mut [bool], single: bool) -> boo
 }
 
 /// The error of a contact iteration that did not settle at `step`.
-pub(crate) fn contact_unsettled(step: usize, dt: f64) -> ConfigError {
-    ConfigError::param(
-        "contact",
-        format!(
-            "unilateral contact: the set of tyres on the surface did not settle within \
-             {MAX_CONTACT_SWEEPS} re-solves at step {step} (t = {:.6} s); try a smaller dt",
-            step as f64 * dt
-        ),
-    )
+pub(crate) fn contact_unsettled(step: usize, dt: f64) -> ModelError {
+    ModelError::failed(format!(
+        "contact: unilateral contact: the set of tyres on the surface did not settle within \
+         {MAX_CONTACT_SWEEPS} re-solves at step {step} (t = {:.6} s); try a smaller dt",
+        step as f64 * dt
+    ))
 }
 
 /// A tuned mass damper hanging from the vertical DOF of a bridge node.
@@ -205,7 +203,7 @@ fn check_history(
     t_end: f64,
     travel: f64,
     bytes: impl FnOnce() -> f64,
-) -> Result<(), ConfigError> {
+) -> Result<(), ModelError> {
     let steps = t_end / dt;
     let what = format!("{steps:.1e} steps of dt = {dt} s over {t_end:.3e} s, whose history");
     let e = if steps > MAX_STEPS {
@@ -243,7 +241,7 @@ fn check_history(
     } else {
         "lower"
     };
-    Err(ConfigError::param(
+    Err(ModelError::param(
         field,
         format!("{value} gives {e}; {verb} {field}"),
     ))
@@ -355,7 +353,7 @@ impl StaticResponse {
 
 /// Validates TMDs against a beam: node exists and is not a support, mass > 0, k, c >= 0.
 /// Errors name `tmd[i].field`.
-pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ConfigError> {
+pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ModelError> {
     for (i, t) in tmds.iter().enumerate() {
         check_tmd(beam, t).map_err(|e| e.under(&format!("tmd[{i}]")))?;
     }
@@ -363,9 +361,9 @@ pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ConfigError> {
 }
 
 /// Validates one TMD against a beam; errors name the field (`node`, `mass`, `k`, `c`).
-pub fn check_tmd(beam: &Beam, t: &Tmd) -> Result<(), ConfigError> {
+pub fn check_tmd(beam: &Beam, t: &Tmd) -> Result<(), ModelError> {
     if t.node == 0 || t.node > beam.nodes() {
-        return Err(ConfigError::param(
+        return Err(ModelError::param(
             "node",
             format!(
                 "node {} does not exist; nodes are 1..={}",
@@ -375,7 +373,7 @@ pub fn check_tmd(beam: &Beam, t: &Tmd) -> Result<(), ConfigError> {
         ));
     }
     if beam.is_support(t.node) {
-        return Err(ConfigError::param(
+        return Err(ModelError::param(
             "node",
             format!("node {} is a support and does not move", t.node),
         ));
@@ -459,7 +457,7 @@ impl Crossing {
         road: Road,
         speed: f64,
         dt: f64,
-    ) -> Result<Self, ConfigError> {
+    ) -> Result<Self, ModelError> {
         Self::with_extent(beam, vehicle, road, speed, dt, Extent::default())
     }
 
@@ -474,11 +472,11 @@ impl Crossing {
         speed: f64,
         dt: f64,
         extent: Extent,
-    ) -> Result<Self, ConfigError> {
+    ) -> Result<Self, ModelError> {
         positive("speed", speed, "m/s")?;
         positive("dt", dt, "s")?;
         if dt >= 1.0 {
-            return Err(ConfigError::param(
+            return Err(ModelError::param(
                 "dt",
                 format!("must be below 1 s, got {dt}"),
             ));
@@ -601,7 +599,7 @@ impl Crossing {
     }
 
     /// The paper case (docs/MODEL.md): its bridge and truck, `road`, `speed`, Δt = 2 ms.
-    pub fn paper(road: Road, speed: f64) -> Result<Self, ConfigError> {
+    pub fn paper(road: Road, speed: f64) -> Result<Self, ModelError> {
         Self::new(Beam::paper(), Vehicle::paper(), road, speed, 2e-3)
     }
 
@@ -755,7 +753,7 @@ impl Crossing {
     /// Simulates the crossing with the given TMDs (dense reference path). With
     /// [`Contact::Unilateral`] every step iterates on the set of tyres on the surface
     /// (module docs); an error names `contact` if that set does not settle.
-    pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ConfigError> {
+    pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ModelError> {
         check_tmds(&self.beam, tmds)?;
         let nb = self.beam.free_dofs();
         let nv = self.vehicle.dofs();
@@ -765,7 +763,7 @@ impl Crossing {
         let mut out = self.empty_response(tmds.len());
         let deck = DeckFilter::new(self);
         let unilateral = self.contact == Contact::Unilateral;
-        let singular = || ConfigError::param("dt", "effective matrix is singular");
+        let singular = || ModelError::param("dt", "effective matrix is singular");
 
         // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its
         // tyres; a unilateral tyre whose force there is negative starts off the surface.
@@ -838,7 +836,7 @@ impl Crossing {
     /// bridge undeformed. Only the tyre springs' road forces act (no damper term): on a
     /// linear ramp `r = s·x` every unsprung mass sits at `r(x_i)`, the body at
     /// `s·x_cg` with pitch `s`, and no suspension spring is stretched.
-    pub fn vehicle_start(&self) -> Result<DVector<f64>, ConfigError> {
+    pub fn vehicle_start(&self) -> Result<DVector<f64>, ModelError> {
         let nv = self.vehicle.dofs();
         if nv == 0 {
             return Ok(DVector::zeros(0));
@@ -853,7 +851,7 @@ impl Crossing {
             .lu()
             .solve(&fv)
             .ok_or_else(|| {
-                ConfigError::param("vehicle", "vehicle stiffness on the road is singular")
+                ModelError::param("vehicle", "vehicle stiffness on the road is singular")
             })
     }
 
@@ -915,7 +913,7 @@ impl Crossing {
     /// Quasi-static crossing: the static axle loads at every step's positions, coupled
     /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
     /// damping, no roughness. Every tyre stays on the surface whatever the contact model.
-    pub fn static_crossing(&self) -> Result<StaticResponse, ConfigError> {
+    pub fn static_crossing(&self) -> Result<StaticResponse, ModelError> {
         let n = self.dofs(0);
         let (_, _, k0) = self.constant_matrices(&[]);
         let on = vec![true; self.tyres()];
@@ -923,7 +921,7 @@ impl Crossing {
             midspan: Vec::with_capacity(self.steps + 1),
             node_max: vec![0.0; self.beam.nodes()],
         };
-        let singular = || ConfigError::param("vehicle", "static system is singular");
+        let singular = || ModelError::param("vehicle", "static system is singular");
         let mut record = |u: &DVector<f64>| {
             out.midspan
                 .push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
@@ -997,9 +995,9 @@ impl DeckFilter {
 
 /// Initial accelerations `M⁻¹·rhs`; M is positive definite whenever every mass is
 /// positive, which the configs' checks guarantee.
-fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Result<DVector<f64>, ConfigError> {
+fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Result<DVector<f64>, ModelError> {
     m.clone()
         .cholesky()
         .map(|ch| ch.solve(rhs))
-        .ok_or_else(|| ConfigError::param("vehicle", "mass matrix is not positive definite"))
+        .ok_or_else(|| ModelError::param("vehicle", "mass matrix is not positive definite"))
 }

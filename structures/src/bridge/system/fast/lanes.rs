@@ -25,7 +25,7 @@
 
 use super::super::{check_tmds, Contact, Crossing, Tmd};
 use super::{DesignSetup, Residual, StepVectors, MAX_CONN};
-use crate::error::ConfigError;
+use crate::ModelError;
 
 mod arith;
 #[cfg(target_arch = "x86_64")]
@@ -166,7 +166,7 @@ impl Crossing {
     /// [`Crossing::d_max`] for each, bit for bit, computed [`LANES`] designs at a time
     /// where the crossing allows (bilateral contact, no moving-force axles; designs with
     /// the same TMD nodes). A design whose TMDs are invalid gets its error.
-    pub fn d_max_batch(&self, designs: &[Vec<Tmd>]) -> Vec<Result<f64, ConfigError>> {
+    pub fn d_max_batch(&self, designs: &[Vec<Tmd>]) -> Vec<Result<f64, ModelError>> {
         self.d_max_batch_with(designs, Simd::Detect)
     }
 
@@ -175,11 +175,11 @@ impl Crossing {
         &self,
         designs: &[Vec<Tmd>],
         simd: Simd,
-    ) -> Vec<Result<f64, ConfigError>> {
+    ) -> Vec<Result<f64, ModelError>> {
         if self.contact != Contact::Bilateral || !self.force_axles.is_empty() {
             return designs.iter().map(|t| self.d_max(t)).collect();
         }
-        let mut out: Vec<Option<Result<f64, ConfigError>>> = vec![None; designs.len()];
+        let mut out: Vec<Option<Result<f64, ModelError>>> = vec![None; designs.len()];
         let mut setups: Vec<(usize, DesignSetup<'_>)> = Vec::with_capacity(designs.len());
         for (i, tmds) in designs.iter().enumerate() {
             match check_tmds(&self.beam, tmds)
@@ -232,7 +232,7 @@ pub(crate) enum Simd {
 impl<'s, 'c> Lanes<'s, 'c> {
     /// d_max (m) of every lane, the kernel compiled for AVX2 when `simd` allows it and the
     /// CPU has it.
-    fn run(&mut self, cr: &Crossing, simd: Simd) -> Result<V, ConfigError> {
+    fn run(&mut self, cr: &Crossing, simd: Simd) -> Result<V, ModelError> {
         #[cfg(target_arch = "x86_64")]
         if simd == Simd::Detect {
             if let Some(avx) = Avx::detect() {
@@ -251,7 +251,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     /// The CPU has AVX2 (`avx` proves it).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn d_max_avx2(&mut self, cr: &Crossing, avx: Avx) -> Result<V, ConfigError> {
+    unsafe fn d_max_avx2(&mut self, cr: &Crossing, avx: Avx) -> Result<V, ModelError> {
         self.d_max(avx, cr)
     }
 
@@ -281,7 +281,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
     /// d_max (m) of every lane: the one-design kernel's time loop with `envelope`,
     /// `details` and `deck` off and every connection on.
     #[inline(always)]
-    fn d_max<O: Arith>(&mut self, o: O, cr: &Crossing) -> Result<V, ConfigError> {
+    fn d_max<O: Arith>(&mut self, o: O, cr: &Crossing) -> Result<V, ModelError> {
         let b = self.base;
         let (nb, nv, ny) = (b.nb, b.nv, b.ny);
         let (dt, hb, hg) = (b.dt, b.hb, b.hg);

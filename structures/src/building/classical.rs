@@ -33,7 +33,8 @@
 //!   957–973.
 
 use super::model::{Building, Tmd};
-use crate::error::ConfigError;
+use crate::tmd;
+use crate::ModelError;
 
 /// A classical tuning rule for buildings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -52,31 +53,13 @@ impl Rule {
     /// Every rule, in the order reports list them.
     pub const ALL: [Rule; 4] = [Rule::DenHartog, Rule::Warburton, Rule::Sadek, Rule::TsaiLin];
 
-    /// `(f, ζ_d)` for mass ratio `mu` and structural damping ratio `xi`.
+    /// `(f, ζ_d)` for mass ratio `mu` and structural damping ratio `xi` ([`crate::tmd`]).
     pub fn ratios(self, mu: f64, xi: f64) -> (f64, f64) {
-        let s = mu.sqrt();
         match self {
-            Rule::DenHartog => (
-                1.0 / (1.0 + mu),
-                (3.0 * mu / (8.0 * (1.0 + mu).powi(3))).sqrt(),
-            ),
-            Rule::Warburton => (
-                (1.0 - mu / 2.0).sqrt() / (1.0 + mu),
-                (mu * (1.0 - mu / 4.0) / (4.0 * (1.0 + mu) * (1.0 - mu / 2.0))).sqrt(),
-            ),
-            Rule::Sadek => {
-                let r = (mu / (1.0 + mu)).sqrt();
-                ((1.0 - xi * r) / (1.0 + mu), xi / (1.0 + mu) + r)
-            }
-            Rule::TsaiLin => (
-                (1.0 - 0.5 * mu).sqrt() / (1.0 + mu) + (1.0 - 2.0 * xi * xi).sqrt()
-                    - 1.0
-                    - (2.375 - 1.034 * s - 0.426 * mu) * xi * s
-                    - (3.730 - 16.903 * s + 20.496 * mu) * xi * xi * s,
-                (3.0 * mu / (8.0 * (1.0 + mu) * (1.0 - 0.5 * mu))).sqrt()
-                    + (0.151 * xi - 0.170 * xi * xi)
-                    + (0.163 * xi + 4.980 * xi * xi) * mu,
-            ),
+            Rule::DenHartog => tmd::den_hartog(mu),
+            Rule::Warburton => tmd::warburton(mu),
+            Rule::Sadek => tmd::sadek(mu, xi),
+            Rule::TsaiLin => tmd::tsai_lin(mu, xi),
         }
     }
 }
@@ -105,15 +88,15 @@ pub fn tune(
     rule: Rule,
     mass: f64,
     floor: usize,
-) -> Result<Tuning, ConfigError> {
+) -> Result<Tuning, ModelError> {
     let n = building.floors();
-    super::config::check_floor("floor", floor, n)?;
+    super::model::check_floor("floor", floor, n)?;
     let modes = building.modes();
     let phi = modes.shapes.column(0);
     let modal_mass = 1.0 / (phi[floor - 1] * phi[floor - 1]);
     let mu = mass / modal_mass;
     if !(mass.is_finite() && mass > 0.0 && mu < 1.0) {
-        return Err(ConfigError::param(
+        return Err(ModelError::param(
             "mass",
             format!(
                 "{mass} kg is mu = {mu:.3} of the first mode's modal mass at floor {floor} ({modal_mass:.0} kg); the rules need 0 < mu < 1"

@@ -1,0 +1,133 @@
+//! `[vehicle]` (and each vehicle of a convoy or an envelope): a vehicle as written in a
+//! config, built into the physics' [`Vehicle`]. Field paths are relative to the vehicle.
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+use tmdopt_structures::bridge::train::Hslm;
+use tmdopt_structures::bridge::vehicle::{Truck, Vehicle};
+
+use crate::build::{Files, NoFiles};
+use crate::error::ConfigError;
+use crate::tables::axles_csv;
+
+/// The paper's truck as `[vehicle] type = "truck"` writes it (every field can be set).
+pub type TruckConfig = Truck;
+
+/// Vehicle as written in a config: `[vehicle] type = "truck" | "quarter-car" | "sprung-mass" | "force"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum VehicleConfig {
+    /// The paper's 5-DOF truck.
+    Truck(Truck),
+    /// 2-DOF quarter car: sprung mass on a suspension over an unsprung mass on a tyre.
+    QuarterCar {
+        /// Sprung mass (kg).
+        sprung_mass: f64,
+        /// Unsprung mass (kg).
+        unsprung_mass: f64,
+        /// Suspension stiffness (N/m).
+        suspension_k: f64,
+        /// Suspension damping (N·s/m).
+        #[serde(default)]
+        suspension_c: f64,
+        /// Tyre stiffness (N/m).
+        tyre_k: f64,
+        /// Tyre damping (N·s/m).
+        #[serde(default)]
+        tyre_c: f64,
+    },
+    /// 1-DOF sprung mass: a mass on a spring–damper that touches the surface.
+    SprungMass {
+        /// Mass (kg).
+        mass: f64,
+        /// Spring stiffness (N/m).
+        k: f64,
+        /// Damping (N·s/m).
+        #[serde(default)]
+        c: f64,
+    },
+    /// A moving constant force (no DOF).
+    Force {
+        /// Force magnitude, downward (N).
+        load: f64,
+    },
+    /// A train of moving forces: an HSLM-A train of EN 1991-2 Annex E (`train`), or the
+    /// axles of a CSV table `position,load` (m behind the first axle, N; `axles_file`).
+    Train {
+        /// `HSLM-A1` … `HSLM-A10`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        train: Option<Hslm>,
+        /// A CSV table of axles, instead of `train`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        axles_file: Option<PathBuf>,
+    },
+}
+
+impl Default for VehicleConfig {
+    fn default() -> Self {
+        VehicleConfig::Truck(Truck::default())
+    }
+}
+
+impl VehicleConfig {
+    /// Whether this is a train of moving forces (`type = "train"`).
+    pub fn is_train(&self) -> bool {
+        matches!(self, VehicleConfig::Train { .. })
+    }
+
+    /// Validates (positive masses and stiffnesses, non-negative damping) and builds the
+    /// vehicle; errors name `vehicle.<field>`. An `axles_file` cannot be read here: use
+    /// [`VehicleConfig::build`].
+    pub fn check(&self) -> Result<Vehicle, ConfigError> {
+        self.build(&NoFiles).map_err(|e| e.under("vehicle"))
+    }
+
+    /// [`VehicleConfig::check`] with an axle table read through `files`; errors name the
+    /// field relative to the vehicle (`sprung_mass`, `axles_file`).
+    pub fn build(&self, files: &dyn Files) -> Result<Vehicle, ConfigError> {
+        let vehicle = match self {
+            VehicleConfig::Truck(t) => Vehicle::truck(t),
+            VehicleConfig::QuarterCar {
+                sprung_mass,
+                unsprung_mass,
+                suspension_k,
+                suspension_c,
+                tyre_k,
+                tyre_c,
+            } => Vehicle::quarter_car(
+                *sprung_mass,
+                *unsprung_mass,
+                *suspension_k,
+                *suspension_c,
+                *tyre_k,
+                *tyre_c,
+            ),
+            VehicleConfig::SprungMass { mass, k, c } => Vehicle::sprung_mass(*mass, *k, *c),
+            VehicleConfig::Force { load } => Vehicle::force(*load),
+            VehicleConfig::Train { train, axles_file } => {
+                let axles = match (train, axles_file) {
+                    (Some(t), None) => t.axles(),
+                    (None, Some(p)) => {
+                        let text = files.read_text(p).map_err(|e| {
+                            ConfigError::param(
+                                "axles_file",
+                                format!("{}: cannot read: {e}", p.display()),
+                            )
+                        })?;
+                        axles_csv(&text, &p.display().to_string())
+                            .map_err(|e| ConfigError::param("axles_file", e.to_string()))?
+                    }
+                    _ => {
+                        return Err(ConfigError::param(
+                            "train",
+                            "a train needs either `train` (HSLM-A1 … HSLM-A10) or `axles_file`",
+                        ))
+                    }
+                };
+                Ok(Vehicle::moving_forces("train", &axles))
+            }
+        };
+        Ok(vehicle?)
+    }
+}

@@ -1,0 +1,30 @@
+//! The catalogue's builder of `building-tmd`: one objective ([`BuildingTmd`]) or a
+//! front of several ([`BuildingTmdFront`]).
+
+use tmdopt_algorithms::Problem;
+
+use super::config::{BuildingTmdConfig, ObjectiveName};
+use super::pareto::BuildingTmdFront;
+use super::problem::BuildingTmd;
+use crate::build::{BuildContext, ProblemConfig};
+use crate::error::ConfigError;
+
+impl ProblemConfig for BuildingTmdConfig {
+    fn build(&self, ctx: &BuildContext<'_>) -> Result<Box<dyn Problem>, ConfigError> {
+        let Some(objectives) = &self.objectives else {
+            return Ok(Box::new(BuildingTmd::new(self, ctx)?));
+        };
+        if self.objective != ObjectiveName::default() {
+            return Err(ConfigError::param(
+                "objective",
+                "give either `objective` (one) or `objectives` (several), not both",
+            ));
+        }
+        let masses_vary = self.tmd.iter().any(|t| t.mass_bounds.is_some());
+        Ok(Box::new(BuildingTmdFront::new(
+            BuildingTmd::new(self, ctx)?,
+            objectives,
+            masses_vary,
+        )?))
+    }
+}

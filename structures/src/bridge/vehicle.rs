@@ -1,0 +1,350 @@
+//! Vehicles: the paper's 5-DOF three-axle truck, a 2-DOF quarter car, a 1-DOF sprung mass
+//! and a moving constant force. All are described by the same data: small mass, damping
+//! and stiffness matrices of the vehicle's own DOFs (measured from static equilibrium,
+//! positive upwards) and a list of axles, each with its static load and, unless it is a
+//! pure force, a tyre spring–damper from one vehicle DOF to the road or the bridge.
+
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+
+use crate::validate::{non_negative, positive};
+use crate::ModelError;
+
+/// Gravity (m/s²), as in the source.
+pub const G: f64 = 9.81;
+
+/// Tyre of an axle: a spring–damper between vehicle DOF `dof` and the surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tyre {
+    /// Vehicle DOF index the tyre hangs from.
+    pub dof: usize,
+    /// Stiffness (N/m).
+    pub k: f64,
+    /// Damping (N·s/m).
+    pub c: f64,
+}
+
+/// An axle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axle {
+    /// Position relative to the vehicle's reference point, positive forward (m).
+    pub offset: f64,
+    /// Static load on the surface (N, downward).
+    pub load: f64,
+    /// The tyre, or `None` for a moving force.
+    pub tyre: Option<Tyre>,
+}
+
+/// A validated vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vehicle {
+    /// Short name (`truck`, `quarter-car`, `sprung-mass`, `force`, `train`, `convoy`).
+    pub kind: &'static str,
+    /// Mass matrix of the vehicle DOFs (kg, kg·m²).
+    pub mass: DMatrix<f64>,
+    /// Suspension damping matrix (N·s/m).
+    pub damping: DMatrix<f64>,
+    /// Suspension stiffness matrix (N/m).
+    pub stiffness: DMatrix<f64>,
+    /// Axles, any order.
+    pub axles: Vec<Axle>,
+}
+
+/// The parameters of a 5-DOF three-axle truck (bounce and pitch of the sprung mass,
+/// bounce of three axles); the defaults are the paper's truck (docs/MODEL.md §2).
+/// A serde type, so that a config schema can embed it (`[vehicle] type = "truck"`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Truck {
+    /// Sprung mass m_s (kg). Defaults to 10 000.
+    pub sprung_mass: f64,
+    /// Pitch inertia I_s (kg·m²). Defaults to 35 000.
+    pub pitch_inertia: f64,
+    /// Unsprung masses (kg). Defaults to [530, 530, 320].
+    pub unsprung_mass: [f64; 3],
+    /// Suspension stiffnesses (N/m). Defaults to [585e3, 585e3, 432e3].
+    pub suspension_k: [f64; 3],
+    /// Suspension damping (N·s/m). Defaults to [6e3, 6e3, 3e3].
+    pub suspension_c: [f64; 3],
+    /// Tyre stiffnesses (N/m). Defaults to [1680e3, 1680e3, 840e3].
+    pub tyre_k: [f64; 3],
+    /// Tyre damping (N·s/m). Defaults to [1e3, 1e3, 1e3].
+    pub tyre_c: [f64; 3],
+    /// Axle positions from the centre of mass, positive forward (m). Defaults to [−2.5, −1, 4].
+    pub axle_positions: [f64; 3],
+    /// Shares of the sprung mass carried by each axle (as stated by the source, not in
+    /// moment balance with the geometry). Defaults to [0.365, 0.365, 0.27].
+    pub load_shares: [f64; 3],
+}
+
+impl Default for Truck {
+    fn default() -> Self {
+        Self {
+            sprung_mass: 10_000.0,
+            pitch_inertia: 35_000.0,
+            unsprung_mass: [530.0, 530.0, 320.0],
+            suspension_k: [585e3, 585e3, 432e3],
+            suspension_c: [6e3, 6e3, 3e3],
+            tyre_k: [1680e3, 1680e3, 840e3],
+            tyre_c: [1e3, 1e3, 1e3],
+            axle_positions: [-2.5, -1.0, 4.0],
+            load_shares: [0.365, 0.365, 0.27],
+        }
+    }
+}
+
+fn outer(g: &[f64], s: f64, m: &mut DMatrix<f64>) {
+    for i in 0..g.len() {
+        for j in 0..g.len() {
+            m[(i, j)] += s * g[i] * g[j];
+        }
+    }
+}
+
+impl Vehicle {
+    /// The 5-DOF truck of `t`; errors name the field of [`Truck`] (`tyre_k[2]`).
+    pub fn truck(t: &Truck) -> Result<Self, ModelError> {
+        positive("sprung_mass", t.sprung_mass, "kg")?;
+        positive("pitch_inertia", t.pitch_inertia, "kg m^2")?;
+        for i in 0..3 {
+            positive(&format!("unsprung_mass[{i}]"), t.unsprung_mass[i], "kg")?;
+            positive(&format!("suspension_k[{i}]"), t.suspension_k[i], "N/m")?;
+            non_negative(&format!("suspension_c[{i}]"), t.suspension_c[i], "N s/m")?;
+            positive(&format!("tyre_k[{i}]"), t.tyre_k[i], "N/m")?;
+            non_negative(&format!("tyre_c[{i}]"), t.tyre_c[i], "N s/m")?;
+            non_negative(&format!("load_shares[{i}]"), t.load_shares[i], "-")?;
+            if !t.axle_positions[i].is_finite() {
+                return Err(ModelError::param(
+                    format!("axle_positions[{i}]"),
+                    format!("must be finite, got {}", t.axle_positions[i]),
+                ));
+            }
+        }
+        let mut mass = DMatrix::zeros(5, 5);
+        mass[(0, 0)] = t.sprung_mass;
+        mass[(1, 1)] = t.pitch_inertia;
+        let mut k = DMatrix::zeros(5, 5);
+        let mut c = DMatrix::zeros(5, 5);
+        let mut axles = Vec::new();
+        for i in 0..3 {
+            mass[(2 + i, 2 + i)] = t.unsprung_mass[i];
+            let mut g = [0.0; 5];
+            g[0] = -1.0;
+            g[1] = -t.axle_positions[i];
+            g[2 + i] = 1.0;
+            outer(&g, t.suspension_k[i], &mut k);
+            outer(&g, t.suspension_c[i], &mut c);
+            axles.push(Axle {
+                offset: t.axle_positions[i],
+                load: (t.load_shares[i] * t.sprung_mass + t.unsprung_mass[i]) * G,
+                tyre: Some(Tyre {
+                    dof: 2 + i,
+                    k: t.tyre_k[i],
+                    c: t.tyre_c[i],
+                }),
+            });
+        }
+        Ok(Vehicle {
+            kind: "truck",
+            mass,
+            damping: c,
+            stiffness: k,
+            axles,
+        })
+    }
+
+    /// A 2-DOF quarter car: a sprung mass (kg) on a suspension (N/m, N·s/m) over an
+    /// unsprung mass (kg) on a tyre (N/m, N·s/m).
+    pub fn quarter_car(
+        sprung_mass: f64,
+        unsprung_mass: f64,
+        suspension_k: f64,
+        suspension_c: f64,
+        tyre_k: f64,
+        tyre_c: f64,
+    ) -> Result<Self, ModelError> {
+        positive("sprung_mass", sprung_mass, "kg")?;
+        positive("unsprung_mass", unsprung_mass, "kg")?;
+        positive("suspension_k", suspension_k, "N/m")?;
+        non_negative("suspension_c", suspension_c, "N s/m")?;
+        positive("tyre_k", tyre_k, "N/m")?;
+        non_negative("tyre_c", tyre_c, "N s/m")?;
+        let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
+            sprung_mass,
+            unsprung_mass,
+        ]));
+        let mut k = DMatrix::zeros(2, 2);
+        let mut c = DMatrix::zeros(2, 2);
+        outer(&[-1.0, 1.0], suspension_k, &mut k);
+        outer(&[-1.0, 1.0], suspension_c, &mut c);
+        Ok(Vehicle {
+            kind: "quarter-car",
+            mass,
+            damping: c,
+            stiffness: k,
+            axles: vec![Axle {
+                offset: 0.0,
+                load: (sprung_mass + unsprung_mass) * G,
+                tyre: Some(Tyre {
+                    dof: 1,
+                    k: tyre_k,
+                    c: tyre_c,
+                }),
+            }],
+        })
+    }
+
+    /// A 1-DOF sprung mass (kg) on a spring (N/m) and damper (N·s/m) that touch the
+    /// surface.
+    pub fn sprung_mass(mass: f64, k: f64, c: f64) -> Result<Self, ModelError> {
+        positive("mass", mass, "kg")?;
+        positive("k", k, "N/m")?;
+        non_negative("c", c, "N s/m")?;
+        Ok(Vehicle {
+            kind: "sprung-mass",
+            mass: DMatrix::from_element(1, 1, mass),
+            damping: DMatrix::zeros(1, 1),
+            stiffness: DMatrix::zeros(1, 1),
+            axles: vec![Axle {
+                offset: 0.0,
+                load: mass * G,
+                tyre: Some(Tyre { dof: 0, k, c }),
+            }],
+        })
+    }
+
+    /// A moving constant force of `load` (N, downward), with no DOF.
+    pub fn force(load: f64) -> Result<Self, ModelError> {
+        positive("load", load, "N")?;
+        Ok(Vehicle {
+            kind: "force",
+            mass: DMatrix::zeros(0, 0),
+            damping: DMatrix::zeros(0, 0),
+            stiffness: DMatrix::zeros(0, 0),
+            axles: vec![Axle {
+                offset: 0.0,
+                load,
+                tyre: None,
+            }],
+        })
+    }
+
+    /// The moving forces of an HSLM-A train of EN 1991-2 Annex E.
+    pub fn hslm(train: super::train::Hslm) -> Self {
+        Vehicle::moving_forces("train", &train.axles())
+    }
+
+    /// Moving forces (no DOF) at `axles` = (position m behind the first axle, load N).
+    pub fn moving_forces(kind: &'static str, axles: &[(f64, f64)]) -> Self {
+        Vehicle {
+            kind,
+            mass: DMatrix::zeros(0, 0),
+            damping: DMatrix::zeros(0, 0),
+            stiffness: DMatrix::zeros(0, 0),
+            axles: axles
+                .iter()
+                .map(|&(x, load)| Axle {
+                    offset: -x,
+                    load,
+                    tyre: None,
+                })
+                .collect(),
+        }
+    }
+
+    /// Several vehicles one behind the other: `parts` = (vehicle, gap m between its first
+    /// axle and the previous vehicle's last axle; ignored for the first). The DOFs are
+    /// the parts' in order (block-diagonal matrices); axle offsets are measured from the
+    /// first vehicle's front axle. One part is returned unchanged.
+    pub fn convoy(parts: Vec<(Vehicle, f64)>) -> Self {
+        if parts.len() == 1 {
+            return parts.into_iter().next().expect("one part").0;
+        }
+        let n: usize = parts.iter().map(|(v, _)| v.dofs()).sum();
+        let (mut mass, mut damping, mut stiffness) = (
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+        );
+        let mut axles = Vec::new();
+        let (mut at, mut rear) = (0, 0.0);
+        for (k, (v, gap)) in parts.into_iter().enumerate() {
+            let nv = v.dofs();
+            mass.view_mut((at, at), (nv, nv)).copy_from(&v.mass);
+            damping.view_mut((at, at), (nv, nv)).copy_from(&v.damping);
+            stiffness
+                .view_mut((at, at), (nv, nv))
+                .copy_from(&v.stiffness);
+            // This vehicle's front axle sits `gap` behind the convoy's rearmost so far.
+            let front = if k == 0 { 0.0 } else { rear - gap };
+            let shift = front - v.front_offset();
+            for a in &v.axles {
+                axles.push(Axle {
+                    offset: a.offset + shift,
+                    load: a.load,
+                    tyre: a.tyre.map(|t| Tyre {
+                        dof: t.dof + at,
+                        ..t
+                    }),
+                });
+            }
+            rear = front - v.length();
+            at += nv;
+        }
+        Vehicle {
+            kind: "convoy",
+            mass,
+            damping,
+            stiffness,
+            axles,
+        }
+    }
+
+    /// The paper's truck.
+    pub fn paper() -> Self {
+        Vehicle::truck(&Truck::default()).expect("paper truck is valid")
+    }
+
+    /// Number of vehicle DOFs.
+    pub fn dofs(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// Offset of the front axle (m).
+    pub fn front_offset(&self) -> f64 {
+        self.axles
+            .iter()
+            .map(|a| a.offset)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Distance from the front axle to the rearmost axle (m).
+    pub fn length(&self) -> f64 {
+        self.front_offset()
+            - self
+                .axles
+                .iter()
+                .map(|a| a.offset)
+                .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Stiffness on a rigid road: suspension plus tyres (N/m).
+    pub fn stiffness_on_rigid_road(&self) -> DMatrix<f64> {
+        let mut k = self.stiffness.clone();
+        for a in &self.axles {
+            if let Some(t) = a.tyre {
+                k[(t.dof, t.dof)] += t.k;
+            }
+        }
+        k
+    }
+
+    /// Undamped natural frequencies on a rigid road (Hz, ascending).
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        if self.dofs() == 0 {
+            return Vec::new();
+        }
+        let (w, _) = super::beam::generalized_eigen(&self.stiffness_on_rigid_road(), &self.mass);
+        w.iter().map(|w| w / (2.0 * std::f64::consts::PI)).collect()
+    }
+}
