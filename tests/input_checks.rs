@@ -50,6 +50,45 @@ fn a_budget_below_the_population_is_refused_and_one_population_warned() {
     assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
 }
 
+/// The check asks the optimiser, not a key called `population`: L-SHADE's first
+/// population is round(population_factor · dim) = round(18 · 10) = 180, DE's default 10
+/// per variable = 100; both are refused on a budget of 90 (naming the parameter that
+/// sets them), and L-SHADE warned on 300 (below two populations).
+#[test]
+fn the_budget_check_asks_the_optimiser() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, optimizer: &str, evaluations: u64| {
+        let p = dir.path().join(name);
+        std::fs::write(
+            &p,
+            format!("[problem]\nname = \"f1\"\ndim = 10\n[optimizer]\n{optimizer}\n[budget]\nmax_evaluations = {evaluations}\n"),
+        )
+        .unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let c = write("lshade.toml", "name = \"lshade\"", 90);
+    assert_input_error(
+        &["run", "--config", &c],
+        &[
+            &format!("{c}: optimizer.population_factor: a first population of 180 needs 180 evaluations"),
+            "budget.max_evaluations is 90",
+        ],
+    );
+    let c = write("de.toml", "name = \"de\"", 90);
+    assert_input_error(
+        &["run", "--config", &c],
+        &[&format!("{c}: optimizer.population: 100 needs 100 evaluations")],
+    );
+    let c = write("lshade-300.toml", "name = \"lshade\"", 300);
+    let o = tmdopt(&["run", "--config", &c, "--json"]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("allows only the first population of optimizer.population_factor = a first population of 180"),
+        "{err}"
+    );
+}
+
 /// The bench checks every optimiser against the common budget, naming its entry.
 #[test]
 fn a_bench_checks_every_population_against_its_budget() {
