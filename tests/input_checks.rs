@@ -70,14 +70,18 @@ fn the_budget_check_asks_the_optimiser() {
     assert_input_error(
         &["run", "--config", &c],
         &[
-            &format!("{c}: optimizer.population_factor: a first population of 180 needs 180 evaluations"),
+            &format!(
+                "{c}: optimizer.population_factor: a first population of 180 needs 180 evaluations"
+            ),
             "budget.max_evaluations is 90",
         ],
     );
     let c = write("de.toml", "name = \"de\"", 90);
     assert_input_error(
         &["run", "--config", &c],
-        &[&format!("{c}: optimizer.population: 100 needs 100 evaluations")],
+        &[&format!(
+            "{c}: optimizer.population: 100 needs 100 evaluations"
+        )],
     );
     let c = write("lshade-300.toml", "name = \"lshade\"", 300);
     let o = tmdopt(&["run", "--config", &c, "--json"]);

@@ -68,8 +68,7 @@ use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
 use crate::solver::{
-    check_count, check_range, evaluate_initial, initial_population, rescore_population,
-    OptimizerConfig,
+    check_count, check_range, evaluate_initial, initial_population, OptimizerConfig,
 };
 
 /// JADE's learning rate `c` of the parameter means.
@@ -334,16 +333,9 @@ impl Optimizer for De {
         Ok(())
     }
 
-    fn can_rescore(&self) -> bool {
-        true
-    }
-
-    /// Selection compares each trial with its parent's cost, so the whole population is
-    /// re-evaluated (the archive keeps no costs).
-    fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
-        let s = &mut self.state;
-        rescore_population(ctx, &s.pop, &mut s.cost, s.evaluated)
-    }
+    // Selection compares each trial with its parent's cost, so the whole population is
+    // re-evaluated (the archive keeps no costs).
+    rescore_whole_population!(state);
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let s = &mut self.state;

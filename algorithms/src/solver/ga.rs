@@ -28,8 +28,7 @@ use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
 use crate::solver::{
-    check_count, check_range, clamp_point, evaluate_initial, initial_population,
-    rescore_population, OptimizerConfig,
+    check_count, check_range, clamp_point, evaluate_initial, initial_population, OptimizerConfig,
 };
 
 /// Parent selection.
@@ -326,16 +325,9 @@ impl Optimizer for Ga {
         Ok(())
     }
 
-    fn can_rescore(&self) -> bool {
-        true
-    }
-
-    /// Selection and elitism compare the whole population, so all of it is re-evaluated
-    /// (one population's evaluations per generation on top of the children's).
-    fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
-        let s = &mut self.state;
-        rescore_population(ctx, &s.pop, &mut s.cost, s.evaluated)
-    }
+    // Selection and elitism compare the whole population, so all of it is re-evaluated
+    // (one population's evaluations per generation on top of the children's).
+    rescore_whole_population!(state);
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let s = &mut self.state;

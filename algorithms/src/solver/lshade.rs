@@ -82,8 +82,7 @@ use crate::solver::de::{
     ranking, trim_randomly,
 };
 use crate::solver::{
-    check_count, check_count_in, check_range, evaluate_initial, initial_population,
-    rescore_population, OptimizerConfig,
+    check_count, check_count_in, check_range, evaluate_initial, initial_population, OptimizerConfig,
 };
 
 /// The most memory slots `H` (the paper uses 6; CEC entries at most a few hundred).
@@ -345,16 +344,9 @@ impl Optimizer for Lshade {
         Ok(())
     }
 
-    fn can_rescore(&self) -> bool {
-        true
-    }
-
-    /// Selection and the reduction compare population costs, so the whole population is
-    /// re-evaluated (the archive keeps no costs).
-    fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
-        let s = &mut self.state;
-        rescore_population(ctx, &s.pop, &mut s.cost, s.evaluated)
-    }
+    // Selection and the reduction compare population costs, so the whole population is
+    // re-evaluated (the archive keeps no costs).
+    rescore_whole_population!(state);
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let s = &mut self.state;

@@ -35,6 +35,26 @@ macro_rules! state_in_field {
     };
 }
 
+/// `can_rescore` and `rescore` of an optimiser whose selection compares its whole
+/// population: the population of the state field `$field` (`pop`, `cost`, `evaluated`)
+/// is re-evaluated on the changed objective (nothing before its first evaluation). GA,
+/// DE and L-SHADE.
+macro_rules! rescore_whole_population {
+    ($field:ident) => {
+        fn can_rescore(&self) -> bool {
+            true
+        }
+
+        fn rescore(
+            &mut self,
+            ctx: &mut $crate::core::optimizer::Context<'_, '_>,
+        ) -> Result<(), $crate::Stop> {
+            let s = &mut self.$field;
+            $crate::solver::rescore_population(ctx, &s.pop, &mut s.cost, s.evaluated)
+        }
+    };
+}
+
 pub mod argmin_adapter;
 pub mod cmaes;
 pub mod de;
