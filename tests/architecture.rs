@@ -434,6 +434,36 @@ fn the_module_graph_sees_edges_and_circles() {
     );
 }
 
+/// Library files stay about 600 lines or below (700 at most), one concept each; the
+/// exceptions say why.
+#[test]
+fn library_files_stay_small() {
+    let exceptions = [
+        // The 24 BBOB functions side by side, as COCO's own source has them: each is a
+        // few lines, and reading them together is how they are checked against COCO.
+        ("problems/src/bbob/functions.rs", 900),
+        // The building's schema with its hand-written excitation table; to become a
+        // tagged enum with its own module (issue 30, what is left).
+        ("problems/src/building/config.rs", 850),
+    ];
+    for dir in ["algorithms/src", "problems/src", "structures/src"] {
+        for (path, text) in files(dir) {
+            if path.contains("/tests/") || path.ends_with("/tests.rs") {
+                continue;
+            }
+            let n = text.lines().count();
+            let limit = exceptions
+                .iter()
+                .find(|(p, _)| path.ends_with(p))
+                .map_or(700, |&(_, l)| l);
+            assert!(
+                n <= limit,
+                "{path} has {n} lines (limit {limit}); split it by concept"
+            );
+        }
+    }
+}
+
 /// Files of `src/` stay small enough to read in one sitting (about 400 lines).
 #[test]
 fn application_files_stay_small() {

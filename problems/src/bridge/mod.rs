@@ -8,6 +8,7 @@ pub mod config;
 pub use tmdopt_structures::bridge as model;
 pub mod objective;
 pub mod pareto;
+pub mod performance;
 pub mod robust;
 pub mod speeds;
 pub mod time_step;

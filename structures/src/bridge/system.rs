@@ -1,5 +1,12 @@
 //! The coupled vehicle–bridge–TMD system and its time integration (docs/MODEL.md §5).
 //!
+//! This file holds the [`Crossing`] (the bridge, the vehicle, the road, the speed and the
+//! step, with the tyre kinematics they give) and its coupled matrices; its parts are in
+//! `system/`: `contact` (bilateral or unilateral tyres, the active-set sweep), `tmd`
+//! ([`Tmd`] and its checks), `newmark` (the average-acceleration rule), `response`
+//! ([`Response`], [`StaticResponse`], the deck filter), `dense` (the dense reference
+//! path), `static_crossing` (d_static) and `fast` (the modal fast path and its lanes).
+//!
 //! DOF vector `q = [bridge free DOFs, vehicle DOFs, TMD DOFs]`, `M q̈ + C q̇ + K q = F`.
 //! Tyre i at `x_i(t)` couples the vehicle DOF `s_i` to the surface: with `N_i` the Hermite
 //! shape functions under the tyre and `w_i = e_{s_i} − N_i` (just `e_{s_i}` off the bridge)
@@ -45,7 +52,6 @@
 //!   problem. *Opsearch* 11, 123–130 (the least-index rule).
 
 use nalgebra::{DMatrix, DVector};
-use serde::{Deserialize, Serialize};
 
 use super::beam::Beam;
 use super::road::Road;
@@ -53,71 +59,23 @@ use super::vehicle::Vehicle;
 use crate::validate::{non_negative, positive};
 use crate::ModelError;
 
+mod contact;
+mod dense;
 mod fast;
+mod newmark;
+mod response;
+mod static_crossing;
+mod tmd;
+
+pub use contact::Contact;
+pub(crate) use contact::{contact_sweep, contact_unsettled, FULL_SWEEPS, MAX_CONTACT_SWEEPS};
 #[cfg(test)]
 pub(crate) use fast::Simd;
 pub use fast::LANES;
-
-/// How a tyre meets the surface (config key `contact`: `"bilateral"` or `"unilateral"`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Contact {
-    /// The tyre stays on the surface and its force may go negative (tension): the paper's
-    /// model (docs/MODEL.md §5), the default.
-    #[default]
-    Bilateral,
-    /// The tyre carries no tension: while its force would be negative it is off the
-    /// surface (no spring, damper or static load on the bridge; its vehicle DOF carries
-    /// the unbalanced weight −P_i), and it lands when its spring–damper would push again.
-    Unilateral,
-}
-
-/// Active-set sweeps that flip every violated tyre at once before the least-index rule.
-pub(crate) const FULL_SWEEPS: usize = 4;
-
-/// Most re-solves of one time step before the contact iteration gives up.
-pub(crate) const MAX_CONTACT_SWEEPS: usize = 64;
-
-/// One sweep of the unilateral active set from the tyre forces at t_{n+1} (N; for a
-/// lifted tyre the would-be force of its spring–damper): a tyre on the surface (`on`)
-/// with a negative force lifts, a lifted tyre with a positive would-be force lands. With
-/// `single`, only the first violated tyre flips (Murty's least-index rule). Returns
-/// whether anything flipped.
-pub(crate) fn contact_sweep(force: &[f64], on: &mut [bool], single: bool) -> bool {
-    let mut changed = false;
-    for (o, &f) in on.iter_mut().zip(force) {
-        if (*o && f < 0.0) || (!*o && f > 0.0) {
-            *o = !*o;
-            changed = true;
-            if single {
-                break;
-            }
-        }
-    }
-    changed
-}
-
-/// The error of a contact iteration that did not settle at `step`.
-pub(crate) fn contact_unsettled(step: usize, dt: f64) -> ModelError {
-    ModelError::failed(format!(
-        "contact: unilateral contact: the set of tyres on the surface did not settle within \
-         {MAX_CONTACT_SWEEPS} re-solves at step {step} (t = {:.6} s); try a smaller dt",
-        step as f64 * dt
-    ))
-}
-
-/// A tuned mass damper hanging from the vertical DOF of a bridge node.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tmd {
-    /// 1-based node number.
-    pub node: usize,
-    /// Mass (kg).
-    pub mass: f64,
-    /// Stiffness (N/m).
-    pub k: f64,
-    /// Damping (N·s/m).
-    pub c: f64,
-}
+pub use newmark::{Kinematics, Newmark};
+pub(crate) use response::DeckFilter;
+pub use response::{Response, StaticResponse};
+pub use tmd::{check_tmd, check_tmds, Tmd};
 
 /// Everything a crossing needs except the TMDs' stiffness and damping.
 #[derive(Debug, Clone)]
@@ -252,200 +210,6 @@ fn dense_shape(sh: [(Option<usize>, f64); 4]) -> Shape {
         Some(d) => (d, v),
         None => (0, 0.0),
     })
-}
-
-/// Results of one crossing.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Response {
-    /// Time of every stored step (s), from 0.
-    pub time: Vec<f64>,
-    /// Midspan deflection, positive downwards (m).
-    pub midspan: Vec<f64>,
-    /// Midspan acceleration, positive downwards (m/s²).
-    pub midspan_acceleration: Vec<f64>,
-    /// Largest downward deflection of every node, supports included (m).
-    pub node_max: Vec<f64>,
-    /// Contact force of every axle at every step, compression positive (N): the static
-    /// load minus the tyre's spring and damper forces,
-    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (docs/MODEL.md §5); exactly 0 while a
-    /// tyre with [`Contact::Unilateral`] is off the surface; the static load of an axle
-    /// without a tyre. `[axle][step]`; empty vectors on the d_max-only path.
-    pub contact: Vec<Vec<f64>>,
-    /// Stroke of every TMD (its displacement relative to its node) at every step (m).
-    pub stroke: Vec<Vec<f64>>,
-    /// Largest |vertical acceleration| of every node over the crossing (m/s², supports 0),
-    /// from the bridge modes up to the crossing's acceleration cut-off
-    /// ([`Crossing::acceleration_cutoff_hz`]); empty on the paths that skip it.
-    pub node_max_acceleration: Vec<f64>,
-}
-
-impl Response {
-    fn with_capacity(steps: usize, nodes: usize, axles: usize, tmds: usize) -> Self {
-        let hist = || Vec::with_capacity(steps + 1);
-        Self {
-            time: hist(),
-            midspan: hist(),
-            midspan_acceleration: hist(),
-            node_max: vec![0.0; nodes],
-            contact: (0..axles).map(|_| hist()).collect(),
-            stroke: (0..tmds).map(|_| hist()).collect(),
-            node_max_acceleration: vec![0.0; nodes],
-        }
-    }
-
-    /// The largest |vertical acceleration| over all deck nodes and times (m/s²) and its
-    /// 1-based node; `None` where it was not recorded.
-    pub fn max_deck_acceleration(&self) -> Option<(f64, usize)> {
-        self.node_max_acceleration
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(b.1))
-            .map(|(i, a)| (*a, i + 1))
-    }
-
-    /// d_max: largest downward midspan deflection (m).
-    pub fn d_max(&self) -> f64 {
-        self.midspan
-            .iter()
-            .cloned()
-            .fold(f64::NEG_INFINITY, f64::max)
-    }
-
-    /// The smallest contact force of every axle over the crossing (N, compression
-    /// positive): negative where a bilateral tyre pulled on the surface, 0 where a
-    /// unilateral one left it. `f64::INFINITY` for an axle without recorded forces (the
-    /// d_max-only path [`Crossing::d_max`] records none: use [`Crossing::simulate`]).
-    pub fn min_contact_force(&self) -> Vec<f64> {
-        self.contact
-            .iter()
-            .map(|f| f.iter().cloned().fold(f64::INFINITY, f64::min))
-            .collect()
-    }
-
-    /// For every axle, whether it lost contact at some step, i.e. its contact force fell
-    /// to zero or below: with [`Contact::Bilateral`] the tyre went into tension (which
-    /// that model allows), with [`Contact::Unilateral`] it left the surface (its recorded
-    /// force is exactly 0 while airborne and never negative). `false` without recorded
-    /// forces.
-    pub fn contact_lost(&self) -> Vec<bool> {
-        self.contact
-            .iter()
-            .map(|f| f.iter().any(|&f| f <= 0.0))
-            .collect()
-    }
-}
-
-/// The quasi-static crossing.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StaticResponse {
-    /// Midspan deflection at every step, positive downwards (m).
-    pub midspan: Vec<f64>,
-    /// Largest downward deflection of every node (m).
-    pub node_max: Vec<f64>,
-}
-
-impl StaticResponse {
-    /// d_static: the largest midspan deflection (m).
-    pub fn d_static(&self) -> f64 {
-        self.midspan.iter().cloned().fold(0.0, f64::max)
-    }
-}
-
-/// Validates TMDs against a beam: node exists and is not a support, mass > 0, k, c >= 0.
-/// Errors name `tmd[i].field`.
-pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ModelError> {
-    for (i, t) in tmds.iter().enumerate() {
-        check_tmd(beam, t).map_err(|e| e.under(&format!("tmd[{i}]")))?;
-    }
-    Ok(())
-}
-
-/// Validates one TMD against a beam; errors name the field (`node`, `mass`, `k`, `c`).
-pub fn check_tmd(beam: &Beam, t: &Tmd) -> Result<(), ModelError> {
-    if t.node == 0 || t.node > beam.nodes() {
-        return Err(ModelError::param(
-            "node",
-            format!(
-                "node {} does not exist; nodes are 1..={}",
-                t.node,
-                beam.nodes()
-            ),
-        ));
-    }
-    if beam.is_support(t.node) {
-        return Err(ModelError::param(
-            "node",
-            format!("node {} is a support and does not move", t.node),
-        ));
-    }
-    positive("mass", t.mass, "kg")?;
-    non_negative("k", t.k, "N/m")?;
-    non_negative("c", t.c, "N s/m")?;
-    Ok(())
-}
-
-/// Newmark average-acceleration constants for a step `dt` (s).
-#[allow(missing_docs)] // the textbook constants a0..a5
-#[derive(Debug, Clone, Copy)]
-pub struct Newmark {
-    pub a0: f64,
-    pub a1: f64,
-    pub a2: f64,
-    pub a3: f64,
-    pub a4: f64,
-    pub a5: f64,
-    pub dt: f64,
-}
-
-impl Newmark {
-    /// γ = 1/2, β = 1/4.
-    pub fn average_acceleration(dt: f64) -> Self {
-        let (gamma, beta) = (0.5, 0.25);
-        Self {
-            a0: 1.0 / (beta * dt * dt),
-            a1: gamma / (beta * dt),
-            a2: 1.0 / (beta * dt),
-            a3: 1.0 / (2.0 * beta) - 1.0,
-            a4: gamma / beta - 1.0,
-            a5: dt / 2.0 * (gamma / beta - 2.0),
-            dt,
-        }
-    }
-}
-
-/// Displacements, velocities and accelerations of the coupled DOFs at one instant.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Kinematics {
-    /// Displacements (m, rad).
-    pub u: DVector<f64>,
-    /// Velocities.
-    pub v: DVector<f64>,
-    /// Accelerations.
-    pub a: DVector<f64>,
-}
-
-impl Newmark {
-    /// One dense step of `M ü + C u̇ + K u = f` from `s` at t_n to t_{n+1}, with the
-    /// matrices and load at t_{n+1}. `None` if the effective matrix is singular.
-    pub fn step_dense(
-        &self,
-        m: &DMatrix<f64>,
-        c: &DMatrix<f64>,
-        k: &DMatrix<f64>,
-        f: &DVector<f64>,
-        s: &mut Kinematics,
-    ) -> Option<()> {
-        let khat = k + m * self.a0 + c * self.a1;
-        let fhat = f
-            + m * (&s.u * self.a0 + &s.v * self.a2 + &s.a * self.a3)
-            + c * (&s.u * self.a1 + &s.v * self.a4 + &s.a * self.a5);
-        let un = khat.lu().solve(&fhat)?;
-        let an = (&un - &s.u) * self.a0 - &s.v * self.a2 - &s.a * self.a3;
-        s.v += (&s.a + &an) * (0.5 * self.dt);
-        s.u = un;
-        s.a = an;
-        Some(())
-    }
 }
 
 impl Crossing {
@@ -750,71 +514,6 @@ impl Crossing {
         self.tyred[k]
     }
 
-    /// Simulates the crossing with the given TMDs (dense reference path). With
-    /// [`Contact::Unilateral`] every step iterates on the set of tyres on the surface
-    /// (module docs); an error names `contact` if that set does not settle.
-    pub fn simulate_dense(&self, tmds: &[Tmd]) -> Result<Response, ModelError> {
-        check_tmds(&self.beam, tmds)?;
-        let nb = self.beam.free_dofs();
-        let nv = self.vehicle.dofs();
-        let n = self.dofs(tmds.len());
-        let nm = Newmark::average_acceleration(self.dt);
-        let (m, c0, k0) = self.constant_matrices(tmds);
-        let mut out = self.empty_response(tmds.len());
-        let deck = DeckFilter::new(self);
-        let unilateral = self.contact == Contact::Unilateral;
-        let singular = || ModelError::param("dt", "effective matrix is singular");
-
-        // t = 0: bridge at rest, vehicle in static equilibrium on the profile under its
-        // tyres; a unilateral tyre whose force there is negative starts off the surface.
-        let mut u = DVector::zeros(n);
-        u.rows_mut(nb, nv).copy_from(&self.vehicle_start()?);
-        let v = DVector::zeros(n);
-        let mut on = vec![true; self.tyres()];
-        if unilateral {
-            for (i, o) in on.iter_mut().enumerate() {
-                *o = self.tyre_force(0, i, u.as_slice(), v.as_slice()) >= 0.0;
-            }
-        }
-        let (mut c, mut k, mut f) = (c0.clone(), k0.clone(), DVector::zeros(n));
-        self.add_tyres(0, true, &on, &mut c, &mut k, &mut f);
-        let rhs = &f - &c * &v - &k * &u;
-        let a = solve_mass(&m, &rhs)?;
-        let mut s = Kinematics { u, v, a };
-        self.record(&mut out, 0, &s, (tmds, &on), &deck);
-
-        let mut force = vec![0.0; on.len()];
-        for step in 1..=self.steps {
-            let mut sweeps = 0;
-            loop {
-                c.copy_from(&c0);
-                k.copy_from(&k0);
-                f.fill(0.0);
-                self.add_tyres(step, true, &on, &mut c, &mut k, &mut f);
-                if !unilateral {
-                    nm.step_dense(&m, &c, &k, &f, &mut s).ok_or_else(singular)?;
-                    break;
-                }
-                let mut trial = s.clone();
-                nm.step_dense(&m, &c, &k, &f, &mut trial)
-                    .ok_or_else(singular)?;
-                for (i, fi) in force.iter_mut().enumerate() {
-                    *fi = self.tyre_force(step, i, trial.u.as_slice(), trial.v.as_slice());
-                }
-                if !contact_sweep(&force, &mut on, sweeps >= FULL_SWEEPS) {
-                    s = trial;
-                    break;
-                }
-                sweeps += 1;
-                if sweeps >= MAX_CONTACT_SWEEPS {
-                    return Err(contact_unsettled(step, self.dt));
-                }
-            }
-            self.record(&mut out, step, &s, (tmds, &on), &deck);
-        }
-        Ok(out)
-    }
-
     /// The contact force of tyre `k` at step `step` (N, compression positive) for the
     /// coupled displacements `u` and velocities `v`:
     /// `P_i − k_t (w_i·u − r_i) − c_t (w_i·v − ṙ_i)`, the would-be force of its
@@ -909,95 +608,4 @@ impl Crossing {
             out.stroke[j].push(u[nb + nv + j] - u[d]);
         }
     }
-
-    /// Quasi-static crossing: the static axle loads at every step's positions, coupled
-    /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
-    /// damping, no roughness. Every tyre stays on the surface whatever the contact model.
-    pub fn static_crossing(&self) -> Result<StaticResponse, ModelError> {
-        let n = self.dofs(0);
-        let (_, _, k0) = self.constant_matrices(&[]);
-        let on = vec![true; self.tyres()];
-        let mut out = StaticResponse {
-            midspan: Vec::with_capacity(self.steps + 1),
-            node_max: vec![0.0; self.beam.nodes()],
-        };
-        let singular = || ModelError::param("vehicle", "static system is singular");
-        let mut record = |u: &DVector<f64>| {
-            out.midspan
-                .push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
-            for (node, max) in out.node_max.iter_mut().enumerate() {
-                if let Some(d) = self.beam.vertical_dof(node + 1) {
-                    *max = max.max(-u[d]);
-                }
-            }
-        };
-        if self.tyred.is_empty() {
-            // Moving forces only: the stiffness never changes, so u = K⁻¹ f is a sum of
-            // columns of K⁻¹ (four per force on the bridge).
-            let kinv = k0.cholesky().ok_or_else(singular)?.inverse();
-            let mut forces = Vec::with_capacity(self.force_axles.len());
-            let mut u = DVector::zeros(n);
-            for step in 0..=self.steps {
-                self.force_shapes(step, &mut forces);
-                u.fill(0.0);
-                for (g, load) in &forces {
-                    for &(d, v) in g {
-                        if v != 0.0 {
-                            u.axpy(-load * v, &kinv.column(d), 1.0);
-                        }
-                    }
-                }
-                record(&u);
-            }
-            return Ok(out);
-        }
-        for step in 0..=self.steps {
-            let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
-            self.add_tyres(step, false, &on, &mut c, &mut k, &mut f);
-            let u = k.lu().solve(&f).ok_or_else(singular)?;
-            record(&u);
-        }
-        Ok(out)
-    }
-}
-
-/// The dense path's modal filter of the deck accelerations: `a ↦ Φ_c Φ_cᵀ M a` with Φ_c
-/// the bridge modes up to the cut-off (the identity without one).
-struct DeckFilter {
-    /// `(Φ_c, Φ_cᵀ M)`, `None` without a cut-off.
-    proj: Option<(DMatrix<f64>, DMatrix<f64>)>,
-}
-
-impl DeckFilter {
-    fn new(c: &Crossing) -> Self {
-        if c.acceleration_cutoff_hz.is_none() {
-            return Self { proj: None };
-        }
-        let (w, phi) = super::beam::generalized_eigen(&c.kb, &c.mb);
-        let n = c.acceleration_modes(w.iter().copied()).min(w.len());
-        let pc = phi.columns(0, n).into_owned();
-        let left = pc.transpose() * &c.mb;
-        Self {
-            proj: Some((pc, left)),
-        }
-    }
-
-    fn apply(&self, a: &[f64]) -> Vec<f64> {
-        match &self.proj {
-            None => a.to_vec(),
-            Some((pc, left)) => {
-                let eta = left * DVector::from_column_slice(a);
-                (pc * eta).as_slice().to_vec()
-            }
-        }
-    }
-}
-
-/// Initial accelerations `M⁻¹·rhs`; M is positive definite whenever every mass is
-/// positive, which the configs' checks guarantee.
-fn solve_mass(m: &DMatrix<f64>, rhs: &DVector<f64>) -> Result<DVector<f64>, ModelError> {
-    m.clone()
-        .cholesky()
-        .map(|ch| ch.solve(rhs))
-        .ok_or_else(|| ModelError::param("vehicle", "mass matrix is not positive definite"))
 }

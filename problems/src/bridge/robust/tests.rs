@@ -9,7 +9,8 @@ use rand_chacha::ChaCha8Rng;
 use tmdopt_algorithms::{solver, Budget, Executor, Problem};
 
 use super::*;
-use crate::bridge::config::TruckConfig;
+use crate::bridge::config::{BeamConfig, TruckConfig, VehicleConfig};
+use crate::bridge::model::road::IsoProfile;
 
 /// Mean and standard deviation (n − 1) of `n` draws of `d` around `nominal`.
 fn moments(d: Distribution, nominal: f64, n: usize) -> (f64, f64) {

@@ -452,7 +452,7 @@ impl<'s, 'c> Lanes<'s, 'c> {
             }
             for (t, &d) in b.tmd_dof.iter().enumerate() {
                 let g = if fd.gad.is_empty() {
-                    super::dot(&b.tmd_psi[t * nb..(t + 1) * nb], at.dpsi[bb])
+                    super::linalg::dot(&b.tmd_psi[t * nb..(t + 1) * nb], at.dpsi[bb])
                 } else {
                     fd.gad[(step * naxles + j) * nf + d]
                 };

@@ -1,0 +1,137 @@
+//! What a crossing gives: the histories and envelopes of a dynamic crossing
+//! ([`Response`]), the static crossing's ([`StaticResponse`]), and the filter that keeps
+//! the deck accelerations below their cut-off.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::super::beam::generalized_eigen;
+use super::Crossing;
+
+/// Results of one crossing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Time of every stored step (s), from 0.
+    pub time: Vec<f64>,
+    /// Midspan deflection, positive downwards (m).
+    pub midspan: Vec<f64>,
+    /// Midspan acceleration, positive downwards (m/s²).
+    pub midspan_acceleration: Vec<f64>,
+    /// Largest downward deflection of every node, supports included (m).
+    pub node_max: Vec<f64>,
+    /// Contact force of every axle at every step, compression positive (N): the static
+    /// load minus the tyre's spring and damper forces,
+    /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (docs/MODEL.md §5); exactly 0 while a
+    /// tyre with [`Contact::Unilateral`] is off the surface; the static load of an axle
+    /// without a tyre. `[axle][step]`; empty vectors on the d_max-only path.
+    pub contact: Vec<Vec<f64>>,
+    /// Stroke of every TMD (its displacement relative to its node) at every step (m).
+    pub stroke: Vec<Vec<f64>>,
+    /// Largest |vertical acceleration| of every node over the crossing (m/s², supports 0),
+    /// from the bridge modes up to the crossing's acceleration cut-off
+    /// ([`Crossing::acceleration_cutoff_hz`]); empty on the paths that skip it.
+    pub node_max_acceleration: Vec<f64>,
+}
+
+impl Response {
+    pub(crate) fn with_capacity(steps: usize, nodes: usize, axles: usize, tmds: usize) -> Self {
+        let hist = || Vec::with_capacity(steps + 1);
+        Self {
+            time: hist(),
+            midspan: hist(),
+            midspan_acceleration: hist(),
+            node_max: vec![0.0; nodes],
+            contact: (0..axles).map(|_| hist()).collect(),
+            stroke: (0..tmds).map(|_| hist()).collect(),
+            node_max_acceleration: vec![0.0; nodes],
+        }
+    }
+
+    /// The largest |vertical acceleration| over all deck nodes and times (m/s²) and its
+    /// 1-based node; `None` where it was not recorded.
+    pub fn max_deck_acceleration(&self) -> Option<(f64, usize)> {
+        self.node_max_acceleration
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .map(|(i, a)| (*a, i + 1))
+    }
+
+    /// d_max: largest downward midspan deflection (m).
+    pub fn d_max(&self) -> f64 {
+        self.midspan
+            .iter()
+            .cloned()
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The smallest contact force of every axle over the crossing (N, compression
+    /// positive): negative where a bilateral tyre pulled on the surface, 0 where a
+    /// unilateral one left it. `f64::INFINITY` for an axle without recorded forces (the
+    /// d_max-only path [`Crossing::d_max`] records none: use [`Crossing::simulate`]).
+    pub fn min_contact_force(&self) -> Vec<f64> {
+        self.contact
+            .iter()
+            .map(|f| f.iter().cloned().fold(f64::INFINITY, f64::min))
+            .collect()
+    }
+
+    /// For every axle, whether it lost contact at some step, i.e. its contact force fell
+    /// to zero or below: with [`Contact::Bilateral`] the tyre went into tension (which
+    /// that model allows), with [`Contact::Unilateral`] it left the surface (its recorded
+    /// force is exactly 0 while airborne and never negative). `false` without recorded
+    /// forces.
+    pub fn contact_lost(&self) -> Vec<bool> {
+        self.contact
+            .iter()
+            .map(|f| f.iter().any(|&f| f <= 0.0))
+            .collect()
+    }
+}
+
+/// The quasi-static crossing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticResponse {
+    /// Midspan deflection at every step, positive downwards (m).
+    pub midspan: Vec<f64>,
+    /// Largest downward deflection of every node (m).
+    pub node_max: Vec<f64>,
+}
+
+impl StaticResponse {
+    /// d_static: the largest midspan deflection (m).
+    pub fn d_static(&self) -> f64 {
+        self.midspan.iter().cloned().fold(0.0, f64::max)
+    }
+}
+
+/// The dense path's modal filter of the deck accelerations: `a ↦ Φ_c Φ_cᵀ M a` with Φ_c
+/// the bridge modes up to the cut-off (the identity without one).
+pub(crate) struct DeckFilter {
+    /// `(Φ_c, Φ_cᵀ M)`, `None` without a cut-off.
+    proj: Option<(DMatrix<f64>, DMatrix<f64>)>,
+}
+
+impl DeckFilter {
+    pub(crate) fn new(c: &Crossing) -> Self {
+        if c.acceleration_cutoff_hz.is_none() {
+            return Self { proj: None };
+        }
+        let (w, phi) = generalized_eigen(&c.kb, &c.mb);
+        let n = c.acceleration_modes(w.iter().copied()).min(w.len());
+        let pc = phi.columns(0, n).into_owned();
+        let left = pc.transpose() * &c.mb;
+        Self {
+            proj: Some((pc, left)),
+        }
+    }
+
+    pub(crate) fn apply(&self, a: &[f64]) -> Vec<f64> {
+        match &self.proj {
+            None => a.to_vec(),
+            Some((pc, left)) => {
+                let eta = left * DVector::from_column_slice(a);
+                (pc * eta).as_slice().to_vec()
+            }
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! The static crossing: the vehicle's static loads moved over the bridge step by step
+//! (stiffness only), for d_static and the dynamic amplification factor.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::{Crossing, StaticResponse};
+use crate::ModelError;
+
+impl Crossing {
+    /// Quasi-static crossing: the static axle loads at every step's positions, coupled
+    /// stiffness (bridge + vehicle + tyres) updated as the truck moves, no inertia, no
+    /// damping, no roughness. Every tyre stays on the surface whatever the contact model.
+    pub fn static_crossing(&self) -> Result<StaticResponse, ModelError> {
+        let n = self.dofs(0);
+        let (_, _, k0) = self.constant_matrices(&[]);
+        let on = vec![true; self.tyres()];
+        let mut out = StaticResponse {
+            midspan: Vec::with_capacity(self.steps + 1),
+            node_max: vec![0.0; self.beam.nodes()],
+        };
+        let singular = || ModelError::param("vehicle", "static system is singular");
+        let mut record = |u: &DVector<f64>| {
+            out.midspan
+                .push(-self.mid.iter().map(|&(d, s)| u[d] * s).sum::<f64>());
+            for (node, max) in out.node_max.iter_mut().enumerate() {
+                if let Some(d) = self.beam.vertical_dof(node + 1) {
+                    *max = max.max(-u[d]);
+                }
+            }
+        };
+        if self.tyred.is_empty() {
+            // Moving forces only: the stiffness never changes, so u = K⁻¹ f is a sum of
+            // columns of K⁻¹ (four per force on the bridge).
+            let kinv = k0.cholesky().ok_or_else(singular)?.inverse();
+            let mut forces = Vec::with_capacity(self.force_axles.len());
+            let mut u = DVector::zeros(n);
+            for step in 0..=self.steps {
+                self.force_shapes(step, &mut forces);
+                u.fill(0.0);
+                for (g, load) in &forces {
+                    for &(d, v) in g {
+                        if v != 0.0 {
+                            u.axpy(-load * v, &kinv.column(d), 1.0);
+                        }
+                    }
+                }
+                record(&u);
+            }
+            return Ok(out);
+        }
+        for step in 0..=self.steps {
+            let (mut c, mut k, mut f) = (DMatrix::zeros(n, n), k0.clone(), DVector::zeros(n));
+            self.add_tyres(step, false, &on, &mut c, &mut k, &mut f);
+            let u = k.lu().solve(&f).ok_or_else(singular)?;
+            record(&u);
+        }
+        Ok(out)
+    }
+}
