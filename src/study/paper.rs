@@ -114,45 +114,29 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         let x = fast[0].classical(method)?;
         rows.push(row(&fast[0], "scenario 1", name, x, None)?);
     }
-    for (i, p) in fast.iter().enumerate() {
-        for opt in ["woa", "ga"] {
-            let label = format!("S{} {opt} 90 km/h", i + 1);
-            let r = optimise(
-                p,
-                opt,
-                b.population,
-                b.iterations,
-                args.seed,
-                &label,
-                progress,
-            )?;
-            rows.push(row(
-                p,
-                &format!("scenario {}", i + 1),
-                opt,
-                r.best_x.clone(),
-                Some(r),
-            )?);
-        }
-    }
-    for (i, p) in slow.iter().enumerate() {
-        let label = format!("S{} woa 50 km/h", i + 1);
+    // WOA and GA on every scenario at 90 km/h, then WOA at 50 km/h, in that order.
+    let runs = fast
+        .iter()
+        .enumerate()
+        .flat_map(|(i, p)| ["woa", "ga"].map(|opt| (i, p, opt, "90 km/h")))
+        .chain(
+            slow.iter()
+                .enumerate()
+                .map(|(i, p)| (i, p, "woa", "50 km/h")),
+        );
+    for (i, p, opt, speed) in runs {
+        let label = format!("S{} {opt} {speed}", i + 1);
         let r = optimise(
             p,
-            "woa",
+            opt,
             b.population,
             b.iterations,
             args.seed,
             &label,
             progress,
         )?;
-        rows.push(row(
-            p,
-            &format!("scenario {}", i + 1),
-            "woa",
-            r.best_x.clone(),
-            Some(r),
-        )?);
+        let x = r.best_x.clone();
+        rows.push(row(p, &format!("scenario {}", i + 1), opt, x, Some(r))?);
     }
 
     // Out of sample: every 90 km/h design on fresh profiles (seeds 1..=M).
