@@ -289,13 +289,13 @@ impl BridgeTmd {
 
     /// Performance of design `x` on this problem's crossing; the deck acceleration only
     /// when the objective needs it.
-    pub fn performance(&self, x: &[f64]) -> Result<Performance, ConfigError> {
+    pub fn performance(&self, x: &[f64]) -> Result<Performance, ModelError> {
         self.performance_with(x, self.objective == Objective::DeckAcceleration)
     }
 
     /// Performance of design `x`, with the deck acceleration if `deck`: of the crossing,
     /// or of an envelope's worst crossing (the largest cost).
-    pub fn performance_with(&self, x: &[f64], deck: bool) -> Result<Performance, ConfigError> {
+    pub fn performance_with(&self, x: &[f64], deck: bool) -> Result<Performance, ModelError> {
         Ok(self.worst(x, deck)?.1)
     }
 
@@ -306,13 +306,13 @@ impl BridgeTmd {
         d_static: f64,
         x: &[f64],
         deck: bool,
-    ) -> Result<Performance, ConfigError> {
+    ) -> Result<Performance, ModelError> {
         tmds_performance(crossing, d_static, &self.tmds_at(x), deck)
     }
 
     /// The performance of the TMDs `tmds` (any masses) on every crossing, nominal first:
     /// for the multi-objective problem, where each objective has its own worst case.
-    pub fn performances(&self, tmds: &[Tmd], deck: bool) -> Result<Vec<Performance>, ConfigError> {
+    pub fn performances(&self, tmds: &[Tmd], deck: bool) -> Result<Vec<Performance>, ModelError> {
         let first = tmds_performance(&self.crossing, self.d_static, tmds, deck)?;
         let mut all = vec![first];
         let rest: Vec<Performance> = self
@@ -326,7 +326,7 @@ impl BridgeTmd {
 
     /// The index (0: the nominal crossing) and performance of the crossing with the
     /// largest cost (the first of equal ones; a NaN cost counts as the largest).
-    pub fn worst(&self, x: &[f64], deck: bool) -> Result<(usize, Performance), ConfigError> {
+    pub fn worst(&self, x: &[f64], deck: bool) -> Result<(usize, Performance), ModelError> {
         let first = self.case_performance(&self.crossing, self.d_static, x, deck)?;
         if self.others.is_empty() {
             return Ok((0, first));
@@ -455,7 +455,7 @@ fn tmds_performance(
     d_static: f64,
     tmds: &[Tmd],
     deck: bool,
-) -> Result<Performance, ConfigError> {
+) -> Result<Performance, ModelError> {
     let r = if deck {
         crossing.simulate_deck(tmds)?
     } else {
@@ -474,7 +474,7 @@ impl Problem for BridgeTmd {
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let p = self.performance(x)?;
+        let p = self.performance(x).map_err(eval_error)?;
         Ok(self.cost(&p))
     }
 

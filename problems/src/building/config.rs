@@ -423,13 +423,9 @@ impl ExcitationConfig {
     }
 
     fn spectrum(&self, name: SpectrumName) -> Result<Spectrum, ConfigError> {
-        let s0 = positive(
-            "excitation.s0",
-            self.s0.unwrap_or(DEFAULT_S0),
-            "(m/s²)²·s/rad",
-        )?;
-        let omega_g = positive("excitation.omega_g", self.omega_g.unwrap_or(15.6), "rad/s")?;
-        let zeta_g = ratio("excitation.zeta_g", self.zeta_g.unwrap_or(0.6))?;
+        let s0 = positive("s0", self.s0.unwrap_or(DEFAULT_S0), "(m/s²)²·s/rad")?;
+        let omega_g = positive("omega_g", self.omega_g.unwrap_or(15.6), "rad/s")?;
+        let zeta_g = ratio("zeta_g", self.zeta_g.unwrap_or(0.6))?;
         Ok(match name {
             SpectrumName::WhiteNoise => Spectrum::WhiteNoise { s0 },
             SpectrumName::KanaiTajimi => Spectrum::KanaiTajimi {
@@ -441,8 +437,8 @@ impl ExcitationConfig {
                 s0,
                 omega_g,
                 zeta_g,
-                omega_f: positive("excitation.omega_f", self.omega_f.unwrap_or(1.56), "rad/s")?,
-                zeta_f: ratio("excitation.zeta_f", self.zeta_f.unwrap_or(0.6))?,
+                omega_f: positive("omega_f", self.omega_f.unwrap_or(1.56), "rad/s")?,
+                zeta_f: ratio("zeta_f", self.zeta_f.unwrap_or(0.6))?,
             },
         })
     }
@@ -450,9 +446,14 @@ impl ExcitationConfig {
     /// Validates and loads it: reads a record through `files`, draws synthetic records
     /// from `seed` unless it has its own. Fields are named `excitation.…`.
     pub fn check(&self, files: &dyn Files, seed: u64) -> Result<Excitation, ConfigError> {
+        self.load(files, seed).map_err(|e| e.under("excitation"))
+    }
+
+    /// [`ExcitationConfig::check`] with fields relative to `[excitation]`.
+    fn load(&self, files: &dyn Files, seed: u64) -> Result<Excitation, ConfigError> {
         if let Some((key, owner)) = self.stray_key() {
             return Err(ConfigError::param(
-                format!("excitation.{key}"),
+                key,
                 format!(
                     "only applies to {owner}, not to type \"{}\"",
                     self.kind_name()
@@ -477,7 +478,7 @@ impl ExcitationConfig {
             )),
             ExcitationType::Record => self.record(files),
             ExcitationType::Synthetic => {
-                let s = self.synthetic(seed)?;
+                let s = self.synthetic_set(seed)?;
                 Ok(Excitation::Records {
                     dt: s.dt,
                     records: s.all(),
@@ -493,7 +494,7 @@ impl ExcitationConfig {
         let n = self.output_substeps;
         if n == 0 {
             return Err(ConfigError::param(
-                "excitation.output_substeps",
+                "output_substeps",
                 "must be at least 1, got 0",
             ));
         }
@@ -508,7 +509,7 @@ impl ExcitationConfig {
             &format!("{values:.2e} substep values of the records"),
             8.0 * values,
         )
-        .map_err(|e| ConfigError::param("excitation.output_substeps", format!("{n}: {e}")))?;
+        .map_err(|e| ConfigError::param("output_substeps", format!("{n}: {e}")))?;
         let records = records
             .iter()
             .map(|a| {
@@ -536,14 +537,14 @@ impl ExcitationConfig {
     fn record(&self, files: &dyn Files) -> Result<Excitation, ConfigError> {
         let Some(path) = &self.file else {
             return Err(ConfigError::param(
-                "excitation.file",
+                "file",
                 "required by type \"record\" (CSV `t,a` or `a`, or PEER .AT2)",
             ));
         };
         let scale = self.scale;
         if !scale.is_finite() || scale == 0.0 {
             return Err(ConfigError::param(
-                "excitation.scale",
+                "scale",
                 format!("must be a finite number other than 0, got {scale}"),
             ));
         }
@@ -554,12 +555,12 @@ impl ExcitationConfig {
                     _ => RecordFormat::Csv,
                 });
         let dt = match self.dt {
-            Some(dt) => Some(positive("excitation.dt", dt, "s")?),
+            Some(dt) => Some(positive("dt", dt, "s")?),
             None => None,
         };
         let text = files
             .read_text(path)
-            .map_err(|e| ConfigError::param("excitation.file", e))?;
+            .map_err(|e| ConfigError::param("file", e))?;
         let parsed = match format {
             RecordFormat::Csv => parse_csv(&text, dt),
             RecordFormat::At2 if dt.is_some() => {
@@ -567,23 +568,27 @@ impl ExcitationConfig {
             }
             RecordFormat::At2 => parse_at2(&text),
         };
-        let Record { dt, a } = parsed.map_err(|e| {
-            ConfigError::param("excitation.file", format!("{}: {e}", path.display()))
-        })?;
+        let Record { dt, a } =
+            parsed.map_err(|e| ConfigError::param("file", format!("{}: {e}", path.display())))?;
         Ok(Excitation::Records {
             dt,
             records: vec![a.iter().map(|v| v * scale).collect()],
         })
     }
 
-    /// The synthetic-record set it describes (type `synthetic`).
+    /// The synthetic-record set it describes (type `synthetic`); fields named
+    /// `excitation.…`.
     pub fn synthetic(&self, seed: u64) -> Result<Synthetic, ConfigError> {
+        self.synthetic_set(seed).map_err(|e| e.under("excitation"))
+    }
+
+    fn synthetic_set(&self, seed: u64) -> Result<Synthetic, ConfigError> {
         let spectrum = self.spectrum(self.spectrum)?;
-        let duration = positive("excitation.duration", self.duration, "s")?;
-        let dt = positive("excitation.dt", self.dt.unwrap_or(0.01), "s")?;
+        let duration = positive("duration", self.duration, "s")?;
+        let dt = positive("dt", self.dt.unwrap_or(0.01), "s")?;
         if dt >= duration {
             return Err(ConfigError::param(
-                "excitation.dt",
+                "dt",
                 format!("must be shorter than the duration {duration} s, got {dt}"),
             ));
         }
@@ -592,32 +597,32 @@ impl ExcitationConfig {
         let samples = duration / dt;
         if samples > MAX_SAMPLES {
             return Err(ConfigError::param(
-                "excitation.dt",
+                "dt",
                 format!("duration/dt = {samples:.3e} samples per record; at most {MAX_SAMPLES:e}"),
             ));
         }
         let samples = samples.round() as usize + 1;
         if self.records == 0 || self.records > MAX_RECORDS {
             return Err(ConfigError::param(
-                "excitation.records",
+                "records",
                 format!("must be in 1..={MAX_RECORDS}, got {}", self.records),
             ));
         }
         if (self.records * samples) as f64 > MAX_VALUES {
             return Err(ConfigError::param(
-                "excitation.records",
+                "records",
                 format!(
                     "{} records of {samples} samples are more than {MAX_VALUES:e} values to hold",
                     self.records
                 ),
             ));
         }
-        let omega_max = positive("excitation.omega_max", self.omega_max, "rad/s")?;
+        let omega_max = positive("omega_max", self.omega_max, "rad/s")?;
         // Sampling every dt resolves frequencies up to π/dt (Nyquist).
         let nyquist = std::f64::consts::PI / dt;
         if omega_max > nyquist {
             return Err(ConfigError::param(
-                "excitation.omega_max",
+                "omega_max",
                 format!("{omega_max} rad/s is above the Nyquist frequency π/dt = {nyquist:.1} rad/s of dt = {dt} s"),
             ));
         }
@@ -628,7 +633,7 @@ impl ExcitationConfig {
             .max(1.0);
         if (self.frequencies as f64) < needed || self.frequencies > MAX_FREQUENCIES {
             return Err(ConfigError::param(
-                "excitation.frequencies",
+                "frequencies",
                 format!(
                     "{} frequencies: between {needed} (so that {duration} s up to {omega_max} rad/s never repeats) and {MAX_FREQUENCIES} are needed",
                     self.frequencies
@@ -638,11 +643,11 @@ impl ExcitationConfig {
         let envelope = match self.envelope {
             EnvelopeName::None => Envelope::None,
             EnvelopeName::Jennings => {
-                let t1 = positive("excitation.t1", self.t1.unwrap_or(0.1 * duration), "s")?;
-                let t2 = positive("excitation.t2", self.t2.unwrap_or(0.5 * duration), "s")?;
+                let t1 = positive("t1", self.t1.unwrap_or(0.1 * duration), "s")?;
+                let t2 = positive("t2", self.t2.unwrap_or(0.5 * duration), "s")?;
                 if t2 < t1 {
                     return Err(ConfigError::param(
-                        "excitation.t2",
+                        "t2",
                         format!("must not be before t1 = {t1} s, got {t2}"),
                     ));
                 }
@@ -651,16 +656,12 @@ impl ExcitationConfig {
                 } else {
                     1.0
                 };
-                let decay = positive(
-                    "excitation.decay",
-                    self.decay.unwrap_or(default_decay),
-                    "1/s",
-                )?;
+                let decay = positive("decay", self.decay.unwrap_or(default_decay), "1/s")?;
                 Envelope::Jennings { t1, t2, decay }
             }
             EnvelopeName::SaragoniHart => Envelope::SaragoniHart {
-                epsilon: ratio("excitation.epsilon", self.epsilon.unwrap_or(0.2))?,
-                eta: ratio("excitation.eta", self.eta.unwrap_or(0.05))?,
+                epsilon: ratio("epsilon", self.epsilon.unwrap_or(0.2))?,
+                eta: ratio("eta", self.eta.unwrap_or(0.05))?,
             },
         };
         Ok(Synthetic {
