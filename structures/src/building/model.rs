@@ -233,8 +233,9 @@ impl Building {
     /// The building with `tmds` attached.
     ///
     /// # Panics
-    /// If a TMD is not on a floor `1..=floors` or its mass is not positive: configs check
-    /// both ([`super::config::TmdConfig::check`]) before they get here.
+    /// If a TMD is not on a floor `1..=floors` or its mass is not positive: callers check
+    /// both ([`check_floor`] and the mass; the problems crate's `TmdConfig::check`)
+    /// before they get here.
     pub fn with_tmds(&self, tmds: &[Tmd]) -> System {
         for t in tmds {
             assert!(
