@@ -1,12 +1,12 @@
 //! Standard output and standard error that cannot panic (`println!` panics on a closed
 //! pipe or a full disk).
 //!
-//! [`out!`]/[`outln!`] write to standard output and return a [`Result`]: a reader that
+//! `out!`/`outln!` write to standard output and return a [`Result`]: a reader that
 //! closed the pipe (`tmdopt simulate | head -1`) is [`StdoutError::Closed`], which ends
 //! the program quietly with exit code 0 (as ripgrep does); any other failure (`> /dev/full`)
 //! is [`StdoutError::Failed`], one line on standard error and exit code 1. Each write is
 //! flushed, so that the failure surfaces where it happens and not at exit, where Rust
-//! would drop it. [`errln!`] writes a line to standard error and ignores failures: there
+//! would drop it. `errln!` writes a line to standard error and ignores failures: there
 //! is nowhere left to report them.
 
 use std::io::Write as _;

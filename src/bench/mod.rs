@@ -7,7 +7,7 @@
 //! appended at once to `runs.jsonl` (and `runs.csv`), so an interrupted bench keeps what
 //! it finished and `--resume` skips it. Summaries are computed from the records only, so
 //! a resumed bench summarises exactly like an uninterrupted one. An output folder that
-//! already holds runs is refused unless `--resume` (same config) or `--force` ([`folder`]).
+//! already holds runs is refused unless `--resume` (same config) or `--force` (`folder`).
 
 use std::path::PathBuf;
 

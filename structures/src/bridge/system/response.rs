@@ -21,7 +21,7 @@ pub struct Response {
     /// Contact force of every axle at every step, compression positive (N): the static
     /// load minus the tyre's spring and damper forces,
     /// `P_i − k_t,i (w_i·q − r_i) − c_t,i (w_i·q̇ − ṙ_i)` (docs/MODEL.md §5); exactly 0 while a
-    /// tyre with [`Contact::Unilateral`] is off the surface; the static load of an axle
+    /// tyre with [`Contact::Unilateral`](super::Contact::Unilateral) is off the surface; the static load of an axle
     /// without a tyre. `[axle][step]`; empty vectors on the d_max-only path.
     pub contact: Vec<Vec<f64>>,
     /// Stroke of every TMD (its displacement relative to its node) at every step (m).
@@ -76,8 +76,8 @@ impl Response {
     }
 
     /// For every axle, whether it lost contact at some step, i.e. its contact force fell
-    /// to zero or below: with [`Contact::Bilateral`] the tyre went into tension (which
-    /// that model allows), with [`Contact::Unilateral`] it left the surface (its recorded
+    /// to zero or below: with [`Contact::Bilateral`](super::Contact::Bilateral) the tyre went into tension (which
+    /// that model allows), with [`Contact::Unilateral`](super::Contact::Unilateral) it left the surface (its recorded
     /// force is exactly 0 while airborne and never negative). `false` without recorded
     /// forces.
     pub fn contact_lost(&self) -> Vec<bool> {
