@@ -290,7 +290,6 @@ impl Beam {
             _ => {}
         }
         let beam = Beam {
-            spans: p.spans.clone(),
             p,
             elems,
             supports,
@@ -317,9 +316,8 @@ impl Beam {
 /// A validated beam: simply supported, or continuous over several spans.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Beam {
+    /// Its parameters (the spans (m) from the entrance among them).
     p: BeamParams,
-    /// Span lengths (m), from the entrance.
-    spans: Vec<f64>,
     /// Start (m from the entrance) and length (m) of every element.
     elems: Vec<(f64, f64)>,
     /// 1-based support nodes, ascending (the first and last node and those between spans).
@@ -336,25 +334,20 @@ impl Beam {
         Beam::new(BeamParams::default()).expect("paper bridge is valid")
     }
 
-    /// Its parameters.
-    pub fn params(&self) -> &BeamParams {
-        &self.p
-    }
-
     /// The span (m): of a one-span bridge its span, of a continuous beam its longest span
     /// (the length the code limits of dynamic amplification are written for).
     pub fn span(&self) -> f64 {
-        self.spans.iter().cloned().fold(0.0, f64::max)
+        self.p.spans.iter().cloned().fold(0.0, f64::max)
     }
 
     /// Span lengths (m), from the entrance.
     pub fn spans(&self) -> &[f64] {
-        &self.spans
+        &self.p.spans
     }
 
     /// Total length (m): the sum of the spans.
     pub fn length(&self) -> f64 {
-        self.spans.iter().sum()
+        self.p.spans.iter().sum()
     }
 
     /// Number of elements (all spans).
@@ -380,11 +373,12 @@ impl Beam {
     pub fn reference_x(&self) -> f64 {
         let longest = self.span();
         let i = self
+            .p
             .spans
             .iter()
             .position(|&l| l == longest)
             .expect("at least one span");
-        self.spans[..i].iter().sum::<f64>() + longest / 2.0
+        self.p.spans[..i].iter().sum::<f64>() + longest / 2.0
     }
 
     /// The node nearest the reference point [`Beam::reference_x`] (1-based): midspan of a
@@ -602,17 +596,17 @@ impl Beam {
     /// up to `mode_cutoff_hz` (at least one).
     pub fn kept_modes(&self, omega: &DVector<f64>) -> usize {
         let n = omega.len();
-        match self.p.basis {
+        let modes = match self.p.basis {
             Basis::CutoffHz(f) => {
                 let w = 2.0 * std::f64::consts::PI * f;
-                omega.iter().filter(|&&o| o <= w).count().max(1)
+                return omega.iter().filter(|&&o| o <= w).count().max(1);
             }
-            Basis::Modes(Modes::All) => n,
-            Basis::Modes(Modes::Lowest(k)) => k.min(n),
-            Basis::Default => match DEFAULT_MODES {
-                Modes::All => n,
-                Modes::Lowest(k) => k.min(n),
-            },
+            Basis::Modes(m) => m,
+            Basis::Default => DEFAULT_MODES,
+        };
+        match modes {
+            Modes::All => n,
+            Modes::Lowest(k) => k.min(n),
         }
     }
 

@@ -94,18 +94,13 @@ impl BeamConfig {
 
     /// The physics' parameters of this beam, checked for what only the config can get
     /// wrong (`span` beside `spans`, `modes` beside `mode_cutoff_hz`, the cut-off of the
-    /// deck accelerations); field paths relative to the section.
+    /// deck accelerations); field paths relative to the section. The spans, element counts
+    /// and the rest are checked once, by [`Beam::new`] (a one-span bridge's names are
+    /// mapped back by [`BeamConfig::check`]).
     pub fn params(&self) -> Result<BeamParams, ConfigError> {
         let default = BeamConfig::default();
         let (spans, elements_per_span) = match &self.spans {
             None => {
-                positive("span", self.span, "m")?;
-                if self.elements < 2 {
-                    return Err(ConfigError::param(
-                        "elements",
-                        format!("must be at least 2, got {}", self.elements),
-                    ));
-                }
                 if self.elements_per_span.is_some() {
                     return Err(ConfigError::param(
                         "elements_per_span",
@@ -128,16 +123,7 @@ impl BeamConfig {
                          elements_per_span only",
                     ));
                 }
-                for (i, &l) in spans.iter().enumerate() {
-                    positive(&format!("spans[{i}]"), l, "m")?;
-                }
                 let per: Vec<usize> = match self.elements_per_span {
-                    Some(n) if n < 2 => {
-                        return Err(ConfigError::param(
-                            "elements_per_span",
-                            format!("must be at least 2, got {n}"),
-                        ))
-                    }
                     Some(n) => vec![n; spans.len()],
                     None => spans
                         .iter()

@@ -107,7 +107,7 @@ impl VehicleConfig {
             VehicleConfig::Force { load } => Vehicle::force(*load),
             VehicleConfig::Train { train, axles_file } => {
                 let axles = match (train, axles_file) {
-                    (Some(t), None) => t.axles(),
+                    (Some(t), None) => return Ok(Vehicle::hslm(*t)),
                     (None, Some(p)) => {
                         let text = files.read_text(p).map_err(|e| {
                             ConfigError::param(
