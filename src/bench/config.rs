@@ -307,6 +307,10 @@ impl RawBenchConfig {
         }
         let mut optimizers = Vec::new();
         let mut warnings = Vec::new();
+        // Populations are checked against every problem's dimension: a population per
+        // variable (L-SHADE, DE's default) and a budget per variable depend on it.
+        let dims: std::collections::BTreeSet<usize> =
+            problems.iter().map(|(_, p)| p.dim()).collect();
         let mut seen = HashSet::new();
         for (i, t) in self.optimizer.iter().enumerate() {
             let field = format!("optimizer[{i}]");
@@ -327,11 +331,7 @@ impl RawBenchConfig {
                     )));
                 }
             }
-            // Against every problem's dimension: a population per variable (L-SHADE,
-            // DE's default) and a budget per variable depend on it.
-            let dims: std::collections::BTreeSet<usize> =
-                problems.iter().map(|(_, p)| p.dim()).collect();
-            for dim in dims {
+            for &dim in &dims {
                 if let Some(w) =
                     check_population(built.as_ref(), Some(dim), &budget.for_dim(dim), &field)?
                 {

@@ -5,7 +5,7 @@
 use approx::assert_relative_eq;
 use nalgebra::{DMatrix, DVector};
 
-use super::super::beam::{Basis, Beam, BeamParams, Modes};
+use super::super::beam::Beam;
 use super::super::road::{Harmonics, Road};
 use super::super::system::Crossing;
 use super::super::vehicle::Vehicle;
@@ -103,19 +103,7 @@ pub(super) fn harmonic_response(
 /// A beam so stiff that it is a rigid road for the vehicles below (200 m, EI = 3e15 N·m²:
 /// a 5 kN axle at midspan deflects it 0.3 µm, against a 5 mm road amplitude).
 fn rigid_beam() -> Beam {
-    BeamParams {
-        spans: vec![200.0],
-        elements_per_span: vec![40],
-        youngs_modulus: 3e10,
-        inertia: 1e5,
-        area: 1.0,
-        density: 1000.0,
-        damping_ratio: 0.0,
-        basis: Basis::Modes(Modes::All),
-        ..BeamParams::default()
-    }
-    .check()
-    .unwrap()
+    super::rigid_beam(200.0, 40)
 }
 
 /// One vehicle (single axle) at 20 m/s on `r = A·cos(2πx/λ)` with λ = 4 m (5 Hz) over the

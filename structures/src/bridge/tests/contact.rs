@@ -23,7 +23,7 @@
 
 use nalgebra::DVector;
 
-use super::super::beam::{Basis, Beam, BeamParams, Modes};
+use super::super::beam::Beam;
 use super::super::road::{IsoProfile, Road};
 use super::super::system::{contact_sweep, Contact, Crossing, Kinematics, Newmark, Response, Tmd};
 use super::super::vehicle::{Vehicle, G};
@@ -73,19 +73,7 @@ fn paper(class: char, seed: u64, speed: f64, contact: Contact) -> Crossing {
 /// the car's 4.4 kN at midspan deflects it PL³/48EI = 0.8 nm, which moves the tyre
 /// force by k_t·0.8 nm = 2e-4 N.
 fn rigid_beam() -> Beam {
-    BeamParams {
-        spans: vec![30.0],
-        elements_per_span: vec![10],
-        youngs_modulus: 3e10,
-        inertia: 1e5,
-        area: 1.0,
-        density: 1000.0,
-        damping_ratio: 0.0,
-        basis: Basis::Modes(Modes::All),
-        ..BeamParams::default()
-    }
-    .check()
-    .unwrap()
+    super::rigid_beam(30.0, 10)
 }
 
 /// A quarter car (SI units: kg, N/m, N·s/m).

@@ -157,6 +157,23 @@ pub(super) fn paper_all_modes() -> Beam {
 
 /// The paper truck over the bridge `beam` (checked here) on class C road `seed` at
 /// `speed` (m/s) with time step `dt` (s).
+/// An undamped beam of `span` (m) in `elements` elements with every mode, EI = 3e15 N·m²
+/// and 1000 kg/m: so stiff that it is a rigid road for the vehicles of the closed-form and
+/// contact tests.
+pub(super) fn rigid_beam(span: f64, elements: usize) -> Beam {
+    BeamParams {
+        youngs_modulus: 3e10,
+        inertia: 1e5,
+        area: 1.0,
+        density: 1000.0,
+        damping_ratio: 0.0,
+        basis: Basis::Modes(Modes::All),
+        ..BeamParams::simply_supported(span, elements)
+    }
+    .check()
+    .unwrap()
+}
+
 pub(super) fn paper_crossing(beam: BeamParams, seed: u64, speed: f64, dt: f64) -> Crossing {
     let road = IsoProfile::class('C', seed).unwrap().generate().unwrap();
     Crossing::new(beam.check().unwrap(), Vehicle::paper(), road, speed, dt).unwrap()
