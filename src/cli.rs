@@ -38,7 +38,7 @@ pub enum Command {
     #[command(allow_negative_numbers = true)]
     Evaluate(crate::evaluate::EvaluateArgs),
     /// Simulate one crossing of the bridge (the paper case without arguments).
-    #[command(allow_negative_numbers = true, after_help = crate::simulate::OUT_HELP)]
+    #[command(allow_negative_numbers = true, after_help = crate::simulate::out_help())]
     Simulate(crate::simulate::SimulateArgs),
     /// Judge a TMD design before building it: response against speed with and without
     /// it, detuning, fresh roads (road bridges) or the HSLM envelope (rail), a verdict.

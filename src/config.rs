@@ -259,26 +259,8 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(
     text: &str,
     origin: &str,
 ) -> Result<T, InputError> {
-    let de = toml::Deserializer::new(text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner();
-        let line = inner
-            .span()
-            .map(|s| {
-                format!(
-                    ":{}",
-                    text[..s.start.min(text.len())].matches('\n').count() + 1
-                )
-            })
-            .unwrap_or_default();
-        let msg = inner.message().trim().replace('\n', " ");
-        if path == "." || path.is_empty() {
-            InputError::new(format!("{origin}{line}: {msg}"))
-        } else {
-            InputError::new(format!("{origin}{line}: {path}: {msg}"))
-        }
-    })
+    tmdopt_problems::structure::toml_input::parse_toml(text, origin)
+        .map_err(|e| InputError::new(e.0))
 }
 
 /// Takes the required `name` key out of a section.

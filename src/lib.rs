@@ -16,7 +16,6 @@ pub mod checkpoint;
 pub mod cli;
 mod cluster;
 pub mod config;
-pub mod crossing;
 pub mod design;
 pub mod environment;
 pub mod error;

@@ -393,7 +393,10 @@ fn fuzz_points_checkpoints_and_designs() {
     let file = dir.path().join("design.toml");
     fuzz("design", &designs, |t| {
         std::fs::write(&file, t).unwrap();
-        outcome(&tmdopt::simulate::design::read(&file))
+        outcome(&tmdopt_problems::bridge::simulate::design_file::read(
+            &file,
+            &tmdopt::registry::DiskFiles,
+        ))
     });
 }
 

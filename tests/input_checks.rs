@@ -195,7 +195,7 @@ fn simulate_help_lists_the_files_it_writes() {
     let o = tmdopt(&["simulate", "--help"]);
     let help = String::from_utf8_lossy(&o.stdout).into_owned();
     let (bridge, building) = help
-        .split_once("With a building config")
+        .split_once("For a building config")
         .expect("the help has a building part");
     let listed = |text: &str| {
         let mut v: Vec<String> = text

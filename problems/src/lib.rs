@@ -9,6 +9,8 @@
 //!   deterministic or robust), with its config schema in [`bridge::config`];
 //! - [`building`]: shear buildings with TMDs under earthquake ground motion
 //!   (`building-tmd`), with its config schema in [`building::config`];
+//! - [`structure`]: one interface per structure ([`structure::Structure`]: simulate,
+//!   classical designs, flags, files) for the application's commands;
 //! - [`multi`]: multi-objective test problems with known fronts (ZDT1–4, ZDT6, DTLZ1,
 //!   DTLZ2).
 //!
@@ -24,8 +26,14 @@ pub mod building;
 pub mod catalogue;
 pub mod error;
 pub mod multi;
+pub mod structure;
+pub mod structures;
 pub mod tables;
 pub mod testfns;
+pub mod text;
+
+/// The version of the tmdopt workspace (every crate shares it), recorded in outputs.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// The process's memory limit and the models' estimates (from the physics crate).
 pub use tmdopt_structures::memory;

@@ -24,7 +24,7 @@ pub(super) fn at_speed(
             c.vehicle = v;
             c.vehicles.clear();
         }
-        let r = crate::crossing::row(&c, tmds, speed, &DiskFiles)?;
+        let r = tmdopt_problems::bridge::simulate::crossing::row(&c, tmds, speed, &DiskFiles)?;
         Ok(Responses {
             dynamic_max_mm: r.dynamic_max_mm,
             daf: r.daf,

@@ -29,10 +29,10 @@ use tmdopt_problems::bridge::model::train::Hslm;
 use tmdopt_problems::bridge::speeds::{SpeedRange, Speeds};
 use tmdopt_problems::ConfigError;
 
-use crate::config::parse_toml;
 use crate::error::InputError;
 use crate::output::{check_writable_dir, write_atomic};
 use crate::registry::DiskFiles;
+use tmdopt_problems::structure::toml_input::{parse_toml, parse_without, toml_text, without_line};
 
 /// Flags of `tmdopt assess`.
 #[derive(Debug, clap::Args)]
@@ -207,36 +207,16 @@ pub(crate) fn read(path: &std::path::Path) -> Result<(SimulateConfig, AssessConf
             crate::error::io_message(&e)
         ))
     })?;
-    let mut table: toml::Table = parse_toml(&text, &file)?;
-    let Some(section) = table.remove("assess") else {
-        // Without the section the file is parsed as written: errors keep their lines.
-        return Ok((parse_toml(&text, &file)?, AssessConfig::default()));
+    let (cfg, section) = parse_without(&text, &file, "assess").map_err(|e| InputError::new(e.0))?;
+    let Some(section) = section else {
+        return Ok((cfg, AssessConfig::default()));
     };
-    let mut assess: AssessConfig =
-        parse_toml(&toml_text(&section, &file)?, &format!("{file}: assess"))
-            .map_err(without_line(&format!("{file}: assess")))?;
+    let origin = format!("{file}: assess");
+    let mut assess: AssessConfig = toml_text(&section, &file)
+        .and_then(|text| parse_toml(&text, &origin).map_err(without_line(&origin)))
+        .map_err(|e| InputError::new(e.0))?;
     assess.track_given = section.get("track").is_some();
-    let rest = toml_text(&table, &file)?;
-    let cfg = parse_toml(&rest, &file).map_err(without_line(&file))?;
     Ok((cfg, assess))
-}
-
-/// Line numbers of a re-serialised section do not point into the user's file: drop them
-/// (`f.toml:3: key: …` → `f.toml: key: …`).
-fn without_line(origin: &str) -> impl Fn(InputError) -> InputError + '_ {
-    move |e| {
-        let msg = e.to_string();
-        let rest = msg.strip_prefix(origin).and_then(|r| r.strip_prefix(':'));
-        match rest.map(|r| r.trim_start_matches(|c: char| c.is_ascii_digit())) {
-            Some(r) if r.starts_with(':') => InputError::new(format!("{origin}{r}")),
-            _ => e,
-        }
-    }
-}
-
-/// TOML text of a table or value, for re-parsing into a typed section.
-fn toml_text<T: Serialize>(v: &T, origin: &str) -> Result<String, InputError> {
-    toml::to_string(v).map_err(|e| InputError::new(format!("{origin}: {e}")))
 }
 
 /// Runs `tmdopt assess`.

@@ -1,49 +1,39 @@
-//! `tmdopt simulate`: one crossing of the bridge model from the command line.
+//! `tmdopt simulate`: one simulation of a structure's config from the command line.
 //!
-//! [`design`] reads `--design` files; [`report`] is the JSON document and its text.
+//! The structure (bridge, building, …) is the one of the config's sections
+//! ([`tmdopt_problems::structures::for_sections`]); it checks the config and the flags it
+//! declares and returns its JSON, text and files, which this module prints and writes.
+//! Nothing here knows a structure by name.
 
-pub mod building;
-pub mod design;
-mod files;
-pub mod report;
-pub mod sweep;
+use std::path::{Path, PathBuf};
 
-use std::path::PathBuf;
-use std::time::Instant;
-
-use tmdopt_problems::bridge::config::{code_limit_daf, RoadClass, SimulateConfig, TmdConfig};
+use tmdopt_problems::bridge::config::{RoadClass, TmdConfig};
 use tmdopt_problems::bridge::model::beam::Modes;
 use tmdopt_problems::bridge::model::system::Contact;
-use tmdopt_problems::bridge::model::timestep::{auto_dt, check_time_step};
-use tmdopt_problems::bridge::objective::{contact_warning, summarise, tuning};
 use tmdopt_problems::bridge::speeds::SpeedRange;
 use tmdopt_problems::bridge::time_step::TimeStep;
+use tmdopt_problems::structure::{ConfigText, Figure, OutputFile, SimulateFlags, Structure};
+use tmdopt_problems::structures::{self, refuse_flags};
 
 use crate::error::InputError;
-use crate::output::check_writable_dir;
+use crate::output::{check_writable_dir, write_atomic};
+use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
-pub use report::SimulateReport;
 
-/// What `tmdopt simulate --help` says about `--out`: every file it writes.
-pub const OUT_HELP: &str = "\
-Files written with --out DIR (created if missing; checked before the crossing is computed):
-  midspan.csv    time_s, dynamic_mm, static_mm, acceleration_m_s2: midspan, every time step
-  envelope.csv   node, x_m, max_deflection_mm: largest downward deflection of every node
-  result.json    the object --json prints (frequencies, d_max, DAF, strokes, config)
-  midspan.svg    dynamic and static midspan deflection vs time
-  envelope.svg   largest downward deflection along the span
-With --speed-range also:
-  sweep.csv      speed, dynamic_max_mm, daf, max_deck_acceleration: one row per speed
-  sweep_displacement.svg   d_max vs speed
-  sweep_acceleration.svg   largest deck acceleration vs speed
-
-With a building config (a [building] section), --out DIR writes:
-  floors.csv     floor, displacement_mm, drift_mm, acceleration_m_s2 (RMS, or mean peak over records)
-  result.json    the object --json prints
-  profile.svg    displacement and drift per floor
-  history.csv    records: time_s, ground_m_s2, top_displacement_mm, top_acceleration_m_s2 and
-                 tmdN_stroke_mm of the first record
-  history.svg    records: roof displacement vs time (first record)";
+/// What `tmdopt simulate --help` says about `--out`: every file it writes, per structure
+/// (from [`Structure::out_files`]).
+pub fn out_help() -> String {
+    let mut s = String::from(
+        "Files written with --out DIR (created if missing; checked before the simulation is computed):",
+    );
+    for st in structures::all() {
+        s += &format!("\nFor a {} config:", st.name());
+        for (file, what) in st.out_files() {
+            s += &format!("\n  {file:<24} {what}");
+        }
+    }
+    s
+}
 
 /// Flags of `tmdopt simulate`.
 #[derive(Debug, clap::Args)]
@@ -150,58 +140,47 @@ fn parse_road_class(s: &str) -> Result<RoadClass, String> {
     s.parse().map_err(|e| format!("road.class: {e}"))
 }
 
-/// The config to simulate, from `--config`, `--design` and the flags (flags last); and
-/// the name of the file errors in it are attributed to.
-fn effective_config(
-    args: &SimulateArgs,
-) -> Result<(SimulateConfig, Option<String>, Option<design::DesignSource>), InputError> {
-    let mut origin = args.config.as_ref().map(|p| p.display().to_string());
-    let mut cfg: SimulateConfig = match &args.config {
-        Some(p) => crate::assess::read(p)?.0,
-        None => SimulateConfig::default(),
+impl SimulateArgs {
+    /// The structure-specific flags.
+    fn flags(&self) -> SimulateFlags {
+        SimulateFlags {
+            design: self.design.clone(),
+            speed: self.speed,
+            dt: self.dt,
+            contact: self.contact,
+            smooth: self.smooth,
+            road_class: self.road_class,
+            road_seed: self.road_seed,
+            road_harmonics: self.road_harmonics.clone(),
+            tmd: self.tmd.clone(),
+            dense: self.dense,
+            modes: self.modes,
+            speed_range: self.speed_range,
+        }
+    }
+}
+
+/// The structure of the config at `path` (the default one without a config) and the
+/// config's text.
+fn structure_of(
+    path: Option<&Path>,
+) -> Result<(&'static dyn Structure, Option<String>), InputError> {
+    let Some(path) = path else {
+        return Ok((structures::for_sections(&[]), None));
     };
-    let mut source = None;
-    if let Some(path) = &args.design {
-        let d = design::read(path)?;
-        match d.crossing {
-            Some(c) if args.config.is_none() => {
-                cfg = c;
-                origin = Some(d.source.file.clone());
-            }
-            _ => cfg.tmd = d.tmds,
-        }
-        if let Some(v) = d.speed {
-            cfg.speed = v;
-        }
-        source = Some(d.source);
-    }
-    if let Some(v) = args.speed {
-        cfg.speed = v;
-    }
-    if let Some(v) = args.dt {
-        cfg.dt = v;
-    }
-    if let Some(c) = args.contact {
-        cfg.contact = c;
-    }
-    if let Some(m) = args.modes {
-        cfg.bridge.modes = Some(m);
-        cfg.bridge.mode_cutoff_hz = None;
-    }
-    if args.smooth {
-        cfg.road.class = RoadClass::Smooth;
-    }
-    if let Some(c) = args.road_class {
-        cfg.road.class = c;
-    }
-    if let Some(s) = args.road_seed {
-        cfg.road.seed = s;
-    }
-    if let Some(h) = &args.road_harmonics {
-        cfg.road.harmonics_file = Some(h.clone());
-    }
-    cfg.tmd.extend(args.tmd.iter().copied());
-    Ok((cfg, origin, source))
+    let table = crate::config::expect_kind(path, crate::config::FileKind::Simulation, "simulate")?;
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        InputError::new(format!(
+            "{}: cannot read config: {}",
+            path.display(),
+            crate::error::io_message(&e)
+        ))
+    })?;
+    let sections: Vec<&str> = table
+        .as_ref()
+        .map(|t| t.keys().map(String::as_str).collect())
+        .unwrap_or_default();
+    Ok((structures::for_sections(&sections), Some(text)))
 }
 
 /// Runs `tmdopt simulate`.
@@ -210,126 +189,73 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     if let Some(dir) = &args.out {
         check_writable_dir("--out", dir)?;
     }
+    let (st, text) = structure_of(args.config.as_deref())?;
+    let flags = args.flags();
     if let Some(path) = &args.config {
-        let table =
-            crate::config::expect_kind(path, crate::config::FileKind::Simulation, "simulate")?;
-        if table.is_some_and(|t| t.contains_key("building")) {
-            return building::simulate_building(&args, path);
-        }
+        refuse_flags(st, &flags, path).map_err(|e| InputError::new(e.0))?;
     }
-    let (cfg, origin, design) = effective_config(&args)?;
+    let origin = args.config.as_ref().map(|p| p.display().to_string());
+    let config = match (&text, &origin) {
+        (Some(text), Some(origin)) => Some(ConfigText { text, origin }),
+        _ => None,
+    };
+    let prepared = st
+        .prepare(config, &flags, &DiskFiles)
+        .map_err(|e| InputError::new(e.0))?;
     if let Some(dir) = &args.out {
-        let identity = [("config", serde_json::to_value(&cfg)?)];
+        let identity = [("config", prepared.identity())];
         crate::output::claim_out_dir(dir, "result.json", &identity, args.force)?;
     }
-    let in_file = |e: tmdopt_problems::ConfigError| match &origin {
-        Some(o) => InputError::new(format!("{o}: {e}")),
-        None => InputError::from(e),
-    };
-    let (sim, tmds) = cfg.build(&DiskFiles).map_err(in_file)?;
-    let mut warnings = check_time_step(&sim, &tmds).map_err(|e| in_file(e.into()))?;
-    if cfg.dt.seconds().is_none() {
-        let (_, why) = auto_dt(sim.beam(), sim.vehicle(), sim.acceleration_cutoff_hz());
-        errln!("{why}");
+    for line in prepared.notes() {
+        errln!("{line}");
     }
-    // Before the crossing: a long one says so before it starts.
-    for w in &warnings {
-        errln!("warning: {w}");
+    let sim = prepared.run().map_err(|e| InputError::new(e.0))?;
+    for line in &sim.messages {
+        errln!("{line}");
     }
-    let beam = sim.beam();
-    let start = Instant::now();
-    let resp = if args.dense {
-        sim.simulate_dense(&tmds)
-    } else {
-        sim.simulate(&tmds)
-    }
-    .map_err(|e| in_file(e.into()))?;
-    let wall_s = start.elapsed().as_secs_f64();
-    let stat = sim.static_crossing().map_err(|e| in_file(e.into()))?;
-    let d_static = stat.d_static();
-    let stat = stat.midspan;
-    let perf = summarise(&resp, d_static);
-    let contact = contact_warning(sim.contact(), &perf.min_contact_force);
-    if let Some(w) = &contact {
-        errln!("warning: {w}");
-    }
-    warnings.extend(contact);
-    if let Some(expected) = design.as_ref().and_then(|d| d.expected_dynamic_max_mm) {
-        let got = resp.d_max() * 1e3;
-        if got == expected {
-            errln!(
-                "design: d_max {} mm, as in the run's result",
-                crate::text::number(got)
-            );
-        } else {
-            errln!(
-                "design: d_max {} mm on this crossing, {} mm in the run's result (the flags changed the crossing)",
-                crate::text::number(got),
-                crate::text::number(expected)
-            );
-        }
-    }
-    let deck = resp.max_deck_acceleration().unwrap_or((0.0, 1));
-    let sweep_rows = match &args.speed_range {
-        Some(r) => {
-            let speeds = r.speeds("--speed-range").map_err(InputError::from)?;
-            Some(sweep::sweep(&cfg, &tmds, &speeds, &DiskFiles).map_err(in_file)?)
-        }
-        None => None,
-    };
-    let (w, _) = beam.modes();
-    let (f, zeta) = tuning(&tmds, beam.omega1())
-        .into_iter()
-        .map(|t| (t.frequency_ratio, t.damping_ratio))
-        .unzip();
-    let report = SimulateReport {
-        tmdopt_version: crate::VERSION,
-        bridge_frequencies_hz: w
-            .iter()
-            .take(5)
-            .map(|w| w / (2.0 * std::f64::consts::PI))
-            .collect(),
-        vehicle_frequencies_hz: sim.vehicle().frequencies_hz(),
-        static_max_mm: d_static * 1e3,
-        dynamic_max_mm: resp.d_max() * 1e3,
-        daf: perf.daf,
-        code_limit_daf: code_limit_daf(beam.span()),
-        max_acceleration: perf.max_acceleration,
-        max_acceleration_m_s2: perf.max_acceleration,
-        max_deck_acceleration: deck.0,
-        max_deck_acceleration_node: deck.1,
-        acceleration_cutoff_hz: sim.acceleration_cutoff_hz(),
-        spans_m: beam.spans().to_vec(),
-        support_nodes: beam.support_nodes().to_vec(),
-        tmd_max_stroke_mm: perf.tmd_max_stroke.iter().map(|s| s * 1e3).collect(),
-        tmd_frequency_ratio: f,
-        tmd_damping_ratio: zeta,
-        contact_lost: perf.contact_lost(),
-        min_contact_force_n: perf.min_contact_force,
-        warnings,
-        design,
-        steps: sim.steps(),
-        dt_s: sim.dt(),
-        dofs: sim.dofs(tmds.len()),
-        bridge_modes: if args.dense {
-            beam.free_dofs()
-        } else {
-            sim.modes()
-        },
-        wall_s,
-        sweep_maxima: sweep_rows.as_deref().map(sweep::maxima),
-        sweep: sweep_rows,
-        config: cfg,
-        on_tyres: sim.vehicle().axles.iter().any(|a| a.tyre.is_some()),
-    };
     if let Some(dir) = &args.out {
-        let node_x: Vec<f64> = (1..=beam.nodes()).map(|n| beam.node_x(n)).collect();
-        files::write_files(dir, &report, &resp, &stat, &node_x)?;
+        write_files(dir, &sim.files)?;
+        // The index last: a failure before it leaves no result.json for files that are
+        // missing (and the folder's previous result.json, if any, stays whole).
+        write_atomic(&dir.join("result.json"), sim.json.as_bytes())?;
     }
     if args.json {
-        outln!("{}", serde_json::to_string_pretty(&report)?)?;
+        outln!("{}", sim.json)?;
     } else {
-        outln!("{}", report.text())?;
+        outln!("{}", sim.text)?;
     }
     Ok(0)
+}
+
+/// The structure's files of `--out DIR`: CSV as given, figures drawn.
+fn write_files(dir: &Path, files: &[OutputFile]) -> anyhow::Result<()> {
+    for f in files {
+        match f {
+            OutputFile::Csv { name, bytes } => write_atomic(&dir.join(name), bytes)?,
+            OutputFile::Figure(fig) => draw(dir, fig)?,
+        }
+    }
+    Ok(())
+}
+
+fn draw(dir: &Path, fig: &Figure) -> std::io::Result<()> {
+    let series: Vec<Series> = fig
+        .series
+        .iter()
+        .map(|(name, points)| Series {
+            name,
+            points: points.clone(),
+        })
+        .collect();
+    line_chart(
+        &dir.join(&fig.name),
+        &Chart {
+            title: &fig.title,
+            x_label: &fig.x_label,
+            y_label: &fig.y_label,
+            log_y: false,
+        },
+        &series,
+        &[],
+    )
 }

@@ -10,5 +10,6 @@ pub mod objective;
 pub mod pareto;
 pub mod performance;
 pub mod robust;
+pub mod simulate;
 pub mod speeds;
 pub mod time_step;

@@ -18,6 +18,7 @@ pub mod pareto;
 pub mod problem;
 pub mod record;
 pub mod simulate;
+pub mod structure;
 
 /// The physics, from [`tmdopt_structures::building`].
 pub use tmdopt_structures::building::{classical, history, model, stationary, synthetic};

@@ -2,9 +2,9 @@
 //! and its plain text, where every number carries its name and unit.
 
 use serde::Serialize;
-use tmdopt_problems::bridge::config::SimulateConfig;
 
-use super::design::DesignSource;
+use super::design_file::DesignSource;
+use crate::bridge::config::SimulateConfig;
 use crate::text::number;
 
 /// The JSON of `tmdopt simulate`. Field names are a public contract.

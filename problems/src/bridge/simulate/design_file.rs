@@ -13,11 +13,11 @@
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
-use tmdopt_problems::bridge::config::{BridgeTmdConfig, SimulateConfig, TmdConfig};
-use tmdopt_problems::catalogue::params_from;
 
-use crate::config::read_toml;
-use crate::error::InputError;
+use crate::bridge::config::{BridgeTmdConfig, SimulateConfig, TmdConfig};
+use crate::build::{params_from, Files};
+use crate::structure::toml_input::parse_toml;
+use crate::structure::{InputError, Structure};
 
 /// What `--design` read.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -58,13 +58,16 @@ fn bad(file: &str, what: impl std::fmt::Display) -> InputError {
 }
 
 /// Reads `--design FILE`.
-pub fn read(path: &Path) -> Result<Design, InputError> {
+pub fn read(path: &Path, files: &dyn Files) -> Result<Design, InputError> {
     let file = path.display().to_string();
+    let text = files
+        .read_text(path)
+        .map_err(|e| bad(&file, format!("cannot read design: {e}")))?;
     if path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
     {
-        let d: DesignToml = read_toml(path)?;
+        let d: DesignToml = parse_toml(&text, &file)?;
         return Ok(Design {
             crossing: None,
             tmds: d.tmd,
@@ -76,12 +79,6 @@ pub fn read(path: &Path) -> Result<Design, InputError> {
             },
         });
     }
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        bad(
-            &file,
-            format!("cannot read design: {}", crate::error::io_message(&e)),
-        )
-    })?;
     let v: serde_json::Value = serde_json::from_str(&text)
         .map_err(|e| bad(&file, format!("not a result JSON nor a .toml design: {e}")))?;
     if let Some(rec) = v.get("recommendation") {
@@ -113,7 +110,10 @@ fn from_run(file: String, v: &serde_json::Value) -> Result<Design, InputError> {
         )
     })?;
     let name = problem.get("name").and_then(|n| n.as_str()).unwrap_or("");
-    if !tmdopt_problems::catalogue::find(name).is_some_and(|e| e.name == "bridge-tmd") {
+    let bridge_problem = Structure::problems(&super::Bridge)
+        .iter()
+        .any(|p| p.eq_ignore_ascii_case(name));
+    if !bridge_problem {
         return Err(bad(
             &file,
             format!("config.problem.name: \"{name}\" is not a bridge-tmd run, it has no TMDs to simulate"),

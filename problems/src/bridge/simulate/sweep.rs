@@ -1,19 +1,16 @@
 //! `tmdopt simulate --speed-range FROM:TO:STEP`: one crossing per speed, in parallel, and
 //! the response against speed (the resonance curve of a railway bridge).
 
-use std::path::Path;
-
 use rayon::prelude::*;
 use serde::Serialize;
-use tmdopt_problems::bridge::config::SimulateConfig;
-use tmdopt_problems::bridge::model::system::Tmd;
-use tmdopt_problems::catalogue::Files;
-use tmdopt_problems::ConfigError;
 
-use crate::output::{csv_bytes, write_atomic};
-use crate::plots::{line_chart, Chart, Series};
-
-pub use crate::crossing::SweepRow;
+pub use super::crossing::SweepRow;
+use crate::bridge::config::SimulateConfig;
+use crate::bridge::model::system::Tmd;
+use crate::build::Files;
+use crate::structure::output::csv_bytes;
+use crate::structure::{Figure, OutputFile};
+use crate::ConfigError;
 
 /// The largest value of a response over the sweep and the speed where it occurs.
 #[derive(Debug, Clone, Serialize)]
@@ -45,7 +42,7 @@ pub fn sweep(
 ) -> Result<Vec<SweepRow>, ConfigError> {
     speeds
         .par_iter()
-        .map(|&speed| crate::crossing::row(cfg, tmds, speed, files))
+        .map(|&speed| super::crossing::row(cfg, tmds, speed, files))
         .collect()
 }
 
@@ -72,36 +69,31 @@ pub fn maxima(rows: &[SweepRow]) -> SweepMaxima {
 }
 
 /// `sweep.csv` and the figures `sweep_displacement.svg`, `sweep_acceleration.svg`
-/// (response against speed) into `dir`.
-pub fn write_sweep(dir: &Path, rows: &[SweepRow]) -> anyhow::Result<()> {
-    write_atomic(&dir.join("sweep.csv"), &csv_bytes(rows)?)?;
+/// (response against speed).
+pub fn files(rows: &[SweepRow]) -> Result<Vec<OutputFile>, String> {
     let pts = |f: fn(&SweepRow) -> f64| rows.iter().map(|r| (r.speed, f(r))).collect();
-    let chart = |title, y_label| Chart {
-        title,
-        x_label: "speed (m/s)",
-        y_label,
-        log_y: false,
-    };
-    line_chart(
-        &dir.join("sweep_displacement.svg"),
-        &chart("Midspan deflection against speed", "d_max (mm)"),
-        &[Series {
-            name: "d_max",
-            points: pts(|r| r.dynamic_max_mm),
-        }],
-        &[],
-    )?;
-    line_chart(
-        &dir.join("sweep_acceleration.svg"),
-        &chart(
-            "Deck acceleration against speed",
-            "max |acceleration| (m/s²)",
+    Ok(vec![
+        OutputFile::Csv {
+            name: "sweep.csv".into(),
+            bytes: csv_bytes(rows)?,
+        },
+        OutputFile::Figure(
+            Figure::new(
+                "sweep_displacement.svg",
+                "Midspan deflection against speed",
+                "speed (m/s)",
+                "d_max (mm)",
+            )
+            .with("d_max", pts(|r| r.dynamic_max_mm)),
         ),
-        &[Series {
-            name: "deck",
-            points: pts(|r| r.max_deck_acceleration),
-        }],
-        &[],
-    )?;
-    Ok(())
+        OutputFile::Figure(
+            Figure::new(
+                "sweep_acceleration.svg",
+                "Deck acceleration against speed",
+                "speed (m/s)",
+                "max |acceleration| (m/s²)",
+            )
+            .with("deck", pts(|r| r.max_deck_acceleration)),
+        ),
+    ])
 }

@@ -2,10 +2,11 @@
 //! `simulate --speed-range` and `assess`, neither of which depends on the other.
 
 use serde::Serialize;
-use tmdopt_problems::bridge::config::SimulateConfig;
-use tmdopt_problems::bridge::model::system::Tmd;
-use tmdopt_problems::catalogue::Files;
-use tmdopt_problems::ConfigError;
+
+use crate::bridge::config::SimulateConfig;
+use crate::bridge::model::system::Tmd;
+use crate::build::Files;
+use crate::ConfigError;
 
 /// One speed of a sweep.
 #[derive(Debug, Clone, Serialize)]

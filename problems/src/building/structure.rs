@@ -1,20 +1,122 @@
-//! `tmdopt simulate --config FILE` for a building config (a `[building]` section): the
-//! responses per floor, printed or as JSON, and with `--out` the files and figures.
+//! The building as a [`Structure`]: `tmdopt simulate` of a building config (a
+//! `[building]` section: the responses per floor, printed or as JSON, and with `--out`
+//! the files and figures) and `tmdopt design` (Den Hartog, Warburton, Sadek et al.,
+//! Tsai–Lin).
 
-use std::path::Path;
 use std::time::Instant;
 
 use serde::Serialize;
-use tmdopt_problems::building::config::SimulateBuildingConfig;
-use tmdopt_problems::building::simulate::{simulate, Responses, Simulation};
 
-use super::SimulateArgs;
-use crate::config::read_toml;
-use crate::error::InputError;
-use crate::output::{csv_bytes, write_atomic};
-use crate::plots::{line_chart, Chart, Series};
-use crate::registry::DiskFiles;
+use super::classical::{tune, Rule};
+use super::config::{BuildingConfig, SimulateBuildingConfig};
+use super::simulate::{simulate, Responses, Simulation};
+use crate::build::Files;
+use crate::structure::output::csv_bytes;
+use crate::structure::toml_input::parse_toml;
+use crate::structure::{
+    ConfigText, DesignOutcome, DesignRequest, Figure, Flag, InputError, OutputFile, Prepared,
+    Section, SimulateFlags, Simulation as Output, Structure, TuningRule,
+};
 use crate::text::number;
+
+/// A shear building under ground motion: a simulate config with a `[building]` section
+/// (its `[excitation]`, `[[tmd]]`), the `building-tmd` problem.
+#[derive(Debug, Clone, Copy)]
+pub struct Building;
+
+impl Structure for Building {
+    fn name(&self) -> &'static str {
+        "building"
+    }
+    fn section(&self) -> &'static str {
+        "building"
+    }
+    fn problems(&self) -> &'static [&'static str] {
+        &["building-tmd"]
+    }
+    fn flags(&self) -> &'static [Flag] {
+        &[]
+    }
+    fn set_in_file(&self) -> &'static str {
+        "[excitation] and [[tmd]]"
+    }
+    fn out_files(&self) -> &'static [(&'static str, &'static str)] {
+        &[
+            (
+                "floors.csv",
+                "floor, displacement_mm, drift_mm, acceleration_m_s2 (RMS, or mean peak over records)",
+            ),
+            ("result.json", "the object --json prints"),
+            ("profile.svg", "displacement and drift per floor"),
+            (
+                "history.csv",
+                "records: time_s, ground_m_s2, top_displacement_mm, top_acceleration_m_s2 and tmdN_stroke_mm of the first record",
+            ),
+            ("history.svg", "records: roof displacement vs time (first record)"),
+        ]
+    }
+    fn prepare<'f>(
+        &self,
+        config: Option<ConfigText<'_>>,
+        _flags: &SimulateFlags,
+        files: &'f (dyn Files + Sync),
+    ) -> Result<Box<dyn Prepared + 'f>, InputError> {
+        let c = config.ok_or_else(|| {
+            InputError::new("a building simulation needs a config with a [building] section")
+        })?;
+        let cfg: SimulateBuildingConfig = parse_toml(c.text, c.origin)?;
+        Ok(Box::new(Ready {
+            cfg,
+            origin: c.origin.to_string(),
+            files,
+        }))
+    }
+    fn design(
+        &self,
+        section: Option<Section<'_>>,
+        request: &DesignRequest,
+    ) -> Result<DesignOutcome, InputError> {
+        let s = section.ok_or_else(|| {
+            InputError::new("a building design needs a config with a [building] section")
+        })?;
+        design(s, request)
+    }
+}
+
+/// A parsed building config, ready to run.
+struct Ready<'f> {
+    cfg: SimulateBuildingConfig,
+    origin: String,
+    files: &'f (dyn Files + Sync),
+}
+
+impl Prepared for Ready<'_> {
+    fn identity(&self) -> serde_json::Value {
+        serde_json::to_value(&self.cfg).expect("a config serialises")
+    }
+    fn notes(&self) -> Vec<String> {
+        Vec::new()
+    }
+    fn run(self: Box<Self>) -> Result<Output, InputError> {
+        let start = Instant::now();
+        let sim = simulate(&self.cfg, self.files)
+            .map_err(|e| InputError::new(format!("{}: {e}", self.origin)))?;
+        let wall_s = start.elapsed().as_secs_f64();
+        let messages = sim
+            .warnings
+            .iter()
+            .map(|w| format!("warning: {w}"))
+            .collect();
+        let report = BuildingReport::new(&sim, self.cfg, wall_s);
+        Ok(Output {
+            json: serde_json::to_string_pretty(&report)
+                .map_err(|e| InputError::new(e.to_string()))?,
+            text: report.text(),
+            messages,
+            files: files(&sim).map_err(InputError::new)?,
+        })
+    }
+}
 
 /// Responses of one kind per floor in report units: mm, m/s², kN.
 #[derive(Debug, Serialize)]
@@ -179,60 +281,6 @@ impl BuildingReport {
     }
 }
 
-/// Refuses the bridge-only flags with a building config.
-fn bridge_only_flag(args: &SimulateArgs) -> Option<&'static str> {
-    [
-        (args.design.is_some(), "--design"),
-        (args.speed.is_some(), "--speed"),
-        (args.dt.is_some(), "--dt"),
-        (args.contact.is_some(), "--contact"),
-        (args.smooth, "--smooth"),
-        (args.road_class.is_some(), "--road-class"),
-        (args.road_seed.is_some(), "--road-seed"),
-        (args.road_harmonics.is_some(), "--road-harmonics"),
-        (!args.tmd.is_empty(), "--tmd"),
-        (args.dense, "--dense"),
-        (args.modes.is_some(), "--modes"),
-        (args.speed_range.is_some(), "--speed-range"),
-    ]
-    .into_iter()
-    .find(|(set, _)| *set)
-    .map(|(_, f)| f)
-}
-
-/// Runs `tmdopt simulate` on the building config at `path`.
-pub fn simulate_building(args: &SimulateArgs, path: &Path) -> anyhow::Result<i32> {
-    if let Some(flag) = bridge_only_flag(args) {
-        return Err(InputError::new(format!(
-            "{flag}: applies to bridge simulations; {} is a building config (set its [excitation] and [[tmd]] in the file)",
-            path.display()
-        ))
-        .into());
-    }
-    let cfg: SimulateBuildingConfig = read_toml(path)?;
-    if let Some(dir) = &args.out {
-        let identity = [("config", serde_json::to_value(&cfg)?)];
-        crate::output::claim_out_dir(dir, "result.json", &identity, args.force)?;
-    }
-    let start = Instant::now();
-    let sim = simulate(&cfg, &DiskFiles)
-        .map_err(|e| InputError::new(format!("{}: {e}", path.display())))?;
-    let wall_s = start.elapsed().as_secs_f64();
-    for w in &sim.warnings {
-        errln!("warning: {w}");
-    }
-    let report = BuildingReport::new(&sim, cfg, wall_s);
-    if let Some(dir) = &args.out {
-        write_files(dir, &report, &sim)?;
-    }
-    if args.json {
-        outln!("{}", serde_json::to_string_pretty(&report)?)?;
-    } else {
-        outln!("{}", report.text())?;
-    }
-    Ok(0)
-}
-
 #[derive(Serialize)]
 struct FloorRow {
     floor: usize,
@@ -241,7 +289,8 @@ struct FloorRow {
     acceleration_m_s2: f64,
 }
 
-fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow::Result<()> {
+/// `floors.csv`, `profile.svg`, and for records `history.csv` and `history.svg`.
+fn files(sim: &Simulation) -> Result<Vec<OutputFile>, String> {
     let main = sim.rms.as_ref().or(sim.peak.as_ref()).map(floors);
     let main = main.expect("a simulation has RMS or peak responses");
     let rows: Vec<FloorRow> = (0..main.displacement_mm.len())
@@ -252,7 +301,6 @@ fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow:
             acceleration_m_s2: main.acceleration[i],
         })
         .collect();
-    write_atomic(&dir.join("floors.csv"), &csv_bytes(&rows)?)?;
     let by_floor = |v: &[f64]| -> Vec<(f64, f64)> {
         v.iter()
             .enumerate()
@@ -264,26 +312,22 @@ fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow:
     } else {
         "mean peak"
     };
-    line_chart(
-        &dir.join("profile.svg"),
-        &Chart {
-            title: &format!("Floor responses ({what})"),
-            x_label: "mm",
-            y_label: "floor",
-            log_y: false,
+    let mut out = vec![
+        OutputFile::Csv {
+            name: "floors.csv".into(),
+            bytes: csv_bytes(&rows)?,
         },
-        &[
-            Series {
-                name: "displacement",
-                points: by_floor(&main.displacement_mm),
-            },
-            Series {
-                name: "drift",
-                points: by_floor(&main.drift_mm),
-            },
-        ],
-        &[],
-    )?;
+        OutputFile::Figure(
+            Figure::new(
+                "profile.svg",
+                &format!("Floor responses ({what})"),
+                "mm",
+                "floor",
+            )
+            .with("displacement", by_floor(&main.displacement_mm))
+            .with("drift", by_floor(&main.drift_mm)),
+        ),
+    ];
     if let Some(h) = &sim.histories {
         let mut header = vec![
             "time_s".to_string(),
@@ -292,8 +336,9 @@ fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow:
             "top_acceleration_m_s2".into(),
         ];
         header.extend((0..h.strokes.len()).map(|i| format!("tmd{i}_stroke_mm")));
+        let e = |e: csv::Error| e.to_string();
         let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(&header)?;
+        w.write_record(&header).map_err(e)?;
         for k in 0..h.time.len() {
             let mut row = vec![
                 h.time[k],
@@ -302,34 +347,103 @@ fn write_files(dir: &Path, report: &BuildingReport, sim: &Simulation) -> anyhow:
                 h.top_acceleration[k],
             ];
             row.extend(h.strokes.iter().map(|s| s[k] * 1e3));
-            w.write_record(row.iter().map(|v| v.to_string()))?;
+            w.write_record(row.iter().map(|v| v.to_string()))
+                .map_err(e)?;
         }
-        write_atomic(&dir.join("history.csv"), &w.into_inner()?)?;
-        line_chart(
-            &dir.join("history.svg"),
-            &Chart {
-                title: "Roof displacement, first record",
-                x_label: "time (s)",
-                y_label: "displacement (mm)",
-                log_y: false,
-            },
-            &[Series {
-                name: "roof",
-                points: h
-                    .time
+        out.push(OutputFile::Csv {
+            name: "history.csv".into(),
+            bytes: w.into_inner().map_err(|e| e.to_string())?,
+        });
+        out.push(OutputFile::Figure(
+            Figure::new(
+                "history.svg",
+                "Roof displacement, first record",
+                "time (s)",
+                "displacement (mm)",
+            )
+            .with(
+                "roof",
+                h.time
                     .iter()
                     .zip(&h.top_displacement)
                     .map(|(t, x)| (*t, x * 1e3))
                     .collect(),
-            }],
-            &[],
-        )?;
+            ),
+        ));
     }
-    // The index last: a failure before it leaves no result.json for files that are
-    // missing (and the folder's previous result.json, if any, stays whole).
-    write_atomic(
-        &dir.join("result.json"),
-        serde_json::to_string_pretty(report)?.as_bytes(),
-    )?;
-    Ok(())
+    Ok(out)
+}
+
+/// `tmdopt design` for a building.
+fn design(s: Section<'_>, request: &DesignRequest) -> Result<DesignOutcome, InputError> {
+    if request.node.is_some() {
+        return Err(InputError::new(
+            "--node: applies to bridges; a building takes --floor",
+        ));
+    }
+    let cfg: BuildingConfig = parse_toml(s.text, s.origin)?;
+    let building = cfg.check().map_err(|e| s.error(e))?;
+    let rule = match request.method {
+        TuningRule::DenHartog => Rule::DenHartog,
+        TuningRule::Warburton => Rule::Warburton,
+        TuningRule::Sadek => Rule::Sadek,
+        TuningRule::TsaiLin => Rule::TsaiLin,
+    };
+    let mass = request.mass.unwrap_or(0.03 * building.total_mass());
+    let floor = request.floor.unwrap_or(building.floors());
+    let t = tune(&building, rule, mass, floor).map_err(|e| InputError::new(format!("--{e}")))?;
+    let mut warnings = Vec::new();
+    if t.mu > 0.1 {
+        warnings.push(format!(
+            "--mass: {mass} kg gives mu = {:.3} > 0.1; the classical rules are meant for light TMDs",
+            t.mu
+        ));
+    }
+    let name = request.method.name();
+    let r = BuildingDesignReport {
+        method: name,
+        floor: t.tmd.floor,
+        mass: t.tmd.mass,
+        k: t.tmd.k,
+        c: t.tmd.c,
+        mu: t.mu,
+        f: t.f,
+        zeta: t.zeta,
+        modal_mass: t.modal_mass,
+        omega: t.omega,
+        tmdopt_version: crate::VERSION,
+    };
+    Ok(DesignOutcome {
+        json: serde_json::to_string_pretty(&r).map_err(|e| InputError::new(e.to_string()))?,
+        text: format!(
+            "{name} TMD on floor {}: m = {:.1} kg, k = {:.6e} N/m, c = {:.6e} N s/m (mu = {:.5}, f = {:.5}, zeta = {:.5})",
+            t.tmd.floor, t.tmd.mass, t.tmd.k, t.tmd.c, t.mu, t.f, t.zeta
+        ),
+        warnings,
+    })
+}
+
+/// The JSON of `tmdopt design` for a building. Field names are a public contract.
+#[derive(Debug, Serialize)]
+struct BuildingDesignReport {
+    method: &'static str,
+    /// 1-based floor.
+    floor: usize,
+    /// Mass (kg).
+    mass: f64,
+    /// Stiffness (N/m).
+    k: f64,
+    /// Damping (N·s/m).
+    c: f64,
+    /// Mass ratio to the first mode's modal mass (mode = 1 at the floor).
+    mu: f64,
+    /// Frequency ratio f_TMD / f_1.
+    f: f64,
+    /// Damping ratio of the TMD.
+    zeta: f64,
+    /// Modal mass of the first mode at the floor (kg).
+    modal_mass: f64,
+    /// First circular frequency (rad/s).
+    omega: f64,
+    tmdopt_version: &'static str,
 }
