@@ -187,8 +187,8 @@ fn flag_errors_are_one_line() {
     assert!(o.status.success() && String::from_utf8_lossy(&o.stdout).contains("--quiet"));
 }
 
-/// `simulate --help` lists exactly the files `--out` writes, for a bridge with a speed
-/// sweep (which writes every bridge file) and for a building under records (which
+/// `simulate --help` lists exactly the files `--out` writes, for a bridge with a TMD and
+/// a speed sweep (which writes every bridge file) and for a building under records (which
 /// writes every building file).
 #[test]
 fn simulate_help_lists_the_files_it_writes() {
@@ -223,6 +223,8 @@ fn simulate_help_lists_the_files_it_writes() {
         out.to_str().unwrap(),
         "--speed-range",
         "24:25:1",
+        "--tmd",
+        "18:4498.2:2.0e7:5000",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(listed(bridge), written(&out), "{help}");

@@ -49,6 +49,7 @@ fn row(
 ) -> anyhow::Result<Row> {
     let response = p.response(&x)?;
     let tmds = p.tmds_at(&x);
+    let perf = summarise(&response, p.d_static(), &tmds);
     let scenario = case.trim_start_matches("scenario ");
     Ok(Row {
         id: format!(
@@ -66,7 +67,7 @@ fn row(
         optimizer: optimizer.into(),
         speed: p.crossing().speed(),
         masses: p.tmd_specs().iter().map(|t| t.mass).collect(),
-        perf: summarise(&response, p.d_static()),
+        perf,
         x,
         run,
         response,
@@ -165,7 +166,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
                 .iter()
                 .map(|(_, _, tmds)| {
                     let r = p.crossing().simulate_with(tmds, false)?;
-                    Ok(summarise(&r, p.d_static()))
+                    Ok(summarise(&r, p.d_static(), tmds))
                 })
                 .collect()
         })

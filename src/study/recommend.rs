@@ -267,6 +267,7 @@ mod tests {
             max_deck_acceleration: None,
             max_stroke: stroke_mm / 1e3,
             tmd_max_stroke: vec![stroke_mm / 1e3],
+            tmd_max_force: vec![1e4],
             min_contact_force: vec![min_force, 1e4],
         }
     }

@@ -461,7 +461,7 @@ fn tmds_performance(
     } else {
         crossing.simulate_with(tmds, false)?
     };
-    Ok(summarise(&r, d_static))
+    Ok(summarise(&r, d_static, tmds))
 }
 
 impl Problem for BridgeTmd {
@@ -609,6 +609,7 @@ impl BridgeTmd {
         out.insert("tmd_frequency_ratio".into(), json!(f));
         out.insert("tmd_damping_ratio".into(), json!(zeta));
         out.insert("tmd_max_stroke_mm".into(), json!(mm));
+        out.insert("tmd_max_force_n".into(), json!(p.tmd_max_force));
         if self.on_tyres() {
             out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
             out.insert("contact_lost".into(), json!(p.contact_lost()));

@@ -31,6 +31,9 @@ pub struct Performance {
     pub max_stroke: f64,
     /// Largest |stroke| of every TMD (m).
     pub tmd_max_stroke: Vec<f64>,
+    /// Largest |force| of every TMD's spring and damper together on the deck (N,
+    /// [`Response::tmd_forces`]): what its anchorage must carry.
+    pub tmd_max_force: Vec<f64>,
     /// Smallest contact force of every axle during the crossing (N, compression
     /// positive; [`Response::min_contact_force`]): below zero a bilateral tyre pulled the
     /// road, exactly zero a unilateral one left it.
@@ -88,8 +91,28 @@ pub fn contact_warning(contact: Contact, min_force: &[f64]) -> Option<String> {
     ))
 }
 
-/// Performance from a response and the static deflection (m).
-pub fn summarise(r: &Response, d_static: f64) -> Performance {
+/// The largest |value| of a history (0 for none).
+fn peak(v: impl IntoIterator<Item = f64>) -> f64 {
+    v.into_iter().fold(0.0, |m, x| f64::max(m, x.abs()))
+}
+
+/// The largest |force| of every TMD's spring, of its damper and of both together on the
+/// deck over the crossing (N), as `(spring, damper, total)` lists in TMD order.
+pub fn tmd_max_forces(r: &Response, tmds: &[Tmd]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut out = (Vec::new(), Vec::new(), Vec::new());
+    for (j, t) in tmds.iter().enumerate() {
+        let (spring, damper) = r.tmd_forces(j, t);
+        out.0.push(peak(spring.iter().copied()));
+        out.1.push(peak(damper.iter().copied()));
+        out.2
+            .push(peak(spring.iter().zip(&damper).map(|(s, d)| s + d)));
+    }
+    out
+}
+
+/// Performance from a response, the static deflection (m) and the TMDs it was computed
+/// with.
+pub fn summarise(r: &Response, d_static: f64, tmds: &[Tmd]) -> Performance {
     let d_max = r.d_max();
     Performance {
         d_max,
@@ -109,6 +132,7 @@ pub fn summarise(r: &Response, d_static: f64) -> Performance {
             .iter()
             .map(|s| s.iter().fold(0.0, |m, v| f64::max(m, v.abs())))
             .collect(),
+        tmd_max_force: tmd_max_forces(r, tmds).2,
         min_contact_force: r.min_contact_force(),
     }
 }

@@ -11,11 +11,11 @@ use super::classical::{tune, Rule};
 use super::config::{BuildingConfig, SimulateBuildingConfig};
 use super::simulate::{simulate, Responses, Simulation};
 use crate::build::Files;
-use crate::structure::output::csv_bytes;
+use crate::structure::output::{csv_bytes, q};
 use crate::structure::toml_input::parse_toml;
 use crate::structure::{
     ConfigText, DesignOutcome, DesignRequest, Figure, Flag, InputError, OutputFile, Prepared,
-    Section, SimulateFlags, Simulation as Output, Structure, TuningRule,
+    Quantity, Section, SimulateFlags, Simulation as Output, Structure, TuningRule,
 };
 use crate::text::number;
 
@@ -39,6 +39,9 @@ impl Structure for Building {
     }
     fn set_in_file(&self) -> &'static str {
         "[excitation] and [[tmd]]"
+    }
+    fn outputs(&self) -> &'static [Quantity] {
+        FIELDS
     }
     fn out_files(&self) -> &'static [(&'static str, &'static str)] {
         &[
@@ -141,6 +144,59 @@ fn floors(r: &Responses) -> Floors {
         tmd_stroke_mm: mm(&r.stroke),
     }
 }
+
+/// Every field of [`BuildingReport`]'s JSON, in its order (the `rms_…` fields for
+/// stationary excitation, the `peak_…` and `record_rms` for records).
+const FIELDS: &[Quantity] = &[
+    q("tmdopt_version", "text", "tmdopt version"),
+    q("domain", "text", "frequency (stationary) or time (records)"),
+    q(
+        "frequencies_hz",
+        "Hz",
+        "natural frequencies of the bare building",
+    ),
+    q(
+        "frequencies_with_tmds_hz",
+        "Hz",
+        "undamped frequencies with the TMDs",
+    ),
+    q(
+        "rms_displacement_mm",
+        "mm",
+        "stationary: RMS displacement per floor",
+    ),
+    q("rms_drift_mm", "mm", "stationary: RMS drift per storey"),
+    q(
+        "rms_acceleration",
+        "m/s²",
+        "stationary: RMS absolute acceleration per floor",
+    ),
+    q(
+        "peak_displacement_mm",
+        "mm",
+        "records: mean peak displacement per floor",
+    ),
+    q("peak_drift_mm", "mm", "records: mean peak drift per storey"),
+    q(
+        "peak_acceleration",
+        "m/s²",
+        "records: mean peak acceleration per floor",
+    ),
+    q("tmd_stroke_mm", "mm", "per TMD: RMS or mean peak stroke"),
+    q("base_shear_kn", "kN", "RMS or mean peak base shear"),
+    q("drift_ratio", "–", "per storey: drift / storey height"),
+    q(
+        "record_rms",
+        "table",
+        "records: RMS over the samples of every response",
+    ),
+    q("tmd_frequency_ratio", "–", "per TMD, √(k/m)/ω₁"),
+    q("tmd_damping_ratio", "–", "per TMD, c/(2√(k·m))"),
+    q("records", "–", "number of records (0: stationary)"),
+    q("warnings", "text", "caveats, also on stderr"),
+    q("wall_s", "s", "wall time"),
+    q("config", "table", "the config as simulated"),
+];
 
 /// The JSON of `tmdopt simulate` for a building. Field names are a public contract.
 #[derive(Debug, Serialize)]

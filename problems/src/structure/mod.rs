@@ -15,7 +15,7 @@ pub mod output;
 pub mod toml_input;
 
 pub use flags::{DesignRequest, Flag, SimulateFlags, TuningRule};
-pub use output::{Figure, OutputFile, Simulation};
+pub use output::{Figure, OutputFile, Quantity, Simulation};
 
 use crate::build::Files;
 
@@ -93,6 +93,10 @@ pub trait Structure: Send + Sync {
     /// Where a config of it sets what the refused flags would (`[excitation] and
     /// [[tmd]]`), for messages.
     fn set_in_file(&self) -> &'static str;
+
+    /// Every field of its `simulate --json` document, in the document's order (optional
+    /// fields included).
+    fn outputs(&self) -> &'static [Quantity];
 
     /// The files `simulate --out DIR` writes for it, as `(file, what it holds)`: the
     /// help text and docs/OUTPUTS.md list them from here.

@@ -3,6 +3,30 @@
 //! (CSV bytes, figures as series) so that the application renders them without knowing
 //! the structure.
 
+/// One field of a structure's `simulate` document: its JSON name, unit and meaning,
+/// declared once beside the struct that serialises it ([`super::Structure::outputs`]).
+/// The tests check the declarations against the documents (same fields, same order) and
+/// against docs/OUTPUTS.md (every field listed, with its unit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Quantity {
+    /// JSON field name (`tmd_max_force_n`).
+    pub name: &'static str,
+    /// Unit (`N`; `–` for dimensionless numbers, flags and counts; `text`; `table` for a
+    /// nested object described in docs/OUTPUTS.md).
+    pub unit: &'static str,
+    /// What it is, in one line.
+    pub meaning: &'static str,
+}
+
+/// Shorthand for a [`Quantity`] in a declaration table.
+pub const fn q(name: &'static str, unit: &'static str, meaning: &'static str) -> Quantity {
+    Quantity {
+        name,
+        unit,
+        meaning,
+    }
+}
+
 /// One simulation's results.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulation {

@@ -606,6 +606,7 @@ impl Crossing {
         for (j, t) in tmds.iter().enumerate() {
             let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
             out.stroke[j].push(u[nb + nv + j] - u[d]);
+            out.stroke_velocity[j].push(v[nb + nv + j] - v[d]);
         }
     }
 }

@@ -249,8 +249,9 @@ impl RobustBridgeTmd {
         members
             .par_iter()
             .map(|m| {
-                let r = m.crossing.simulate_with(&self.tmds_on(m, x), false)?;
-                Ok(summarise(&r, m.d_static))
+                let tmds = self.tmds_on(m, x);
+                let r = m.crossing.simulate_with(&tmds, false)?;
+                Ok(summarise(&r, m.d_static, &tmds))
             })
             .collect()
     }
@@ -293,7 +294,7 @@ impl RobustBridgeTmd {
                     })
                     .collect();
                 let r = m.crossing.simulate_with(&detuned, false)?;
-                Ok(summarise(&r, m.d_static))
+                Ok(summarise(&r, m.d_static, &detuned))
             })
             .collect()
     }

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::bridge::config::{BridgeTmdConfig, SimulateConfig, TmdConfig};
 use crate::build::{params_from, Files};
-use crate::structure::toml_input::parse_toml;
+use crate::structure::toml_input::parse_without;
 use crate::structure::{InputError, Structure};
 
 /// What `--design` read.
@@ -67,7 +67,8 @@ pub fn read(path: &Path, files: &dyn Files) -> Result<Design, InputError> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
     {
-        let d: DesignToml = parse_toml(&text, &file)?;
+        // A design may be an `assess` config: its [assess] section is not the design's.
+        let (d, _): (DesignToml, _) = parse_without(&text, &file, "assess")?;
         return Ok(Design {
             crossing: None,
             tmds: d.tmd,

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::report::SimulateReport;
-use crate::bridge::model::system::Response;
+use crate::bridge::model::system::{Response, Tmd};
 use crate::structure::output::csv_bytes;
 use crate::structure::{Figure, OutputFile};
 
@@ -32,6 +32,7 @@ pub(super) fn files(
     resp: &Response,
     stat: &[f64],
     node_x: &[f64],
+    tmds: &[Tmd],
 ) -> Result<Vec<OutputFile>, String> {
     let hist: Vec<MidspanRow> = resp
         .time
@@ -71,6 +72,9 @@ pub(super) fn files(
             .into_iter()
             .map(OutputFile::Figure),
     );
+    if !tmds.is_empty() {
+        out.extend(tmd_forces(resp, tmds)?);
+    }
     if let Some(rows) = &report.sweep {
         out.extend(super::sweep::files(rows)?);
     }
@@ -110,4 +114,59 @@ fn figures(resp: &Response, stat: &[f64], node_x: &[f64]) -> [Figure; 2] {
         )
         .with("dynamic", nodes),
     ]
+}
+
+/// `tmd_forces.csv`: every step's time and, per TMD, its stroke and the forces of its
+/// spring, its damper and both on the deck (upward positive); and `tmd_forces.svg`.
+fn tmd_forces(resp: &Response, tmds: &[Tmd]) -> Result<[OutputFile; 2], String> {
+    let forces: Vec<(Vec<f64>, Vec<f64>)> = tmds
+        .iter()
+        .enumerate()
+        .map(|(j, t)| resp.tmd_forces(j, t))
+        .collect();
+    let e = |e: csv::Error| e.to_string();
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["time_s".to_string()];
+    for j in 0..tmds.len() {
+        for q in ["stroke_mm", "spring_n", "damper_n", "force_n"] {
+            header.push(format!("tmd{j}_{q}"));
+        }
+    }
+    w.write_record(&header).map_err(e)?;
+    let mut row = Vec::with_capacity(header.len());
+    for (k, t) in resp.time.iter().enumerate() {
+        row.clear();
+        row.push(*t);
+        for (j, (spring, damper)) in forces.iter().enumerate() {
+            row.extend([
+                resp.stroke[j][k] * 1e3,
+                spring[k],
+                damper[k],
+                spring[k] + damper[k],
+            ]);
+        }
+        w.serialize(&row).map_err(e)?;
+    }
+    let mut fig = Figure::new(
+        "tmd_forces.svg",
+        "TMD force on the deck",
+        "time (s)",
+        "spring + damper force, upward (kN)",
+    );
+    for (j, (spring, damper)) in forces.iter().enumerate() {
+        let pts = resp
+            .time
+            .iter()
+            .zip(spring.iter().zip(damper))
+            .map(|(t, (s, d))| (*t, (s + d) * 1e-3))
+            .collect();
+        fig = fig.with(&format!("tmd[{j}]"), pts);
+    }
+    Ok([
+        OutputFile::Csv {
+            name: "tmd_forces.csv".into(),
+            bytes: w.into_inner().map_err(|e| e.to_string())?,
+        },
+        OutputFile::Figure(fig),
+    ])
 }

@@ -16,9 +16,10 @@ use std::time::Instant;
 use super::config::{code_limit_daf, RoadClass, SimulateConfig};
 use super::model::system::{Crossing, Tmd};
 use super::model::timestep::{auto_dt, check_time_step};
-use super::performance::{contact_warning, summarise, tuning};
+use super::performance::{contact_warning, summarise, tmd_max_forces, tuning};
 use crate::build::Files;
 use crate::structure::toml_input::parse_without;
+use crate::structure::Quantity;
 use crate::structure::{
     ConfigText, DesignOutcome, DesignRequest, Flag, InputError, Prepared, Section, SimulateFlags,
     Simulation, Structure,
@@ -50,6 +51,11 @@ const FILES: &[(&str, &str)] = &[
         "dynamic and static midspan deflection vs time",
     ),
     ("envelope.svg", "largest downward deflection along the span"),
+    (
+        "tmd_forces.csv",
+        "with TMDs: time_s, then per TMD tmdN_stroke_mm, tmdN_spring_n, tmdN_damper_n, tmdN_force_n (on the deck, upward), every time step",
+    ),
+    ("tmd_forces.svg", "with TMDs: each TMD's force on the deck vs time"),
     (
         "sweep.csv",
         "with --speed-range: speed, dynamic_max_mm, daf, max_deck_acceleration: one row per speed",
@@ -95,6 +101,9 @@ impl Structure for Bridge {
     }
     fn set_in_file(&self) -> &'static str {
         "[vehicle], [road] and [[tmd]]"
+    }
+    fn outputs(&self) -> &'static [Quantity] {
+        report::FIELDS
     }
     fn out_files(&self) -> &'static [(&'static str, &'static str)] {
         FILES
@@ -278,7 +287,7 @@ impl Prepared for Ready<'_> {
         let stat = sim.static_crossing().map_err(|e| in_file(e.into()))?;
         let d_static = stat.d_static();
         let stat = stat.midspan;
-        let perf = summarise(&resp, d_static);
+        let perf = summarise(&resp, d_static, &tmds);
         let mut messages = Vec::new();
         let contact = contact_warning(sim.contact(), &perf.min_contact_force);
         if let Some(w) = &contact {
@@ -302,6 +311,7 @@ impl Prepared for Ready<'_> {
             Some(speeds) => Some(sweep::sweep(&cfg, &tmds, speeds, files).map_err(&in_file)?),
             None => None,
         };
+        let (spring, damper, _) = tmd_max_forces(&resp, &tmds);
         let (w, _) = beam.modes();
         let (f, zeta) = tuning(&tmds, beam.omega1())
             .into_iter()
@@ -327,6 +337,9 @@ impl Prepared for Ready<'_> {
             spans_m: beam.spans().to_vec(),
             support_nodes: beam.support_nodes().to_vec(),
             tmd_max_stroke_mm: perf.tmd_max_stroke.iter().map(|s| s * 1e3).collect(),
+            tmd_max_force_n: perf.tmd_max_force.clone(),
+            tmd_max_spring_force_n: spring,
+            tmd_max_damper_force_n: damper,
             tmd_frequency_ratio: f,
             tmd_damping_ratio: zeta,
             contact_lost: perf.contact_lost(),
@@ -344,7 +357,7 @@ impl Prepared for Ready<'_> {
             on_tyres: sim.vehicle().axles.iter().any(|a| a.tyre.is_some()),
         };
         let node_x: Vec<f64> = (1..=beam.nodes()).map(|n| beam.node_x(n)).collect();
-        let out = files::files(&report, &resp, &stat, &node_x).map_err(InputError::new)?;
+        let out = files::files(&report, &resp, &stat, &node_x, &tmds).map_err(InputError::new)?;
         Ok(Simulation {
             json: serde_json::to_string_pretty(&report)
                 .map_err(|e| InputError::new(e.to_string()))?,

@@ -5,7 +5,94 @@ use serde::Serialize;
 
 use super::design_file::DesignSource;
 use crate::bridge::config::SimulateConfig;
+use crate::structure::output::q;
+use crate::structure::Quantity;
 use crate::text::number;
+
+/// Every field of [`SimulateReport`]'s JSON, in its order: the declaration the tests hold
+/// the document and docs/OUTPUTS.md to.
+pub const FIELDS: &[Quantity] = &[
+    q("tmdopt_version", "text", "tmdopt version"),
+    q(
+        "bridge_frequencies_hz",
+        "Hz",
+        "first five bridge frequencies",
+    ),
+    q(
+        "vehicle_frequencies_hz",
+        "Hz",
+        "vehicle frequencies on a rigid road",
+    ),
+    q(
+        "static_max_mm",
+        "mm",
+        "largest midspan deflection of the static crossing",
+    ),
+    q(
+        "dynamic_max_mm",
+        "mm",
+        "largest downward midspan deflection, d_max",
+    ),
+    q("daf", "–", "d_max / d_static"),
+    q("code_limit_daf", "–", "NBR 7187 limit 1.4 − 0.007·L"),
+    q("max_acceleration", "m/s²", "largest |midspan acceleration|"),
+    q(
+        "max_acceleration_m_s2",
+        "m/s²",
+        "largest |midspan acceleration|",
+    ),
+    q(
+        "max_deck_acceleration",
+        "m/s²",
+        "largest |deck acceleration| below the cut-off",
+    ),
+    q("max_deck_acceleration_node", "–", "its 1-based node"),
+    q(
+        "acceleration_cutoff_hz",
+        "Hz",
+        "cut-off of the deck accelerations",
+    ),
+    q("spans_m", "m", "span lengths from the entrance"),
+    q("support_nodes", "–", "1-based support nodes"),
+    q("tmd_max_stroke_mm", "mm", "largest |stroke| per TMD"),
+    q(
+        "tmd_max_force_n",
+        "N",
+        "largest |spring + damper force| on the deck per TMD",
+    ),
+    q("tmd_max_spring_force_n", "N", "largest |k·stroke| per TMD"),
+    q(
+        "tmd_max_damper_force_n",
+        "N",
+        "largest |c·stroke rate| per TMD",
+    ),
+    q("tmd_frequency_ratio", "–", "per TMD, √(k/m)/ω₁"),
+    q("tmd_damping_ratio", "–", "per TMD, c/(2√(k·m))"),
+    q(
+        "min_contact_force_n",
+        "N",
+        "smallest tyre contact force per axle",
+    ),
+    q(
+        "contact_lost",
+        "bool",
+        "some tyre force fell to zero or below",
+    ),
+    q("warnings", "text", "caveats, also on stderr"),
+    q("design", "table", "the --design file the TMDs came from"),
+    q("steps", "–", "time steps"),
+    q("dt_s", "s", "the time step used"),
+    q("dofs", "–", "coupled degrees of freedom"),
+    q("bridge_modes", "–", "bridge modes the fast path integrated"),
+    q("wall_s", "s", "wall time of the dynamic simulation"),
+    q("sweep", "table", "--speed-range: one row per speed"),
+    q(
+        "sweep_maxima",
+        "table",
+        "--speed-range: the largest responses and their speeds",
+    ),
+    q("config", "table", "the config as simulated"),
+];
 
 /// The JSON of `tmdopt simulate`. Field names are a public contract.
 #[derive(Debug, Serialize)]
@@ -44,6 +131,13 @@ pub struct SimulateReport {
     pub support_nodes: Vec<usize>,
     /// Largest |stroke| of each TMD (mm).
     pub tmd_max_stroke_mm: Vec<f64>,
+    /// Largest |force| of each TMD's spring and damper together on the deck (N): what
+    /// its anchorage carries.
+    pub tmd_max_force_n: Vec<f64>,
+    /// Largest |k·stroke| of each TMD (N).
+    pub tmd_max_spring_force_n: Vec<f64>,
+    /// Largest |c·stroke rate| of each TMD (N).
+    pub tmd_max_damper_force_n: Vec<f64>,
     /// Each TMD's frequency ratio f = √(k/m)/ω₁ to the bridge's first mode.
     pub tmd_frequency_ratio: Vec<f64>,
     /// Each TMD's damping ratio ζ = c/(2√(k·m)) (null for c > 0 without spring).
@@ -175,6 +269,12 @@ impl SimulateReport {
             lines.push(format!(
                 "max TMD stroke       {}",
                 list(&self.tmd_max_stroke_mm, "mm")
+            ));
+            lines.push(format!(
+                "max TMD force        {} (spring {}, damper {})",
+                list(&self.tmd_max_force_n, "N"),
+                list(&self.tmd_max_spring_force_n, "N"),
+                list(&self.tmd_max_damper_force_n, "N")
             ));
         }
         if self.on_tyres {

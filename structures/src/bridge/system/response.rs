@@ -5,7 +5,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::super::beam::generalized_eigen;
-use super::Crossing;
+use super::{Crossing, Tmd};
 
 /// Results of one crossing.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,8 +24,13 @@ pub struct Response {
     /// tyre with [`Contact::Unilateral`](super::Contact::Unilateral) is off the surface; the static load of an axle
     /// without a tyre. `[axle][step]`; empty vectors on the d_max-only path.
     pub contact: Vec<Vec<f64>>,
-    /// Stroke of every TMD (its displacement relative to its node) at every step (m).
+    /// Stroke of every TMD (its displacement relative to its node, positive upward) at
+    /// every step (m).
     pub stroke: Vec<Vec<f64>>,
+    /// Rate of every TMD's stroke at every step (m/s): the relative velocity its damper
+    /// sees, as the integrator applies it (the fast path's modal velocities; the static
+    /// correction of the truncated modes is quasi-static and has none). `[tmd][step]`.
+    pub stroke_velocity: Vec<Vec<f64>>,
     /// Largest |vertical acceleration| of every node over the crossing (m/s², supports 0),
     /// from the bridge modes up to the crossing's acceleration cut-off
     /// ([`Crossing::acceleration_cutoff_hz`]); empty on the paths that skip it.
@@ -42,6 +47,7 @@ impl Response {
             node_max: vec![0.0; nodes],
             contact: (0..axles).map(|_| hist()).collect(),
             stroke: (0..tmds).map(|_| hist()).collect(),
+            stroke_velocity: (0..tmds).map(|_| hist()).collect(),
             node_max_acceleration: vec![0.0; nodes],
         }
     }
@@ -54,6 +60,18 @@ impl Response {
             .enumerate()
             .max_by(|a, b| a.1.total_cmp(b.1))
             .map(|(i, a)| (*a, i + 1))
+    }
+
+    /// The force of TMD `j`'s spring and damper on the deck at every step (N, positive
+    /// upward: a TMD above its rest position pulls the deck up), as `(spring, damper)`
+    /// histories: `k·s` and `c·ṡ` with `s` its stroke ([`Response::stroke`]) and `ṡ` its
+    /// rate ([`Response::stroke_velocity`]). Their sum is the force the device's
+    /// anchorage carries, and equals −m·ü of the TMD's mass.
+    pub fn tmd_forces(&self, j: usize, tmd: &Tmd) -> (Vec<f64>, Vec<f64>) {
+        (
+            self.stroke[j].iter().map(|s| tmd.k * s).collect(),
+            self.stroke_velocity[j].iter().map(|v| tmd.c * v).collect(),
+        )
     }
 
     /// d_max: largest downward midspan deflection (m).

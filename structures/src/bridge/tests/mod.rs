@@ -476,6 +476,9 @@ fn fast_path_matches_dense_path() {
             for (a, b) in d.stroke.iter().zip(&f.stroke) {
                 close(a, b, "stroke");
             }
+            for (a, b) in d.stroke_velocity.iter().zip(&f.stroke_velocity) {
+                close(a, b, "stroke velocity");
+            }
         }
     }
 }

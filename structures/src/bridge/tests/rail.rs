@@ -255,6 +255,13 @@ fn assert_paths_agree(sim: &Crossing, tmds: &[Tmd], what: &str) {
         let (w, peak) = worst(a, b);
         assert!(w <= 1e-9 * peak, "{what}, stroke: {w:e} vs {peak:e}");
     }
+    for (a, b) in d.stroke_velocity.iter().zip(&f.stroke_velocity) {
+        let (w, peak) = worst(a, b);
+        assert!(
+            w <= 1e-9 * peak,
+            "{what}, stroke velocity: {w:e} vs {peak:e}"
+        );
+    }
 }
 
 /// The fast path solves the dense path's equations for the new structures and loads:

@@ -119,3 +119,60 @@ fn den_hartog_fixed_points_have_equal_height() {
     }
     assert_relative_eq!(heights[0], heights[1], max_relative = 0.01);
 }
+
+/// The stroke rate that the TMD force history uses (`c·ṡ`) is the velocity the
+/// integrator carries: Newmark's average-acceleration rule integrates every velocity by
+/// the trapezoidal rule, so s(n+1) − s(n) = Δt/2·(ṡ(n) + ṡ(n+1)) holds for the recorded
+/// stroke and stroke rate at every step, on the dense path and on the fast path with
+/// every mode (no static correction). Rounding of the two differences is ~1e-16 of the
+/// TMD's and node's displacements (~1e-3 m); 1e-9 of the peak stroke leaves room for that
+/// and fails for a velocity with the wrong sign, the node's velocity left out, or a
+/// velocity one step late (each off by tens of percent, checked once by hand).
+#[test]
+fn the_stroke_rate_is_the_integrators_velocity() {
+    let sim = super::paper_crossing(
+        BeamParams {
+            basis: super::super::beam::Basis::Modes(super::super::beam::Modes::All),
+            ..BeamParams::default()
+        },
+        3,
+        22.0,
+        2e-3,
+    );
+    let tmds = [
+        Tmd {
+            node: 18,
+            mass: 4498.2,
+            k: 2.0e6,
+            c: 8.0e3,
+        },
+        Tmd {
+            node: 10,
+            mass: 1500.0,
+            k: 9.0e5,
+            c: 2.0e3,
+        },
+    ];
+    let dt = sim.dt();
+    for (path, r) in [
+        ("dense", sim.simulate_dense(&tmds).unwrap()),
+        ("fast", sim.simulate(&tmds).unwrap()),
+    ] {
+        for (j, (s, v)) in r.stroke.iter().zip(&r.stroke_velocity).enumerate() {
+            let peak = s.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            assert!(peak > 1e-4, "{path} tmd {j}: the TMD moves ({peak:e} m)");
+            for n in 0..s.len() - 1 {
+                let gap = (s[n + 1] - s[n]) - 0.5 * dt * (v[n] + v[n + 1]);
+                assert!(
+                    gap.abs() <= 1e-9 * peak,
+                    "{path} tmd {j} step {n}: {gap:e} m vs peak stroke {peak:e} m"
+                );
+            }
+            // The force history is k·s and c·ṡ, step by step.
+            let (spring, damper) = r.tmd_forces(j, &tmds[j]);
+            assert_eq!(spring.len(), s.len());
+            assert_eq!(spring[7].to_bits(), (tmds[j].k * s[7]).to_bits());
+            assert_eq!(damper[7].to_bits(), (tmds[j].c * v[7]).to_bits());
+        }
+    }
+}

@@ -524,6 +524,8 @@ impl<'c> DesignSetup<'c> {
             let node = dot(&self.tmd_psi[j * nb..(j + 1) * nb], u)
                 + res.map_or(0.0, |r| self.residual_dof(r, step, d, (&w.p, &w.fsh)));
             out.stroke[j].push(w.y[0][nv + j] - node);
+            let psi = &self.tmd_psi[j * nb..(j + 1) * nb];
+            out.stroke_velocity[j].push(w.y[1][nv + j] - dot(psi, &w.eta[1]));
         }
     }
 

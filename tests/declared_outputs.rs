@@ -1,0 +1,146 @@
+//! Outputs declared once: every structure's `simulate --json` document has exactly the
+//! fields its [`Structure::outputs`] declares, in that order, and docs/OUTPUTS.md lists
+//! every declared field with its unit. A field added to a report without its
+//! declaration, a declaration without the field, or either without its line in the docs
+//! fails here; so does a structure added without an example below.
+
+mod common;
+
+use common::tmdopt;
+use tmdopt_problems::structure::Quantity;
+use tmdopt_problems::structures;
+
+/// The `simulate` commands that together write every field of a structure's document
+/// (optional fields included), by structure name.
+fn examples(structure: &str) -> Vec<Vec<&'static str>> {
+    match structure {
+        // A TMD, a design file and a speed sweep: every optional bridge field.
+        "bridge" => vec![vec![
+            "simulate",
+            "--json",
+            "--design",
+            "configs/designs/paper-s1-optimum.toml",
+            "--speed-range",
+            "24:26:2",
+        ]],
+        // Stationary (rms_…) and records (peak_…, record_rms).
+        "building" => vec![
+            vec![
+                "simulate",
+                "--json",
+                "--config",
+                "configs/simulate/building-sadek10.toml",
+            ],
+            vec![
+                "simulate",
+                "--json",
+                "--config",
+                "configs/simulate/building-records.toml",
+            ],
+        ],
+        other => panic!("structure {other}: add the simulate commands that write its fields"),
+    }
+}
+
+/// The top-level keys of a pretty-printed JSON object, in document order (serde_json's
+/// `Value` would sort them).
+fn top_level_keys(json: &str) -> Vec<String> {
+    json.lines()
+        .filter_map(|l| l.strip_prefix("  \""))
+        .filter_map(|l| l.split_once("\":").map(|(k, _)| k.to_string()))
+        .collect()
+}
+
+fn names(q: &[Quantity]) -> Vec<&str> {
+    q.iter().map(|q| q.name).collect()
+}
+
+#[test]
+fn every_document_has_exactly_its_declared_fields() {
+    for st in structures::all() {
+        let declared = names(st.outputs());
+        let mut seen = vec![false; declared.len()];
+        for args in examples(st.name()) {
+            let o = tmdopt(&args);
+            assert!(
+                o.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            let keys = top_level_keys(&String::from_utf8_lossy(&o.stdout));
+            // In declared order: each key is declared, after the one before it.
+            let mut at = 0;
+            for k in &keys {
+                let Some(i) = declared[at..].iter().position(|d| d == k) else {
+                    panic!(
+                        "{}: {args:?} writes {k:?}, not declared (or declared before {:?})",
+                        st.name(),
+                        declared.get(at.wrapping_sub(1))
+                    );
+                };
+                at += i + 1;
+                seen[at - 1] = true;
+            }
+        }
+        let missing: Vec<&str> = declared
+            .iter()
+            .zip(&seen)
+            .filter(|(_, s)| !**s)
+            .map(|(d, _)| *d)
+            .collect();
+        assert!(
+            missing.is_empty(),
+            "{}: declared but never written: {missing:?}",
+            st.name()
+        );
+    }
+}
+
+#[test]
+fn outputs_md_lists_every_declared_field_with_its_unit() {
+    let doc = std::fs::read_to_string("docs/OUTPUTS.md").unwrap();
+    // Units that the docs write in words or as a table of their own.
+    let unwritten = ["–", "text", "table", "bool"];
+    for st in structures::all() {
+        for q in st.outputs() {
+            let tag = format!("`{}`", q.name);
+            let rows: Vec<&str> = doc
+                .lines()
+                .filter(|l| l.starts_with('|') && l.contains(&tag))
+                .collect();
+            assert!(
+                !rows.is_empty(),
+                "docs/OUTPUTS.md: no table row lists {tag} ({} output: {})",
+                st.name(),
+                q.meaning
+            );
+            if !unwritten.contains(&q.unit) {
+                assert!(
+                    rows.iter().any(|r| r.contains(q.unit)),
+                    "docs/OUTPUTS.md: the row of {tag} does not give its unit {}: {rows:?}",
+                    q.unit
+                );
+            }
+        }
+    }
+}
+
+/// `simulate --help` lists the files of every structure from its declaration.
+#[test]
+fn simulate_help_lists_every_structures_files() {
+    let o = tmdopt(&["simulate", "--help"]);
+    let help = String::from_utf8_lossy(&o.stdout);
+    for st in structures::all() {
+        assert!(
+            help.contains(&format!("For a {} config:", st.name())),
+            "{help}"
+        );
+        for (file, _) in st.out_files() {
+            assert!(
+                help.contains(file),
+                "{}: {file} missing from --help",
+                st.name()
+            );
+        }
+    }
+}
