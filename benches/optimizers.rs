@@ -9,6 +9,7 @@ use tmdopt::algorithms::solver::woa::{Woa, WoaConfig};
 use tmdopt::algorithms::OptimizerConfig;
 use tmdopt::algorithms::{Budget, Executor, Problem};
 use tmdopt::problems::testfns::{Function, TestFunction};
+use tmdopt_algorithms::SingleObjective;
 
 const ITERS: u64 = 100;
 

@@ -13,6 +13,7 @@ use tmdopt::algorithms::indicators::hypervolume;
 use tmdopt::algorithms::solver::nsga2::{Nsga2, Nsga2Config};
 use tmdopt::algorithms::{Budget, Executor, OptimizerConfig, Problem};
 use tmdopt::problems::multi::{MultiFunction, MultiTest, MultiTestConfig};
+use tmdopt_algorithms::MultiObjective;
 
 fn median_and_worst(mut v: Vec<f64>) -> (f64, f64) {
     v.sort_by(f64::total_cmp);

@@ -70,7 +70,7 @@ pub struct EvaluateReport<'a> {
     pub points: &'a [Vec<f64>],
     /// Cost of every point (`null` where the evaluation failed or is not finite).
     pub costs: Vec<Option<f64>>,
-    /// The problem's details of every point ([`Problem::details`]; empty objects for
+    /// The problem's details of every point ([`tmdopt_algorithms::Report::details`]; empty objects for
     /// problems without any).
     pub metrics: Vec<serde_json::Map<String, serde_json::Value>>,
     /// Failed evaluations: `{row, error}` (row as in the file).

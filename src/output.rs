@@ -178,7 +178,7 @@ pub struct RunReport<'a> {
     /// Design variables of the best point at one of their bounds (the optimum may lie
     /// beyond: widen the bounds).
     pub at_bounds: Vec<tmdopt_algorithms::AtBound>,
-    /// The problem's details of the best point ([`tmdopt_algorithms::Problem::details`];
+    /// The problem's details of the best point ([`tmdopt_algorithms::Report::details`];
     /// bridge-tmd: `dynamic_max_mm`, `static_max_mm`, `daf`, `code_limit_daf`,
     /// `max_acceleration` (= `max_acceleration_m_s2`), `max_stroke_mm`,
     /// `tmd_max_stroke_mm`, `tmd_frequency_ratio`, `tmd_damping_ratio`,

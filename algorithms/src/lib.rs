@@ -34,6 +34,9 @@ pub use crate::core::executor::{Checkpoint, CheckpointSink, Executor, RunResult,
 pub use crate::core::multi::{Archive, FrontPoint, MultiValue};
 pub use crate::core::observer::{IterationInfo, Observer};
 pub use crate::core::optimizer::{Context, IterationCost, Optimizer, OptimizerState, StepStatus};
-pub use crate::core::problem::{at_bounds, AtBound, BoundSide, Bounds, FnProblem, Problem};
+pub use crate::core::problem::{
+    at_bounds, AtBound, BoundSide, Bounds, FnProblem, MultiObjective, Objective, Parts, Problem,
+    Report, SingleObjective, Varying,
+};
 pub use crate::core::rng::{rng_from_seed, Rng};
 pub use crate::solver::{OptimizerConfig, OptimizerEntry};

@@ -12,7 +12,10 @@ use mpi::topology::SimpleCommunicator;
 use mpi::traits::{Communicator, Root};
 use mpi::Count;
 use rayon::prelude::*;
-use tmdopt_algorithms::{Bounds, EvalError, MultiValue, Problem};
+use tmdopt_algorithms::{
+    Bounds, EvalError, MultiObjective, MultiValue, Objective, Parts, Problem, Report,
+    SingleObjective, Varying,
+};
 
 use super::wire::{self, Items};
 
@@ -262,6 +265,45 @@ impl Problem for Distributed<'_> {
     fn bounds(&self) -> &[Bounds] {
         self.inner.bounds()
     }
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+    /// The inner problem's kind of objective, evaluated here (spread over the ranks).
+    fn objective(&self) -> Objective<'_> {
+        match self.inner.objective() {
+            Objective::Single(_) => Objective::Single(self),
+            Objective::Multi(_) => Objective::Multi(self),
+        }
+    }
+    fn known_optimum(&self) -> Option<f64> {
+        self.inner.known_optimum()
+    }
+    fn variable_names(&self) -> Vec<String> {
+        self.inner.variable_names()
+    }
+    fn variable_units(&self) -> Vec<&'static str> {
+        self.inner.variable_units()
+    }
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings()
+    }
+    fn initial_points(&self) -> Vec<Vec<f64>> {
+        self.inner.initial_points()
+    }
+    fn as_parts(&self) -> Option<&dyn Parts> {
+        self.inner.as_parts()
+    }
+    fn as_report(&self) -> Option<&dyn Report> {
+        self.inner.as_report()
+    }
+    /// A varying objective changes on every rank: [`tmdopt_algorithms::Varying::start_iteration`] here
+    /// tells the workers.
+    fn as_varying(&self) -> Option<&dyn Varying> {
+        self.inner.as_varying().map(|_| self as &dyn Varying)
+    }
+}
+
+impl SingleObjective for Distributed<'_> {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         self.inner.evaluate(x)
     }
@@ -300,6 +342,21 @@ impl Problem for Distributed<'_> {
             })();
         }
     }
+}
+
+impl MultiObjective for Distributed<'_> {
+    fn objectives(&self) -> usize {
+        self.inner.objectives()
+    }
+    fn objective_names(&self) -> Vec<String> {
+        self.inner.objective_names()
+    }
+    fn constraints(&self) -> usize {
+        self.inner.constraints()
+    }
+    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        self.inner.evaluate_multi(x)
+    }
     fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
         let Some(world) = self.world().filter(|_| !xs.is_empty()) else {
             return self.inner.evaluate_multi_batch(xs, out);
@@ -320,64 +377,19 @@ impl Problem for Distributed<'_> {
             Err(e) => out.iter_mut().for_each(|o| *o = Err(e.clone())),
         }
     }
-    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
-        if let Some(world) = self.world() {
-            command(&world, &mut [ITERATION, 0, 0, iteration]);
-        }
-        self.inner.start_iteration(iteration)
-    }
-    fn dim(&self) -> usize {
-        self.inner.dim()
-    }
-    fn known_optimum(&self) -> Option<f64> {
-        self.inner.known_optimum()
-    }
-    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
-        self.inner.metrics(x)
-    }
-    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
-        self.inner.details(x)
-    }
-    fn variable_names(&self) -> Vec<String> {
-        self.inner.variable_names()
-    }
-    fn variable_units(&self) -> Vec<&'static str> {
-        self.inner.variable_units()
-    }
-    fn warnings(&self) -> Vec<String> {
-        self.inner.warnings()
-    }
-    fn objective_varies(&self) -> bool {
-        self.inner.objective_varies()
-    }
-    fn initial_points(&self) -> Vec<Vec<f64>> {
-        self.inner.initial_points()
-    }
-    fn objectives(&self) -> usize {
-        self.inner.objectives()
-    }
-    fn objective_names(&self) -> Vec<String> {
-        self.inner.objective_names()
-    }
-    fn constraints(&self) -> usize {
-        self.inner.constraints()
-    }
-    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        self.inner.evaluate_multi(x)
-    }
     fn reference_point(&self) -> Option<Vec<f64>> {
         self.inner.reference_point()
     }
     fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
         self.inner.known_front(n)
     }
-    fn parts(&self) -> usize {
-        self.inner.parts()
-    }
-    fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError> {
-        self.inner.evaluate_part(x, part)
-    }
-    fn combine_parts(&self, x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {
-        self.inner.combine_parts(x, parts)
+}
+
+impl Varying for Distributed<'_> {
+    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
+        if let Some(world) = self.world() {
+            command(&world, &mut [ITERATION, 0, 0, iteration]);
+        }
+        self.inner.start_iteration(iteration)
     }
 }

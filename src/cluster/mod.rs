@@ -3,7 +3,7 @@
 //! Under `mpirun -n P`, rank 0 owns the optimiser, the RNG, the evaluation count and
 //! every output; the other ranks hold the same problem (built from the same config,
 //! deterministically) and only evaluate what rank 0 sends them:
-//! - `run`: every population (and for a problem with [`Problem::parts`], every
+//! - `run`: every population (and for a problem with [`tmdopt_algorithms::Parts::parts`], every
 //!   design × part pair: the robust bridge's design × sample member) is split over all
 //!   ranks in contiguous blocks, each rank evaluating its block with its rayon threads,
 //!   and the results are gathered in index order. Nothing random happens off rank 0 and

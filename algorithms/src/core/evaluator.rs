@@ -54,7 +54,7 @@ pub struct Evaluator<'p> {
 
 impl<'p> Evaluator<'p> {
     /// Wraps `problem`; `max_evaluations = None` means no limit. With `parallel`, batches go
-    /// through [`Problem::evaluate_batch`] (rayon); otherwise points are evaluated in turn.
+    /// through [`crate::SingleObjective::evaluate_batch`] (rayon); otherwise points are evaluated in turn.
     pub fn new(problem: &'p dyn Problem, max_evaluations: Option<u64>, parallel: bool) -> Self {
         Self {
             problem,
@@ -96,7 +96,7 @@ impl<'p> Evaluator<'p> {
         self.front_trace = front_trace;
     }
 
-    /// Objectives and constraints of a population, in order ([`Problem::evaluate_multi`]),
+    /// Objectives and constraints of a population, in order ([`crate::MultiObjective::evaluate_multi`]),
     /// written to `out` (same length as `xs`): counted, cut short by the budget and
     /// stopped by a failing point exactly like [`Evaluator::evaluate_batch_into`]. NaN
     /// objectives become `+inf`; points not evaluated get `+inf` objectives. Every

@@ -47,7 +47,7 @@ impl<'a> Executor<'a> {
     }
 
     /// The hypervolume reference point of a multi-objective run (one value per
-    /// objective); without one the problem's [`Problem::reference_point`] is used, if it
+    /// objective); without one the problem's [`crate::MultiObjective::reference_point`] is used, if it
     /// has one. Checked when the run starts.
     pub fn reference_point(mut self, reference: Option<Vec<f64>>) -> Self {
         self.reference = reference;

@@ -2,8 +2,8 @@
 //! non-dominated archive the [`crate::Evaluator`] keeps.
 //!
 //! A multi-objective problem is a [`crate::Problem`] whose
-//! [`crate::Problem::objectives`] is more than one: it implements
-//! [`crate::Problem::evaluate_multi`], which returns every objective (all minimised) and
+//! [`crate::MultiObjective::objectives`] is more than one: it implements
+//! [`crate::MultiObjective::evaluate_multi`], which returns every objective (all minimised) and
 //! the values `g_i(x)` of its inequality constraints, feasible when `g_i(x) <= 0`.
 //!
 //! Comparisons follow Deb's constraint domination (Deb 2000; Deb et al. 2002, §V): a
@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 /// constraint value (feasible when `<= 0`).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct MultiValue {
-    /// Objective values, in the order of [`crate::Problem::objective_names`].
+    /// Objective values, in the order of [`crate::MultiObjective::objective_names`].
     pub objectives: Vec<f64>,
     /// Constraint values `g_i(x)`; the point is feasible when all are `<= 0`.
     pub constraints: Vec<f64>,

@@ -94,7 +94,7 @@ pub trait Optimizer: Send {
     }
 
     /// Whether the optimiser handles problems with several objectives
-    /// ([`crate::Problem::objectives`] > 1) through
+    /// ([`crate::MultiObjective::objectives`] > 1) through
     /// [`crate::Evaluator::evaluate_multi_into`]. The default is `false`: the executor
     /// then refuses a multi-objective problem before the run starts.
     fn multi_objective(&self) -> bool {
@@ -110,7 +110,7 @@ pub trait Optimizer: Send {
 
     /// Re-evaluates every cost the optimiser keeps from earlier iterations (a leader's
     /// score, a population's fitness) on the current objective, after the problem changed
-    /// it ([`crate::Problem::objective_varies`]). Called by the executor before
+    /// it ([`crate::Varying`]). Called by the executor before
     /// [`Optimizer::step`], through the counting evaluator.
     fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
         let _ = ctx;

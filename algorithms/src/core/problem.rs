@@ -1,4 +1,5 @@
-//! The [`Problem`] trait: a bounded, continuous minimisation problem.
+//! The [`Problem`] trait (a bounded, continuous minimisation problem) and its capability
+//! traits: [`SingleObjective`], [`MultiObjective`], [`Parts`], [`Report`], [`Varying`].
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -54,7 +55,22 @@ impl Bounds {
     }
 }
 
-/// A bounded, continuous minimisation problem.
+/// A bounded, continuous minimisation problem: the core every problem has (its name,
+/// box, objective and descriptions), and the capabilities some have, each a small trait
+/// that the executor, the bench and the MPI layer ask for (argmin's split):
+///
+/// - the objective ([`Problem::objective`]): one cost ([`SingleObjective`]) or several
+///   objectives and constraints ([`MultiObjective`]); a problem is one or the other, so
+///   none answers a call it cannot serve;
+/// - [`Parts`]: independent pieces of one evaluation, for spreading a population over
+///   more MPI ranks than it has points;
+/// - [`Report`]: named quantities of a design for result files;
+/// - [`Varying`]: an objective that changes with the iteration (a Monte Carlo sample
+///   redrawn every iteration).
+///
+/// Callers holding a `dyn Problem` use the helpers on it (`evaluate`, `objectives`,
+/// `details`, …), which ask for the capability and fall back to what its absence means
+/// (one objective, one part, no metrics, a fixed objective).
 ///
 /// Object safe: a registry holds `Box<dyn Problem>`. `Send + Sync` so that a population
 /// can be evaluated in parallel; implementations must therefore not depend on the order
@@ -72,84 +88,13 @@ pub trait Problem: Send + Sync {
         self.bounds().len()
     }
 
-    /// Cost of `x` (lower is better). `x` lies within [`Problem::bounds`].
-    /// A NaN is treated by the framework as `+inf`; an `Err` stops the run.
-    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError>;
-
-    /// Costs of many points, written to `out` (same length as `xs`). The default runs
-    /// [`Problem::evaluate`] in parallel with rayon; results are independent of the
-    /// thread count because each point is evaluated on its own.
-    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
-        xs.par_iter()
-            .zip(out.par_iter_mut())
-            .for_each(|(x, o)| *o = self.evaluate(x));
-    }
-
-    /// Independent parts of every evaluation, so that one population can be spread
-    /// over more processes than it has points (MPI): the members of a Monte Carlo
-    /// sample. The default, 1, makes an evaluation one piece. A problem with more parts
-    /// implements [`Problem::evaluate_part`] and [`Problem::combine_parts`] so that
-    /// combining the parts of `x`, in part order, gives exactly [`Problem::evaluate`]`(x)`
-    /// (bit for bit: a distributed run equals a run in one process).
-    fn parts(&self) -> usize {
-        1
-    }
-
-    /// The numbers of design `x` on part `part` (`0 <= part < parts()`) that
-    /// [`Problem::combine_parts`] turns into its cost; the default is the cost itself.
-    fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError> {
-        let _ = part;
-        Ok(vec![self.evaluate(x)?])
-    }
-
-    /// [`Problem::evaluate_part`] of every one of `xs` on the same `part`, written to
-    /// `out` (same length as `xs`): a problem whose designs share the work of a part
-    /// (the robust bridge runs them through the member's crossing together) overrides
-    /// it, with results equal to [`Problem::evaluate_part`]'s bit for bit. The default
-    /// evaluates each in parallel with rayon.
-    fn evaluate_part_batch(
-        &self,
-        xs: &[Vec<f64>],
-        part: usize,
-        out: &mut [Result<Vec<f64>, EvalError>],
-    ) {
-        xs.par_iter()
-            .zip(out.par_iter_mut())
-            .for_each(|(x, o)| *o = self.evaluate_part(x, part));
-    }
-
-    /// The cost of `x` from the numbers of each of its parts, in part order (every part
-    /// evaluated without error); the default takes the one part's cost.
-    fn combine_parts(&self, x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {
-        let _ = x;
-        parts
-            .first()
-            .and_then(|p| p.first())
-            .copied()
-            .ok_or_else(|| EvalError::new("combine_parts: no part was evaluated"))
-    }
+    /// The objective: `Objective::Single(self)` for a cost, `Objective::Multi(self)`
+    /// for several objectives.
+    fn objective(&self) -> Objective<'_>;
 
     /// Known global minimum, where one is known (test functions).
     fn known_optimum(&self) -> Option<f64> {
         None
-    }
-
-    /// Named quantities of a design for reports (for example `("daf", 1.4)`); the
-    /// default has none.
-    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
-        let _ = x;
-        Vec::new()
-    }
-
-    /// Everything the problem reports about a design for a result file, by JSON field
-    /// name: the [`Problem::metrics`] as numbers by default; a problem adds flags and
-    /// per-item lists (per axle, per TMD). A `"warnings"` array of strings is shown to the
-    /// user (physically doubtful results: a tyre that lost contact).
-    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
-        self.metrics(x)
-            .into_iter()
-            .map(|(k, v)| (k, serde_json::Value::from(v)))
-            .collect()
     }
 
     /// Names of the design variables, for messages and reports (`tmd[0].k`); the default
@@ -170,72 +115,83 @@ pub trait Problem: Send + Sync {
         Vec::new()
     }
 
-    /// Called by the executor before every iteration (`iteration` = iterations completed
-    /// so far), outside any parallel section. A problem whose objective changes with the
-    /// iteration (a Monte Carlo sample refreshed every iteration) updates itself here; the
-    /// default does nothing.
-    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
-        let _ = iteration;
-        Ok(())
-    }
-
-    /// Whether [`Problem::start_iteration`] may change the objective (a Monte Carlo sample
-    /// redrawn every iteration). Costs from different iterations are then not comparable,
-    /// so the executor re-evaluates the best point on the new objective before every
-    /// iteration and has the optimiser re-score what it keeps
-    /// ([`crate::Optimizer::rescore`]): designs are only ever compared on the same
-    /// objective. The objective may change at `start_iteration(i)` for `i >= 1`; iteration
-    /// 0 runs on the objective the optimiser's `init` saw. The default is `false`.
-    fn objective_varies(&self) -> bool {
-        false
-    }
-
     /// Points the problem suggests for the initial population (for example classical
     /// designs); the default suggests none.
     fn initial_points(&self) -> Vec<Vec<f64>> {
         Vec::new()
     }
 
-    /// Number of objectives: 1 (the default) for a cost, more for a multi-objective
-    /// problem, which implements [`Problem::evaluate_multi`] and is run by an optimiser
-    /// that handles several objectives ([`crate::Optimizer::multi_objective`]).
-    fn objectives(&self) -> usize {
-        1
+    /// Its evaluation in independent parts, if it has more than one.
+    fn as_parts(&self) -> Option<&dyn Parts> {
+        None
     }
 
-    /// Names of the objectives for outputs (`f1`, `tmd_mass`); the default is `cost` for
-    /// one objective and `f1`, `f2`, ... for more.
+    /// What it reports about a design, if anything.
+    fn as_report(&self) -> Option<&dyn Report> {
+        None
+    }
+
+    /// Its objective's dependence on the iteration, if it changes.
+    fn as_varying(&self) -> Option<&dyn Varying> {
+        None
+    }
+}
+
+/// A problem's objective: one cost or several objectives.
+#[derive(Clone, Copy)]
+pub enum Objective<'a> {
+    /// One cost to minimise.
+    Single(&'a dyn SingleObjective),
+    /// Several objectives and constraints.
+    Multi(&'a dyn MultiObjective),
+}
+
+/// A problem with one cost.
+pub trait SingleObjective: Send + Sync {
+    /// Cost of `x` (lower is better). `x` lies within [`Problem::bounds`].
+    /// A NaN is treated by the framework as `+inf`; an `Err` stops the run.
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError>;
+
+    /// Costs of many points, written to `out` (same length as `xs`). The default runs
+    /// [`SingleObjective::evaluate`] in parallel with rayon; results are independent of
+    /// the thread count because each point is evaluated on its own.
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
+        xs.par_iter()
+            .zip(out.par_iter_mut())
+            .for_each(|(x, o)| *o = self.evaluate(x));
+    }
+}
+
+/// A problem with several objectives (and inequality constraints), run by an optimiser
+/// that handles them ([`crate::Optimizer::multi_objective`]).
+pub trait MultiObjective: Send + Sync {
+    /// Number of objectives (at least 2).
+    fn objectives(&self) -> usize;
+
+    /// Names of the objectives for outputs (`f1`, `tmd_mass`); the default is `f1`, `f2`,
+    /// ...
     fn objective_names(&self) -> Vec<String> {
-        match self.objectives() {
-            1 => vec!["cost".to_string()],
-            m => (1..=m).map(|i| format!("f{i}")).collect(),
-        }
+        (1..=self.objectives()).map(|i| format!("f{i}")).collect()
     }
 
-    /// Number of inequality constraints `g(x) <= 0` of [`Problem::evaluate_multi`]; the
-    /// default has none.
+    /// Number of inequality constraints `g(x) <= 0`; the default has none.
     fn constraints(&self) -> usize {
         0
     }
 
-    /// Every objective and constraint of `x` (the multi-objective evaluation). The
-    /// default is the one cost of [`Problem::evaluate`]; a multi-objective problem
-    /// overrides it, and its [`Problem::evaluate`] may then refuse
-    /// ([`EvalError::not_scalar`]): the executor never calls it.
-    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        Ok(MultiValue::new(vec![self.evaluate(x)?]))
-    }
+    /// Every objective and constraint of `x`.
+    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError>;
 
-    /// [`Problem::evaluate_multi`] of many points, in parallel like
-    /// [`Problem::evaluate_batch`].
+    /// [`MultiObjective::evaluate_multi`] of many points, in parallel like
+    /// [`SingleObjective::evaluate_batch`].
     fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
         xs.par_iter()
             .zip(out.par_iter_mut())
             .for_each(|(x, o)| *o = self.evaluate_multi(x));
     }
 
-    /// The hypervolume reference point of a multi-objective problem, where it has a
-    /// conventional one (ZDT: (1.1, 1.1)); the default has none.
+    /// The hypervolume reference point, where it has a conventional one (ZDT: (1.1,
+    /// 1.1)); the default has none.
     fn reference_point(&self) -> Option<Vec<f64>> {
         None
     }
@@ -245,6 +201,221 @@ pub trait Problem: Send + Sync {
     fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
         let _ = n;
         None
+    }
+}
+
+/// Independent parts of every evaluation, so that one population can be spread over more
+/// processes than it has points (MPI): the members of a Monte Carlo sample. Combining the
+/// parts of `x`, in part order, gives exactly the problem's cost of `x` (bit for bit: a
+/// distributed run equals a run in one process).
+pub trait Parts: Send + Sync {
+    /// Number of parts (at least 1).
+    fn parts(&self) -> usize;
+
+    /// The numbers of design `x` on part `part` (`0 <= part < parts()`) that
+    /// [`Parts::combine_parts`] turns into its cost.
+    fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError>;
+
+    /// [`Parts::evaluate_part`] of every one of `xs` on the same `part`, written to `out`
+    /// (same length as `xs`): a problem whose designs share the work of a part (the
+    /// robust bridge runs them through the member's crossing together) overrides it, with
+    /// results equal to [`Parts::evaluate_part`]'s bit for bit. The default evaluates
+    /// each in parallel with rayon.
+    fn evaluate_part_batch(
+        &self,
+        xs: &[Vec<f64>],
+        part: usize,
+        out: &mut [Result<Vec<f64>, EvalError>],
+    ) {
+        xs.par_iter()
+            .zip(out.par_iter_mut())
+            .for_each(|(x, o)| *o = self.evaluate_part(x, part));
+    }
+
+    /// The cost of `x` from the numbers of each of its parts, in part order (every part
+    /// evaluated without error).
+    fn combine_parts(&self, x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError>;
+}
+
+/// What a problem reports about a design, for result files.
+pub trait Report: Send + Sync {
+    /// Named quantities of a design for reports (for example `("daf", 1.4)`); the
+    /// default has none.
+    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        let _ = x;
+        Vec::new()
+    }
+
+    /// Everything the problem reports about a design for a result file, by JSON field
+    /// name: the [`Report::metrics`] as numbers by default; a problem adds flags and
+    /// per-item lists (per axle, per TMD). A `"warnings"` array of strings is shown to the
+    /// user (physically doubtful results: a tyre that lost contact).
+    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
+        metrics_as_details(self.metrics(x))
+    }
+}
+
+/// Metrics as a details map (numbers by name).
+fn metrics_as_details(m: Vec<(String, f64)>) -> serde_json::Map<String, serde_json::Value> {
+    m.into_iter()
+        .map(|(k, v)| (k, serde_json::Value::from(v)))
+        .collect()
+}
+
+/// An objective that changes with the iteration (a Monte Carlo sample refreshed every
+/// iteration). Costs from different iterations are then not comparable, so the executor
+/// re-evaluates the best point on the new objective before every iteration and has the
+/// optimiser re-score what it keeps ([`crate::Optimizer::rescore`]): designs are only
+/// ever compared on the same objective.
+pub trait Varying: Send + Sync {
+    /// Called by the executor before every iteration (`iteration` = iterations completed
+    /// so far), outside any parallel section: the problem updates itself. The objective
+    /// may change at `start_iteration(i)` for `i >= 1`; iteration 0 runs on the objective
+    /// the optimiser's `init` saw.
+    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError>;
+}
+
+/// What the capabilities' absence means, for callers holding a `dyn Problem`.
+impl dyn Problem + '_ {
+    /// The cost of `x`; a multi-objective problem has none ([`EvalError::not_scalar`]).
+    pub fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
+        match self.objective() {
+            Objective::Single(p) => p.evaluate(x),
+            Objective::Multi(p) => Err(EvalError::not_scalar(&self.name(), p.objectives())),
+        }
+    }
+
+    /// [`SingleObjective::evaluate_batch`]; every result an error for a multi-objective
+    /// problem.
+    pub fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
+        match self.objective() {
+            Objective::Single(p) => p.evaluate_batch(xs, out),
+            Objective::Multi(_) => out
+                .iter_mut()
+                .zip(xs)
+                .for_each(|(o, x)| *o = self.evaluate(x)),
+        }
+    }
+
+    /// Number of objectives: 1 for a cost.
+    pub fn objectives(&self) -> usize {
+        match self.objective() {
+            Objective::Single(_) => 1,
+            Objective::Multi(p) => p.objectives(),
+        }
+    }
+
+    /// Names of the objectives: `cost` for one.
+    pub fn objective_names(&self) -> Vec<String> {
+        match self.objective() {
+            Objective::Single(_) => vec!["cost".to_string()],
+            Objective::Multi(p) => p.objective_names(),
+        }
+    }
+
+    /// Number of constraints (none for a cost).
+    pub fn constraints(&self) -> usize {
+        match self.objective() {
+            Objective::Single(_) => 0,
+            Objective::Multi(p) => p.constraints(),
+        }
+    }
+
+    /// Every objective and constraint of `x`: the one cost for a single objective.
+    pub fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        match self.objective() {
+            Objective::Single(p) => Ok(MultiValue::new(vec![p.evaluate(x)?])),
+            Objective::Multi(p) => p.evaluate_multi(x),
+        }
+    }
+
+    /// [`MultiObjective::evaluate_multi`] of many points, in parallel.
+    pub fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
+        match self.objective() {
+            Objective::Single(p) => xs
+                .par_iter()
+                .zip(out.par_iter_mut())
+                .for_each(|(x, o)| *o = p.evaluate(x).map(|f| MultiValue::new(vec![f]))),
+            Objective::Multi(p) => p.evaluate_multi_batch(xs, out),
+        }
+    }
+
+    /// The conventional hypervolume reference point, if any.
+    pub fn reference_point(&self) -> Option<Vec<f64>> {
+        match self.objective() {
+            Objective::Single(_) => None,
+            Objective::Multi(p) => p.reference_point(),
+        }
+    }
+
+    /// About `n` points of the true Pareto front, if known.
+    pub fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
+        match self.objective() {
+            Objective::Single(_) => None,
+            Objective::Multi(p) => p.known_front(n),
+        }
+    }
+
+    /// Named quantities of a design (none without [`Report`]).
+    pub fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        self.as_report().map_or_else(Vec::new, |r| r.metrics(x))
+    }
+
+    /// Everything reported about a design (nothing without [`Report`]).
+    pub fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
+        self.as_report()
+            .map_or_else(serde_json::Map::new, |r| r.details(x))
+    }
+
+    /// Number of parts of an evaluation: 1 without [`Parts`].
+    pub fn parts(&self) -> usize {
+        self.as_parts().map_or(1, |p| p.parts())
+    }
+
+    /// [`Parts::evaluate_part`]; without parts, the one part is the cost.
+    pub fn evaluate_part(&self, x: &[f64], part: usize) -> Result<Vec<f64>, EvalError> {
+        match self.as_parts() {
+            Some(p) => p.evaluate_part(x, part),
+            None => Ok(vec![self.evaluate(x)?]),
+        }
+    }
+
+    /// [`Parts::evaluate_part_batch`]; without parts, the costs.
+    pub fn evaluate_part_batch(
+        &self,
+        xs: &[Vec<f64>],
+        part: usize,
+        out: &mut [Result<Vec<f64>, EvalError>],
+    ) {
+        match self.as_parts() {
+            Some(p) => p.evaluate_part_batch(xs, part, out),
+            None => xs
+                .par_iter()
+                .zip(out.par_iter_mut())
+                .for_each(|(x, o)| *o = self.evaluate(x).map(|f| vec![f])),
+        }
+    }
+
+    /// [`Parts::combine_parts`]; without parts, the one part's cost.
+    pub fn combine_parts(&self, x: &[f64], parts: &[Vec<f64>]) -> Result<f64, EvalError> {
+        match self.as_parts() {
+            Some(p) => p.combine_parts(x, parts),
+            None => parts
+                .first()
+                .and_then(|p| p.first().copied())
+                .ok_or_else(|| EvalError::new("combine_parts: no part was evaluated")),
+        }
+    }
+
+    /// [`Varying::start_iteration`]; nothing to do for a fixed objective.
+    pub fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
+        self.as_varying()
+            .map_or(Ok(()), |v| v.start_iteration(iteration))
+    }
+
+    /// Whether the objective may change between iterations ([`Varying`]).
+    pub fn objective_varies(&self) -> bool {
+        self.as_varying().is_some()
     }
 }
 
@@ -350,11 +521,17 @@ impl Problem for FnProblem {
     fn bounds(&self) -> &[Bounds] {
         &self.bounds
     }
-    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        (self.f)(x)
+    fn objective(&self) -> Objective<'_> {
+        Objective::Single(self)
     }
     fn known_optimum(&self) -> Option<f64> {
         self.optimum
+    }
+}
+
+impl SingleObjective for FnProblem {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
+        (self.f)(x)
     }
 }
 

@@ -618,17 +618,26 @@ impl crate::Problem for Draws {
     fn bounds(&self) -> &[Bounds] {
         self.base.bounds()
     }
+    fn objective(&self) -> crate::Objective<'_> {
+        crate::Objective::Single(self)
+    }
+    fn as_varying(&self) -> Option<&dyn crate::Varying> {
+        Some(self)
+    }
+}
+
+impl crate::SingleObjective for Draws {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         let base = if self.with_base {
-            self.base.evaluate(x)?
+            crate::SingleObjective::evaluate(&self.base, x)?
         } else {
             0.0
         };
         Ok(base + self.luck())
     }
-    fn objective_varies(&self) -> bool {
-        true
-    }
+}
+
+impl crate::Varying for Draws {
     fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
         self.iteration.store(iteration, Ordering::SeqCst);
         Ok(())
@@ -661,7 +670,7 @@ fn a_varying_objective_is_compared_on_equal_terms() {
                 continue;
             }
             let r = run.unwrap();
-            let again = crate::Problem::evaluate(&p, &r.best_x).unwrap();
+            let again = crate::SingleObjective::evaluate(&p, &r.best_x).unwrap();
             assert_eq!(r.best_cost, again, "{} (base {with_base})", opt.name());
             if !with_base {
                 assert_eq!(r.best_cost, p.luck(), "{}", opt.name());

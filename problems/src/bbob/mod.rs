@@ -318,7 +318,7 @@ impl Bbob {
     /// domain the functions' own penalties apply, as in COCO).
     ///
     /// # Panics
-    /// If `x` has the wrong length ([`Problem::evaluate`] returns an error instead).
+    /// If `x` has the wrong length ([`tmdopt_algorithms::SingleObjective::evaluate`] returns an error instead).
     pub fn value(&self, x: &[f64]) -> f64 {
         assert_eq!(x.len(), self.bounds.len(), "point of the wrong dimension");
         self.model.value(x)
@@ -334,6 +334,16 @@ impl Problem for Bbob {
         &self.bounds
     }
 
+    fn known_optimum(&self) -> Option<f64> {
+        Some(self.model.fopt())
+    }
+
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Single(self)
+    }
+}
+
+impl tmdopt_algorithms::SingleObjective for Bbob {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         if x.len() != self.bounds.len() {
             return Err(EvalError::new(format!(
@@ -353,11 +363,6 @@ impl Problem for Bbob {
             *o = self.evaluate(x);
         }
     }
-
-    fn known_optimum(&self) -> Option<f64> {
-        Some(self.model.fopt())
-    }
 }
-
 #[cfg(test)]
 mod tests;

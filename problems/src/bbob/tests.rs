@@ -2,6 +2,7 @@
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use tmdopt_algorithms::SingleObjective;
 
 use tmdopt_algorithms::Problem;
 

@@ -358,7 +358,7 @@ impl BridgeTmd {
 
     /// The costs of `xs` by `per_d_max` ([`BridgeTmd::d_max_cost`]): each crossing runs
     /// the designs [`LANES`](super::model::system::LANES) at a time
-    /// ([`Crossing::d_max_batch`]), bit for bit [`Problem::evaluate`].
+    /// ([`Crossing::d_max_batch`]), bit for bit [`tmdopt_algorithms::SingleObjective::evaluate`].
     fn d_max_costs(
         &self,
         xs: &[Vec<f64>],
@@ -473,47 +473,6 @@ impl Problem for BridgeTmd {
         &self.bounds
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let p = self.performance(x).map_err(eval_error)?;
-        Ok(self.cost(&p))
-    }
-
-    /// With an objective of d_max alone, [`LANES`](super::model::system::LANES) designs
-    /// at a time through each crossing (chunks of the population in parallel); the same
-    /// costs as [`Problem::evaluate`], bit for bit.
-    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
-        let Some(per_d_max) = self.d_max_cost() else {
-            xs.par_iter()
-                .zip(out.par_iter_mut())
-                .for_each(|(x, o)| *o = self.evaluate(x));
-            return;
-        };
-        let chunk = super::model::system::LANES;
-        xs.par_chunks(chunk)
-            .zip(out.par_chunks_mut(chunk))
-            .for_each(|(xs, out)| {
-                for (o, c) in out.iter_mut().zip(self.d_max_costs(xs, per_d_max)) {
-                    *o = c;
-                }
-            });
-    }
-
-    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
-        match self.worst(x, true) {
-            Ok((i, p)) => self.metrics_of(i, &p),
-            Err(_) => Vec::new(),
-        }
-    }
-
-    /// The metrics, and per TMD its tuning (frequency ratio f = ω_TMD/ω₁ to the bridge's
-    /// first mode, damping ratio ζ = c/(2√(k·m))) and largest stroke (mm); per axle the
-    /// smallest contact force (N) and whether contact was lost, with a warning then (under
-    /// bilateral contact only: [`contact_warning`]) and when a TMD's frequency is too
-    /// coarsely resolved by the time step.
-    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
-        self.details_of(x)
-    }
-
     fn variable_names(&self) -> Vec<String> {
         tmd_variable_names(self.tmds.len())
     }
@@ -535,8 +494,60 @@ impl Problem for BridgeTmd {
             .filter_map(|m| self.classical(m).ok())
             .collect()
     }
+
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Single(self)
+    }
+
+    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
+        Some(self)
+    }
 }
 
+impl tmdopt_algorithms::SingleObjective for BridgeTmd {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
+        let p = self.performance(x).map_err(eval_error)?;
+        Ok(self.cost(&p))
+    }
+
+    /// With an objective of d_max alone, [`LANES`](super::model::system::LANES) designs
+    /// at a time through each crossing (chunks of the population in parallel); the same
+    /// costs as [`tmdopt_algorithms::SingleObjective::evaluate`], bit for bit.
+    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
+        let Some(per_d_max) = self.d_max_cost() else {
+            xs.par_iter()
+                .zip(out.par_iter_mut())
+                .for_each(|(x, o)| *o = self.evaluate(x));
+            return;
+        };
+        let chunk = super::model::system::LANES;
+        xs.par_chunks(chunk)
+            .zip(out.par_chunks_mut(chunk))
+            .for_each(|(xs, out)| {
+                for (o, c) in out.iter_mut().zip(self.d_max_costs(xs, per_d_max)) {
+                    *o = c;
+                }
+            });
+    }
+}
+
+impl tmdopt_algorithms::Report for BridgeTmd {
+    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
+        match self.worst(x, true) {
+            Ok((i, p)) => self.metrics_of(i, &p),
+            Err(_) => Vec::new(),
+        }
+    }
+
+    /// The metrics, and per TMD its tuning (frequency ratio f = ω_TMD/ω₁ to the bridge's
+    /// first mode, damping ratio ζ = c/(2√(k·m))) and largest stroke (mm); per axle the
+    /// smallest contact force (N) and whether contact was lost, with a warning then (under
+    /// bilateral contact only: [`contact_warning`]) and when a TMD's frequency is too
+    /// coarsely resolved by the time step.
+    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
+        self.details_of(x)
+    }
+}
 impl BridgeTmd {
     /// Whether the vehicle stands on tyres (a road vehicle): only then do the road-bridge
     /// quantities (NBR 7187's DAF limit, tyre contact forces) apply; a train of moving
@@ -576,7 +587,7 @@ impl BridgeTmd {
         .collect()
     }
 
-    /// [`Problem::details`]: the worst crossing is found once and serves the metrics and
+    /// [`tmdopt_algorithms::Report::details`]: the worst crossing is found once and serves the metrics and
     /// the rest.
     fn details_of(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
         use serde_json::{json, Value};

@@ -296,31 +296,6 @@ impl Problem for BridgeTmdFront {
         &self.bounds
     }
 
-    fn evaluate(&self, _x: &[f64]) -> Result<f64, EvalError> {
-        Err(EvalError::not_scalar("bridge-tmd", self.objectives.len()))
-    }
-
-    fn objectives(&self) -> usize {
-        self.objectives.len()
-    }
-
-    fn objective_names(&self) -> Vec<String> {
-        self.objectives
-            .iter()
-            .map(|o| o.output_name().to_string())
-            .collect()
-    }
-
-    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        self.values(x).map(MultiValue::new).map_err(EvalError::from)
-    }
-
-    fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
-        xs.par_iter()
-            .zip(out.par_iter_mut())
-            .for_each(|(x, o)| *o = self.evaluate_multi(x));
-    }
-
     fn variable_names(&self) -> Vec<String> {
         let mut v = Vec::new();
         if self.variable_mass {
@@ -349,6 +324,39 @@ impl Problem for BridgeTmdFront {
         }
     }
 
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Multi(self)
+    }
+
+    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
+        Some(self)
+    }
+}
+
+impl tmdopt_algorithms::MultiObjective for BridgeTmdFront {
+    fn objectives(&self) -> usize {
+        self.objectives.len()
+    }
+
+    fn objective_names(&self) -> Vec<String> {
+        self.objectives
+            .iter()
+            .map(|o| o.output_name().to_string())
+            .collect()
+    }
+
+    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        self.values(x).map(MultiValue::new).map_err(EvalError::from)
+    }
+
+    fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
+        xs.par_iter()
+            .zip(out.par_iter_mut())
+            .for_each(|(x, o)| *o = self.evaluate_multi(x));
+    }
+}
+
+impl tmdopt_algorithms::Report for BridgeTmdFront {
     /// Each TMD's mass (kg), stiffness (N/m) and damping (N·s/m) of design `x`: what a
     /// designer builds (no simulation).
     fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
@@ -361,6 +369,5 @@ impl Problem for BridgeTmdFront {
         m
     }
 }
-
 #[cfg(test)]
 mod tests;

@@ -93,10 +93,28 @@ impl Problem for BuildingTmdFront {
         self.inner.bounds()
     }
 
-    fn evaluate(&self, _x: &[f64]) -> Result<f64, EvalError> {
-        Err(EvalError::not_scalar("building-tmd", self.objectives.len()))
+    fn variable_names(&self) -> Vec<String> {
+        self.inner.variable_names()
     }
 
+    fn variable_units(&self) -> Vec<&'static str> {
+        self.inner.variable_units()
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings()
+    }
+
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Multi(self)
+    }
+
+    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
+        Some(self)
+    }
+}
+
+impl tmdopt_algorithms::MultiObjective for BuildingTmdFront {
     fn objectives(&self) -> usize {
         self.objectives.len()
     }
@@ -129,25 +147,14 @@ impl Problem for BuildingTmdFront {
         }
         Ok(MultiValue::new(f))
     }
+}
 
-    fn variable_names(&self) -> Vec<String> {
-        self.inner.variable_names()
-    }
-
-    fn variable_units(&self) -> Vec<&'static str> {
-        self.inner.variable_units()
-    }
-
-    fn warnings(&self) -> Vec<String> {
-        self.inner.warnings()
-    }
-
+impl tmdopt_algorithms::Report for BuildingTmdFront {
     /// The single-objective problem's numbers of design `x` (responses, tunings).
     fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
         self.inner.details(x)
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -464,6 +464,50 @@ impl Problem for BuildingTmd {
         &self.bounds
     }
 
+    fn variable_names(&self) -> Vec<String> {
+        self.names.clone()
+    }
+
+    fn variable_units(&self) -> Vec<&'static str> {
+        self.units.clone()
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        if let Excitation::Records { dt, .. } = self.excitation {
+            // The integration is exact, but peaks are read at the samples: a step above a
+            // tenth of the shortest period can miss up to ~5% of a peak.
+            let f_max = self
+                .building
+                .frequencies_hz()
+                .last()
+                .copied()
+                .unwrap_or(0.0);
+            if dt * f_max > 0.1 {
+                w.push(format!(
+                    "excitation dt = {dt} s is more than a tenth of the building's shortest period ({:.3} s): peaks between samples may be missed by up to {:.1}% (1 − cos(π·dt·f)); excitation.output_substeps = N reads them N times per sample exactly",
+                    1.0 / f_max,
+                    (1.0 - (std::f64::consts::PI * dt * f_max).cos()) * 100.0
+                ));
+            }
+        }
+        w
+    }
+
+    fn initial_points(&self) -> Vec<Vec<f64>> {
+        self.initial.clone()
+    }
+
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Single(self)
+    }
+
+    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
+        Some(self)
+    }
+}
+
+impl tmdopt_algorithms::SingleObjective for BuildingTmd {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         let summaries = respond_to(
             &self.building,
@@ -480,7 +524,9 @@ impl Problem for BuildingTmd {
         }
         Ok(v)
     }
+}
 
+impl tmdopt_algorithms::Report for BuildingTmd {
     fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
         let s = self.summaries(x);
         let mut m = Vec::new();
@@ -528,39 +574,5 @@ impl Problem for BuildingTmd {
             ));
         }
         m
-    }
-
-    fn variable_names(&self) -> Vec<String> {
-        self.names.clone()
-    }
-
-    fn variable_units(&self) -> Vec<&'static str> {
-        self.units.clone()
-    }
-
-    fn warnings(&self) -> Vec<String> {
-        let mut w = Vec::new();
-        if let Excitation::Records { dt, .. } = self.excitation {
-            // The integration is exact, but peaks are read at the samples: a step above a
-            // tenth of the shortest period can miss up to ~5% of a peak.
-            let f_max = self
-                .building
-                .frequencies_hz()
-                .last()
-                .copied()
-                .unwrap_or(0.0);
-            if dt * f_max > 0.1 {
-                w.push(format!(
-                    "excitation dt = {dt} s is more than a tenth of the building's shortest period ({:.3} s): peaks between samples may be missed by up to {:.1}% (1 − cos(π·dt·f)); excitation.output_substeps = N reads them N times per sample exactly",
-                    1.0 / f_max,
-                    (1.0 - (std::f64::consts::PI * dt * f_max).cos()) * 100.0
-                ));
-            }
-        }
-        w
-    }
-
-    fn initial_points(&self) -> Vec<Vec<f64>> {
-        self.initial.clone()
     }
 }

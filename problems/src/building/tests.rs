@@ -13,6 +13,7 @@
 
 use approx::assert_relative_eq;
 use serde_json::Value;
+use tmdopt_algorithms::SingleObjective;
 use tmdopt_algorithms::{solver, Budget, Executor, Problem};
 
 use super::config::*;
@@ -667,13 +668,21 @@ fn tsai_lin_is_the_minimax_harmonic_optimum() {
         xi: f64,
         bounds: Vec<Bounds>,
     }
-    impl Problem for Peak {
+    impl tmdopt_algorithms::Problem for Peak {
         fn name(&self) -> String {
             "tsai-lin peak".into()
         }
+
         fn bounds(&self) -> &[Bounds] {
             &self.bounds
         }
+
+        fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+            tmdopt_algorithms::Objective::Single(self)
+        }
+    }
+
+    impl tmdopt_algorithms::SingleObjective for Peak {
         fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
             // Main mass 1, ω₁ = 1: TMD mass μ, frequency f, damping ratio ζ.
             let (f, z, mu, xi) = (x[0], x[1], self.mu, self.xi);

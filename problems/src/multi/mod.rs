@@ -286,10 +286,12 @@ impl Problem for MultiTest {
         &self.bounds
     }
 
-    fn evaluate(&self, _x: &[f64]) -> Result<f64, EvalError> {
-        Err(EvalError::not_scalar(self.function.id(), self.objectives))
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Multi(self)
     }
+}
 
+impl tmdopt_algorithms::MultiObjective for MultiTest {
     fn objectives(&self) -> usize {
         self.objectives
     }
@@ -356,7 +358,6 @@ impl Problem for MultiTest {
         Some(front)
     }
 }
-
 /// The smallest value of ZDT6's `f1 = 1 − e^{−4x} sin⁶(6πx)` on [0, 1]: at the first
 /// maximum of `e^{−4x} sin⁶(6πx)`, found by golden-section search on [0, 1/6] (where
 /// `sin(6πx)` has its first peak); about 0.2807753191.

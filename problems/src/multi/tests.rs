@@ -4,6 +4,7 @@
 
 use super::*;
 use tmdopt_algorithms::indicators::hypervolume;
+use tmdopt_algorithms::MultiObjective;
 
 fn problem(f: MultiFunction) -> MultiTest {
     MultiTest::build(f, &MultiTestConfig::default()).unwrap()

@@ -1,6 +1,6 @@
 //! One interface per structure: what `tmdopt simulate` and `tmdopt design` need from a
 //! bridge, a building or any structure added later, so that the application dispatches
-//! through [`structures`] and knows no structure by name.
+//! through [`crate::structures`] and knows no structure by name.
 //!
 //! A structure is its physics (in `tmdopt-structures`), its problem and config module
 //! (here), an implementation of [`Structure`] and one line in

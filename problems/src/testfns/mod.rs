@@ -193,6 +193,21 @@ impl Problem for TestFunction {
         &self.bounds
     }
 
+    fn known_optimum(&self) -> Option<f64> {
+        let inside = self
+            .optimum_point()
+            .iter()
+            .zip(&self.bounds)
+            .all(|(x, b)| b.contains(*x));
+        inside.then(|| self.function.optimum_value(self.bounds.len()))
+    }
+
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Single(self)
+    }
+}
+
+impl tmdopt_algorithms::SingleObjective for TestFunction {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         Ok(self.value(x))
     }
@@ -204,16 +219,6 @@ impl Problem for TestFunction {
             *o = Ok(self.value(x));
         }
     }
-
-    fn known_optimum(&self) -> Option<f64> {
-        let inside = self
-            .optimum_point()
-            .iter()
-            .zip(&self.bounds)
-            .all(|(x, b)| b.contains(*x));
-        inside.then(|| self.function.optimum_value(self.bounds.len()))
-    }
 }
-
 #[cfg(test)]
 mod tests;

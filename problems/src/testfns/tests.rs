@@ -3,6 +3,7 @@
 use approx::assert_abs_diff_eq;
 use proptest::prelude::*;
 use tmdopt_algorithms::Problem;
+use tmdopt_algorithms::SingleObjective;
 
 use super::*;
 

@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::core::error::EvalError;
-use crate::core::problem::Problem;
+use crate::core::problem::{MultiObjective, Objective, Problem};
 use crate::indicators::hypervolume;
 use crate::{Budget, Checkpoint, Executor, RunResult};
 
@@ -31,9 +31,12 @@ impl Problem for Zdt1 {
     fn bounds(&self) -> &[Bounds] {
         &self.bounds
     }
-    fn evaluate(&self, _x: &[f64]) -> Result<f64, EvalError> {
-        Err(EvalError::not_scalar("zdt1", 2))
+    fn objective(&self) -> Objective<'_> {
+        Objective::Multi(self)
     }
+}
+
+impl MultiObjective for Zdt1 {
     fn objectives(&self) -> usize {
         2
     }

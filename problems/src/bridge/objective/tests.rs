@@ -7,6 +7,7 @@ use approx::assert_relative_eq;
 use tmdopt_algorithms::solver::woa::{Woa, WoaConfig};
 use tmdopt_algorithms::OptimizerConfig;
 use tmdopt_algorithms::{Budget, Executor, Optimizer};
+use tmdopt_algorithms::{Report, SingleObjective};
 
 fn paper(scen: u32, objective: Objective, seed_classical: bool) -> BridgeTmd {
     let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();

@@ -300,8 +300,8 @@ impl RobustBridgeTmd {
     }
 
     /// The cost from each member's d_max (m), in member order: the statistic of the
-    /// sample's d_max and DAF. [`Problem::evaluate_batch`] and
-    /// [`Problem::combine_parts`] both end here, so they agree bit for bit.
+    /// sample's d_max and DAF. [`tmdopt_algorithms::SingleObjective::evaluate_batch`] and
+    /// [`tmdopt_algorithms::Parts::combine_parts`] both end here, so they agree bit for bit.
     fn cost_of(&self, members: &[Member], d_max: Vec<f64>) -> f64 {
         let daf = d_max
             .iter()
@@ -358,6 +358,39 @@ impl Problem for RobustBridgeTmd {
         &self.bounds
     }
 
+    fn variable_names(&self) -> Vec<String> {
+        tmd_variable_names(self.tmds.len())
+    }
+
+    fn variable_units(&self) -> Vec<&'static str> {
+        tmd_variable_units(self.tmds.len())
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
+
+    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
+        tmdopt_algorithms::Objective::Single(self)
+    }
+
+    fn as_parts(&self) -> Option<&dyn tmdopt_algorithms::Parts> {
+        Some(self)
+    }
+
+    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
+        Some(self)
+    }
+
+    /// Varies only when the sample is redrawn during the run (`refresh`).
+    fn as_varying(&self) -> Option<&dyn tmdopt_algorithms::Varying> {
+        self.refresh
+            .is_some()
+            .then_some(self as &dyn tmdopt_algorithms::Varying)
+    }
+}
+
+impl tmdopt_algorithms::SingleObjective for RobustBridgeTmd {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         let s = self.sample_stats(Some(x))?;
         Ok(self.statistic.of(&s))
@@ -368,7 +401,7 @@ impl Problem for RobustBridgeTmd {
     /// runs over it, [`LANES`](crate::bridge::model::system::LANES) candidates at a time
     /// ([`Crossing::d_max_batch`]), instead of streaming all S members from memory for
     /// each candidate. Each (candidate, member) result is bit for bit the one of
-    /// [`Problem::evaluate`], and the statistics are gathered in member order, so the
+    /// [`tmdopt_algorithms::SingleObjective::evaluate`], and the statistics are gathered in member order, so the
     /// costs are identical.
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         let members = self.current();
@@ -394,7 +427,9 @@ impl Problem for RobustBridgeTmd {
             };
         }
     }
+}
 
+impl tmdopt_algorithms::Parts for RobustBridgeTmd {
     /// One part per member of the current sample: a design's d_max on it.
     fn parts(&self) -> usize {
         self.current().len()
@@ -409,9 +444,10 @@ impl Problem for RobustBridgeTmd {
     }
 
     /// The designs through the member's crossing [`LANES`](crate::bridge::model::system::LANES)
-    /// at a time ([`Crossing::d_max_batch`]): bit for bit [`Problem::evaluate_part`].
+    /// at a time ([`Crossing::d_max_batch`]): bit for bit [`tmdopt_algorithms::Parts::evaluate_part`].
     fn evaluate_part_batch(
         &self,
+
         xs: &[Vec<f64>],
         part: usize,
         out: &mut [Result<Vec<f64>, EvalError>],
@@ -442,39 +478,9 @@ impl Problem for RobustBridgeTmd {
         }
         Ok(self.cost_of(&members, parts.iter().map(|p| p[0]).collect()))
     }
+}
 
-    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
-        let Some(r) = &self.refresh else {
-            return Ok(());
-        };
-        if iteration == 0 {
-            return Ok(());
-        }
-        let seed = r.seed ^ iteration.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        let fresh = build_members(&r.nominal, &r.variables, r.samples, seed)?;
-        match self.members.write() {
-            Ok(mut m) => *m = Arc::new(fresh),
-            Err(e) => *e.into_inner() = Arc::new(fresh),
-        }
-        Ok(())
-    }
-
-    fn objective_varies(&self) -> bool {
-        self.refresh.is_some()
-    }
-
-    fn variable_names(&self) -> Vec<String> {
-        tmd_variable_names(self.tmds.len())
-    }
-
-    fn variable_units(&self) -> Vec<&'static str> {
-        tmd_variable_units(self.tmds.len())
-    }
-
-    fn warnings(&self) -> Vec<String> {
-        self.warnings.clone()
-    }
-
+impl tmdopt_algorithms::Report for RobustBridgeTmd {
     /// The metrics, and how many members lost tyre contact with the design
     /// (`samples_contact_lost`, `validation_samples_contact_lost`), with a warning then.
     fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
@@ -525,6 +531,23 @@ impl Problem for RobustBridgeTmd {
     }
 }
 
+impl tmdopt_algorithms::Varying for RobustBridgeTmd {
+    fn start_iteration(&self, iteration: u64) -> Result<(), EvalError> {
+        let Some(r) = &self.refresh else {
+            return Ok(());
+        };
+        if iteration == 0 {
+            return Ok(());
+        }
+        let seed = r.seed ^ iteration.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let fresh = build_members(&r.nominal, &r.variables, r.samples, seed)?;
+        match self.members.write() {
+            Ok(mut m) => *m = Arc::new(fresh),
+            Err(e) => *e.into_inner() = Arc::new(fresh),
+        }
+        Ok(())
+    }
+}
 /// Sample size, mean and standard deviation of d_max (mm), mean DAF and the share of
 /// members above the code's DAF limit, each name prefixed with `prefix`.
 fn summary(prefix: &str, s: &SampleStats, limit: f64) -> Vec<(String, f64)> {

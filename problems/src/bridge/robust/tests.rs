@@ -7,6 +7,7 @@ use approx::assert_relative_eq;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use tmdopt_algorithms::{solver, Budget, Executor, Problem};
+use tmdopt_algorithms::{Parts, Report, SingleObjective, Varying};
 
 use super::*;
 use crate::bridge::config::{BeamConfig, TruckConfig, VehicleConfig};
@@ -232,7 +233,7 @@ fn sample_performance_matches_the_objective_path() {
 #[test]
 fn refreshed_samples_are_per_iteration_and_reproducible() {
     let p = problem(Statistic::Mean, 3, true);
-    assert!(p.objective_varies());
+    assert!(p.as_varying().is_some());
     let x = DESIGNS[0];
     let c0 = p.evaluate(&x).unwrap();
     p.start_iteration(0).unwrap();
@@ -247,7 +248,7 @@ fn refreshed_samples_are_per_iteration_and_reproducible() {
     let q = problem(Statistic::Mean, 3, true);
     q.start_iteration(1).unwrap();
     assert_eq!(q.evaluate(&x).unwrap(), c1);
-    assert!(!problem(Statistic::Mean, 3, false).objective_varies());
+    assert!(problem(Statistic::Mean, 3, false).as_varying().is_none());
 }
 
 /// The bug this guards against: with a refreshed sample the leader and the best cost

@@ -2,7 +2,7 @@
 //! sweep) and `tmdopt design` (Den Hartog, Warburton) of a bridge config.
 //!
 //! [`design_file`] reads `--design` files; [`report`] is the JSON document and its text;
-//! [`files`] the files of `--out`; [`sweep`] one crossing per speed.
+//! `files` the files of `--out`; [`sweep`] one crossing per speed.
 
 pub mod crossing;
 mod design;
