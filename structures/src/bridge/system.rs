@@ -55,7 +55,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::beam::Beam;
 use super::road::Road;
-use super::vehicle::Vehicle;
+use super::vehicle::{Forcing, Vehicle};
 use crate::validate::{non_negative, positive};
 use crate::ModelError;
 
@@ -100,9 +100,9 @@ pub struct Crossing {
     /// The tyre of every axle, `None` for a moving force.
     tyre_of: Vec<Option<usize>>,
     /// The axles without a tyre (moving forces) as (distance behind the front axle (m),
-    /// load (N)), ascending: their shape functions are computed in the step
-    /// ([`Crossing::force_shapes`]), so a train of fifty axles costs no tables.
-    force_axles: Vec<(f64, f64)>,
+    /// static load (N), how it varies), ascending: their shape functions are computed in
+    /// the step ([`Crossing::force_shapes`]), so a train of fifty axles costs no tables.
+    force_axles: Vec<(f64, f64, Forcing)>,
     /// Shape functions at midspan.
     mid: Shape,
     /// Precomputed banded operators of the fast path.
@@ -280,11 +280,21 @@ impl Crossing {
         for (k, &i) in tyred.iter().enumerate() {
             tyre_of[i] = Some(k);
         }
-        let mut force_axles: Vec<(f64, f64)> = vehicle
+        if let Some(i) = vehicle
+            .axles
+            .iter()
+            .position(|a| a.tyre.is_some() && a.forcing != Forcing::Constant)
+        {
+            return Err(ModelError::param(
+                format!("axles[{i}]"),
+                "a time-varying force needs an axle without tyre (a moving force)",
+            ));
+        }
+        let mut force_axles: Vec<(f64, f64, Forcing)> = vehicle
             .axles
             .iter()
             .filter(|a| a.tyre.is_none())
-            .map(|a| (front - a.offset, a.load))
+            .map(|a| (front - a.offset, a.load, a.forcing))
             .collect();
         force_axles.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mid = dense_shape(beam.shape_at(beam.reference_x()));
@@ -479,7 +489,7 @@ impl Crossing {
             }
         }
         let mut forces = Vec::with_capacity(self.force_axles.len());
-        self.force_shapes(n, &mut forces);
+        self.force_shapes(n, true, &mut forces);
         for (sh, load) in forces {
             for (d, v) in sh {
                 f[d] -= load * v;
@@ -488,18 +498,28 @@ impl Crossing {
     }
 
     /// The shape functions and loads (N) of the moving forces on the bridge at `step`,
-    /// into `out` (cleared first; no allocation within its capacity).
-    pub(crate) fn force_shapes(&self, step: usize, out: &mut Vec<(Shape, f64)>) {
+    /// into `out` (cleared first; no allocation within its capacity): each force's static
+    /// load plus, if `dynamic`, its time-varying part ([`Forcing::dynamic`]; the static
+    /// crossing moves the static loads only).
+    pub(crate) fn force_shapes(&self, step: usize, dynamic: bool, out: &mut Vec<(Shape, f64)>) {
         out.clear();
-        let xf = self.speed * step as f64 * self.dt - self.extent.approach_m;
+        let t = step as f64 * self.dt;
+        let xf = self.speed * t - self.extent.approach_m;
         let length = self.beam.length();
         // On the bridge: 0 <= xf − p <= L, a contiguous run of the sorted distances p.
-        let first = self.force_axles.partition_point(|&(p, _)| xf - p > length);
-        for &(p, load) in &self.force_axles[first..] {
+        let first = self
+            .force_axles
+            .partition_point(|&(p, _, _)| xf - p > length);
+        for &(p, load, forcing) in &self.force_axles[first..] {
             let x = xf - p;
             if x < 0.0 {
                 break;
             }
+            let load = if dynamic {
+                load + forcing.dynamic(t)
+            } else {
+                load
+            };
             out.push((dense_shape(self.beam.shape_at(x)), load));
         }
     }

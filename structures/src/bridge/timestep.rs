@@ -25,7 +25,7 @@
 
 use super::beam::Beam;
 use super::system::{Crossing, Tmd};
-use super::vehicle::Vehicle;
+use super::vehicle::{Forcing, Vehicle};
 use crate::ModelError;
 
 /// Fewest steps per period of the bridge's first mode or of a TMD.
@@ -94,6 +94,22 @@ fn crossing_modes(beam: &Beam, vehicle: &Vehicle, cutoff_hz: Option<f64>) -> Vec
                 hz,
                 output: Output::Deflection,
                 hard: false,
+            }),
+    );
+    // A time-varying force drives the bridge at its own frequency.
+    modes.extend(
+        vehicle
+            .axles
+            .iter()
+            .enumerate()
+            .filter_map(|(i, a)| match a.forcing {
+                Forcing::Constant => None,
+                Forcing::Harmonic { frequency_hz, .. } => Some(Mode {
+                    name: format!("the force of axle {}", i + 1),
+                    hz: frequency_hz,
+                    output: Output::Deflection,
+                    hard: false,
+                }),
             }),
     );
     modes

@@ -1,5 +1,5 @@
-//! Vehicles: the paper's 5-DOF three-axle truck, a 2-DOF quarter car, a 1-DOF sprung mass
-//! and a moving constant force. All are described by the same data: small mass, damping
+//! Vehicles: the paper's 5-DOF three-axle truck, a 2-DOF quarter car, a 1-DOF sprung mass,
+//! a moving constant force and a moving harmonic force (a pedestrian's pace). All are described by the same data: small mass, damping
 //! and stiffness matrices of the vehicle's own DOFs (measured from static equilibrium,
 //! positive upwards) and a list of axles, each with its static load and, unless it is a
 //! pure force, a tyre spring–damper from one vehicle DOF to the road or the bridge.
@@ -24,6 +24,42 @@ pub struct Tyre {
     pub c: f64,
 }
 
+/// How the force of an axle without tyre varies in time, on top of its static load: the
+/// loads a beam can carry besides tyres. A closed set (a `match` in the step, no dynamic
+/// dispatch in the integrators' inner loops); a new law is a variant and its
+/// [`Forcing::dynamic`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Forcing {
+    /// The static load only (a vehicle's weight as a moving force, a train's axle).
+    #[default]
+    Constant,
+    /// The static load plus `amplitude · sin(2π·frequency_hz·t + phase)`, downward, with
+    /// `t` from the start of the crossing: a walker's or jogger's first harmonic (Sétra,
+    /// HiVoSS: 280 N at the pace frequency for a 700 N pedestrian walking).
+    Harmonic {
+        /// Amplitude (N).
+        amplitude: f64,
+        /// Frequency (Hz).
+        frequency_hz: f64,
+        /// Phase at t = 0 (rad).
+        phase: f64,
+    },
+}
+
+impl Forcing {
+    /// The force on top of the static load at time `t` (s), downward (N).
+    pub fn dynamic(&self, t: f64) -> f64 {
+        match *self {
+            Forcing::Constant => 0.0,
+            Forcing::Harmonic {
+                amplitude,
+                frequency_hz,
+                phase,
+            } => amplitude * (2.0 * std::f64::consts::PI * frequency_hz * t + phase).sin(),
+        }
+    }
+}
+
 /// An axle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axle {
@@ -33,6 +69,9 @@ pub struct Axle {
     pub load: f64,
     /// The tyre, or `None` for a moving force.
     pub tyre: Option<Tyre>,
+    /// How a moving force varies in time ([`Forcing::Constant`] for an axle on a tyre:
+    /// its load is the weight the tyre carries).
+    pub forcing: Forcing,
 }
 
 /// A validated vehicle.
@@ -142,6 +181,7 @@ impl Vehicle {
                     k: t.tyre_k[i],
                     c: t.tyre_c[i],
                 }),
+                forcing: Forcing::Constant,
             });
         }
         Ok(Vehicle {
@@ -190,6 +230,7 @@ impl Vehicle {
                     k: tyre_k,
                     c: tyre_c,
                 }),
+                forcing: Forcing::Constant,
             }],
         })
     }
@@ -209,6 +250,7 @@ impl Vehicle {
                 offset: 0.0,
                 load: mass * G,
                 tyre: Some(Tyre { dof: 0, k, c }),
+                forcing: Forcing::Constant,
             }],
         })
     }
@@ -225,8 +267,44 @@ impl Vehicle {
                 offset: 0.0,
                 load,
                 tyre: None,
+                forcing: Forcing::Constant,
             }],
         })
+    }
+
+    /// A moving force of static `load` (N, downward) plus a harmonic part of
+    /// `amplitude` (N) at `frequency_hz` (Hz) with `phase` (rad) at t = 0
+    /// ([`Forcing::Harmonic`]): a pedestrian walking across, with no DOF.
+    pub fn harmonic_force(
+        load: f64,
+        amplitude: f64,
+        frequency_hz: f64,
+        phase: f64,
+    ) -> Result<Self, ModelError> {
+        non_negative("load", load, "N")?;
+        non_negative("amplitude", amplitude, "N")?;
+        positive("frequency_hz", frequency_hz, "Hz")?;
+        if !phase.is_finite() {
+            return Err(ModelError::param(
+                "phase",
+                format!("must be a finite number (rad), got {phase}"),
+            ));
+        }
+        if load == 0.0 && amplitude == 0.0 {
+            return Err(ModelError::param(
+                "amplitude",
+                "a force of zero load and zero amplitude loads nothing",
+            ));
+        }
+        let mut v = Vehicle::force(1.0)?;
+        v.kind = "harmonic-force";
+        v.axles[0].load = load;
+        v.axles[0].forcing = Forcing::Harmonic {
+            amplitude,
+            frequency_hz,
+            phase,
+        };
+        Ok(v)
     }
 
     /// The moving forces of an HSLM-A train of EN 1991-2 Annex E.
@@ -247,6 +325,7 @@ impl Vehicle {
                     offset: -x,
                     load,
                     tyre: None,
+                    forcing: Forcing::Constant,
                 })
                 .collect(),
         }
@@ -286,6 +365,7 @@ impl Vehicle {
                         dof: t.dof + at,
                         ..t
                     }),
+                    forcing: a.forcing,
                 });
             }
             rear = front - v.length();

@@ -14,7 +14,8 @@ use crate::tables::axles_csv;
 /// The paper's truck as `[vehicle] type = "truck"` writes it (every field can be set).
 pub type TruckConfig = Truck;
 
-/// Vehicle as written in a config: `[vehicle] type = "truck" | "quarter-car" | "sprung-mass" | "force"`.
+/// Vehicle as written in a config: `[vehicle] type = "truck" | "quarter-car" |
+/// "sprung-mass" | "force" | "harmonic-force" | "train"`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum VehicleConfig {
@@ -51,6 +52,21 @@ pub enum VehicleConfig {
     Force {
         /// Force magnitude, downward (N).
         load: f64,
+    },
+    /// A moving force with a harmonic part (no DOF): `load + amplitude·sin(2π f t +
+    /// phase)`, downward, t from the start of the crossing; a pedestrian's pace.
+    HarmonicForce {
+        /// Static force, downward (N): a pedestrian's weight, 700 N (Sétra). Defaults to 0.
+        #[serde(default)]
+        load: f64,
+        /// Amplitude of the harmonic part (N): 280 N for walking at the pace frequency
+        /// (Sétra's 0.4 × 700 N).
+        amplitude: f64,
+        /// Its frequency (Hz): the pace, 1.6–2.4 Hz walking.
+        frequency_hz: f64,
+        /// Its phase at t = 0 (rad). Defaults to 0.
+        #[serde(default)]
+        phase: f64,
     },
     /// A train of moving forces: an HSLM-A train of EN 1991-2 Annex E (`train`), or the
     /// axles of a CSV table `position,load` (m behind the first axle, N; `axles_file`).
@@ -105,6 +121,12 @@ impl VehicleConfig {
             ),
             VehicleConfig::SprungMass { mass, k, c } => Vehicle::sprung_mass(*mass, *k, *c),
             VehicleConfig::Force { load } => Vehicle::force(*load),
+            VehicleConfig::HarmonicForce {
+                load,
+                amplitude,
+                frequency_hz,
+                phase,
+            } => Vehicle::harmonic_force(*load, *amplitude, *frequency_hz, *phase),
             VehicleConfig::Train { train, axles_file } => {
                 let axles = match (train, axles_file) {
                     (Some(t), None) => return Ok(Vehicle::hslm(*t)),
@@ -129,5 +151,41 @@ impl VehicleConfig {
             }
         };
         Ok(vehicle?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `type = "harmonic-force"` builds a moving force whose harmonic part is the
+    /// config's, with the defaults of INPUTS.md (load 0, phase 0); bad values name the
+    /// field under `vehicle`.
+    #[test]
+    fn a_harmonic_force_is_built_as_written() {
+        let cfg = |v: serde_json::Value| -> VehicleConfig { serde_json::from_value(v).unwrap() };
+        let v = cfg(serde_json::json!({"type": "harmonic-force", "load": 700.0,
+            "amplitude": 280.0, "frequency_hz": 2.0}))
+        .check()
+        .unwrap();
+        assert_eq!(v.kind, "harmonic-force");
+        assert_eq!(v.axles.len(), 1);
+        assert_eq!(v.axles[0].load, 700.0);
+        assert!(v.axles[0].tyre.is_none());
+        // sin(2π·2·0.125) = 1: the amplitude at a quarter period.
+        assert_eq!(v.axles[0].forcing.dynamic(0.125), 280.0);
+        let err = |v: serde_json::Value| cfg(v).check().err().unwrap().to_string();
+        assert_eq!(
+            err(
+                serde_json::json!({"type": "harmonic-force", "amplitude": 280.0, "frequency_hz": -2.0})
+            ),
+            "vehicle.frequency_hz: must be a positive finite number (Hz), got -2"
+        );
+        assert_eq!(
+            err(
+                serde_json::json!({"type": "harmonic-force", "amplitude": 0.0, "frequency_hz": 2.0})
+            ),
+            "vehicle.amplitude: a force of zero load and zero amplitude loads nothing"
+        );
     }
 }

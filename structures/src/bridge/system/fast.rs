@@ -143,7 +143,7 @@ impl Crossing {
             p: vec![0.0; setup.naxles + nt],
             fsh: Vec::with_capacity(self.force_axles.len()),
         };
-        self.force_shapes(0, &mut w.fsh);
+        self.force_shapes(0, true, &mut w.fsh);
 
         // t = 0: vehicle in static equilibrium on the profile under its tyres, at rest; a
         // unilateral tyre whose force there is negative starts off the surface.
@@ -195,7 +195,7 @@ impl Crossing {
                 predict(eta, eta_t, dt, hb, hg);
                 predict(y, y_t, dt, hb, hg);
             }
-            self.force_shapes(step, &mut w.fsh);
+            self.force_shapes(step, true, &mut w.fsh);
             let at = setup.at(step);
             setup.static_correction(&at, &mut w);
             let mut sweeps = 0;

@@ -35,7 +35,7 @@ impl Crossing {
             let mut forces = Vec::with_capacity(self.force_axles.len());
             let mut u = DVector::zeros(n);
             for step in 0..=self.steps {
-                self.force_shapes(step, &mut forces);
+                self.force_shapes(step, false, &mut forces);
                 u.fill(0.0);
                 for (g, load) in &forces {
                     for &(d, v) in g {

@@ -144,6 +144,123 @@ fn moving_force_matches_frybas_series() {
     }
 }
 
+/// Midspan deflection (m, downward) of the undamped simply supported beam under a force
+/// `g·sin(ω_f t + φ)` moving at `v` (m/s) from the entrance at t = 0, by modal
+/// superposition in closed form: mode j is driven by `a·sin(ω_f t + φ)·sin(Ω_j t)`, a =
+/// 2g/(mL), Ω_j = jπv/L, which is `(a/2)[cos((ω_f − Ω_j)t + φ) − cos((ω_f + Ω_j)t + φ)]`;
+/// from rest, `q̈ + ω² q = A cos(bt + φ)` has `q = A/(ω² − b²)·[cos(bt + φ) − cos φ cos ωt +
+/// (b/ω) sin φ sin ωt]`.
+fn harmonic_midspan(beam: &Beam, g: f64, omega_f: f64, phase: f64, v: f64, t: f64) -> f64 {
+    let (l, m) = (beam.span(), beam.mass_per_length());
+    let response = |w: f64, amp: f64, b: f64| -> f64 {
+        amp / (w * w - b * b)
+            * ((b * t + phase).cos() - phase.cos() * (w * t).cos()
+                + b / w * phase.sin() * (w * t).sin())
+    };
+    (1..=199)
+        .step_by(2)
+        .map(|j| {
+            let jf = j as f64;
+            let wj = 2.0 * std::f64::consts::PI * beam.analytic_frequency_hz(j);
+            let om = jf * std::f64::consts::PI * v / l;
+            let s = if (j / 2) % 2 == 0 { 1.0 } else { -1.0 };
+            let a = 2.0 * g / (m * l);
+            s * (response(wj, a / 2.0, omega_f - om) - response(wj, a / 2.0, omega_f + om))
+        })
+        .sum()
+}
+
+/// A walker on the paper's undamped bridge: a moving force of 700 N static load and a
+/// 280 N harmonic part at 0.9·f₁ (phase 0.3 rad) follows the closed form
+/// (Frýba's series for the static part plus [`harmonic_midspan`]) within 0.06% of the
+/// peak on the dense and the fast path (every mode), and the static crossing moves the
+/// static load only. The tolerance is the constant force's (same step, elements and
+/// series; observed below it); leaving the harmonic part out, dropping its phase or
+/// giving it to the static crossing changes the response by far more.
+#[test]
+fn moving_harmonic_force_matches_its_closed_form() {
+    let beam = undamped_paper_beam();
+    let f1 = beam.analytic_frequency_hz(1);
+    let (g0, g1, phase) = (700.0, 280.0, 0.3);
+    let ff = 0.9 * f1;
+    let v = 0.2 * 2.0 * f1 * beam.span();
+    let dt = 1.0 / f1 / 400.0;
+    let walker = Vehicle::harmonic_force(g0, g1, ff, phase).unwrap();
+    let sim = Crossing::new(beam.clone(), walker, Road::Smooth, v, dt).unwrap();
+    let omega_f = 2.0 * std::f64::consts::PI * ff;
+    let reference: Vec<f64> = (0..=sim.steps())
+        .map(|n| {
+            let t = n as f64 * dt;
+            // On the bridge only: the series describes the force between the supports.
+            if v * t > beam.span() {
+                f64::NAN
+            } else {
+                fryba_midspan(&beam, g0, v, t) + harmonic_midspan(&beam, g1, omega_f, phase, v, t)
+            }
+        })
+        .collect();
+    let peak = reference
+        .iter()
+        .filter(|w| w.is_finite())
+        .fold(0.0f64, |m, w| m.max(w.abs()));
+    // The static crossing carries the 700 N only: the constant force's static deflection.
+    let st = sim.static_crossing().unwrap();
+    let constant = Crossing::new(
+        beam.clone(),
+        Vehicle::force(g0).unwrap(),
+        Road::Smooth,
+        v,
+        dt,
+    )
+    .unwrap()
+    .static_crossing()
+    .unwrap();
+    assert_eq!(st.d_static().to_bits(), constant.d_static().to_bits());
+    assert!(
+        peak > 1.5 * st.d_static(),
+        "the harmonic part matters: {peak:e}"
+    );
+    let fast_sim = Crossing::new(
+        BeamParams {
+            damping_ratio: 0.0,
+            basis: Basis::Modes(Modes::All),
+            ..BeamParams::default()
+        }
+        .check()
+        .unwrap(),
+        Vehicle::harmonic_force(g0, g1, ff, phase).unwrap(),
+        Road::Smooth,
+        v,
+        dt,
+    )
+    .unwrap();
+    for (path, r) in [
+        ("dense", sim.simulate_dense(&[]).unwrap()),
+        ("fast", fast_sim.simulate(&[]).unwrap()),
+    ] {
+        let worst = r
+            .midspan
+            .iter()
+            .zip(&reference)
+            .filter(|(_, a)| a.is_finite())
+            .map(|(w, a)| (w - a).abs())
+            .fold(0.0, f64::max);
+        eprintln!("walker, {path}: worst {:.3e} of the peak", worst / peak);
+        assert!(
+            worst < 6e-4 * peak,
+            "{path}: worst {worst:e} vs peak {peak:e}"
+        );
+    }
+    // A tyre cannot carry a time-varying force.
+    let mut bad = Vehicle::sprung_mass(500.0, 2e5, 3e3).unwrap();
+    bad.axles[0].forcing = Vehicle::harmonic_force(g0, g1, ff, phase).unwrap().axles[0].forcing;
+    let e = Crossing::new(beam, bad, Road::Smooth, v, dt).err().unwrap();
+    assert!(
+        e.to_string().starts_with("axles[0]: a time-varying force"),
+        "{e}"
+    );
+}
+
 /// The paper's bridge with every mode in the fast path (`modes = "all"`): the basis in
 /// which the fast path is exact algebra on the dense path's equations.
 pub(super) fn paper_all_modes() -> Beam {
