@@ -38,6 +38,12 @@ fn examples(structure: &str) -> Vec<Vec<&'static str>> {
                 "configs/simulate/building-records.toml",
             ],
         ],
+        "oscillator" => vec![vec![
+            "simulate",
+            "--json",
+            "--config",
+            "configs/simulate/oscillator.toml",
+        ]],
         other => panic!("structure {other}: add the simulate commands that write its fields"),
     }
 }

@@ -188,15 +188,21 @@ fn flag_errors_are_one_line() {
 }
 
 /// `simulate --help` lists exactly the files `--out` writes, for a bridge with a TMD and
-/// a speed sweep (which writes every bridge file) and for a building under records (which
-/// writes every building file).
+/// a speed sweep (which writes every bridge file), for a building under records (which
+/// writes every building file) and for the oscillator.
 #[test]
 fn simulate_help_lists_the_files_it_writes() {
     let o = tmdopt(&["simulate", "--help"]);
     let help = String::from_utf8_lossy(&o.stdout).into_owned();
-    let (bridge, building) = help
-        .split_once("For a building config")
-        .expect("the help has a building part");
+    // The help's part of each structure: from its "For a NAME config:" line to the next.
+    let part = |name: &str| -> String {
+        let (_, rest) = help
+            .split_once(&format!("For a {name} config:"))
+            .unwrap_or_else(|| panic!("the help has a {name} part: {help}"));
+        rest.split("For a ").next().unwrap().to_string()
+    };
+    let (bridge, building, oscillator) = (part("bridge"), part("building"), part("oscillator"));
+    let (bridge, building, oscillator) = (bridge.as_str(), building.as_str(), oscillator.as_str());
     let listed = |text: &str| {
         let mut v: Vec<String> = text
             .lines()
@@ -244,6 +250,16 @@ fn simulate_help_lists_the_files_it_writes() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(listed(building), written(&out), "{help}");
+    let out = dir.path().join("o");
+    let o = tmdopt(&[
+        "simulate",
+        "--config",
+        "configs/simulate/oscillator.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(listed(oscillator), written(&out), "{help}");
 }
 
 /// BBOB's and the new optimisers' bad input: a function that does not exist, a dimension

@@ -11,6 +11,8 @@
 //!   (`building-tmd`), with its config schema in [`building::config`];
 //! - [`structure`]: one interface per structure ([`structure::Structure`]: simulate,
 //!   classical designs, flags, files) for the application's commands;
+//! - [`oscillator`]: Den Hartog's single-degree-of-freedom oscillator with a TMD
+//!   (`sdof-tmd`, and a structure for `simulate` and `design`);
 //! - [`multi`]: multi-objective test problems with known fronts (ZDT1–4, ZDT6, DTLZ1,
 //!   DTLZ2).
 //!
@@ -26,6 +28,7 @@ pub mod building;
 pub mod catalogue;
 pub mod error;
 pub mod multi;
+pub mod oscillator;
 pub mod structure;
 pub mod structures;
 pub mod tables;

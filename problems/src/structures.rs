@@ -5,7 +5,7 @@
 //! ```
 //! use tmdopt_problems::structures::{all, for_sections};
 //! let names: Vec<&str> = all().iter().map(|s| s.name()).collect();
-//! assert_eq!(names, ["bridge", "building"]);
+//! assert_eq!(names, ["bridge", "building", "oscillator"]);
 //! // A simulate config is a building's when it has a [building] section; else a bridge's.
 //! assert_eq!(for_sections(&["building", "excitation"]).name(), "building");
 //! assert_eq!(for_sections(&["bridge", "vehicle"]).name(), "bridge");
@@ -21,6 +21,7 @@ pub fn all() -> &'static [&'static dyn Structure] {
     &[
         &crate::bridge::simulate::Bridge,
         &crate::building::structure::Building,
+        &crate::oscillator::OscillatorStructure,
     ]
 }
 
@@ -57,10 +58,15 @@ pub fn refuse_flags(
                 .map(|s| s.name())
                 .collect();
             Err(InputError::new(format!(
-                "{}: applies to {} simulations; {} is a {} config (set its {} in the file)",
+                "{}: applies to {} simulations; {} is {} {} config (set its {} in the file)",
                 flag.name(),
                 owners.join(" and "),
                 file.display(),
+                if structure.name().starts_with(['a', 'e', 'i', 'o', 'u']) {
+                    "an"
+                } else {
+                    "a"
+                },
                 structure.name(),
                 structure.set_in_file(),
             )))
