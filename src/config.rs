@@ -294,13 +294,7 @@ impl RawRunConfig {
                 .collect();
         let problem =
             registry::build_problem(&problem_name, &problem_params, self.seed, "problem")?;
-        registry::check_memory(
-            &optimizer_name,
-            &optimizer_params,
-            problem.dim(),
-            "optimizer",
-            "problem",
-        )?;
+        registry::check_memory(optimizer.as_ref(), problem.dim(), "optimizer", "problem")?;
         // A per-variable budget, and a population per variable, are known once the
         // problem's dimension is.
         let dim = problem.dim();

@@ -131,30 +131,29 @@ pub fn check_population(
 /// Refuses, before the run allocates it, an optimiser state beyond the memory limit
 /// ([`tmdopt_problems::memory`]): about 8 vectors of `dim` values per member of the
 /// population (points, trials, archives, velocities), and CMA-ES's covariance, its
-/// eigenvectors and their copies (6 matrices of dim²). `section` names the optimiser's
+/// eigenvectors and their copies (6 matrices of dim²). The population is the one the
+/// optimiser says it evaluates per iteration ([`Optimizer::evaluations_per_iteration`],
+/// so L-SHADE's `population_factor` counts); without one, CMA-ES's default
+/// λ = 4 + ⌊3 ln n⌋, a simplex's n + 1 points, or one. `section` names the optimiser's
 /// table and `problem_section` the problem's in the error.
 pub fn check_memory(
-    name: &str,
-    params: &Params,
+    optimizer: &dyn Optimizer,
     dim: usize,
     section: &str,
     problem_section: &str,
 ) -> Result<(), InputError> {
-    let Some(entry) = solver::find(name) else {
-        return Ok(());
-    };
+    let name = optimizer.name().to_string();
     let d = dim as f64;
-    let given = given_population(params);
-    let population = match population(name, params) {
-        Some(p) => p.max(1) as f64,
-        // CMA-ES's default λ = 4 + ⌊3 ln n⌋; a simplex has n + 1 points; SA one.
-        None => match entry.name {
+    let cost = optimizer.evaluations_per_iteration(Some(dim));
+    let population = match cost {
+        Some(c) => c.evaluations.max(1) as f64,
+        None => match name.as_str() {
             "cma-es" => 4.0 + (3.0 * d.max(1.0).ln()).floor(),
             "nelder-mead" => d + 1.0,
             _ => 1.0,
         },
     };
-    let quadratic = if entry.name == "cma-es" {
+    let quadratic = if name == "cma-es" {
         6.0 * 8.0 * d * d
     } else {
         0.0
@@ -169,13 +168,18 @@ pub fn check_memory(
         }
     );
     tmdopt_problems::memory::check(&what, bytes).map_err(|e| {
-        let field = if given.is_some_and(|p| p as f64 > d) {
-            format!("{section}.population")
+        // The population is the user's choice when it is larger than the dimension (or
+        // set per variable); else the dimension is what to lower.
+        let field = cost.map_or("population", |c| c.field);
+        let by_population =
+            cost.is_some_and(|c| c.field != "population" || c.evaluations as f64 > d);
+        let first = if by_population {
+            format!("{section}.{field}")
         } else {
             format!("{problem_section}.dim")
         };
         InputError::new(format!(
-            "{field}: {e}; lower {problem_section}.dim or {section}.population"
+            "{first}: {e}; lower {problem_section}.dim or {section}.{field}"
         ))
     })
 }

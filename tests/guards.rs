@@ -81,6 +81,16 @@ fn oversized_models_are_refused_before_they_are_allocated() {
                 "CMA-ES's dim × dim matrices",
             ],
         ),
+        // L-SHADE sets its population per variable: the optimiser's own count names it.
+        (
+            run_config(
+                d,
+                "h.toml",
+                "name = \"f1\"\ndim = 20000",
+                "name = \"lshade\"\npopulation_factor = 5000.0",
+            ),
+            vec!["optimizer.population_factor: 20000 variables × 100000000 points needs ~"],
+        ),
     ];
     for (cfg, needles) in &cases {
         assert_input_error(&["run", "--config", cfg], needles);

@@ -27,6 +27,7 @@ pub mod build;
 pub mod building;
 pub mod catalogue;
 pub mod error;
+pub mod front;
 pub mod multi;
 pub mod oscillator;
 pub mod structure;

@@ -20,10 +20,10 @@
 //!   limit, for `daf` only), `stroke` the largest over the sample (the space under the
 //!   deck must hold the worst); `deck-acceleration` is not available.
 
-use rayon::prelude::*;
+use crate::front::{refuse_repeats, FrontObjective, FrontSource};
 use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::stats::{mean_std, quantile};
-use tmdopt_algorithms::{Bounds, EvalError, MultiValue, Problem};
+use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::model::system::Tmd;
 use super::objective::{BridgeTmd, Performance, TmdSpec};
@@ -55,9 +55,9 @@ pub enum ParetoObjective {
     Stroke,
 }
 
-impl ParetoObjective {
+impl FrontObjective for ParetoObjective {
     /// The name in outputs (`front.csv` columns, `objective_names`), with its unit.
-    pub fn output_name(self) -> &'static str {
+    fn output_name(self) -> &'static str {
         match self {
             Self::TmdMass => "tmd_mass_kg",
             Self::DynamicMax => "dynamic_max_mm",
@@ -163,14 +163,7 @@ impl BridgeTmdFront {
                 ),
             ));
         }
-        for (i, o) in s.objectives.iter().enumerate() {
-            if s.objectives[..i].contains(o) {
-                return Err(ConfigError::param(
-                    format!("objectives[{i}]"),
-                    format!("\"{}\" is listed twice", o.output_name()),
-                ));
-            }
-        }
+        refuse_repeats(&s.objectives)?;
         let has = |o| s.objectives.contains(&o);
         if has(ParetoObjective::TmdMass) && s.mass_bounds.is_none() {
             return Err(ConfigError::param(
@@ -243,7 +236,7 @@ impl BridgeTmdFront {
             .collect()
     }
 
-    fn values(&self, x: &[f64]) -> Result<Vec<f64>, ConfigError> {
+    fn values_of(&self, x: &[f64]) -> Result<Vec<f64>, ConfigError> {
         let tmds = self.tmds_at(x);
         let mass: f64 = tmds.iter().map(|t| t.mass).sum();
         let deck = self.objectives.contains(&ParetoObjective::DeckAcceleration);
@@ -287,7 +280,9 @@ impl BridgeTmdFront {
     }
 }
 
-impl Problem for BridgeTmdFront {
+impl FrontSource for BridgeTmdFront {
+    type Objective = ParetoObjective;
+
     fn name(&self) -> String {
         "bridge-tmd".into()
     }
@@ -324,39 +319,14 @@ impl Problem for BridgeTmdFront {
         }
     }
 
-    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
-        tmdopt_algorithms::Objective::Multi(self)
+    fn objectives(&self) -> &[ParetoObjective] {
+        &self.objectives
     }
 
-    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
-        Some(self)
-    }
-}
-
-impl tmdopt_algorithms::MultiObjective for BridgeTmdFront {
-    fn objectives(&self) -> usize {
-        self.objectives.len()
+    fn values(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
+        self.values_of(x).map_err(EvalError::from)
     }
 
-    fn objective_names(&self) -> Vec<String> {
-        self.objectives
-            .iter()
-            .map(|o| o.output_name().to_string())
-            .collect()
-    }
-
-    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        self.values(x).map(MultiValue::new).map_err(EvalError::from)
-    }
-
-    fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
-        xs.par_iter()
-            .zip(out.par_iter_mut())
-            .for_each(|(x, o)| *o = self.evaluate_multi(x));
-    }
-}
-
-impl tmdopt_algorithms::Report for BridgeTmdFront {
     /// Each TMD's mass (kg), stiffness (N/m) and damping (N·s/m) of design `x`: what a
     /// designer builds (no simulation).
     fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
@@ -369,5 +339,6 @@ impl tmdopt_algorithms::Report for BridgeTmdFront {
         m
     }
 }
+
 #[cfg(test)]
 mod tests;

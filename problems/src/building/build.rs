@@ -21,10 +21,10 @@ impl ProblemConfig for BuildingTmdConfig {
             ));
         }
         let masses_vary = self.tmd.iter().any(|t| t.mass_bounds.is_some());
-        Ok(Box::new(BuildingTmdFront::new(
+        Ok(Box::new(crate::front::Front(BuildingTmdFront::new(
             BuildingTmd::new(self, ctx)?,
             objectives,
             masses_vary,
-        )?))
+        )?)))
     }
 }

@@ -805,9 +805,9 @@ pub enum BuildingParetoObjective {
     Stroke,
 }
 
-impl BuildingParetoObjective {
+impl crate::front::FrontObjective for BuildingParetoObjective {
     /// The name in outputs, with its unit.
-    pub fn output_name(self) -> &'static str {
+    fn output_name(self) -> &'static str {
         match self {
             Self::TmdMass => "tmd_mass_kg",
             Self::RmsTopDisplacement => "rms_top_displacement_mm",
@@ -818,7 +818,10 @@ impl BuildingParetoObjective {
             Self::Stroke => "max_stroke_mm",
         }
     }
+}
 
+impl BuildingParetoObjective {
+    /// Whether it is a peak of a time-domain response.
     pub(crate) fn is_peak(self) -> bool {
         matches!(
             self,

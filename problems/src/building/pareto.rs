@@ -10,7 +10,8 @@
 //! stationary excitation, peak for records). Over several records each response is the
 //! configured `statistic` of the records' values, as for one objective.
 
-use tmdopt_algorithms::{Bounds, EvalError, MultiValue, Problem};
+use crate::front::{FrontObjective, FrontSource};
+use tmdopt_algorithms::{Bounds, EvalError, Problem};
 
 use super::config::BuildingParetoObjective;
 use super::problem::{BuildingTmd, Summary};
@@ -84,7 +85,9 @@ impl BuildingTmdFront {
     }
 }
 
-impl Problem for BuildingTmdFront {
+impl FrontSource for BuildingTmdFront {
+    type Objective = BuildingParetoObjective;
+
     fn name(&self) -> String {
         "building-tmd".into()
     }
@@ -105,28 +108,11 @@ impl Problem for BuildingTmdFront {
         self.inner.warnings()
     }
 
-    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
-        tmdopt_algorithms::Objective::Multi(self)
+    fn objectives(&self) -> &[BuildingParetoObjective] {
+        &self.objectives
     }
 
-    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
-        Some(self)
-    }
-}
-
-impl tmdopt_algorithms::MultiObjective for BuildingTmdFront {
-    fn objectives(&self) -> usize {
-        self.objectives.len()
-    }
-
-    fn objective_names(&self) -> Vec<String> {
-        self.objectives
-            .iter()
-            .map(|o| o.output_name().to_string())
-            .collect()
-    }
-
-    fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+    fn values(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
         let summaries = self.inner.summaries(x);
         let time = self.inner.excitation().is_time_domain();
         let f: Vec<f64> = self
@@ -145,14 +131,12 @@ impl tmdopt_algorithms::MultiObjective for BuildingTmdFront {
                 "building-tmd: an objective is not a number at {x:?}"
             )));
         }
-        Ok(MultiValue::new(f))
+        Ok(f)
     }
-}
 
-impl tmdopt_algorithms::Report for BuildingTmdFront {
     /// The single-objective problem's numbers of design `x` (responses, tunings).
     fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
-        self.inner.details(x)
+        tmdopt_algorithms::Report::details(&self.inner, x)
     }
 }
 #[cfg(test)]

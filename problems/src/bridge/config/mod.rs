@@ -234,11 +234,11 @@ impl BridgeTmdConfig {
             omega1: beam.omega1(),
             bridge_mass: beam.total_mass(),
         };
-        Ok(Box::new(BridgeTmdFront::new(
+        Ok(Box::new(crate::front::Front(BridgeTmdFront::new(
             inner,
             self.specs()?,
             settings,
-        )?))
+        )?)))
     }
 
     /// Validates and builds the robust problem.
