@@ -163,7 +163,7 @@ impl BridgeTmdFront {
                 ),
             ));
         }
-        refuse_repeats(&s.objectives)?;
+        refuse_repeats(s.objectives)?;
         let has = |o| s.objectives.contains(&o);
         if has(ParetoObjective::TmdMass) && s.mass_bounds.is_none() {
             return Err(ConfigError::param(
