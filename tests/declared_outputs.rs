@@ -131,6 +131,38 @@ fn outputs_md_lists_every_declared_field_with_its_unit() {
     }
 }
 
+/// `simulate --out DIR` writes exactly the files a structure declares (over its
+/// examples, which together write every one of them).
+#[test]
+fn every_structure_writes_exactly_its_declared_files() {
+    let dir = tempfile::tempdir().unwrap();
+    for st in structures::all() {
+        let mut written = std::collections::BTreeSet::new();
+        for (i, args) in examples(st.name()).into_iter().enumerate() {
+            let out = dir.path().join(format!("{}-{i}", st.name()));
+            let mut args: Vec<&str> = args.into_iter().filter(|a| *a != "--json").collect();
+            args.extend(["--out", out.to_str().unwrap()]);
+            let o = tmdopt(&args);
+            assert!(
+                o.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            for e in std::fs::read_dir(&out).unwrap() {
+                written.insert(e.unwrap().file_name().to_string_lossy().into_owned());
+            }
+        }
+        let declared: std::collections::BTreeSet<String> =
+            st.out_files().iter().map(|(f, _)| f.to_string()).collect();
+        assert_eq!(
+            written,
+            declared,
+            "{}: files written vs declared",
+            st.name()
+        );
+    }
+}
+
 /// `simulate --help` lists the files of every structure from its declaration.
 #[test]
 fn simulate_help_lists_every_structures_files() {
