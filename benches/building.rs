@@ -14,7 +14,7 @@ use tmdopt::problems::building::stationary::{rms, Spectrum};
 fn sadek(c: &mut Criterion) {
     let b = BuildingConfig::default().check().unwrap();
     let tmd = [Tmd {
-        floor: 10,
+        at: 10,
         mass: 41550.0,
         k: 3.3e5,
         c: 3.1e4,

@@ -58,7 +58,7 @@ fn main() {
     let all = crossing(Some(Modes::All));
     let default = crossing(None);
     let tmd = [Tmd {
-        node: 18,
+        at: 18,
         mass: 4498.2,
         k: 1.696e7,
         c: 8.05e4,

@@ -21,7 +21,7 @@ fn paper_crossing(c: &mut Criterion) {
     let road = IsoProfile::class('C', 0).unwrap().generate().unwrap();
     let sim = Crossing::paper(road, 25.0).unwrap();
     let tmd = [Tmd {
-        node: 18,
+        at: 18,
         mass: 4498.2,
         k: 1.696e7,
         c: 8.05e4,
@@ -74,7 +74,7 @@ fn paper_crossing(c: &mut Criterion) {
 /// The cost of a step: the truck (three tyres, five DOFs) against a 50-axle train.
 fn per_step(c: &mut Criterion) {
     let tmd = [Tmd {
-        node: 18,
+        at: 18,
         mass: 4498.2,
         k: 1.696e7,
         c: 8.05e4,

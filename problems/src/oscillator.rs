@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::{Bounds, EvalError, Objective, Problem, Report, SingleObjective};
-use tmdopt_structures::oscillator::{Absorber, Oscillator};
+use tmdopt_structures::oscillator::{Oscillator, Tmd};
 use tmdopt_structures::tmd::{den_hartog, warburton};
 
 use crate::build::{BuildContext, Files, ProblemConfig};
@@ -123,9 +123,10 @@ pub struct SdofTmd {
 
 impl SdofTmd {
     /// The TMD of design `x` = (f, ζ).
-    fn tmd(&self, x: &[f64]) -> Absorber {
+    fn tmd(&self, x: &[f64]) -> Tmd {
         let w = x[0] * self.oscillator.omega();
-        Absorber {
+        Tmd {
+            at: 1,
             mass: self.tmd_mass,
             k: self.tmd_mass * w * w,
             c: 2.0 * x[1] * self.tmd_mass * w,
@@ -253,16 +254,17 @@ impl Prepared for Ready {
         let Ready(cfg, origin) = *self;
         let bad = |e: ConfigError| InputError::new(format!("{origin}: {e}"));
         let o = cfg.oscillator.check().map_err(bad)?;
-        let tmds: Vec<Absorber> = cfg
+        let tmds: Vec<Tmd> = cfg
             .tmd
             .iter()
-            .map(|t| Absorber {
+            .map(|t| Tmd {
+                at: 1,
                 mass: t.mass,
                 k: t.k,
                 c: t.c,
             })
             .collect();
-        o.check_absorbers(&tmds)
+        o.check_tmds(&tmds)
             .map_err(|e| bad(ConfigError::from(e)))?;
         let tau = 2.0 * std::f64::consts::PI;
         let (peak, at) = o.peak(&tmds, BAND.0, BAND.1, POINTS);

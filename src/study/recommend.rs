@@ -194,7 +194,7 @@ pub fn recommend(
             s,
             "| {} | {} | {} | {:.6e} | {:.6e} | {} | {} |",
             i + 1,
-            t.node,
+            t.at,
             t.mass,
             t.k,
             t.c,
@@ -239,7 +239,7 @@ pub fn recommend(
             .tmds
             .iter()
             .map(|t| TmdConfig {
-                node: t.node,
+                node: t.at,
                 mass: t.mass,
                 k: t.k,
                 c: t.c,
@@ -320,7 +320,7 @@ mod tests {
     #[test]
     fn the_recommendation_follows_its_rule() {
         let tmds = [Tmd {
-            node: 18,
+            at: 18,
             mass: 4498.2,
             k: 2e7,
             c: 6e4,

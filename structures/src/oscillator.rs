@@ -14,16 +14,8 @@ use nalgebra::Complex;
 use crate::validate::{non_negative, positive};
 use crate::ModelError;
 
-/// A TMD on the oscillator: mass (kg), stiffness (N/m), damping (N·s/m).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Absorber {
-    /// Mass (kg).
-    pub mass: f64,
-    /// Stiffness (N/m).
-    pub k: f64,
-    /// Damping (N·s/m).
-    pub c: f64,
-}
+/// A TMD on the oscillator hangs from its one mass (`at` = 1).
+pub use crate::tmd::Tmd;
 
 /// A validated single-degree-of-freedom oscillator.
 #[derive(Debug, Clone, PartialEq)]
@@ -64,7 +56,7 @@ impl Oscillator {
 
     /// Checks TMDs for this oscillator: positive mass, non-negative k and c; errors name
     /// `tmd[i].field`.
-    pub fn check_absorbers(&self, tmds: &[Absorber]) -> Result<(), ModelError> {
+    pub fn check_tmds(&self, tmds: &[Tmd]) -> Result<(), ModelError> {
         for (i, t) in tmds.iter().enumerate() {
             let at = |e: ModelError| e.under(&format!("tmd[{i}]"));
             positive("mass", t.mass, "kg").map_err(at)?;
@@ -76,7 +68,7 @@ impl Oscillator {
 
     /// The amplification |X|·K/F of the main mass at circular frequency `omega` (rad/s)
     /// with the TMDs `tmds`.
-    pub fn amplification(&self, tmds: &[Absorber], omega: f64) -> f64 {
+    pub fn amplification(&self, tmds: &[Tmd], omega: f64) -> f64 {
         let w2 = omega * omega;
         let c = 2.0 * self.damping_ratio * (self.stiffness * self.mass).sqrt();
         let mut d = Complex::new(self.stiffness - w2 * self.mass, omega * c);
@@ -91,7 +83,7 @@ impl Oscillator {
     /// the highest of `points` evenly spaced frequencies, refined by golden-section
     /// search on the bracket around each local maximum (to 1e-10 of ω_n), so the peak is
     /// the curve's, not the grid's.
-    pub fn peak(&self, tmds: &[Absorber], lo: f64, hi: f64, points: usize) -> (f64, f64) {
+    pub fn peak(&self, tmds: &[Tmd], lo: f64, hi: f64, points: usize) -> (f64, f64) {
         let wn = self.omega();
         let n = points.max(3);
         let w = |i: usize| wn * (lo + (hi - lo) * i as f64 / (n - 1) as f64);
@@ -114,7 +106,7 @@ impl Oscillator {
     }
 
     /// The maximum of the amplification on `[a, b]` (rad/s) by golden-section search.
-    fn golden(&self, tmds: &[Absorber], mut a: f64, mut b: f64, tol: f64) -> f64 {
+    fn golden(&self, tmds: &[Tmd], mut a: f64, mut b: f64, tol: f64) -> f64 {
         let r = (5f64.sqrt() - 1.0) / 2.0;
         let f = |w: f64| self.amplification(tmds, w);
         let (mut c, mut d) = (b - r * (b - a), a + r * (b - a));
@@ -168,7 +160,8 @@ mod tests {
         let o = Oscillator::new(1.0, 1.0, 0.0).unwrap();
         let mu: f64 = 0.05;
         let (f, zeta) = den_hartog(mu);
-        let tmd = |f: f64, zeta: f64| Absorber {
+        let tmd = |f: f64, zeta: f64| Tmd {
+            at: 1,
             mass: mu,
             k: mu * f * f,
             c: 2.0 * zeta * mu * f,
@@ -191,7 +184,8 @@ mod tests {
         );
         let (detuned, _) = o.peak(&[tmd(1.1 * f, zeta)], 0.5, 1.5, 2001);
         assert!(detuned > 1.3 * fixed, "{detuned}");
-        let e = o.check_absorbers(&[Absorber {
+        let e = o.check_tmds(&[Tmd {
+            at: 1,
             mass: 0.0,
             k: 1.0,
             c: 0.0,

@@ -30,6 +30,22 @@
 //!   response of support-excited and damped systems. *Earthquake Eng. Struct. Dyn.* 22,
 //!   957–973.
 
+/// A tuned mass damper on a structure, the same for every structure: where it hangs
+/// (`at`: the 1-based node of a bridge, the floor of a building, 1 for the oscillator's
+/// one mass), its mass (kg), spring stiffness (N/m) and damping (N·s/m), with its spring
+/// and damper between its mass and that point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tmd {
+    /// Where it hangs, 1-based: a bridge's node, a building's floor (1 = lowest).
+    pub at: usize,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Spring stiffness (N/m).
+    pub k: f64,
+    /// Damping (N·s/m).
+    pub c: f64,
+}
+
 /// Den Hartog: `(1/(1+μ), √(3μ / (8(1+μ)³)))`.
 ///
 /// ```

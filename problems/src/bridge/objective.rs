@@ -137,7 +137,7 @@ impl BridgeTmd {
         for (i, t) in tmds.iter().enumerate() {
             let field = format!("tmd[{i}]");
             let tmd = Tmd {
-                node: t.node,
+                at: t.node,
                 mass: t.mass,
                 k: 0.0,
                 c: 0.0,
@@ -274,7 +274,7 @@ impl BridgeTmd {
             .iter()
             .enumerate()
             .map(|(i, t)| Tmd {
-                node: t.node,
+                at: t.node,
                 mass: t.mass,
                 k: x[2 * i],
                 c: x[2 * i + 1],

@@ -227,7 +227,7 @@ impl BridgeTmdFront {
                 let m = total * share;
                 let w = fz[0] * self.omega1;
                 Tmd {
-                    node: t.node,
+                    at: t.node,
                     mass: m,
                     k: m * w * w,
                     c: 2.0 * fz[1] * m * w,

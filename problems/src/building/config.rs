@@ -133,7 +133,7 @@ impl TmdConfig {
     pub fn check(&self, i: usize, n: usize) -> Result<Tmd, ConfigError> {
         let f = |k: &str| format!("tmd[{i}].{k}");
         Ok(Tmd {
-            floor: check_floor(&f("floor"), self.floor, n)?,
+            at: check_floor(&f("floor"), self.floor, n)?,
             mass: positive(&f("mass"), self.mass, "kg")?,
             k: non_negative(&f("k"), self.k, "N/m")?,
             c: non_negative(&f("c"), self.c, "N·s/m")?,

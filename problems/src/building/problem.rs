@@ -407,7 +407,7 @@ impl BuildingTmd {
                     t.mass
                 };
                 Tmd {
-                    floor: t.floor,
+                    at: t.floor,
                     mass,
                     k,
                     c,

@@ -458,7 +458,7 @@ fn design(s: Section<'_>, request: &DesignRequest) -> Result<DesignOutcome, Inpu
     let name = request.method.name();
     let r = BuildingDesignReport {
         method: name,
-        floor: t.tmd.floor,
+        floor: t.tmd.at,
         mass: t.tmd.mass,
         k: t.tmd.k,
         c: t.tmd.c,
@@ -473,7 +473,7 @@ fn design(s: Section<'_>, request: &DesignRequest) -> Result<DesignOutcome, Inpu
         json: serde_json::to_string_pretty(&r).map_err(|e| InputError::new(e.to_string()))?,
         text: format!(
             "{name} TMD on floor {}: m = {:.1} kg, k = {:.6e} N/m, c = {:.6e} N s/m (mu = {:.5}, f = {:.5}, zeta = {:.5})",
-            t.tmd.floor, t.tmd.mass, t.tmd.k, t.tmd.c, t.mu, t.f, t.zeta
+            t.tmd.at, t.tmd.mass, t.tmd.k, t.tmd.c, t.mu, t.f, t.zeta
         ),
         warnings,
     })

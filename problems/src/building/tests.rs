@@ -65,7 +65,7 @@ fn tmds_of(inputs: &Value) -> Vec<Tmd> {
         .unwrap()
         .iter()
         .map(|t| Tmd {
-            floor: t["floor"].as_u64().unwrap() as usize,
+            at: t["floor"].as_u64().unwrap() as usize,
             mass: t["mass"].as_f64().unwrap(),
             k: t["stiffness"].as_f64().unwrap(),
             c: t["damping"].as_f64().unwrap(),
@@ -262,7 +262,7 @@ fn stiff_tmd_is_a_floor_mass_and_a_tiny_tmd_is_nothing() {
     let md = 9e3;
     let stiff = rms(
         &b.with_tmds(&[Tmd {
-            floor: 2,
+            at: 2,
             mass: md,
             k: 3e14,
             c: 0.0,
@@ -280,7 +280,7 @@ fn stiff_tmd_is_a_floor_mass_and_a_tiny_tmd_is_nothing() {
     let bare = rms(&b.with_tmds(&[]), &s);
     let tiny = rms(
         &b.with_tmds(&[Tmd {
-            floor: 3,
+            at: 3,
             mass: 5.5,
             k: 5.5 * 1e6,
             c: 5.5,
@@ -308,7 +308,7 @@ fn tmd_without_a_spring_leaves_the_building_finite() {
     let s = Spectrum::WhiteNoise { s0: 1e-3 };
     let zero = rms(
         &b.with_tmds(&[Tmd {
-            floor: 2,
+            at: 2,
             mass: 5e3,
             k: 0.0,
             c: 2e4,
@@ -317,7 +317,7 @@ fn tmd_without_a_spring_leaves_the_building_finite() {
     );
     let small = rms(
         &b.with_tmds(&[Tmd {
-            floor: 2,
+            at: 2,
             mass: 5e3,
             k: 0.2,
             c: 2e4,
@@ -332,7 +332,7 @@ fn tmd_without_a_spring_leaves_the_building_finite() {
     assert!(zero[3 * n].is_infinite());
     let loose = rms(
         &b.with_tmds(&[Tmd {
-            floor: 2,
+            at: 2,
             mass: 5e3,
             k: 0.0,
             c: 0.0,
@@ -410,7 +410,7 @@ fn optimiser_recovers_warburtons_white_noise_optimum() {
 fn synthetic_records_reproduce_the_stationary_rms() {
     let b = BuildingConfig::default().check().unwrap();
     let tmd = Tmd {
-        floor: 10,
+        at: 10,
         mass: 4e4,
         k: 3.6e5,
         c: 3.5e4,
@@ -740,7 +740,7 @@ fn default_tmd_follows_the_building() {
     .unwrap();
     let w1 = p.building().modes().omega[0];
     let t = p.tmds(&[1.0, 2.0]);
-    assert_eq!((t.len(), t[0].floor), (1, 3));
+    assert_eq!((t.len(), t[0].at), (1, 3));
     assert_relative_eq!(t[0].mass, 0.03 * 5.5e5, max_relative = 1e-15);
     assert_relative_eq!(
         p.bounds()[0].upper,

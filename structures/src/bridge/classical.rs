@@ -57,7 +57,7 @@ impl From<Design> for Tmd {
     /// The designed TMD as the crossing takes it.
     fn from(d: Design) -> Tmd {
         Tmd {
-            node: d.node,
+            at: d.node,
             mass: d.mass,
             k: d.k,
             c: d.c,

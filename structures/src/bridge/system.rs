@@ -434,7 +434,7 @@ impl Crossing {
         k.view_mut((nb, nb), (nv, nv))
             .copy_from(&self.vehicle.stiffness);
         for (j, t) in tmds.iter().enumerate() {
-            let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
+            let d = self.beam.vertical_dof(t.at).expect("checked TMD node");
             let z = nb + nv + j;
             m[(z, z)] += t.mass;
             for (mat, s) in [(&mut k, t.k), (&mut c, t.c)] {
@@ -504,7 +504,8 @@ impl Crossing {
     pub(crate) fn force_shapes(&self, step: usize, dynamic: bool, out: &mut Vec<(Shape, f64)>) {
         out.clear();
         let t = step as f64 * self.dt;
-        let xf = self.speed * t - self.extent.approach_m;
+        // The position as it has always been computed, (v·n)·Δt: bit for bit the same.
+        let xf = self.speed * step as f64 * self.dt - self.extent.approach_m;
         let length = self.beam.length();
         // On the bridge: 0 <= xf − p <= L, a contiguous run of the sorted distances p.
         let first = self
@@ -624,7 +625,7 @@ impl Crossing {
             });
         }
         for (j, t) in tmds.iter().enumerate() {
-            let d = self.beam.vertical_dof(t.node).expect("checked TMD node");
+            let d = self.beam.vertical_dof(t.at).expect("checked TMD node");
             out.stroke[j].push(u[nb + nv + j] - u[d]);
             out.stroke_velocity[j].push(v[nb + nv + j] - v[d]);
         }

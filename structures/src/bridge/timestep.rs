@@ -274,7 +274,7 @@ mod tests {
             "{e}"
         );
         let fast_tmd = Tmd {
-            node: 18,
+            at: 18,
             mass: 1000.0,
             k: 1000.0 * (2.0 * std::f64::consts::PI * 60.0f64).powi(2),
             c: 0.0,

@@ -121,7 +121,7 @@ pub fn tune(
     };
     Ok(Tuning {
         tmd: Tmd {
-            floor,
+            at: floor,
             mass,
             k: mass * (f * omega).powi(2),
             c: 2.0 * zeta * mass * f * omega,

@@ -44,18 +44,8 @@ impl Damping {
     }
 }
 
-/// One TMD of a building: floor (1-based), mass (kg), stiffness (N/m), damping (N·s/m).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tmd {
-    /// The floor it sits on (1 = lowest).
-    pub floor: usize,
-    /// Mass (kg).
-    pub mass: f64,
-    /// Spring stiffness (N/m).
-    pub k: f64,
-    /// Dashpot coefficient (N·s/m).
-    pub c: f64,
-}
+/// A TMD of a building sits on floor `at` (1 = lowest).
+pub use crate::tmd::Tmd;
 
 /// Natural circular frequencies (rad/s, ascending) and mass-normalised mode shapes
 /// (columns, `Φᵀ M Φ = I`).
@@ -239,9 +229,9 @@ impl Building {
     pub fn with_tmds(&self, tmds: &[Tmd]) -> System {
         for t in tmds {
             assert!(
-                (1..=self.floors()).contains(&t.floor) && t.mass > 0.0,
+                (1..=self.floors()).contains(&t.at) && t.mass > 0.0,
                 "TMD on floor {} of mass {} kg: floors are 1..={}, masses positive",
-                t.floor,
+                t.at,
                 t.mass,
                 self.floors()
             );
@@ -388,7 +378,7 @@ impl System {
         k.view_mut((0, 0), (n, n)).copy_from(&self.k_s);
         c.view_mut((0, 0), (n, n)).copy_from(&self.c_s);
         for (j, t) in self.tmds.iter().enumerate() {
-            let (f, q) = (t.floor - 1, n + j);
+            let (f, q) = (t.at - 1, n + j);
             m.push(t.mass);
             for (mat, v) in [(&mut k, t.k), (&mut c, t.c)] {
                 mat[(f, f)] += v;
@@ -419,7 +409,7 @@ impl System {
             }
         }
         for (j, t) in self.tmds.iter().enumerate() {
-            let (f, inv) = (t.floor - 1, 1.0 / self.m_s[t.floor - 1]);
+            let (f, inv) = (t.at - 1, 1.0 / self.m_s[t.at - 1]);
             a[(f, n + j)] += t.k * inv;
             a[(f, d + n + j)] += t.c * inv;
         }
@@ -445,7 +435,7 @@ impl System {
         }
         // ü = −(absolute floor acceleration) − (k u + c u̇)/m_d.
         for (j, t) in self.tmds.iter().enumerate() {
-            let (r, f) = (d + n + j, t.floor - 1);
+            let (r, f) = (d + n + j, t.at - 1);
             for c in 0..2 * d {
                 a[(r, c)] = -acc[(f, c)];
             }

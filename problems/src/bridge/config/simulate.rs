@@ -31,7 +31,7 @@ pub struct TmdConfig {
 impl From<TmdConfig> for Tmd {
     fn from(t: TmdConfig) -> Tmd {
         Tmd {
-            node: t.node,
+            at: t.node,
             mass: t.mass,
             k: t.k,
             c: t.c,

@@ -332,7 +332,7 @@ impl RobustBridgeTmd {
                 .iter()
                 .enumerate()
                 .map(|(i, t)| Tmd {
-                    node: t.node,
+                    at: t.node,
                     mass: t.mass,
                     k: x[2 * i] * m.detuning,
                     c: x[2 * i + 1],

@@ -4,18 +4,8 @@ use super::super::beam::Beam;
 use crate::validate::{non_negative, positive};
 use crate::ModelError;
 
-/// A tuned mass damper hanging from the vertical DOF of a bridge node.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tmd {
-    /// 1-based node number.
-    pub node: usize,
-    /// Mass (kg).
-    pub mass: f64,
-    /// Stiffness (N/m).
-    pub k: f64,
-    /// Damping (N·s/m).
-    pub c: f64,
-}
+/// A TMD on a bridge hangs from the vertical DOF of node `at` (1-based).
+pub use crate::tmd::Tmd;
 
 /// Validates TMDs against a beam: node exists and is not a support, mass > 0, k, c >= 0.
 /// Errors name `tmd[i].field`.
@@ -28,20 +18,20 @@ pub fn check_tmds(beam: &Beam, tmds: &[Tmd]) -> Result<(), ModelError> {
 
 /// Validates one TMD against a beam; errors name the field (`node`, `mass`, `k`, `c`).
 pub fn check_tmd(beam: &Beam, t: &Tmd) -> Result<(), ModelError> {
-    if t.node == 0 || t.node > beam.nodes() {
+    if t.at == 0 || t.at > beam.nodes() {
         return Err(ModelError::param(
             "node",
             format!(
                 "node {} does not exist; nodes are 1..={}",
-                t.node,
+                t.at,
                 beam.nodes()
             ),
         ));
     }
-    if beam.is_support(t.node) {
+    if beam.is_support(t.at) {
         return Err(ModelError::param(
             "node",
-            format!("node {} is a support and does not move", t.node),
+            format!("node {} is a support and does not move", t.at),
         ));
     }
     positive("mass", t.mass, "kg")?;

@@ -46,7 +46,7 @@ fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
 /// The paper's scenario-1 TMD with a near-optimal design.
 fn one_tmd() -> [Tmd; 1] {
     [Tmd {
-        node: 18,
+        at: 18,
         mass: 4498.2,
         k: 1.696e7,
         c: 8.05e4,

@@ -29,7 +29,7 @@ fn designs(nodes: &[usize], n: usize) -> Vec<Vec<Tmd>> {
                 .iter()
                 .enumerate()
                 .map(|(j, &node)| Tmd {
-                    node,
+                    at: node,
                     mass: 1499.4 * (1.0 + 0.1 * j as f64) * f,
                     k: 1.7e7 / nodes.len() as f64 * f * f,
                     c: 8.0e4 / nodes.len() as f64 / f,
@@ -86,7 +86,7 @@ fn designs_with_other_nodes_and_bad_designs_in_one_batch() {
     // A design on a support node is refused with the one-design kernel's error, and its
     // neighbours are unaffected.
     let mut bad = all.clone();
-    bad[2][0].node = 1;
+    bad[2][0].at = 1;
     let got = c.d_max_batch(&bad);
     let want = c.d_max(&bad[2]).unwrap_err().to_string();
     assert_eq!(got[2].as_ref().unwrap_err().to_string(), want);

@@ -344,7 +344,7 @@ fn undamped_newmark_conserves_energy() {
     truck.damping.fill(0.0);
     let sim = Crossing::new(beam, truck, Road::Smooth, 25.0, 2e-3).unwrap();
     let tmds = [Tmd {
-        node: 18,
+        at: 18,
         mass: 4498.2,
         k: 1.8e7,
         c: 0.0,
@@ -462,7 +462,7 @@ fn bad_tmds_name_the_field() {
     let sim = Crossing::paper(Road::Smooth, 25.0).unwrap();
     let tmd = |node, mass, k| {
         [Tmd {
-            node,
+            at: node,
             mass,
             k,
             c: 0.0,
@@ -517,20 +517,20 @@ fn fast_path_matches_dense_path() {
     let tmd_sets: [&[Tmd]; 4] = [
         &[],
         &[Tmd {
-            node: 18,
+            at: 18,
             mass: 4498.2,
             k: 1.7e7,
             c: 8e4,
         }],
         &[
             Tmd {
-                node: 15,
+                at: 15,
                 mass: 2249.1,
                 k: 8e6,
                 c: 3e4,
             },
             Tmd {
-                node: 21,
+                at: 21,
                 mass: 2249.1,
                 k: 0.0,
                 c: 0.0,
@@ -538,19 +538,19 @@ fn fast_path_matches_dense_path() {
         ],
         &[
             Tmd {
-                node: 15,
+                at: 15,
                 mass: 1499.4,
                 k: 5e6,
                 c: 2e4,
             },
             Tmd {
-                node: 18,
+                at: 18,
                 mass: 1499.4,
                 k: 6e6,
                 c: 1e4,
             },
             Tmd {
-                node: 21,
+                at: 21,
                 mass: 1499.4,
                 k: 5.5e6,
                 c: 3e4,

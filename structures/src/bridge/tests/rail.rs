@@ -207,7 +207,7 @@ fn damping_models_give_their_damping_ratios() {
 fn a_tmd_on_an_inner_support_is_an_error() {
     let beam = continuous(&[20.0, 20.0], 10).check().unwrap();
     let t = |node| Tmd {
-        node,
+        at: node,
         mass: 1000.0,
         k: 1e6,
         c: 1e3,
@@ -292,7 +292,7 @@ fn fast_path_matches_dense_for_convoys_and_trains() {
     assert_eq!(offs.iter().cloned().fold(f64::NEG_INFINITY, f64::max), 0.0);
     assert!((convoy.length() - (2.0 * 6.5 + 8.0)).abs() < 1e-12);
     let tmd = Tmd {
-        node: 7,
+        at: 7,
         mass: 2000.0,
         k: 2e7,
         c: 4e4,
@@ -308,7 +308,7 @@ fn fast_path_matches_dense_for_convoys_and_trains() {
         ..span.clone()
     };
     let tmd = Tmd {
-        node: 16,
+        at: 16,
         mass: 5000.0,
         k: 5e6,
         c: 2e4,

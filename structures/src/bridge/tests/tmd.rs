@@ -36,7 +36,7 @@ fn bridge_with_a_tmd_has_the_two_dof_frequencies() {
     for mass in [4498.2, 1000.0] {
         let d = design(beam, Method::DenHartog, mass, 18).unwrap();
         let tmd = Tmd {
-            node: 18,
+            at: 18,
             mass,
             k: d.k,
             c: 0.0,
@@ -74,7 +74,7 @@ fn den_hartog_fixed_points_have_equal_height() {
     let mid = beam.vertical_dof(18).unwrap();
     let receptance = |omega: f64, c: f64| -> f64 {
         let tmd = Tmd {
-            node: 18,
+            at: 18,
             mass,
             k: d.k,
             c,
@@ -141,13 +141,13 @@ fn the_stroke_rate_is_the_integrators_velocity() {
     );
     let tmds = [
         Tmd {
-            node: 18,
+            at: 18,
             mass: 4498.2,
             k: 2.0e6,
             c: 8.0e3,
         },
         Tmd {
-            node: 10,
+            at: 10,
             mass: 1500.0,
             k: 9.0e5,
             c: 2.0e3,

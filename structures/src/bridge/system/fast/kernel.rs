@@ -155,10 +155,7 @@ impl<'c> DesignSetup<'c> {
         let mut tmd_dpsi = vec![0.0; nt * nb];
         let mut tmd_dof = Vec::with_capacity(nt);
         for (j, t) in tmds.iter().enumerate() {
-            let d = crossing
-                .beam
-                .vertical_dof(t.node)
-                .expect("checked TMD node");
+            let d = crossing.beam.vertical_dof(t.at).expect("checked TMD node");
             tmd_dof.push(d);
             tmd_psi[j * nb..(j + 1) * nb].copy_from_slice(fd.row(d));
             for m in 0..nb {
