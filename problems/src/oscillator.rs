@@ -264,8 +264,7 @@ impl Prepared for Ready {
                 c: t.c,
             })
             .collect();
-        o.check_tmds(&tmds)
-            .map_err(|e| bad(ConfigError::from(e)))?;
+        o.check_tmds(&tmds).map_err(|e| bad(ConfigError::from(e)))?;
         let tau = 2.0 * std::f64::consts::PI;
         let (peak, at) = o.peak(&tmds, BAND.0, BAND.1, POINTS);
         let report = Report1 {
