@@ -99,13 +99,15 @@ fn peak(v: impl IntoIterator<Item = f64>) -> f64 {
 /// The largest |force| of every TMD's spring, of its damper and of both together on the
 /// deck over the crossing (N), as `(spring, damper, total)` lists in TMD order.
 pub fn tmd_max_forces(r: &Response, tmds: &[Tmd]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    // The forces of [`Response::tmd_forces`], k·s and c·ṡ, without building their
+    // histories: this runs for every design a Pareto or robust problem evaluates.
     let mut out = (Vec::new(), Vec::new(), Vec::new());
     for (j, t) in tmds.iter().enumerate() {
-        let (spring, damper) = r.tmd_forces(j, t);
-        out.0.push(peak(spring.iter().copied()));
-        out.1.push(peak(damper.iter().copied()));
+        let (s, v) = (&r.stroke[j], &r.stroke_velocity[j]);
+        out.0.push(peak(s.iter().map(|s| t.k * s)));
+        out.1.push(peak(v.iter().map(|v| t.c * v)));
         out.2
-            .push(peak(spring.iter().zip(&damper).map(|(s, d)| s + d)));
+            .push(peak(s.iter().zip(v).map(|(s, v)| t.k * s + t.c * v)));
     }
     out
 }

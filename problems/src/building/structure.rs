@@ -11,7 +11,7 @@ use super::classical::{tune, Rule};
 use super::config::{BuildingConfig, SimulateBuildingConfig};
 use super::simulate::{simulate, Responses, Simulation};
 use crate::build::Files;
-use crate::structure::output::{csv_bytes, q};
+use crate::structure::output::{csv_bytes, q, At, TmdDesign};
 use crate::structure::toml_input::parse_toml;
 use crate::structure::{
     ConfigText, DesignOutcome, DesignRequest, Figure, Flag, InputError, OutputFile, Prepared,
@@ -456,9 +456,9 @@ fn design(s: Section<'_>, request: &DesignRequest) -> Result<DesignOutcome, Inpu
         ));
     }
     let name = request.method.name();
-    let r = BuildingDesignReport {
+    let r = TmdDesign {
         method: name,
-        floor: t.tmd.at,
+        at: At::Floor(t.tmd.at),
         mass: t.tmd.mass,
         k: t.tmd.k,
         c: t.tmd.c,
@@ -477,29 +477,4 @@ fn design(s: Section<'_>, request: &DesignRequest) -> Result<DesignOutcome, Inpu
         ),
         warnings,
     })
-}
-
-/// The JSON of `tmdopt design` for a building. Field names are a public contract.
-#[derive(Debug, Serialize)]
-struct BuildingDesignReport {
-    method: &'static str,
-    /// 1-based floor.
-    floor: usize,
-    /// Mass (kg).
-    mass: f64,
-    /// Stiffness (N/m).
-    k: f64,
-    /// Damping (N·s/m).
-    c: f64,
-    /// Mass ratio to the first mode's modal mass (mode = 1 at the floor).
-    mu: f64,
-    /// Frequency ratio f_TMD / f_1.
-    f: f64,
-    /// Damping ratio of the TMD.
-    zeta: f64,
-    /// Modal mass of the first mode at the floor (kg).
-    modal_mass: f64,
-    /// First circular frequency (rad/s).
-    omega: f64,
-    tmdopt_version: &'static str,
 }

@@ -98,3 +98,43 @@ pub fn csv_bytes<T: serde::Serialize>(rows: &[T]) -> Result<Vec<u8>, String> {
     }
     w.into_inner().map_err(|e| e.to_string())
 }
+
+/// Where a designed TMD hangs, by the structure's name for it (`node` of a bridge,
+/// `floor` of a building), as the JSON of `tmdopt design` writes it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum At {
+    /// A bridge's 1-based node.
+    Node(usize),
+    /// A building's floor (1 = lowest).
+    Floor(usize),
+}
+
+/// The JSON of `tmdopt design` for a structure with TMD places. Field names are a
+/// public contract.
+#[derive(Debug, serde::Serialize)]
+pub struct TmdDesign {
+    /// The rule (`den-hartog`).
+    pub method: &'static str,
+    /// Where it hangs.
+    #[serde(flatten)]
+    pub at: At,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Stiffness (N/m).
+    pub k: f64,
+    /// Damping (N·s/m).
+    pub c: f64,
+    /// Mass ratio to the first mode's modal mass at the place.
+    pub mu: f64,
+    /// Frequency ratio f_TMD / f_1.
+    pub f: f64,
+    /// Damping ratio of the TMD.
+    pub zeta: f64,
+    /// Modal mass of the first mode at the place (kg).
+    pub modal_mass: f64,
+    /// First circular frequency (rad/s).
+    pub omega: f64,
+    /// tmdopt version.
+    pub tmdopt_version: &'static str,
+}

@@ -1,36 +1,10 @@
 //! `tmdopt design` for a bridge: Den Hartog's or Warburton's TMD on its first mode.
 
-use serde::Serialize;
-
 use crate::bridge::config::BeamConfig;
 use crate::bridge::model::classical::{design as classical, Method};
+use crate::structure::output::{At, TmdDesign};
 use crate::structure::toml_input::parse_toml;
 use crate::structure::{DesignOutcome, DesignRequest, InputError, Section, TuningRule};
-
-/// The JSON of `tmdopt design` for a bridge. Field names are a public contract.
-#[derive(Debug, Serialize)]
-struct DesignReport {
-    method: &'static str,
-    /// 1-based node.
-    node: usize,
-    /// Mass (kg).
-    mass: f64,
-    /// Stiffness (N/m).
-    k: f64,
-    /// Damping (N·s/m).
-    c: f64,
-    /// Mass ratio to the first mode's modal mass.
-    mu: f64,
-    /// Frequency ratio f_TMD / f_1.
-    f: f64,
-    /// Damping ratio of the TMD.
-    zeta: f64,
-    /// Modal mass of the first mode at the node (kg).
-    modal_mass: f64,
-    /// First circular frequency (rad/s).
-    omega: f64,
-    tmdopt_version: &'static str,
-}
 
 /// The classical design of `request` on the bridge of `section` (the paper's without).
 pub(super) fn design(
@@ -82,9 +56,9 @@ pub(super) fn design(
         ));
     }
     let name = request.method.name();
-    let r = DesignReport {
+    let r = TmdDesign {
         method: name,
-        node: d.node,
+        at: At::Node(d.node),
         mass: d.mass,
         k: d.k,
         c: d.c,
