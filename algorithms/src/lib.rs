@@ -27,6 +27,7 @@ pub mod indicators;
 pub mod solver;
 pub mod stats;
 
+pub use crate::core::ask_tell::{AskTell, Space, Told};
 pub use crate::core::budget::{Budget, BudgetLimits, Horizon};
 pub use crate::core::error::{AlgoError, EvalError, Stop};
 pub use crate::core::evaluator::{Evaluator, FrontTracePoint, TracePoint};

@@ -5,6 +5,7 @@
 //! [`evaluator::Evaluator`] is the single place where evaluations are counted, and the
 //! [`executor::Executor`] owns the loop and decides when to stop.
 
+pub mod ask_tell;
 pub mod budget;
 pub mod error;
 pub mod evaluator;

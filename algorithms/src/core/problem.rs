@@ -332,10 +332,15 @@ impl dyn Problem + '_ {
     /// [`MultiObjective::evaluate_multi`] of many points, in parallel.
     pub fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
         match self.objective() {
-            Objective::Single(p) => xs
-                .par_iter()
-                .zip(out.par_iter_mut())
-                .for_each(|(x, o)| *o = p.evaluate(x).map(|f| MultiValue::new(vec![f]))),
+            // Through the problem's own batch evaluation (a vectorised path, a caller's
+            // batch function), not point by point.
+            Objective::Single(p) => {
+                let mut costs = vec![Ok(0.0); xs.len()];
+                p.evaluate_batch(xs, &mut costs);
+                for (o, c) in out.iter_mut().zip(costs) {
+                    *o = c.map(|f| MultiValue::new(vec![f]));
+                }
+            }
             Objective::Multi(p) => p.evaluate_multi_batch(xs, out),
         }
     }
