@@ -132,7 +132,7 @@ pub fn expect_kind(
 }
 
 /// [`expect_kind`] of the file's `text`; its table when it parses.
-fn kind_of_text(
+pub fn kind_of_text(
     text: &str,
     path: &Path,
     want: FileKind,

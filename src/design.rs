@@ -28,7 +28,8 @@ pub enum DesignMethod {
 }
 
 impl DesignMethod {
-    fn rule(self) -> TuningRule {
+    /// The structures' tuning rule.
+    pub fn rule(self) -> TuningRule {
         match self {
             DesignMethod::DenHartog => TuningRule::DenHartog,
             DesignMethod::Warburton => TuningRule::Warburton,
@@ -95,16 +96,15 @@ fn structure_in(table: &toml::Table, path: &Path) -> Result<&'static dyn Structu
     })
 }
 
-/// Runs `tmdopt design` on the paper's bridge or the structure of `--config`.
-pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
-    let request = DesignRequest {
-        method: args.method.rule(),
-        mass: args.mass,
-        node: args.node,
-        floor: args.floor,
-    };
-    let outcome = match &args.config {
-        None => structures::for_sections(&[]).design(None, &request),
+/// The TMD design of `request` for the structure of the config at `path` (the built-in
+/// paper bridge without one): what `tmdopt design` prints, and what the Python package's
+/// `tmdopt.design` returns.
+pub fn design(
+    request: &DesignRequest,
+    path: Option<&Path>,
+) -> Result<tmdopt_problems::structure::DesignOutcome, InputError> {
+    match path {
+        None => structures::for_sections(&[]).design(None, request),
         Some(path) => {
             let table: toml::Table = read_toml(path)?;
             let st = structure_in(&table, path)?;
@@ -117,13 +117,24 @@ pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
                         file: &file,
                         parent,
                     }),
-                    &request,
+                    request,
                 ),
-                None => st.design(None, &request),
+                None => st.design(None, request),
             }
         }
     }
-    .map_err(|e| InputError::new(e.0))?;
+    .map_err(|e| InputError::new(e.0))
+}
+
+/// Runs `tmdopt design`.
+pub fn design_cmd(args: DesignArgs) -> anyhow::Result<i32> {
+    let request = DesignRequest {
+        method: args.method.rule(),
+        mass: args.mass,
+        node: args.node,
+        floor: args.floor,
+    };
+    let outcome = design(&request, args.config.as_deref())?;
     for w in &outcome.warnings {
         errln!("warning: {w}");
     }

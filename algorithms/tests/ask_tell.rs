@@ -162,7 +162,7 @@ fn ask_tell_equals_the_executor_for_every_optimizer_and_survives_a_restore() {
         assert!(tells >= 3, "{}: {tells} asks", entry.name);
         // Restored after the first tell (init's population, no checkpoint yet), in the
         // middle, and before the last.
-        for k in [1, tells / 2, tells - 1] {
+        for k in [1, 2, tells / 3, tells / 2, tells - 1] {
             let (restored, _) = drive(start().unwrap(), multi, Some(k));
             same(
                 &direct,

@@ -318,7 +318,7 @@ pub fn instance_of(params: &crate::registry::Params) -> u64 {
 }
 
 /// Appends the run to the IOHprofiler log in `dir`.
-pub(crate) fn write_run(
+pub fn write_run(
     dir: &std::path::Path,
     cfg: &crate::config::RunConfig,
     result: &tmdopt_algorithms::RunResult,

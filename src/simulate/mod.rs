@@ -12,7 +12,7 @@ use tmdopt_problems::bridge::model::beam::Modes;
 use tmdopt_problems::bridge::model::system::Contact;
 use tmdopt_problems::bridge::speeds::SpeedRange;
 use tmdopt_problems::bridge::time_step::TimeStep;
-use tmdopt_problems::structure::{ConfigText, Figure, OutputFile, SimulateFlags, Structure};
+use tmdopt_problems::structure::{ConfigText, Figure, OutputFile, Prepared, SimulateFlags};
 use tmdopt_problems::structures::{self, refuse_flags};
 
 use crate::error::InputError;
@@ -97,14 +97,14 @@ pub struct SimulateArgs {
 }
 
 /// `--speed-range FROM:TO:STEP` (m/s), checked.
-fn parse_speed_range(s: &str) -> Result<SpeedRange, String> {
+pub fn parse_speed_range(s: &str) -> Result<SpeedRange, String> {
     let r: SpeedRange = s.parse()?;
     r.speeds("").map_err(|e| e.to_string())?;
     Ok(r)
 }
 
 /// `--tmd NODE:MASS:K:C` (kg, N/m, N·s/m).
-fn parse_tmd(s: &str) -> Result<TmdConfig, String> {
+pub fn parse_tmd(s: &str) -> Result<TmdConfig, String> {
     let bad = || format!("expected NODE:MASS:K:C, got \"{s}\"");
     let parts: Vec<&str> = s.split(':').collect();
     if parts.len() != 4 {
@@ -120,29 +120,29 @@ fn parse_tmd(s: &str) -> Result<TmdConfig, String> {
 }
 
 /// `--dt`: seconds or `auto`.
-fn parse_dt(s: &str) -> Result<TimeStep, String> {
+pub fn parse_dt(s: &str) -> Result<TimeStep, String> {
     s.parse()
 }
 
 /// `--contact`: the config's values, case-insensitive.
-fn parse_contact(s: &str) -> Result<Contact, String> {
+pub fn parse_contact(s: &str) -> Result<Contact, String> {
     serde_json::from_value(serde_json::Value::String(s.to_ascii_lowercase()))
         .map_err(|_| format!("contact: expected bilateral or unilateral, got \"{s}\""))
 }
 
 /// `--modes`: `all` or a count (checked with the bridge).
-fn parse_modes(s: &str) -> Result<Modes, String> {
+pub fn parse_modes(s: &str) -> Result<Modes, String> {
     s.parse().map_err(|e| format!("bridge.modes: {e}"))
 }
 
 /// `--road-class`: smooth or A..H (case-insensitive).
-fn parse_road_class(s: &str) -> Result<RoadClass, String> {
+pub fn parse_road_class(s: &str) -> Result<RoadClass, String> {
     s.parse().map_err(|e| format!("road.class: {e}"))
 }
 
 impl SimulateArgs {
     /// The structure-specific flags.
-    fn flags(&self) -> SimulateFlags {
+    pub fn flags(&self) -> SimulateFlags {
         SimulateFlags {
             design: self.design.clone(),
             speed: self.speed,
@@ -160,15 +160,19 @@ impl SimulateArgs {
     }
 }
 
-/// The structure of the config at `path` (the default one without a config) and the
-/// config's text.
-fn structure_of(
+/// A simulation prepared from the config at `path` (the built-in paper case without
+/// one) with the structure-specific `flags` of `tmdopt simulate`: the structure checks
+/// the flags against its config, reads it and builds the model. What the CLI and the
+/// Python package (`tmdopt.simulate`) both run.
+pub fn prepare(
     path: Option<&Path>,
-) -> Result<(&'static dyn Structure, Option<String>), InputError> {
+    flags: &SimulateFlags,
+) -> Result<Box<dyn Prepared + 'static>, InputError> {
     let Some(path) = path else {
-        return Ok((structures::for_sections(&[]), None));
+        return structures::for_sections(&[])
+            .prepare(None, flags, &DiskFiles)
+            .map_err(|e| InputError::new(e.0));
     };
-    let table = crate::config::expect_kind(path, crate::config::FileKind::Simulation, "simulate")?;
     let text = std::fs::read_to_string(path).map_err(|e| {
         InputError::new(format!(
             "{}: cannot read config: {}",
@@ -176,11 +180,27 @@ fn structure_of(
             crate::error::io_message(&e)
         ))
     })?;
+    prepare_text(&text, &path.display().to_string(), flags)
+}
+
+/// [`prepare`] of a config's `text`; `origin` names it in messages (a file name, or
+/// `<dict>` for a Python dict).
+pub fn prepare_text(
+    text: &str,
+    origin: &str,
+    flags: &SimulateFlags,
+) -> Result<Box<dyn Prepared + 'static>, InputError> {
+    let path = Path::new(origin);
+    let table =
+        crate::config::kind_of_text(text, path, crate::config::FileKind::Simulation, "simulate")?;
     let sections: Vec<&str> = table
         .as_ref()
         .map(|t| t.keys().map(String::as_str).collect())
         .unwrap_or_default();
-    Ok((structures::for_sections(&sections), Some(text)))
+    let st = structures::for_sections(&sections);
+    refuse_flags(st, flags, path).map_err(|e| InputError::new(e.0))?;
+    st.prepare(Some(ConfigText { text, origin }), flags, &DiskFiles)
+        .map_err(|e| InputError::new(e.0))
 }
 
 /// Runs `tmdopt simulate`.
@@ -189,19 +209,7 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     if let Some(dir) = &args.out {
         check_writable_dir("--out", dir)?;
     }
-    let (st, text) = structure_of(args.config.as_deref())?;
-    let flags = args.flags();
-    if let Some(path) = &args.config {
-        refuse_flags(st, &flags, path).map_err(|e| InputError::new(e.0))?;
-    }
-    let origin = args.config.as_ref().map(|p| p.display().to_string());
-    let config = match (&text, &origin) {
-        (Some(text), Some(origin)) => Some(ConfigText { text, origin }),
-        _ => None,
-    };
-    let prepared = st
-        .prepare(config, &flags, &DiskFiles)
-        .map_err(|e| InputError::new(e.0))?;
+    let prepared = prepare(args.config.as_deref(), &args.flags())?;
     if let Some(dir) = &args.out {
         let identity = [("config", prepared.identity())];
         crate::output::claim_out_dir(dir, "result.json", &identity, args.force)?;

@@ -11,8 +11,8 @@
 //! problem's costs ends with exactly the [`RunResult`] of [`Executor::run`] on that
 //! problem with the same optimiser, budget and seed (`tests/ask_tell.rs`).
 //!
-//! The state ([`AskTell::state`]) is the executor's last [`Checkpoint`] (taken after
-//! every iteration) plus the points told since, in order. [`AskTell::from_state`]
+//! The state ([`AskTell::state`]) is the executor's last [`Checkpoint`] (taken every
+//! [`CHECKPOINT_EVERY`] iterations) plus the points told since, in order. [`AskTell::from_state`]
 //! resumes from the checkpoint and answers the optimiser's first asks from that record,
 //! checking bit for bit that it asks the recorded points again; the caller then sees the
 //! same pending ask as before. The encoding is MessagePack (every `f64` its 8 bytes).
@@ -72,14 +72,22 @@ struct State {
     budget: Budget,
     seed: u64,
     reference: Option<Vec<f64>>,
+    /// Points for the first population ([`crate::Optimizer::set_initial_points`]).
+    #[serde(default)]
+    initial: Vec<Vec<f64>>,
     checkpoint: Option<Checkpoint>,
     told: Vec<(Vec<Vec<f64>>, Told)>,
 }
 
+/// Iterations between the worker's checkpoints: encoding an optimiser's state every
+/// iteration cost CMA-ES at d = 40 about 50 µs a generation (a sixth of it); a restore
+/// replays at most this many iterations from the record instead.
+pub const CHECKPOINT_EVERY: u64 = 10;
+
 enum ToCaller {
     Ask {
         xs: Vec<Vec<f64>>,
-        checkpoint: Option<Checkpoint>,
+        checkpoint: Option<Box<Checkpoint>>,
     },
     Done(Result<RunResult, AlgoError>),
 }
@@ -90,15 +98,15 @@ enum ToCaller {
 /// ```
 /// use tmdopt_algorithms::{AskTell, Bounds, Budget, Space, Told};
 /// let space = Space { bounds: vec![Bounds::new(-5.0, 5.0).unwrap(); 3], objectives: 1, constraints: 0 };
-/// let budget = Budget { max_evaluations: Some(300), ..Default::default() };
+/// let budget = Budget { max_evaluations: Some(600), ..Default::default() };
 /// let mut opt = AskTell::new("cma-es", &serde_json::json!({}), space, budget, 1, None).unwrap();
 /// while let Some(xs) = opt.ask().map(<[_]>::to_vec) {
 ///     let costs = xs.iter().map(|x| x.iter().map(|v| v * v).sum()).collect();
 ///     opt.tell(&xs, Told::Costs(costs)).unwrap();
 /// }
 /// let r = opt.result().unwrap();
-/// assert_eq!(r.evaluations, 300);
-/// assert!(r.best_cost < 1e-6);
+/// assert_eq!(r.evaluations, 600);
+/// assert!(r.best_cost < 1e-10);
 /// ```
 pub struct AskTell {
     state: State,
@@ -125,6 +133,28 @@ impl AskTell {
         seed: u64,
         reference: Option<Vec<f64>>,
     ) -> Result<Self, AlgoError> {
+        Self::with_initial_points(
+            optimizer,
+            params,
+            space,
+            budget,
+            seed,
+            reference,
+            Vec::new(),
+        )
+    }
+
+    /// As [`AskTell::new`], with points the first population should contain (a
+    /// problem's [`crate::Problem::initial_points`], as `tmdopt run` gives them).
+    pub fn with_initial_points(
+        optimizer: &str,
+        params: &serde_json::Value,
+        space: Space,
+        budget: Budget,
+        seed: u64,
+        reference: Option<Vec<f64>>,
+        initial: Vec<Vec<f64>>,
+    ) -> Result<Self, AlgoError> {
         let entry = crate::solver::find(optimizer).ok_or_else(|| {
             AlgoError::param(
                 "name",
@@ -134,7 +164,7 @@ impl AskTell {
                 ),
             )
         })?;
-        let state = State {
+        Self::start(State {
             tmdopt_version: env!("CARGO_PKG_VERSION").to_string(),
             optimizer: entry.name.to_string(),
             params: params.to_string(),
@@ -142,10 +172,10 @@ impl AskTell {
             budget,
             seed,
             reference,
+            initial,
             checkpoint: None,
             told: Vec::new(),
-        };
-        Self::start(state)
+        })
     }
 
     /// The state between two calls, as bytes: [`AskTell::from_state`] continues from it
@@ -169,6 +199,9 @@ impl AskTell {
         let params: serde_json::Value = serde_json::from_str(&state.params)
             .map_err(|e| AlgoError::param("", format!("not a parameter table: {e}")))?;
         let mut optimizer = entry.build(&params)?;
+        if !state.initial.is_empty() {
+            optimizer.set_initial_points(state.initial.clone());
+        }
         let limits = limits(&state.budget)?;
         let problem = Channel::new(state.space.clone())?;
         let (to_caller, from_worker) = channel();
@@ -191,7 +224,7 @@ impl AskTell {
                 };
                 let mut exec = Executor::new(&worker_problem, limits, seed)
                     .reference_point(reference)
-                    .checkpoint_every(1, &mut sink);
+                    .checkpoint_every(CHECKPOINT_EVERY, &mut sink);
                 if let Some(c) = resume {
                     exec = exec.resume_from(c);
                 }
@@ -364,7 +397,7 @@ impl AskTell {
         match self.from_worker.recv() {
             Ok(ToCaller::Ask { xs, checkpoint }) => {
                 if let Some(c) = checkpoint {
-                    self.state.checkpoint = Some(c);
+                    self.state.checkpoint = Some(*c);
                     self.state.told.clear();
                 }
                 self.asked = Some(xs);
@@ -454,7 +487,12 @@ impl Channel {
     fn exchange(&self, xs: &[Vec<f64>]) -> Result<Told, EvalError> {
         let gone = || EvalError::new("the ask-tell caller went away");
         let guard = self.from_caller.lock().map_err(|_| gone())?;
-        let checkpoint = self.checkpoint.lock().ok().and_then(|mut c| c.take());
+        let checkpoint = self
+            .checkpoint
+            .lock()
+            .ok()
+            .and_then(|mut c| c.take())
+            .map(Box::new);
         self.to_caller
             .as_ref()
             .ok_or_else(gone)?
