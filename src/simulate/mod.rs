@@ -21,7 +21,7 @@ use crate::plots::{line_chart, Chart, Series};
 use crate::registry::DiskFiles;
 
 /// What `tmdopt simulate --help` says about `--out`: every file it writes, per structure
-/// (from [`Structure::out_files`]).
+/// (from [`tmdopt_problems::structure::Structure::out_files`]).
 pub fn out_help() -> String {
     let mut s = String::from(
         "Files written with --out DIR (created if missing; checked before the simulation is computed):",
