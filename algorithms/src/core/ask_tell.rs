@@ -1,7 +1,7 @@
 //! Ask–tell: the caller evaluates the points, any optimiser of the catalogue proposes
 //! them ([`AskTell`]).
 //!
-//! Every optimiser here is written as [`Optimizer::step`] calling the counting
+//! Every optimiser here is written as [`crate::Optimizer::step`] calling the counting
 //! [`crate::Evaluator`], and the [`Executor`] owns the loop. Rather than rewrite eleven
 //! optimisers as state machines, the inversion runs the unchanged executor on a worker
 //! thread against a problem whose evaluations are messages: a batch the optimiser wants
