@@ -12,6 +12,7 @@ use tmdopt_algorithms::{AskTell, MultiValue, Space, Told};
 use crate::convert::{dict_to_table, matrix, points};
 use crate::errors::input;
 use crate::minimize::{bounds, budget, result_dict};
+use crate::problem::PyProblem;
 
 /// An optimiser of the catalogue driven by the caller: `X = opt.ask()`, evaluate,
 /// `opt.tell(X, costs)`, until `opt.stop` is not `None`. The loop over a problem's costs
@@ -33,8 +34,9 @@ impl PyOptimizer {
 
 #[pymethods]
 impl PyOptimizer {
-    /// `name` (a catalogue name or alias) on `bounds` (a list of (low, high) pairs, or
-    /// `(lower, upper)` arrays); `budget` an int (`max_evaluations`), a dict of
+    /// `name` (a catalogue name or alias) on `bounds` (a list of (low, high) pairs,
+    /// `(lower, upper)` arrays, or a `tmdopt.Problem`: its box, objectives, constraints,
+    /// reference point and initial points); `budget` an int (`max_evaluations`), a dict of
     /// `[budget]` keys, or `None` (no limit: the caller ends the loop); `options` are
     /// the optimiser's TOML keys.
     #[new]
@@ -58,10 +60,31 @@ impl PyOptimizer {
             None => toml::Table::new(),
         };
         let params = serde_json::to_value(&params).map_err(input)?;
-        let space = Space {
-            bounds: self::bounds(bounds)?,
-            objectives: n_objectives,
-            constraints: n_constraints,
+        // A tmdopt.Problem in place of bounds: its box, objectives, constraints and
+        // initial points, so that the loop is `minimize(problem, …)`'s run.
+        let (space, suggested) = match bounds.cast::<PyProblem>() {
+            Ok(p) => {
+                let p = p.get().problem.as_ref();
+                let space = Space {
+                    bounds: p.bounds().to_vec(),
+                    objectives: p.objectives(),
+                    constraints: p.constraints(),
+                };
+                let reference = reference_point.clone().or_else(|| p.reference_point());
+                (space, Some((p.initial_points(), reference)))
+            }
+            Err(_) => (
+                Space {
+                    bounds: self::bounds(bounds)?,
+                    objectives: n_objectives,
+                    constraints: n_constraints,
+                },
+                None,
+            ),
+        };
+        let (suggested_points, reference_point) = match suggested {
+            Some((points, reference)) => (points, reference),
+            None => (Vec::new(), reference_point),
         };
         let budget = match budget {
             Some(b) => self::budget(b)?,
@@ -70,7 +93,7 @@ impl PyOptimizer {
         let dim = space.bounds.len();
         let initial = match initial_points {
             Some(x) => points(x, dim, "initial_points")?.0,
-            None => Vec::new(),
+            None => suggested_points,
         };
         let at = py
             .detach(|| {

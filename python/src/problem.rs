@@ -288,6 +288,24 @@ impl PyProblem {
         map_to_py(py, &d)
     }
 
+    /// Rebuilds a pickled problem (`__reduce__`): its name, seed and `[problem]` keys
+    /// as TOML text.
+    #[staticmethod]
+    fn _rebuild(name: &str, seed: u64, params: &str) -> PyResult<Self> {
+        let params: Params =
+            tmdopt::config::parse_toml(params, "pickled problem").map_err(input)?;
+        Self::build(name, params, seed)
+    }
+
+    /// Pickling (for process pools): rebuilt from its name, seed and keys, so the copy
+    /// evaluates the same bits.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let rebuild = py.get_type::<PyProblem>().getattr("_rebuild")?;
+        let text = toml::to_string(&self.params).map_err(input)?;
+        let args = (self.name.clone(), self.seed, text).into_pyobject(py)?;
+        PyTuple::new(py, [rebuild, args.into_any()])
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "tmdopt.Problem({:?}, dim={}, objectives={})",

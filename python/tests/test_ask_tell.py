@@ -48,6 +48,12 @@ def test_ask_tell_on_bridge_tmd_with_its_initial_points_equals_minimize():
     r = tmdopt.minimize(p, optimizer="lshade", budget=150, seed=2)
     opt = tmdopt.Optimizer("lshade", p.bounds, seed=2, budget=150, initial_points=p.initial_points)
     same(loop(opt, p.evaluate), r)
+    # A Problem in place of the bounds brings its initial points (and objectives).
+    same(loop(tmdopt.Optimizer("lshade", p, seed=2, budget=150), p.evaluate), r)
+    z = tmdopt.Problem("zdt1", dim=4)
+    rz = tmdopt.minimize(z, optimizer="nsga2", budget=200, seed=1, options={"population": 20})
+    az = loop(tmdopt.Optimizer("nsga2", z, seed=1, budget=200, population=20), z.evaluate)
+    assert az.front["f"].tobytes() == rz.front["f"].tobytes() and az.hypervolume == rz.hypervolume
 
 
 @pytest.mark.parametrize("how", ["state", "pickle"])

@@ -150,3 +150,13 @@ def test_errors_are_the_cli_messages():
         p.evaluate(lo, on_error="ignore")
     with pytest.raises(ValueError, match="not a config value"):
         tmdopt.Problem("f9", dim=object())
+
+
+def test_a_problem_pickles_to_the_same_bits():
+    import pickle
+
+    p = tmdopt.Problem("bridge-tmd", scenario=2, seed=4)
+    q = pickle.loads(pickle.dumps(p))
+    assert (q.name, q.seed, q.params) == (p.name, p.seed, p.params)
+    X = random_points(p, 5, seed=1)
+    assert q.evaluate(X).tobytes() == p.evaluate(X).tobytes()

@@ -9,7 +9,7 @@ import numpy.typing as npt
 __version__: str
 
 ArrayLike = npt.ArrayLike
-BoundsLike = Union[Sequence[Tuple[float, float]], Tuple[np.ndarray, np.ndarray], Any]
+BoundsLike = Union[Sequence[Tuple[float, float]], Tuple[np.ndarray, np.ndarray], "Problem", Any]
 
 class EvaluationError(RuntimeError):
     """An evaluation failed; `result` holds a failed run's partial result."""
@@ -58,6 +58,7 @@ class Problem:
         self, x: ArrayLike, on_error: str = "raise", return_constraints: bool = False
     ) -> Union[float, np.ndarray, Tuple[np.ndarray, np.ndarray]]: ...
     def details(self, x: ArrayLike) -> Dict[str, Any]: ...
+    def __reduce__(self) -> Any: ...
 
 class Optimizer:
     """Ask-tell over an optimiser of the catalogue."""
