@@ -154,25 +154,30 @@ impl Distribution {
         self.c[i * self.dim() + i]
     }
 
-    /// `B D z` (Eq. (39)).
-    fn bdz(&self, z: &[f64]) -> Vec<f64> {
+    /// The columns of `B·diag(D)` (with `scaled`) or of `B`, each contiguous: column
+    /// `j` is `cols[j n .. (j + 1) n]`, its entries `b_ij·d_j` as Eq. (39) multiplies.
+    fn columns(&self, scaled: bool) -> Vec<f64> {
         let n = self.dim();
-        (0..n)
-            .map(|i| (0..n).map(|j| self.b[i * n + j] * self.d[j] * z[j]).sum())
-            .collect()
+        let mut cols = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                let b = self.b[i * n + j];
+                cols[j * n + i] = if scaled { b * self.d[j] } else { b };
+            }
+        }
+        cols
     }
 
     /// `B z`, which is `C^{-1/2} y` for `y = B D z` (with the `B`, `D` that sampled `y`).
     fn bz(&self, z: &[f64]) -> Vec<f64> {
-        let n = self.dim();
-        (0..n)
-            .map(|i| (0..n).map(|j| self.b[i * n + j] * z[j]).sum())
-            .collect()
+        times_columns(&self.columns(false), z)
     }
 
     /// λ samples from the given standard normal vectors (Eqs. (38)–(40)).
     pub fn sample(&self, z: Vec<Vec<f64>>) -> Sample {
-        let y: Vec<Vec<f64>> = z.iter().map(|zk| self.bdz(zk)).collect();
+        // `B D z` (Eq. (39)) for every point, from one copy of the columns of `B D`.
+        let bd = self.columns(true);
+        let y: Vec<Vec<f64>> = z.iter().map(|zk| times_columns(&bd, zk)).collect();
         let x = y
             .iter()
             .map(|yk| {
@@ -245,13 +250,20 @@ impl Distribution {
             })
             .filter(|(w, _)| *w != 0.0)
             .collect();
+        // Element (i, j) is `keep·c + c1·pc_i·pc_j`, then `+ w·y_i·y_j` for each point
+        // in turn: the same operations in the same order as a loop over the points inside
+        // the element's, but with the elements of a row independent (they vectorise).
         for i in 0..n {
-            for j in 0..n {
-                let mut v = keep * self.c[i * n + j] + sp.c1 * self.pc[i] * self.pc[j];
-                for (w, y) in &rank_mu {
-                    v += w * y[i] * y[j];
+            let row = &mut self.c[i * n..(i + 1) * n];
+            let c1_pc_i = sp.c1 * self.pc[i];
+            for (v, pc_j) in row.iter_mut().zip(&self.pc) {
+                *v = keep * *v + c1_pc_i * pc_j;
+            }
+            for (w, y) in &rank_mu {
+                let w_y_i = w * y[i];
+                for (v, y_j) in row.iter_mut().zip(y.iter()) {
+                    *v += w_y_i * y_j;
                 }
-                self.c[i * n + j] = v;
             }
         }
         // Eq. (44).
@@ -301,6 +313,24 @@ impl Distribution {
 }
 
 /// Euclidean norm.
+/// `M z` from the columns of `M` (`cols[j n .. (j + 1) n]` is column `j`): for every row
+/// `i`, the sum of `m_ij·z_j` over ascending `j` from the neutral element of
+/// `Iterator::sum`, the same operations in the same order as
+/// `(0..n).map(|j| m_ij * z[j]).sum()`, bit for bit; but the rows' sums are independent
+/// and the columns contiguous, so they vectorise (the row-by-row form was one chain of
+/// dependent additions, a sixth of a generation at n = 40).
+fn times_columns(cols: &[f64], z: &[f64]) -> Vec<f64> {
+    let n = z.len();
+    let zero: f64 = std::iter::empty::<f64>().sum();
+    let mut out = vec![zero; n];
+    for (col, &zj) in cols.chunks_exact(n).zip(z) {
+        for (o, m) in out.iter_mut().zip(col) {
+            *o += m * zj;
+        }
+    }
+    out
+}
+
 pub(super) fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
