@@ -1,6 +1,6 @@
 //! A Python callable as a [`Problem`]: `fun(x) -> float` once per point, or with
 //! `batch=True` `fun(X) -> array` once per population; several objectives as a vector
-//! per point.
+//! per point, followed by the constraint values `g(x) <= 0` where there are any.
 //!
 //! Points are evaluated in order on the calling thread, with the GIL taken once per
 //! population (a user's function need not be thread-safe; a batch function can
@@ -23,23 +23,37 @@ pub struct Callable {
     bounds: Vec<Bounds>,
     batch: bool,
     objectives: usize,
+    constraints: usize,
     /// The first exception `fun` raised.
     pub raised: Mutex<Option<PyErr>>,
 }
 
 impl Callable {
-    /// `fun` on `bounds` with `objectives` values per point.
-    pub fn new(fun: Py<PyAny>, bounds: Vec<Bounds>, batch: bool, objectives: usize) -> Self {
+    /// `fun` on `bounds` with `objectives` values and then `constraints` values per
+    /// point.
+    pub fn new(
+        fun: Py<PyAny>,
+        bounds: Vec<Bounds>,
+        batch: bool,
+        objectives: usize,
+        constraints: usize,
+    ) -> Self {
         Self {
             fun,
             bounds,
             batch,
             objectives,
+            constraints,
             raised: Mutex::new(None),
         }
     }
 
-    /// The values of every point of `xs` (one row of `objectives` per point).
+    /// Numbers per point: the objectives, then the constraints.
+    fn width(&self) -> usize {
+        self.objectives + self.constraints
+    }
+
+    /// The values of every point of `xs` (one row of [`Callable::width`] per point).
     fn values(&self, xs: &[Vec<f64>]) -> Vec<Result<Vec<f64>, EvalError>> {
         Python::attach(|py| {
             if self.batch {
@@ -102,7 +116,7 @@ impl Callable {
     /// One point's values from `fun(x)`.
     fn one(&self, _py: Python<'_>, r: &Bound<'_, PyAny>) -> Result<Vec<f64>, EvalError> {
         let (shape, v) = self.array(r)?;
-        if v.len() != self.objectives {
+        if v.len() != self.width() {
             return Err(self.wrong(&shape, &self.expected_one()));
         }
         Ok(v)
@@ -116,7 +130,7 @@ impl Callable {
         n: usize,
     ) -> Result<Vec<Vec<f64>>, EvalError> {
         let (shape, v) = self.array(r)?;
-        let m = self.objectives;
+        let m = self.width();
         let fits = match shape.as_slice() {
             [k] => *k == n && m == 1,
             [k, j] => *k == n && *j == m,
@@ -134,10 +148,13 @@ impl Callable {
     }
 
     fn expected_one(&self) -> String {
-        if self.objectives == 1 {
-            "one number".to_string()
-        } else {
-            format!("{} numbers (n_objectives)", self.objectives)
+        match (self.objectives, self.constraints) {
+            (1, 0) => "one number".to_string(),
+            (m, 0) => format!("{m} numbers (n_objectives)"),
+            (m, c) => format!(
+                "{} numbers ({m} objectives, then {c} constraints: n_objectives + n_constraints)",
+                m + c
+            ),
         }
     }
 
@@ -198,6 +215,10 @@ impl MultiObjective for Callable {
         self.objectives
     }
 
+    fn constraints(&self) -> usize {
+        self.constraints
+    }
+
     fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
         let mut out = [Ok(MultiValue::default())];
         self.evaluate_multi_batch(&[x.to_vec()], &mut out);
@@ -207,7 +228,11 @@ impl MultiObjective for Callable {
 
     fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
         for (o, r) in out.iter_mut().zip(self.values(xs)) {
-            *o = r.map(MultiValue::new);
+            let m = self.objectives;
+            *o = r.map(|v| MultiValue {
+                objectives: v[..m].to_vec(),
+                constraints: v[m..].to_vec(),
+            });
         }
     }
 }

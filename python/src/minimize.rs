@@ -260,7 +260,7 @@ fn execute(
 #[pyfunction]
 #[pyo3(signature = (fun, bounds = None, optimizer = "cma-es", budget = None, seed = 0,
     options = None, batch = false, checkpoint = None, resume = None, ioh = None,
-    n_objectives = 1, checkpoint_every = 10, reference_point = None))]
+    n_objectives = 1, checkpoint_every = 10, reference_point = None, n_constraints = 0))]
 #[allow(clippy::too_many_arguments)]
 pub fn minimize<'py>(
     py: Python<'py>,
@@ -277,6 +277,7 @@ pub fn minimize<'py>(
     n_objectives: usize,
     checkpoint_every: u64,
     reference_point: Option<Vec<f64>>,
+    n_constraints: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
     if checkpoint_every == 0 {
         return Err(input(
@@ -366,7 +367,18 @@ pub fn minimize<'py>(
     if n_objectives == 0 {
         return Err(input("n_objectives: must be at least 1, got 0"));
     }
-    let problem = Callable::new(fun.clone().unbind(), bounds.clone(), batch, n_objectives);
+    if n_constraints > 0 && n_objectives < 2 {
+        return Err(input(
+            "n_constraints: constraints are for a multi-objective run (n_objectives >= 2, nsga2); for one cost, add a penalty to it",
+        ));
+    }
+    let problem = Callable::new(
+        fun.clone().unbind(),
+        bounds.clone(),
+        batch,
+        n_objectives,
+        n_constraints,
+    );
     let name = optimizer.to_string();
     let mut opt_params = opt_table.clone();
     opt_params.remove("name");

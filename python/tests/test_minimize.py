@@ -201,3 +201,20 @@ def test_bounds_forms():
     assert a.x.tobytes() == b.x.tobytes() == c.x.tobytes()
     with pytest.raises(ValueError, match="reads as two"):
         tmdopt.minimize(rosenbrock, bounds=([0, 1], [2, 3]))
+
+
+def test_a_constrained_two_objective_callable():
+    # Schaffer's N1 with g = x - 1 <= 0: the constrained Pareto set is 0 <= x <= 1.
+    def f(x):
+        return [float(x[0] ** 2), float((x[0] - 2.0) ** 2), float(x[0] - 1.0)]
+
+    r = tmdopt.minimize(f, bounds=[(-5, 5)], optimizer="nsga2", n_objectives=2, n_constraints=1,
+                        budget=2000, options={"population": 40})
+    x = r.front["x"][:, 0]
+    assert len(x) >= 15 and (x >= -1e-6).all() and (x <= 1.0 + 1e-12).all()
+    assert (r.front["violation"] == 0).all()
+    with pytest.raises(tmdopt.EvaluationError, match=r"3 numbers \(2 objectives, then 1 constraints"):
+        tmdopt.minimize(lambda x: [1.0, 2.0], bounds=[(0, 1)], optimizer="nsga2", n_objectives=2,
+                        n_constraints=1, budget=100)
+    with pytest.raises(ValueError, match="n_constraints: constraints are for a multi-objective run"):
+        tmdopt.minimize(f, bounds=[(0, 1)], n_constraints=1)

@@ -100,6 +100,7 @@ def minimize(
     n_objectives: int = 1,
     checkpoint_every: int = 10,
     reference_point: Optional[list] = None,
+    n_constraints: int = 0,
 ) -> Result:
     """Minimise ``fun`` with an optimiser of the catalogue.
 
@@ -109,7 +110,8 @@ def minimize(
     shape (k, dim)). A callable needs ``bounds``: a list of ``(low, high)`` pairs, a
     tuple ``(lower, upper)`` of arrays, or a ``scipy.optimize.Bounds``. For several
     objectives give ``n_objectives`` and a multi-objective optimiser (``nsga2``); the
-    callable then returns one row of objectives per point.
+    callable then returns one row of objectives per point, followed by
+    ``n_constraints`` constraint values ``g(x) <= 0`` where there are any.
 
     ``budget`` is ``max_evaluations`` or a dict of ``[budget]`` keys; ``options`` the
     optimiser's TOML keys (``{"population_factor": 18}``). ``checkpoint`` is a file
@@ -137,6 +139,7 @@ def minimize(
             n_objectives=n_objectives,
             checkpoint_every=checkpoint_every,
             reference_point=reference_point,
+            n_constraints=n_constraints,
         )
     except EvaluationError as e:
         if isinstance(getattr(e, "result", None), dict):
