@@ -274,41 +274,86 @@ pub fn take_name(section: &mut Params, what: &str) -> Result<String, InputError>
     }
 }
 
+/// An optimiser and its budget, checked before any problem is built (building one can
+/// take seconds: a robust sample): the optimiser named in `optimizer` (a `[optimizer]`
+/// table with its `name`), the budget's limits, and what is allowed but probably not
+/// meant (`warning:` lines). Finish with [`fit_to_problem`].
+pub fn check_optimizer(
+    optimizer: &Params,
+    budget: &Budget,
+) -> Result<CheckedOptimizer, InputError> {
+    let mut params = optimizer.clone();
+    let name = take_name(&mut params, "optimizer")?;
+    let optimizer = registry::build_optimizer(&name, &params, "optimizer")?;
+    let budget = budget.check().map_err(|e| InputError::algo("budget", e))?;
+    let warnings = registry::check_population(optimizer.as_ref(), None, &budget, "optimizer")?
+        .into_iter()
+        .collect();
+    Ok(CheckedOptimizer {
+        name,
+        optimizer,
+        budget,
+        warnings,
+    })
+}
+
+/// What [`check_optimizer`] returns.
+pub struct CheckedOptimizer {
+    /// The name the table gives.
+    pub name: String,
+    /// The optimiser.
+    pub optimizer: Box<dyn Optimizer>,
+    /// The budget's limits.
+    pub budget: BudgetLimits,
+    /// `warning:` lines.
+    pub warnings: Vec<String>,
+}
+
+/// The checks of [`check_optimizer`]'s optimiser and budget that need the problem: the
+/// memory of its state, a population or budget per variable; then the problem's
+/// initial points go to the optimiser. `problem_section` names where the dimension
+/// comes from in errors (`problem`, or `bounds` for a Python callable).
+pub fn fit_to_problem(
+    optimizer: &mut dyn Optimizer,
+    budget: &BudgetLimits,
+    problem: &dyn Problem,
+    problem_section: &str,
+    warnings: &mut Vec<String>,
+) -> Result<(), InputError> {
+    let dim = problem.dim();
+    registry::check_memory(optimizer, dim, "optimizer", problem_section)?;
+    if let Some(w) =
+        registry::check_population(optimizer, Some(dim), &budget.for_dim(dim), "optimizer")?
+    {
+        if !warnings.contains(&w) {
+            warnings.push(w);
+        }
+    }
+    optimizer.set_initial_points(problem.initial_points());
+    Ok(())
+}
+
 impl RawRunConfig {
     /// Validates and builds problem, optimiser and budget. The optimiser and the budget
     /// are checked first: building a problem can take seconds (a robust sample).
     pub fn check(self) -> Result<RunConfig, InputError> {
         let mut problem_params = self.problem.clone();
-        let mut optimizer_params = self.optimizer.clone();
         let problem_name = take_name(&mut problem_params, "problem")?;
-        let optimizer_name = take_name(&mut optimizer_params, "optimizer")?;
-        let mut optimizer =
-            registry::build_optimizer(&optimizer_name, &optimizer_params, "optimizer")?;
-        let budget = self
-            .budget
-            .check()
-            .map_err(|e| InputError::algo("budget", e))?;
-        let mut warnings: Vec<String> =
-            registry::check_population(optimizer.as_ref(), None, &budget, "optimizer")?
-                .into_iter()
-                .collect();
+        let CheckedOptimizer {
+            name: optimizer_name,
+            mut optimizer,
+            budget,
+            mut warnings,
+        } = check_optimizer(&self.optimizer, &self.budget)?;
         let problem =
             registry::build_problem(&problem_name, &problem_params, self.seed, "problem")?;
-        registry::check_memory(optimizer.as_ref(), problem.dim(), "optimizer", "problem")?;
-        // A per-variable budget, and a population per variable, are known once the
-        // problem's dimension is.
-        let dim = problem.dim();
-        if let Some(w) = registry::check_population(
-            optimizer.as_ref(),
-            Some(dim),
-            &budget.for_dim(dim),
-            "optimizer",
-        )? {
-            if !warnings.contains(&w) {
-                warnings.push(w);
-            }
-        }
-        optimizer.set_initial_points(problem.initial_points());
+        fit_to_problem(
+            optimizer.as_mut(),
+            &budget,
+            problem.as_ref(),
+            "problem",
+            &mut warnings,
+        )?;
         let (optimizer_name, problem_name) =
             registry::canonical_names(&optimizer_name, &problem_name);
         Ok(RunConfig {

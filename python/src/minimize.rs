@@ -10,7 +10,7 @@ use pyo3::exceptions::PyKeyboardInterrupt;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use tmdopt::config::RawRunConfig;
-use tmdopt::registry::{self, Params};
+use tmdopt::registry::Params;
 use tmdopt_algorithms::{
     Bounds, Budget, Checkpoint, Executor, IterationInfo, Observer, Problem, RunResult, Termination,
 };
@@ -115,6 +115,16 @@ fn pairs(b: &Bound<'_, PyAny>) -> PyResult<(Vec<f64>, Vec<f64>)> {
     Ok(pairs.into_iter().map(|p| (p[0], p[1])).unzip())
 }
 
+/// What the CLI prints as `warning:` lines, as Python warnings.
+fn warn(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
+    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    for w in warnings {
+        let message = std::ffi::CString::new(w.as_str()).map_err(input)?;
+        PyErr::warn(py, &category, &message, 1)?;
+    }
+    Ok(())
+}
+
 /// Checks for Ctrl-C between iterations (the GIL is released during a run): a pending
 /// `KeyboardInterrupt` stops the run as the CLI's Ctrl-C does, after a checkpoint.
 struct Signals<'a> {
@@ -178,6 +188,10 @@ pub fn result_dict<'py>(
 /// What a run needs besides the problem.
 struct RunSpec {
     raw: RawRunConfig,
+    /// Whether the objective is Python code, where Ctrl-C lands inside an evaluation:
+    /// then the state is taken after every iteration, so that the last one can still be
+    /// written.
+    python_objective: bool,
     checkpoint: Option<PathBuf>,
     every: u64,
     resume: Option<PathBuf>,
@@ -200,10 +214,10 @@ struct Ran {
     last: Option<Checkpoint>,
 }
 
-/// Runs the executor without the GIL. With a checkpoint file, the state is taken after
-/// every iteration and written every `every` iterations and on Ctrl-C; the last one is
-/// kept, so that a `KeyboardInterrupt` raised inside a Python objective can still be
-/// written ([`minimize`]).
+/// Runs the executor without the GIL. With a checkpoint file, the state is written
+/// every `every` iterations and on Ctrl-C; for a Python objective it is taken after every
+/// iteration and the last one kept, so that a `KeyboardInterrupt` raised inside the
+/// objective can still be written ([`minimize`]).
 fn execute(
     py: Python<'_>,
     problem: &dyn Problem,
@@ -228,7 +242,9 @@ fn execute(
                 write_error = Some(e);
             }
         }
-        last = Some(c.clone());
+        if spec.python_objective {
+            last = Some(c.clone());
+        }
     };
     let result = py.detach(|| {
         let mut exec = Executor::new(problem, budget, spec.raw.seed)
@@ -236,7 +252,8 @@ fn execute(
             .observe(&mut signals)
             .interrupt_on(&interrupted);
         if spec.checkpoint.is_some() {
-            exec = exec.checkpoint_every(1, &mut sink);
+            let every = if spec.python_objective { 1 } else { spec.every };
+            exec = exec.checkpoint_every(every, &mut sink);
         }
         if let Some(c) = resume {
             exec = exec.resume_from(c);
@@ -310,10 +327,11 @@ pub fn minimize<'py>(
             budget,
             reference_point,
         };
-        let cfg = raw.clone().check().map_err(input)?;
-        let mut cfg = cfg;
+        let mut cfg = raw.clone().check().map_err(input)?;
+        warn(py, &cfg.warnings)?;
         let spec = RunSpec {
             raw,
+            python_objective: false,
             checkpoint,
             every: checkpoint_every,
             resume,
@@ -379,15 +397,16 @@ pub fn minimize<'py>(
         n_objectives,
         n_constraints,
     );
-    let name = optimizer.to_string();
-    let mut opt_params = opt_table.clone();
-    opt_params.remove("name");
-    let mut opt = registry::build_optimizer(&name, &opt_params, "optimizer").map_err(input)?;
-    let limits = budget.check().map_err(|e| input(e.under("budget")))?;
-    let dim = bounds.len();
-    registry::check_population(opt.as_ref(), Some(dim), &limits.for_dim(dim), "optimizer")
+    let tmdopt::config::CheckedOptimizer {
+        optimizer: mut opt,
+        budget: limits,
+        mut warnings,
+        ..
+    } = tmdopt::config::check_optimizer(&opt_table, &budget).map_err(input)?;
+    tmdopt::config::fit_to_problem(opt.as_mut(), &limits, &problem, "bounds", &mut warnings)
         .map_err(input)?;
-    registry::check_memory(opt.as_ref(), dim, "optimizer", "bounds").map_err(input)?;
+    warn(py, &warnings)?;
+    let dim = bounds.len();
     // The config a checkpoint records (and a resume checks): the callable's box.
     let mut section = Params::new();
     section.insert(
@@ -414,6 +433,7 @@ pub fn minimize<'py>(
             budget,
             reference_point,
         },
+        python_objective: true,
         checkpoint,
         every: checkpoint_every,
         resume,
