@@ -81,6 +81,11 @@ pub struct RunArgs {
     /// per function, a data folder per function; see docs/OUTPUTS.md).
     #[arg(long, value_name = "DIR")]
     pub ioh: Option<PathBuf>,
+    /// Append the run to COCO's experiment data in DIR, the folder of this optimiser (as
+    /// `cocoex.Observer("bbob")` writes it; `python -m cocopp DIR` reads it). For
+    /// problems with a known optimum (BBOB); not with --resume.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    pub coco: Option<PathBuf>,
     /// Save the run's state to FILE every `--checkpoint-every` iterations and on Ctrl-C
     /// (atomically). Every optimiser of `tmdopt list` supports it unless it says
     /// "no checkpoints".
@@ -195,6 +200,9 @@ fn check_outputs(args: &RunArgs) -> Result<(), InputError> {
     if let Some(dir) = &args.ioh {
         check_writable_dir("--ioh", dir)?;
     }
+    if let Some(dir) = &args.coco {
+        check_writable_dir("--coco", dir)?;
+    }
     if let Some(path) = &args.checkpoint {
         check_writable_file("--checkpoint", path)?;
     }
@@ -281,9 +289,33 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         ))
         .into());
     }
+    let mut coco = match &args.coco {
+        Some(_) if multi => {
+            return Err(InputError::new(format!(
+                "--coco: COCO's bbob data are for one objective; {} has {}",
+                cfg.problem_name,
+                cfg.problem.objectives()
+            ))
+            .into())
+        }
+        Some(_) => {
+            let mut params = cfg.raw.problem.clone();
+            params.remove("name");
+            Some(crate::coco::run_logger(
+                "--coco",
+                &cfg.problem_name,
+                &params,
+                cfg.problem.as_ref(),
+            )?)
+        }
+        None => None,
+    };
     let mut exec = Executor::new(evaluation.problem(), cfg.budget.clone(), cfg.raw.seed)
         .reference_point(cfg.raw.reference_point.clone())
         .observe(&mut progress);
+    if let Some(log) = coco.as_mut() {
+        exec = exec.log_evaluations(log);
+    }
     if args.checkpoint.is_some() {
         exec = exec
             .checkpoint_every(args.checkpoint_every, &mut sink)
@@ -318,6 +350,17 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
     }
     if let Some(dir) = &args.ioh {
         crate::ioh::write_run(dir, &cfg, &result)?;
+    }
+    if let (Some(dir), Some(log)) = (&args.coco, coco) {
+        let mut params = cfg.raw.optimizer.clone();
+        params.remove("name");
+        let info = format!(
+            "tmdopt {} {} {}",
+            crate::VERSION,
+            cfg.optimizer_name,
+            serde_json::to_string(&params)?
+        );
+        crate::coco::append_run(dir, &cfg.optimizer_name, &info, log)?;
     }
     if args.json {
         outln!("{json}")?;

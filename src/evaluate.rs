@@ -33,6 +33,11 @@ pub struct EvaluateArgs {
     /// Print one JSON object instead of one cost per line.
     #[arg(long)]
     pub json: bool,
+    /// Also append the points, in file order, as one run to COCO's experiment data in
+    /// DIR (as `cocoex.Observer("bbob")` writes it; algorithm `points`). For problems
+    /// with a known optimum (BBOB).
+    #[arg(long, value_name = "DIR")]
+    pub coco: Option<PathBuf>,
 }
 
 /// The config as `evaluate` reads it: a run config whose optimiser and budget are
@@ -187,13 +192,31 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
         errln!("warning: {w}");
     }
     let (first_row, points) = parse_points(&text, &points_origin, problem.as_ref())?;
+    let mut coco = match &args.coco {
+        Some(dir) => {
+            crate::output::check_writable_dir("--coco", dir)?;
+            Some(crate::coco::run_logger(
+                "--coco",
+                &name,
+                &params,
+                problem.as_ref(),
+            )?)
+        }
+        None => None,
+    };
     let mut results: Vec<Result<f64, EvalError>> = vec![Ok(f64::NAN); points.len()];
     problem.evaluate_batch(&points, &mut results);
     let mut costs = Vec::with_capacity(points.len());
     let mut errors = Vec::new();
     for (i, r) in results.into_iter().enumerate() {
         match r {
-            Ok(c) => costs.push(c),
+            Ok(c) => {
+                if let Some(log) = coco.as_mut() {
+                    let c = if c.is_nan() { f64::INFINITY } else { c };
+                    tmdopt_algorithms::EvaluationLog::evaluated(log, i as u64 + 1, &points[i], c);
+                }
+                costs.push(c)
+            }
             Err(e) => {
                 costs.push(f64::NAN);
                 errors.push(RowError {
@@ -202,6 +225,10 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
                 });
             }
         }
+    }
+    if let (Some(dir), Some(log)) = (&args.coco, coco) {
+        let info = format!("tmdopt {} evaluate", crate::VERSION);
+        crate::coco::append_run(dir, "points", &info, log)?;
     }
     if args.json {
         let report = EvaluateReport {

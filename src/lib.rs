@@ -15,6 +15,7 @@ pub mod bench;
 pub mod checkpoint;
 pub mod cli;
 mod cluster;
+pub mod coco;
 pub mod config;
 pub mod design;
 pub mod environment;

@@ -33,7 +33,7 @@ pub use crate::core::error::{AlgoError, EvalError, Stop};
 pub use crate::core::evaluator::{Evaluator, FrontTracePoint, TracePoint};
 pub use crate::core::executor::{Checkpoint, CheckpointSink, Executor, RunResult, Termination};
 pub use crate::core::multi::{Archive, FrontPoint, MultiValue};
-pub use crate::core::observer::{IterationInfo, Observer};
+pub use crate::core::observer::{EvaluationLog, IterationInfo, Observer};
 pub use crate::core::optimizer::{Context, IterationCost, Optimizer, OptimizerState, StepStatus};
 pub use crate::core::problem::{
     at_bounds, AtBound, BoundSide, Bounds, FnProblem, MultiObjective, Objective, Parts, Problem,

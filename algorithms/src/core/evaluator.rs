@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::error::{EvalError, Stop};
 use crate::core::multi::{Archive, MultiValue};
+use crate::core::observer::EvaluationLog;
 use crate::core::problem::{Bounds, Problem};
 use crate::indicators::hypervolume;
 
@@ -50,6 +51,7 @@ pub struct Evaluator<'p> {
     reference: Option<Vec<f64>>,
     front_trace: Vec<FrontTracePoint>,
     multi_results: Vec<Result<MultiValue, EvalError>>,
+    log: Option<&'p mut dyn EvaluationLog>,
 }
 
 impl<'p> Evaluator<'p> {
@@ -70,7 +72,14 @@ impl<'p> Evaluator<'p> {
             reference: None,
             front_trace: Vec::new(),
             multi_results: Vec::new(),
+            log: None,
         }
+    }
+
+    /// Tells `log` of every evaluation from now on.
+    pub fn with_log(mut self, log: Option<&'p mut dyn EvaluationLog>) -> Self {
+        self.log = log;
+        self
     }
 
     /// The hypervolume reference point of a multi-objective run: the front trace then
@@ -342,6 +351,9 @@ impl<'p> Evaluator<'p> {
     /// The bookkeeping of one counted cost: last cost, best point, trace.
     fn note(&mut self, x: &[f64], cost: f64) {
         self.last_cost = cost;
+        if let Some(log) = self.log.as_mut() {
+            log.evaluated(self.evaluations, x, cost);
+        }
         if cost < self.best_cost {
             self.best_cost = cost;
             self.best_x.clear();

@@ -6,7 +6,7 @@ use std::time::Instant;
 use crate::core::budget::BudgetLimits;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::evaluator::Evaluator;
-use crate::core::observer::{IterationInfo, Observer};
+use crate::core::observer::{EvaluationLog, IterationInfo, Observer};
 use crate::core::optimizer::{Context, Optimizer, StepStatus};
 pub use crate::core::outcome::{Checkpoint, RunResult, Termination};
 use crate::core::problem::{check_problem, Problem};
@@ -26,6 +26,7 @@ pub struct Executor<'a> {
     resume: Option<Checkpoint>,
     interrupt: Option<&'a AtomicBool>,
     reference: Option<Vec<f64>>,
+    log: Option<&'a mut dyn EvaluationLog>,
 }
 
 impl<'a> Executor<'a> {
@@ -43,6 +44,7 @@ impl<'a> Executor<'a> {
             resume: None,
             interrupt: None,
             reference: None,
+            log: None,
         }
     }
 
@@ -80,6 +82,13 @@ impl<'a> Executor<'a> {
         self
     }
 
+    /// Tells `log` of every evaluation of a single-objective run ([`EvaluationLog`]).
+    /// A resumed run logs only the evaluations after the checkpoint.
+    pub fn log_evaluations(mut self, log: &'a mut dyn EvaluationLog) -> Self {
+        self.log = Some(log);
+        self
+    }
+
     /// Adds an observer.
     pub fn observe(mut self, observer: &'a mut dyn Observer) -> Self {
         self.observers.push(observer);
@@ -113,7 +122,8 @@ impl<'a> Executor<'a> {
         let mut start = Instant::now();
         let mut rng = rng_from_seed(self.seed);
         let mut eval = Evaluator::new(self.problem, self.budget.max_evaluations, self.parallel)
-            .with_reference(reference.clone());
+            .with_reference(reference.clone())
+            .with_log(self.log.take());
         let mut iterations = 0u64;
         let mut error = None;
         let resumed = self.resume.take();

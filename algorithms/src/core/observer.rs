@@ -1,4 +1,5 @@
-//! Observers: called by the executor after every iteration (progress bars, logs).
+//! Observers: called by the executor after every iteration (progress bars, logs), and
+//! evaluation logs, told of every counted evaluation (COCO's data files).
 
 /// What an observer is told after each iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,4 +29,13 @@ pub trait Observer {
     fn finish(&mut self, info: &IterationInfo) {
         let _ = info;
     }
+}
+
+/// Sees every evaluation of a single-objective run that the [`crate::Evaluator`] counts,
+/// in the order it counts them (a batch in index order, so the log does not depend on
+/// the thread count), after NaN was mapped to `+inf`. A failed evaluation stops the run
+/// and is not logged. Must not influence the run.
+pub trait EvaluationLog: Send {
+    /// Evaluation number `evaluation` (1-based) gave `cost` at `x`.
+    fn evaluated(&mut self, evaluation: u64, x: &[f64], cost: f64);
 }
