@@ -132,3 +132,50 @@ def test_the_files_equal_cocoex_observers(cli, tmp_path):
                 assert close(fa[j], fb[j], scale), f"{rel}:{n}: column {j + 1}\n{la}\n{lb}"
             differing += la != lb
     print(f"COCO files: {len(files)} files, {lines} lines, {differing} data lines differ in a printed digit")
+
+
+def test_art_equals_coccopps_and_cocopp_reads_the_bench(cli, repo, tmp_path):
+    """A bench with `coco = true`: cocopp's `DataSet.detERT` on its COCO folders equals
+    `ert.csv` to 1e-12 relative (the same definition on the same runs; the targets are on
+    COCO's logged grid, so the printed `.dat` values decide as the exact trace does), and
+    `python -m cocopp OUT/coco/*` finishes with its HTML."""
+    cocopp = pytest.importorskip("cocopp", reason="cocopp not installed")
+    import csv
+    import subprocess
+    import sys
+    import warnings
+
+    from cocopp import pproc
+
+    out = tmp_path / "bench"
+    cli("bench", "--config", repo / "configs" / "bench-coco-quick.toml", "--out", out)
+    rows = list(csv.DictReader(open(out / "ert.csv")))
+    worst, compared = 0.0, 0
+    with warnings.catch_warnings():
+        # cocopp warns that instances 1-5 are not a BBOB year's instance set.
+        warnings.simplefilter("ignore")
+        for alg in ["cma-es", "de", "random"]:
+            for ds in pproc.DataSetList(str(out / "coco" / alg)):
+                label = f"bbob-f{ds.funcId}-{ds.dim}d"
+                mine = [r for r in rows if r["problem"] == label and r["optimizer"] == alg]
+                assert len(mine) == 11, (label, alg)
+                theirs = ds.detERT([float(r["target"]) for r in mine])
+                for r, e in zip(mine, theirs):
+                    a = float(r["art"]) if r["art"] else math.inf
+                    assert int(r["runs"]) == ds.nbRuns()
+                    if math.isinf(e) or math.isinf(a):
+                        assert math.isinf(e) and math.isinf(a), (label, alg, r, e)
+                    else:
+                        worst = max(worst, abs(a - e) / e)
+                    compared += 1
+    assert compared == 3 * 12 * 11
+    assert worst <= 1e-12, worst
+    print(f"aRT: {compared} values compared with cocopp, worst relative difference {worst:.1e}")
+    p = subprocess.run(
+        [sys.executable, "-m", "cocopp", "-o", str(tmp_path / "ppdata"), *sorted(map(str, (out / "coco").iterdir()))],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert (tmp_path / "ppdata" / "index.html").exists()

@@ -39,6 +39,16 @@ pub struct RawBenchConfig {
     /// Defaults to false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub ioh: bool,
+    /// Also write COCO's experiment data under `OUT/coco/` (one folder per optimiser,
+    /// for the problems with a known optimum; `python -m cocopp OUT/coco/*` reads them).
+    /// Defaults to false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub coco: bool,
+    /// The band of relative targets `(f − f_best)/|f_best|` of the ECDFs and aRT table of
+    /// problems without a known optimum (`f_best`: the best value any optimiser found),
+    /// `[largest, smallest]`. Defaults to `[1.0, 1e-6]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_band: Option<[f64; 2]>,
 }
 
 fn default_tolerance() -> f64 {
@@ -84,7 +94,7 @@ fn multi_objective(
     }
     if ioh {
         return Err(InputError::new(format!(
-            "ioh: IOHprofiler logs are for one objective; {field} has {m}"
+            "ioh, coco: IOHprofiler logs and COCO data are for one objective; {field} has {m}"
         )));
     }
     let r = given.or_else(|| p.reference_point()).ok_or_else(|| {
@@ -189,6 +199,13 @@ impl RawBenchConfig {
                 self.success_tolerance
             )));
         }
+        if let Some([hi, lo]) = self.target_band {
+            if !(hi.is_finite() && lo.is_finite() && lo > 0.0 && hi > lo) {
+                return Err(InputError::new(format!(
+                    "target_band: expected [largest, smallest] relative targets with largest > smallest > 0, got [{hi}, {lo}]"
+                )));
+            }
+        }
         let budget = self
             .budget
             .check()
@@ -282,8 +299,12 @@ impl RawBenchConfig {
                     )));
                 }
                 let p = build_problem(&name, &t, self.master_seed, &field)?;
-                let reference_point =
-                    multi_objective(p.as_ref(), reference_point.clone(), self.ioh, &field)?;
+                let reference_point = multi_objective(
+                    p.as_ref(),
+                    reference_point.clone(),
+                    self.ioh || self.coco,
+                    &field,
+                )?;
                 let mut per_run = Vec::new();
                 for &i in instances.iter().flatten() {
                     let mut ti = t.clone();

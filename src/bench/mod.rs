@@ -15,7 +15,9 @@ use crate::cluster::Role;
 use crate::error::InputError;
 use crate::output::check_writable_dir;
 
+mod coco;
 pub mod config;
+mod ert;
 mod estimate;
 mod folder;
 mod ioh;
@@ -233,6 +235,12 @@ fn finish(out: &std::path::Path, plan: &BenchPlan, records: &[RunRecord]) -> any
     if plan.raw.ioh {
         ioh::write_logs(out, plan, records)?;
     }
+    if plan.raw.coco {
+        coco::write_experiments(out, plan, records)?;
+    }
+    let performance = ert::measures(plan, records);
+    ert::write_ert_csv(out, plan, &performance)?;
+    ert::write_ecdf_figures(out, plan, &performance)?;
     // The summary (summary.md names the figures) last: a failure before it leaves no
     // summary of files that were not written.
     let summary = summarise(plan, records);

@@ -36,6 +36,9 @@ pub struct RunRecord {
     /// curves of such problems are gaps `f − f_opt`, comparable across instances.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub known_optimum: Option<f64>,
+    /// The run's COCO data (benches with `coco = true`, problems with a known optimum).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coco: Option<crate::coco::CocoRunData>,
     /// What the run produced.
     #[serde(flatten)]
     pub result: RunResult,
@@ -184,13 +187,30 @@ pub(crate) fn run_cell(
     };
     let o = &plan.optimizers[oi];
     let seed = run_seed(plan.raw.master_seed, &p.label, run);
+    let mut coco = match (plan.raw.coco, problem.known_optimum()) {
+        (true, Some(fopt)) => {
+            let f = crate::ioh::IohFunction::of_bench_problem(&p.name, &p.label, pi);
+            let suite = if f.suite == "BBOB" { "bbob" } else { "tmdopt" };
+            let inst = instance.unwrap_or_else(|| crate::ioh::instance_of(&p.params));
+            Some(crate::coco::CocoRun::new(
+                suite,
+                f.id,
+                problem.dim(),
+                inst,
+                fopt,
+            ))
+        }
+        _ => None,
+    };
     let result = build_optimizer(&o.name, &o.params, "optimizer")
         .map_err(|e| e.to_string())
         .and_then(|mut opt| {
-            Executor::new(problem.as_ref(), plan.budget.clone(), seed)
-                .reference_point(p.reference_point.clone())
-                .run(opt.as_mut())
-                .map_err(|e| e.to_string())
+            let mut exec = Executor::new(problem.as_ref(), plan.budget.clone(), seed)
+                .reference_point(p.reference_point.clone());
+            if let Some(log) = coco.as_mut() {
+                exec = exec.log_evaluations(log);
+            }
+            exec.run(opt.as_mut()).map_err(|e| e.to_string())
         })
         .map_err(|e| format!("{} / {} run {run}: {e}", p.label, o.label))?;
     Ok(RunRecord {
@@ -201,6 +221,7 @@ pub(crate) fn run_cell(
         seed,
         instance,
         known_optimum: instance.and_then(|_| problem.known_optimum()),
+        coco: coco.and_then(crate::coco::CocoRun::finish),
         result,
     })
 }
