@@ -22,6 +22,7 @@ pub mod environment;
 pub mod error;
 pub mod evaluate;
 pub mod front;
+pub mod html;
 pub mod ioh;
 pub mod output;
 pub mod plots;

@@ -34,6 +34,8 @@ pub struct Chart<'a> {
     pub y_label: &'a str,
     /// Logarithmic y axis (only positive values are drawn).
     pub log_y: bool,
+    /// Logarithmic x axis (only positive values are drawn).
+    pub log_x: bool,
 }
 
 /// Okabe and Ito's palette (2008), distinguishable by colour-blind readers and, with the
@@ -180,9 +182,33 @@ pub(crate) fn tick_label(v: &f64) -> String {
     }
 }
 
-/// A log axis' tick label (plotters' own: `1e-5`, `0.01`, `100.0`).
-fn log_tick_label(v: &f64) -> String {
-    format!("{v:?}")
+/// A log axis' tick label: a power of ten as `0.01`, `1`, `1000` between 10⁻² and 10⁴
+/// and as `1e-5` beyond; anything else to three significant digits.
+pub(crate) fn log_tick_label(v: &f64) -> String {
+    if !(v.is_finite() && *v > 0.0) {
+        return format!("{v}");
+    }
+    let e = v.log10().round();
+    if (v / 10f64.powf(e) - 1.0).abs() < 1e-9 {
+        let e = e as i32;
+        return if (-2..=4).contains(&e) {
+            let p = 10f64.powi(e);
+            if e < 0 {
+                format!("{p:.*}", (-e) as usize)
+            } else {
+                format!("{p:.0}")
+            }
+        } else {
+            format!("1e{e}")
+        };
+    }
+    let s = format!("{v:.2e}");
+    let (m, x) = s.split_once('e').unwrap_or((&s, "0"));
+    let m = m.trim_end_matches('0').trim_end_matches('.');
+    match x.parse::<i32>().unwrap_or(0) {
+        0 => m.to_string(),
+        x => format!("{m}e{x}"),
+    }
 }
 
 pub(crate) fn plot_err(e: impl std::fmt::Display) -> std::io::Error {
@@ -197,7 +223,8 @@ pub fn line_chart(
     bands: &[Band],
 ) -> std::io::Result<()> {
     // On a log axis only positive values can be drawn.
-    let keep = |y: f64| !chart.log_y || y > 0.0;
+    let keep_y = |y: f64| !chart.log_y || y > 0.0;
+    let keep_xy = |p: (f64, f64)| keep_y(p.1) && (!chart.log_x || p.0 > 0.0);
     let xs = series
         .iter()
         .flat_map(|s| s.points.iter().map(|p| p.0))
@@ -210,7 +237,7 @@ pub fn line_chart(
                 .iter()
                 .flat_map(|b| b.points.iter().flat_map(|p| [p.1, p.2])),
         )
-        .filter(|y| keep(*y))
+        .filter(|y| keep_y(*y))
         .collect();
     let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
     let mut svg = String::new();
@@ -224,23 +251,27 @@ pub fn line_chart(
             .x_label_area_size(45)
             .y_label_area_size(80);
         macro_rules! draw {
-            ($c:expr, $y_tick:expr) => {{
+            ($c:expr, $x_tick:expr, $y_tick:expr) => {{
                 let mut c = $c;
                 c.configure_mesh()
                     .x_desc(chart.x_label)
                     .y_desc(chart.y_label)
-                    .x_label_formatter(&tick_label)
+                    .x_label_formatter(&$x_tick)
                     .y_label_formatter(&$y_tick)
                     .draw()
                     .map_err(plot_err)?;
                 for (i, band) in bands.iter().enumerate() {
                     let col = COLORS[i % COLORS.len()];
-                    let upper = band.points.iter().filter(|p| keep(p.1)).map(|p| (p.0, p.2));
+                    let upper = band
+                        .points
+                        .iter()
+                        .filter(|p| keep_xy((p.0, p.1)))
+                        .map(|p| (p.0, p.2));
                     let lower = band
                         .points
                         .iter()
                         .rev()
-                        .filter(|p| keep(p.1))
+                        .filter(|p| keep_xy((p.0, p.1)))
                         .map(|p| (p.0, p.1));
                     c.draw_series(std::iter::once(Polygon::new(
                         upper.chain(lower).collect::<Vec<_>>(),
@@ -251,12 +282,12 @@ pub fn line_chart(
                 for (i, s) in series.iter().enumerate() {
                     let col = COLORS[i % COLORS.len()];
                     c.draw_series(LineSeries::new(
-                        s.points.iter().copied().filter(|p| keep(p.1)),
+                        s.points.iter().copied().filter(|p| keep_xy(*p)),
                         col.stroke_width(2),
                     ))
                     .map_err(plot_err)?;
                     let pts: Vec<(f64, f64)> =
-                        s.points.iter().copied().filter(|p| keep(p.1)).collect();
+                        s.points.iter().copied().filter(|p| keep_xy(*p)).collect();
                     let every = (pts.len() / 8).max(1);
                     for p in pts.iter().step_by(every) {
                         let at = c.backend_coord(p);
@@ -267,26 +298,56 @@ pub fn line_chart(
                 legend(&side, &names)?;
             }};
         }
-        if chart.log_y {
+        let (y0, y1) = if chart.log_y {
             let (lo, hi) = ys
                 .iter()
                 .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
-            let (y0, y1) = if lo.is_finite() && hi > 0.0 {
+            if lo.is_finite() && hi > 0.0 {
                 (lo / 2.0, hi * 2.0)
             } else {
                 (1e-3, 1.0)
-            };
-            draw!(
+            }
+        } else {
+            range(ys.into_iter()).unwrap_or((0.0, 1.0))
+        };
+        let (x0, x1) = if chart.log_x {
+            let (lo, hi) = series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.0))
+                .filter(|x| *x > 0.0 && x.is_finite())
+                .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+            if lo.is_finite() && hi > 0.0 {
+                (lo / 1.2, hi * 1.2)
+            } else {
+                (1.0, 10.0)
+            }
+        } else {
+            (x0, x1)
+        };
+        match (chart.log_x, chart.log_y) {
+            (false, false) => draw!(
+                b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?,
+                tick_label,
+                tick_label
+            ),
+            (false, true) => draw!(
                 b.build_cartesian_2d(x0..x1, (y0..y1).log_scale())
                     .map_err(plot_err)?,
+                tick_label,
                 log_tick_label
-            );
-        } else {
-            let (y0, y1) = range(ys.into_iter()).unwrap_or((0.0, 1.0));
-            draw!(
-                b.build_cartesian_2d(x0..x1, y0..y1).map_err(plot_err)?,
+            ),
+            (true, false) => draw!(
+                b.build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+                    .map_err(plot_err)?,
+                log_tick_label,
                 tick_label
-            );
+            ),
+            (true, true) => draw!(
+                b.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+                    .map_err(plot_err)?,
+                log_tick_label,
+                log_tick_label
+            ),
         }
         root.present().map_err(plot_err)?;
     }
@@ -440,6 +501,7 @@ mod tests {
                 x_label: "time (s)",
                 y_label: "deflection (mm)",
                 log_y: false,
+                log_x: false,
             },
             &[
                 Series {

@@ -131,6 +131,7 @@ pub fn write_figures(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
             x_label: "speed (m/s)",
             y_label,
             log_y: false,
+            log_x: false,
         },
         &[
             Series {
@@ -185,6 +186,7 @@ pub fn write_figures(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
             x_label: "factor on the design's TMD frequency or damping",
             y_label,
             log_y: false,
+            log_x: false,
         },
         &[
             Series {
@@ -220,6 +222,7 @@ pub fn write_figures(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
                 x_label: "ISO 8608 class",
                 y_label: "DAF",
                 log_y: false,
+                log_x: false,
             },
             &groups,
         )?;

@@ -240,10 +240,11 @@ fn finish(out: &std::path::Path, plan: &BenchPlan, records: &[RunRecord]) -> any
     }
     let performance = ert::measures(plan, records);
     ert::write_ert_csv(out, plan, &performance)?;
-    ert::write_ecdf_figures(out, plan, &performance)?;
+    let ecdfs = ert::write_ecdf_figures(out, plan, &performance)?;
     // The summary (summary.md names the figures) last: a failure before it leaves no
     // summary of files that were not written.
     let summary = summarise(plan, records);
-    report::write_summary(out, plan, &summary)?;
+    let md = report::write_summary(out, plan, &summary)?;
+    report::write_html(out, plan, records, &md, &performance, &ecdfs)?;
     Ok(())
 }

@@ -11,7 +11,7 @@ use super::runner::RunRecord;
 use super::summary::{finals, runs_of};
 use crate::plots::{box_chart, line_chart, Band, Chart, Series};
 
-fn file_label(s: &str) -> String {
+pub(crate) fn file_label(s: &str) -> String {
     s.chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
@@ -65,7 +65,8 @@ pub(crate) fn write_plots(
             let mut med = Vec::new();
             let mut band = Vec::new();
             for k in 0..=100 {
-                let e = 1.0 + (max_e - 1.0) * k as f64 / 100.0;
+                // Log-spaced: the x axis is logarithmic (runs span decades of evaluations).
+                let e = max_e.powf(k as f64 / 100.0).round();
                 let vals: Vec<f64> = traces
                     .iter()
                     .zip(&runs)
@@ -94,7 +95,13 @@ pub(crate) fn write_plots(
                 points: b.clone(),
             })
             .collect();
-        let what = if multi { "hypervolume" } else { "best cost" };
+        let what = if multi {
+            "hypervolume"
+        } else if !p.instances.is_empty() {
+            "best f − f_opt"
+        } else {
+            "best cost"
+        };
         let title = format!("{}: median {what} (25–75% band)", p.label);
         line_chart(
             &dir.join(format!("convergence_{}.svg", file_label(&p.label))),
@@ -103,6 +110,7 @@ pub(crate) fn write_plots(
                 x_label: "evaluations",
                 y_label: what,
                 log_y: all_positive,
+                log_x: true,
             },
             &series,
             &bands,
@@ -119,6 +127,7 @@ pub(crate) fn write_plots(
                     "final best cost"
                 },
                 log_y: all_positive,
+                log_x: false,
             },
             &groups,
         )?;

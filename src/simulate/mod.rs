@@ -262,6 +262,7 @@ fn draw(dir: &Path, fig: &Figure) -> std::io::Result<()> {
             x_label: &fig.x_label,
             y_label: &fig.y_label,
             log_y: false,
+            log_x: false,
         },
         &series,
         &[],

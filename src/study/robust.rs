@@ -184,6 +184,7 @@ pub fn run(
             x_label: "d_max (mm)",
             y_label: "share of samples ≤ d_max",
             log_y: false,
+            log_x: false,
         },
         &series,
         &[],
