@@ -344,6 +344,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         } else {
             write_atomic(&dir.join("trace.csv"), &trace_csv(&result.trace)?)?;
         }
+        crate::run_report::write(dir, &cfg, &result, &report)?;
         // The index last: a failure before it leaves the folder's previous result.json
         // (or none), never one describing files that were not written.
         write_atomic(&dir.join("result.json"), json.as_bytes())?;

@@ -135,18 +135,18 @@ pub fn page(dir: &Path, r: &Report) -> String {
         for (file, caption) in &r.figures {
             match std::fs::read_to_string(dir.join(file)) {
                 Ok(svg) => {
-                    let _ = write!(
+                    let _ = writeln!(
                         s,
-                        "<figure><div class=\"fig\">{}</div><figcaption>{} (<code>{}</code>)</figcaption></figure>\n",
+                        "<figure><div class=\"fig\">{}</div><figcaption>{} (<code>{}</code>)</figcaption></figure>",
                         inline_svg(&svg, caption),
                         escape(caption),
                         escape(file)
                     );
                 }
                 Err(_) => {
-                    let _ = write!(
+                    let _ = writeln!(
                         s,
-                        "<p>Figure <code>{}</code> was not written.</p>\n",
+                        "<p>Figure <code>{}</code> was not written.</p>",
                         escape(file)
                     );
                 }

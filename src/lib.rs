@@ -28,6 +28,7 @@ pub mod output;
 pub mod plots;
 pub mod progress;
 pub mod registry;
+pub mod run_report;
 pub mod simulate;
 pub mod study;
 pub mod text;

@@ -233,6 +233,69 @@ pub fn write_figures(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
 /// Writes `report.md`, which links the figures: after them, so that a failure before it
 /// leaves no report linking missing figures.
 pub fn write_index(dir: &Path, r: &AssessReport) -> anyhow::Result<()> {
-    write_atomic(&dir.join("report.md"), markdown(r).as_bytes())?;
+    let md = markdown(r);
+    write_atomic(&dir.join("report.md"), md.as_bytes())?;
+    // report.html: the verdict and the design first, then the tables, the figures and
+    // the design's config.
+    let mut decision = format!("## Verdict\n\n**{}**\n\n", r.verdict);
+    decision += "| TMD | node | mass (kg) | k (N/m) | c (N·s/m) |\n|---|---:|---:|---:|---:|\n";
+    for (i, t) in r.config.tmd.iter().enumerate() {
+        decision += &format!(
+            "| {} | {} | {} | {:.6e} | {:.6e} |\n",
+            i + 1,
+            t.node,
+            number(t.mass),
+            t.k,
+            t.c
+        );
+    }
+    decision += &format!(
+        "\nCriterion `{}`, limit {} ({}).\n",
+        r.criterion,
+        number(r.limit),
+        r.limit_source
+    );
+    let body = md
+        .lines()
+        .skip(1)
+        .filter(|l| !l.starts_with("**Verdict.**"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let mut figures = vec![
+        (
+            "speed.svg".to_string(),
+            "the judged response against speed, without and with the TMDs".to_string(),
+        ),
+        (
+            "detuning.svg".to_string(),
+            "the response with every TMD's frequency and damping scaled".to_string(),
+        ),
+    ];
+    if !r.roads.is_empty() {
+        figures.push((
+            "roads.svg".to_string(),
+            "DAF on fresh roads of each class, without and with the TMDs".to_string(),
+        ));
+    }
+    crate::html::write(
+        dir,
+        &crate::html::Report {
+            title: format!("Assessment of a TMD design ({} bridge)", r.kind),
+            subtitle: format!(
+                "tmdopt {} · {} crossings in {} s",
+                crate::VERSION,
+                r.crossings,
+                number(r.wall_s)
+            ),
+            decision: Some(decision),
+            body,
+            figures,
+            inputs: vec![(
+                "the design's config (as used)".into(),
+                toml::to_string(&r.config).unwrap_or_else(|e| format!("(not printable: {e})")),
+            )],
+            checks: crate::html::CHECKS.into(),
+        },
+    )?;
     Ok(())
 }

@@ -217,12 +217,14 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
     for line in prepared.notes() {
         errln!("{line}");
     }
+    let identity = prepared.identity();
     let sim = prepared.run().map_err(|e| InputError::new(e.0))?;
     for line in &sim.messages {
         errln!("{line}");
     }
     if let Some(dir) = &args.out {
         write_files(dir, &sim.files)?;
+        write_html(dir, &sim, &identity)?;
         // The index last: a failure before it leaves no result.json for files that are
         // missing (and the folder's previous result.json, if any, stays whole).
         write_atomic(&dir.join("result.json"), sim.json.as_bytes())?;
@@ -233,6 +235,39 @@ pub fn simulate(args: SimulateArgs) -> anyhow::Result<i32> {
         outln!("{}", sim.text)?;
     }
     Ok(0)
+}
+
+/// `report.html`: the simulation's summary (what `simulate` prints) first, then its
+/// figures and the config that produced them.
+fn write_html(
+    dir: &Path,
+    sim: &tmdopt_problems::structure::Simulation,
+    identity: &serde_json::Value,
+) -> anyhow::Result<()> {
+    let figures = sim
+        .files
+        .iter()
+        .filter_map(|f| match f {
+            OutputFile::Figure(fig) => Some((fig.name.clone(), fig.title.clone())),
+            OutputFile::Csv { .. } => None,
+        })
+        .collect();
+    crate::html::write(
+        dir,
+        &crate::html::Report {
+            title: "tmdopt simulate".into(),
+            subtitle: format!("tmdopt {}", crate::VERSION),
+            decision: Some(format!("## Result\n\n```text\n{}\n```\n", sim.text.trim_end())),
+            body: "Every number above is in `result.json`; the time histories are in the CSV files of this folder.".into(),
+            figures,
+            inputs: vec![(
+                "the config (as used)".into(),
+                serde_json::to_string_pretty(identity)?,
+            )],
+            checks: crate::html::CHECKS.into(),
+        },
+    )?;
+    Ok(())
 }
 
 /// The structure's files of `--out DIR`: CSV as given, figures drawn.

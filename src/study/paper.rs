@@ -238,6 +238,8 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         bridge_mass,
         FAST,
     );
+    let body = report.clone();
+    let decision = recommendation.as_ref().map(|(_, section)| section.clone());
     let report = match &recommendation {
         Some((_, section)) => format!("{report}\n{section}"),
         None => report,
@@ -257,6 +259,44 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         recommendation.map(|r| r.0),
     )?;
     write_atomic(&out.join("report.md"), report.as_bytes())?;
+    let mut figures = super::report::FIGURES
+        .iter()
+        .map(|(f, c)| (f.to_string(), c.to_string()))
+        .collect::<Vec<_>>();
+    if !args.quick {
+        figures.push((
+            "robust_cdf.svg".into(),
+            "the distribution of d_max of the three designs under uncertainty".into(),
+        ));
+    }
+    crate::html::write(
+        &out,
+        &crate::html::Report {
+            title: "tmdopt study: paper case".into(),
+            subtitle: format!(
+                "tmdopt {} · seed {} · wall time {:.1} s{}",
+                crate::VERSION,
+                args.seed,
+                wall,
+                if args.quick { " · quick run" } else { "" }
+            ),
+            decision,
+            body: body
+                .split_once('\n')
+                .map_or(body.as_str(), |(_, rest)| rest)
+                .to_string(),
+            figures,
+            inputs: vec![(
+                "the study".into(),
+                format!(
+                    "tmdopt study paper --seed {}{}\n(the built-in paper case: docs/MODEL.md)",
+                    args.seed,
+                    if args.quick { " --quick" } else { "" }
+                ),
+            )],
+            checks: crate::html::CHECKS.into(),
+        },
+    )?;
     errln!("study written to {} in {:.1} s", out.display(), wall);
     Ok(0)
 }

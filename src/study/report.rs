@@ -39,6 +39,26 @@ fn joined(v: impl IntoIterator<Item = f64>) -> String {
     v.into_iter().map(number).collect::<Vec<_>>().join(" / ")
 }
 
+/// The study's figures and their captions.
+pub(crate) const FIGURES: [(&str, &str); 4] = [
+    (
+        "envelope.svg",
+        "maximum deflection per node: static, no TMD, scenarios 1–3 (WOA)",
+    ),
+    (
+        "midspan.svg",
+        "midspan deflection vs time for the same cases",
+    ),
+    (
+        "convergence.svg",
+        "best d_max vs evaluations, WOA and GA, scenarios 1–3",
+    ),
+    (
+        "classical.svg",
+        "midspan deflection: no TMD, Den Hartog, Warburton and the optimised scenario-1 TMD",
+    ),
+];
+
 pub(crate) fn write_report(
     ctx: &Ctx,
     rows: &[Row],
@@ -142,24 +162,7 @@ pub(crate) fn write_report(
         );
     }
     let _ = writeln!(s, "\n## Figures\n");
-    for (f, t) in [
-        (
-            "envelope.svg",
-            "maximum deflection per node: static, no TMD, scenarios 1–3 (WOA)",
-        ),
-        (
-            "midspan.svg",
-            "midspan deflection vs time for the same cases",
-        ),
-        (
-            "convergence.svg",
-            "best d_max vs evaluations, WOA and GA, scenarios 1–3",
-        ),
-        (
-            "classical.svg",
-            "midspan deflection: no TMD, Den Hartog, Warburton and the optimised scenario-1 TMD",
-        ),
-    ] {
+    for (f, t) in FIGURES {
         let _ = writeln!(s, "- [{f}]({f}): {t}");
     }
     s

@@ -304,6 +304,7 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
     )?;
     let report = report::report(&results, start.elapsed().as_secs_f64());
     write_atomic(&out.join("report.md"), report.as_bytes())?;
+    write_html(&out, &report, args.seed, args.quick)?;
     out!("{report}")?;
     errln!(
         "study written to {} in {:.1} s",
@@ -311,4 +312,54 @@ pub fn run(args: &StudyArgs, progress: Progress) -> anyhow::Result<i32> {
         start.elapsed().as_secs_f64()
     );
     Ok(0)
+}
+
+/// `report.html`: the fronts' table and the comparison with the paper's design first
+/// (what mass buys what), then the set-up, the two front figures and the inputs.
+fn write_html(out: &std::path::Path, report: &str, seed: u64, quick: bool) -> anyhow::Result<()> {
+    let lines: Vec<&str> = report.lines().skip(1).collect();
+    let start = lines.iter().position(|l| l.starts_with('|'));
+    let end = lines.iter().position(|l| l.starts_with("Figures:"));
+    let (decision, body) = match (start, end) {
+        (Some(a), Some(b)) if a < b => (
+            Some(format!(
+                "## What the fronts say\n\n{}",
+                lines[a..b].join("\n")
+            )),
+            lines[..a].join("\n"),
+        ),
+        _ => (None, lines.join("\n")),
+    };
+    crate::html::write(
+        out,
+        &crate::html::Report {
+            title: "tmdopt study: Pareto fronts of TMD mass, robust d_max and stroke".into(),
+            subtitle: format!(
+                "tmdopt {} · seed {seed}{}",
+                crate::VERSION,
+                if quick { " · quick run" } else { "" }
+            ),
+            decision,
+            body,
+            figures: vec![
+                (
+                    "front_mass_dmax.svg".into(),
+                    "the fronts: total TMD mass against mean d_max, per scenario".into(),
+                ),
+                (
+                    "front_mass_stroke.svg".into(),
+                    "the same designs: total TMD mass against the largest stroke".into(),
+                ),
+            ],
+            inputs: vec![(
+                "the study".into(),
+                format!(
+                    "tmdopt study pareto --seed {seed}{}\n(configs/paper-robust.toml's bridge, truck and road; every design in pareto.json)",
+                    if quick { " --quick" } else { "" }
+                ),
+            )],
+            checks: crate::html::CHECKS.into(),
+        },
+    )?;
+    Ok(())
 }
