@@ -289,27 +289,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         ))
         .into());
     }
-    let mut coco = match &args.coco {
-        Some(_) if multi => {
-            return Err(InputError::new(format!(
-                "--coco: COCO's bbob data are for one objective; {} has {}",
-                cfg.problem_name,
-                cfg.problem.objectives()
-            ))
-            .into())
-        }
-        Some(_) => {
-            let mut params = cfg.raw.problem.clone();
-            params.remove("name");
-            Some(crate::coco::run_logger(
-                "--coco",
-                &cfg.problem_name,
-                &params,
-                cfg.problem.as_ref(),
-            )?)
-        }
-        None => None,
-    };
+    let mut coco = crate::coco::for_run(args.coco.as_deref(), &cfg)?;
     let mut exec = Executor::new(evaluation.problem(), cfg.budget.clone(), cfg.raw.seed)
         .reference_point(cfg.raw.reference_point.clone())
         .observe(&mut progress);
@@ -353,15 +333,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         crate::ioh::write_run(dir, &cfg, &result)?;
     }
     if let (Some(dir), Some(log)) = (&args.coco, coco) {
-        let mut params = cfg.raw.optimizer.clone();
-        params.remove("name");
-        let info = format!(
-            "tmdopt {} {} {}",
-            crate::VERSION,
-            cfg.optimizer_name,
-            serde_json::to_string(&params)?
-        );
-        crate::coco::append_run(dir, &cfg.optimizer_name, &info, log)?;
+        crate::coco::finish_run(dir, &cfg, log)?;
     }
     if args.json {
         outln!("{json}")?;

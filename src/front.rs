@@ -11,7 +11,7 @@ use tmdopt_algorithms::{FrontPoint, Problem, RunResult};
 use crate::config::RunConfig;
 use crate::error::InputError;
 use crate::output::{csv_bytes, reference_source, write_atomic};
-use crate::plots::{plot_err, range, tick_label, COLORS};
+use crate::plots::{plot_err, range, tick_label};
 
 /// Margin of a reference point taken from the front itself: its nadir plus 10% of its
 /// range (pymoo's and jMetal's usual choice when no reference point is given).
@@ -190,8 +190,8 @@ pub fn write_files(dir: &Path, problem: &dyn Problem, result: &RunResult) -> any
     Ok(())
 }
 
-/// A scatter plot of named point sets (the first as circles, the others as small dots),
-/// axes labelled `labels`.
+/// A scatter plot of named point sets, each with its own colour and marker (circle,
+/// triangle, square, cross), the legend beside the chart; axes labelled `labels`.
 pub fn scatter(
     path: &Path,
     title: &str,
@@ -203,9 +203,10 @@ pub fn scatter(
     let (y0, y1) = range(all().map(|p| p.1)).unwrap_or((0.0, 1.0));
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (760, 600)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (900, 600)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let mut c = ChartBuilder::on(&root)
+        let (plot, side) = root.split_horizontally(710);
+        let mut c = ChartBuilder::on(&plot)
             .caption(title, ("sans-serif", 20))
             .margin(15)
             .x_label_area_size(45)
@@ -219,19 +220,14 @@ pub fn scatter(
             .y_label_formatter(&tick_label)
             .draw()
             .map_err(plot_err)?;
-        for (i, (name, pts)) in sets.iter().enumerate().filter(|(_, s)| !s.1.is_empty()) {
-            let col = COLORS[i % COLORS.len()];
-            let size = if i == 0 { 4 } else { 1 };
-            c.draw_series(pts.iter().map(|&p| Circle::new(p, size, col.filled())))
-                .map_err(plot_err)?
-                .label(*name)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 4, col.filled()));
+        for (i, (_, pts)) in sets.iter().enumerate() {
+            for p in pts {
+                let at = c.backend_coord(p);
+                crate::plots::marker(&plot, i, at)?;
+            }
         }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(plot_err)?;
+        let names: Vec<&str> = sets.iter().map(|s| s.0).collect();
+        crate::plots::legend(&side, &names)?;
         root.present().map_err(plot_err)?;
     }
     write_atomic(path, svg.as_bytes())

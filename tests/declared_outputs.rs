@@ -152,8 +152,10 @@ fn every_structure_writes_exactly_its_declared_files() {
                 written.insert(e.unwrap().file_name().to_string_lossy().into_owned());
             }
         }
-        let declared: std::collections::BTreeSet<String> =
+        let mut declared: std::collections::BTreeSet<String> =
             st.out_files().iter().map(|(f, _)| f.to_string()).collect();
+        // The application's own page, declared once for every structure in `out_help`.
+        declared.insert("report.html".into());
         assert_eq!(
             written,
             declared,

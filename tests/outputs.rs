@@ -148,6 +148,7 @@ fn the_check_leaves_only_the_outputs() {
             "envelope.svg",
             "midspan.csv",
             "midspan.svg",
+            "report.html",
             "result.json"
         ]
     );

@@ -80,7 +80,7 @@ impl Entry {
 fn multi_objective(
     p: &dyn Problem,
     given: Option<Vec<f64>>,
-    ioh: bool,
+    (ioh, coco): (bool, bool),
     field: &str,
 ) -> Result<Option<Vec<f64>>, InputError> {
     let m = p.objectives();
@@ -94,7 +94,12 @@ fn multi_objective(
     }
     if ioh {
         return Err(InputError::new(format!(
-            "ioh, coco: IOHprofiler logs and COCO data are for one objective; {field} has {m}"
+            "ioh: IOHprofiler logs are for one objective; {field} has {m}"
+        )));
+    }
+    if coco {
+        return Err(InputError::new(format!(
+            "coco: COCO's bbob data are for one objective; {field} has {m}"
         )));
     }
     let r = given.or_else(|| p.reference_point()).ok_or_else(|| {
@@ -302,7 +307,7 @@ impl RawBenchConfig {
                 let reference_point = multi_objective(
                     p.as_ref(),
                     reference_point.clone(),
-                    self.ioh || self.coco,
+                    (self.ioh, self.coco),
                     &field,
                 )?;
                 let mut per_run = Vec::new();

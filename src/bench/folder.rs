@@ -78,9 +78,13 @@ fn held(out: &Path, raw: &RawBenchConfig, shard: Option<Shard>) -> anyhow::Resul
 
 /// Files a bench writes besides its config record: removed by `--force`.
 fn is_bench_output(name: &str) -> bool {
-    matches!(name, RECORDS | "runs.csv" | "summary.csv" | "summary.md")
-        || (name.ends_with(".svg")
-            && (name.starts_with("convergence_") || name.starts_with("final_")))
+    matches!(
+        name,
+        RECORDS | "runs.csv" | "summary.csv" | "summary.md" | "ert.csv" | "report.html"
+    ) || (name.ends_with(".svg")
+        && (name.starts_with("convergence_")
+            || name.starts_with("final_")
+            || name.starts_with("ecdf_")))
 }
 
 fn remove_old_outputs(out: &Path) -> anyhow::Result<()> {
@@ -93,7 +97,7 @@ fn remove_old_outputs(out: &Path) -> anyhow::Result<()> {
         if path.is_file() && is_bench_output(name) {
             std::fs::remove_file(&path).map_err(|e| path_error("cannot remove", &path, &e))?;
         }
-        if path.is_dir() && name == super::ioh::IOH_DIR {
+        if path.is_dir() && (name == super::ioh::IOH_DIR || name == super::coco::COCO_DIR) {
             std::fs::remove_dir_all(&path).map_err(|e| path_error("cannot remove", &path, &e))?;
         }
     }

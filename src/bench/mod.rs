@@ -38,8 +38,10 @@ pub use summary::{summarise, SummaryRow};
 /// What `tmdopt bench --help` says about the output folder.
 pub const OUT_HELP: &str = "\
 Output folder: OUT/bench-config.json records the config; each finished run is appended to
-OUT/runs.jsonl at once. With `ioh = true` in the config, OUT/ioh/LABEL/ holds the
-IOHprofiler log of each optimiser (IOHanalyzer reads it). A folder that already holds runs is refused (exit code 2) unless
+OUT/runs.jsonl at once; at the end OUT/report.html shows the summary, aRT (ert.csv),
+ECDFs and figures. With `ioh = true` in the config, OUT/ioh/LABEL/ holds the
+IOHprofiler log of each optimiser (IOHanalyzer reads it); with `coco = true`,
+OUT/coco/LABEL/ its COCO data (`python -m cocopp OUT/coco/*`). A folder that already holds runs is refused (exit code 2) unless
   --resume  it holds runs of the same config: keep them and do only the missing ones;
   --force   remove the runs, summaries and figures there and start afresh.
 A folder holding another bench (its bench-config.json records a different config, or

@@ -2,6 +2,7 @@
 //! with `cocoex` in `python/tests/test_coco.py`).
 
 use super::*;
+use tmdopt_algorithms::EvaluationLog;
 
 #[test]
 fn numbers_are_printed_as_c_does() {

@@ -32,8 +32,12 @@ pub fn out_help() -> String {
             s += &format!("\n  {file:<24} {what}");
         }
     }
+    s += &format!("\nFor every config:\n  {:<24} {REPORT_HTML}", "report.html");
     s
 }
+
+/// What `report.html` of `simulate --out` is (every structure's folder has one).
+pub const REPORT_HTML: &str = "the summary, the figures and the config on one self-contained page";
 
 /// Flags of `tmdopt simulate`.
 #[derive(Debug, clap::Args)]

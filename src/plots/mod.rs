@@ -7,6 +7,12 @@ use plotters::prelude::*;
 
 use crate::output::write_atomic;
 
+mod ecdf;
+mod style;
+
+pub use ecdf::ecdf_chart;
+pub(crate) use style::{legend, marker, COLORS, LEGEND_WIDTH};
+
 /// One named polyline.
 pub struct Series<'a> {
     /// Legend label.
@@ -36,118 +42,6 @@ pub struct Chart<'a> {
     pub log_y: bool,
     /// Logarithmic x axis (only positive values are drawn).
     pub log_x: bool,
-}
-
-/// Okabe and Ito's palette (2008), distinguishable by colour-blind readers and, with the
-/// line widths and markers of [`marker`], in grey; an optimiser keeps its index, so its
-/// colour, in every figure of a report.
-pub(crate) const COLORS: [RGBColor; 8] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(86, 180, 233),
-    RGBColor(230, 159, 0),
-    RGBColor(0, 0, 0),
-    RGBColor(240, 228, 66),
-];
-
-/// Width of the legend panel to the right of a chart (px): legends never cover data.
-const LEGEND_WIDTH: u32 = 190;
-
-/// Draws a legend (a line and a marker per entry, then its name) into `area`.
-fn legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
-    names: &[&str],
-) -> std::io::Result<()> {
-    for (i, name) in names.iter().enumerate() {
-        let col = COLORS[i % COLORS.len()];
-        let y = 70 + 24 * i as i32;
-        area.draw(&PathElement::new(
-            vec![(8, y), (38, y)],
-            col.stroke_width(3),
-        ))
-        .map_err(plot_err)?;
-        marker(area, i, (23, y))?;
-        let label: String = name.chars().take(22).collect();
-        area.draw(&Text::new(label, (46, y - 8), ("sans-serif", 15)))
-            .map_err(plot_err)?;
-    }
-    Ok(())
-}
-
-/// Series `i`'s marker at pixel `at`: circle, triangle, square, cross, in turn.
-fn marker<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
-    i: usize,
-    at: (i32, i32),
-) -> std::io::Result<()> {
-    let col = COLORS[i % COLORS.len()];
-    let r = match (i / COLORS.len() + i) % 4 {
-        0 => area.draw(&Circle::new(at, 4, col.filled())),
-        1 => area.draw(&TriangleMarker::new(at, 5, col.filled())),
-        2 => area.draw(&Rectangle::new(
-            [(at.0 - 4, at.1 - 4), (at.0 + 4, at.1 + 4)],
-            col.filled(),
-        )),
-        _ => area.draw(&Cross::new(at, 5, col.stroke_width(2))),
-    };
-    r.map_err(plot_err)
-}
-
-/// A runtime ECDF (cocopp's figure): the fraction of (function, instance, target) pairs
-/// reached against evaluations / dimension, log x axis, y from 0 to 1, one step curve
-/// per series, the legend beside the chart.
-pub fn ecdf_chart(
-    path: &Path,
-    title: &str,
-    x_label: &str,
-    series: &[Series],
-) -> std::io::Result<()> {
-    let x1 = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.0))
-        .fold(10.0f64, f64::max);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (900, 520)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let (plot, side) = root.split_horizontally(900 - LEGEND_WIDTH);
-        let mut c = ChartBuilder::on(&plot)
-            .caption(title, ("sans-serif", 20))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d((0.5..x1 * 1.5).log_scale(), 0.0..1.0)
-            .map_err(plot_err)?;
-        c.configure_mesh()
-            .x_desc(x_label)
-            .y_desc("fraction of (function, instance, target) pairs")
-            .x_label_formatter(&log_tick_label)
-            .y_label_formatter(&tick_label)
-            .draw()
-            .map_err(plot_err)?;
-        for (i, s) in series.iter().enumerate() {
-            let col = COLORS[i % COLORS.len()];
-            let mut steps = Vec::with_capacity(2 * s.points.len());
-            for (k, p) in s.points.iter().enumerate() {
-                if k > 0 {
-                    steps.push((p.0, s.points[k - 1].1));
-                }
-                steps.push(*p);
-            }
-            c.draw_series(LineSeries::new(steps, col.stroke_width(2)))
-                .map_err(plot_err)?;
-            if let Some(last) = s.points.last() {
-                let at = c.backend_coord(last);
-                marker(&plot, i, at)?;
-            }
-        }
-        let names: Vec<&str> = series.iter().map(|s| s.name).collect();
-        legend(&side, &names)?;
-        root.present().map_err(plot_err)?;
-    }
-    write_atomic(path, svg.as_bytes())
 }
 
 pub(crate) fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
@@ -457,74 +351,4 @@ pub fn box_chart(path: &Path, chart: &Chart, groups: &[(&str, Vec<f64>)]) -> std
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The texts of an SVG file (titles, tick labels, legend entries).
-    fn texts(path: &Path) -> Vec<String> {
-        let svg = std::fs::read_to_string(path).unwrap();
-        svg.split("<text")
-            .skip(1)
-            .filter_map(|t| {
-                let body = &t[t.find('>')? + 1..t.find("</text>")?];
-                Some(body.trim().to_string())
-            })
-            .collect()
-    }
-
-    #[test]
-    fn zero_ticks_have_no_minus() {
-        assert_eq!(tick_label(&-2.8e-17), "0.0");
-        assert_eq!(tick_label(&-0.0), "0.0");
-        assert_eq!(tick_label(&-0.1), "-0.1");
-        assert_eq!(tick_label(&0.25), "0.25");
-        assert_eq!(tick_label(&-1.05), "-1.05");
-    }
-
-    /// A chart over a range through zero (the midspan history: -0.3..0.7 mm) has a legend
-    /// entry per series and a plain `0.0` tick.
-    #[test]
-    fn line_charts_have_legends_and_clean_ticks() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("c.svg");
-        let wave: Vec<(f64, f64)> = (0..=300)
-            .map(|i| {
-                let t = i as f64 / 300.0;
-                (t, 0.2 + 0.5 * (9.0 * t).sin())
-            })
-            .collect();
-        let flat: Vec<(f64, f64)> = wave.iter().map(|p| (p.0, 0.31)).collect();
-        line_chart(
-            &path,
-            &Chart {
-                title: "t",
-                x_label: "time (s)",
-                y_label: "deflection (mm)",
-                log_y: false,
-                log_x: false,
-            },
-            &[
-                Series {
-                    name: "dynamic",
-                    points: wave,
-                },
-                Series {
-                    name: "static",
-                    points: flat,
-                },
-            ],
-            &[],
-        )
-        .unwrap();
-        let t = texts(&path);
-        assert!(t.contains(&"dynamic".to_string()), "{t:?}");
-        assert!(t.contains(&"static".to_string()), "{t:?}");
-        assert!(t.contains(&"0.0".to_string()), "{t:?}");
-        assert!(t.contains(&"-0.2".to_string()), "{t:?}");
-        assert!(
-            !t.iter()
-                .any(|s| s.starts_with("-0") && s.trim_start_matches(['-', '0', '.']).is_empty()),
-            "{t:?}"
-        );
-    }
-}
+mod tests;
