@@ -224,6 +224,7 @@ fn execute(
     optimizer: &mut dyn tmdopt_algorithms::Optimizer,
     budget: tmdopt_algorithms::BudgetLimits,
     spec: &RunSpec,
+    coco: Option<&mut tmdopt::coco::CocoRun>,
 ) -> PyResult<Ran> {
     let resume = match &spec.resume {
         Some(path) => Some(tmdopt::checkpoint::read(path, &spec.raw).map_err(input)?),
@@ -258,6 +259,9 @@ fn execute(
         if let Some(c) = resume {
             exec = exec.resume_from(c);
         }
+        if let Some(log) = coco {
+            exec = exec.log_evaluations(log);
+        }
         exec.run(optimizer)
     });
     let result = result.map_err(input)?;
@@ -277,7 +281,8 @@ fn execute(
 #[pyfunction]
 #[pyo3(signature = (fun, bounds = None, optimizer = "cma-es", budget = None, seed = 0,
     options = None, batch = false, checkpoint = None, resume = None, ioh = None,
-    n_objectives = 1, checkpoint_every = 10, reference_point = None, n_constraints = 0))]
+    n_objectives = 1, checkpoint_every = 10, reference_point = None, n_constraints = 0,
+    coco = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn minimize<'py>(
     py: Python<'py>,
@@ -295,6 +300,7 @@ pub fn minimize<'py>(
     checkpoint_every: u64,
     reference_point: Option<Vec<f64>>,
     n_constraints: usize,
+    coco: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyDict>> {
     if checkpoint_every == 0 {
         return Err(input(
@@ -336,6 +342,13 @@ pub fn minimize<'py>(
             every: checkpoint_every,
             resume,
         };
+        if coco.is_some() && spec.resume.is_some() {
+            return Err(input(
+                "coco: a resumed run would log only the evaluations after its checkpoint; leave coco or resume out",
+            ));
+        }
+        let mut log = tmdopt::coco::for_run(coco.as_deref(), &cfg)
+            .map_err(|e| input(e.to_string().replacen("--coco", "coco", 1)))?;
         let problem = cfg.problem.as_ref();
         let Ran {
             mut result, raised, ..
@@ -345,7 +358,11 @@ pub fn minimize<'py>(
             cfg.optimizer.as_mut(),
             cfg.budget.clone(),
             &spec,
+            log.as_mut(),
         )?;
+        if let (Some(dir), Some(log)) = (&coco, log) {
+            tmdopt::coco::finish_run(dir, &cfg, log).map_err(input)?;
+        }
         let m = cfg.problem.objectives();
         if m > 1 {
             tmdopt::front::complete(&mut result).map_err(input)?;
@@ -374,6 +391,11 @@ pub fn minimize<'py>(
     if ioh.is_some() {
         return Err(input(
             "ioh: IOHprofiler logs name a problem of the catalogue; wrap the function in a tmdopt.Problem or leave ioh out",
+        ));
+    }
+    if coco.is_some() {
+        return Err(input(
+            "coco: COCO's data are of a catalogue problem with a known optimum (BBOB); wrap it in a tmdopt.Problem or leave coco out",
         ));
     }
     let Some(bounds) = bounds else {
@@ -442,7 +464,7 @@ pub fn minimize<'py>(
         mut result,
         raised,
         last,
-    } = execute(py, &problem, opt.as_mut(), limits, &spec)?;
+    } = execute(py, &problem, opt.as_mut(), limits, &spec, None)?;
     if n_objectives > 1 {
         tmdopt::front::complete(&mut result).map_err(input)?;
     }

@@ -173,6 +173,30 @@ def test_ioh_logs_from_python(tmp_path):
     assert any(f.endswith(".json") for f in files) and any(f.endswith(".dat") for f in files)
 
 
+def test_coco_data_from_python_are_the_clis(tmp_path, cli):
+    """`minimize(Problem, coco=DIR)` writes the files `tmdopt run --coco` writes for the
+    same config and seed, byte for byte (the .info's comment names the same version and
+    parameters)."""
+    cfg = run_config(
+        tmp_path,
+        'seed = 4\n[problem]\nname = "bbob-f8"\ndim = 3\ninstance = 2\n'
+        '[optimizer]\nname = "cma-es"\n[budget]\nmax_evaluations = 600\n',
+    )
+    cli("run", "--config", cfg, "--coco", tmp_path / "cli")
+    p = tmdopt.Problem("bbob-f8", dim=3, instance=2)
+    tmdopt.minimize(p, optimizer="cma-es", budget=600, seed=4, coco=tmp_path / "py")
+    files = sorted(x.relative_to(tmp_path / "cli") for x in (tmp_path / "cli").rglob("*") if x.is_file())
+    assert len(files) == 6  # .info, .dat, .tdat, .rdat, .mdat and the index
+    for f in files:
+        if f.name == "tmdopt-coco.json":
+            continue
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
+    with pytest.raises(ValueError, match="coco: .*no known optimum"):
+        tmdopt.minimize(tmdopt.Problem("sdof-tmd"), optimizer="random", budget=100, coco=tmp_path / "x")
+    with pytest.raises(ValueError, match="coco: COCO's data are of a catalogue problem"):
+        tmdopt.minimize(rosenbrock, bounds=[(-2, 2)] * 2, budget=100, coco=tmp_path / "x")
+
+
 def test_ctrl_c_inside_the_objective_leaves_a_checkpoint_that_resumes(tmp_path):
     ck = tmp_path / "run.ck"
     calls = [0]

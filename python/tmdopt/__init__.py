@@ -101,6 +101,7 @@ def minimize(
     checkpoint_every: int = 10,
     reference_point: Optional[list] = None,
     n_constraints: int = 0,
+    coco: Optional[str] = None,
 ) -> Result:
     """Minimise ``fun`` with an optimiser of the catalogue.
 
@@ -118,7 +119,9 @@ def minimize(
     written every ``checkpoint_every`` iterations and on Ctrl-C, also when it lands inside
     the objective (the CLI's format);
     ``resume`` continues from one, to the result of the uninterrupted run. ``ioh`` is
-    a folder for IOHprofiler logs (catalogue problems).
+    a folder for IOHprofiler logs (catalogue problems); ``coco`` a folder of COCO's
+    experiment data (`cocoex`'s files, which ``python -m cocopp`` reads; catalogue
+    problems with a known optimum, the same files as ``tmdopt run --coco``).
 
     A failing evaluation raises ``EvaluationError`` (from the callable's own exception)
     with the partial ``Result`` as its ``result`` attribute; Ctrl-C raises
@@ -140,6 +143,7 @@ def minimize(
             checkpoint_every=checkpoint_every,
             reference_point=reference_point,
             n_constraints=n_constraints,
+            coco=None if coco is None else str(coco),
         )
     except EvaluationError as e:
         if isinstance(getattr(e, "result", None), dict):

@@ -132,7 +132,8 @@ pub(crate) fn write_figures(
             x_label: "evaluations",
             y_label: "best d_max (mm)",
             log_y: false,
-            log_x: false,
+            // Evaluations span decades (1 to 30 000 in the full study).
+            log_x: true,
         },
         &series,
         &[],
