@@ -5,9 +5,9 @@
 use std::path::Path;
 
 use super::config::BenchPlan;
+use super::ioh::{algorithm_info, fresh_dir};
 use super::runner::RunRecord;
 use crate::coco::CocoExperiment;
-use crate::output::path_error;
 
 /// Folder of the data under the bench's output folder.
 pub(crate) const COCO_DIR: &str = "coco";
@@ -17,18 +17,9 @@ pub(crate) fn write_experiments(
     plan: &BenchPlan,
     records: &[RunRecord],
 ) -> anyhow::Result<()> {
-    let root = out.join(COCO_DIR);
-    if root.exists() {
-        std::fs::remove_dir_all(&root).map_err(|e| path_error("cannot remove", &root, &e))?;
-    }
+    let root = fresh_dir(out, COCO_DIR)?;
     for o in &plan.optimizers {
-        let info = format!(
-            "tmdopt {} {} {}; master seed {}",
-            crate::VERSION,
-            o.name,
-            serde_json::to_string(&o.params)?,
-            plan.raw.master_seed
-        );
+        let info = algorithm_info(plan, o)?;
         let mut exp = CocoExperiment::new(&o.label, &info);
         exp.runs = records
             .iter()

@@ -17,18 +17,9 @@ pub(crate) fn write_logs(
     plan: &BenchPlan,
     records: &[RunRecord],
 ) -> anyhow::Result<()> {
-    let root = out.join(IOH_DIR);
-    if root.exists() {
-        std::fs::remove_dir_all(&root).map_err(|e| path_error("cannot remove", &root, &e))?;
-    }
+    let root = fresh_dir(out, IOH_DIR)?;
     for o in &plan.optimizers {
-        let info = format!(
-            "tmdopt {} {} {}; master seed {}",
-            crate::VERSION,
-            o.name,
-            serde_json::to_string(&o.params)?,
-            plan.raw.master_seed
-        );
+        let info = algorithm_info(plan, o)?;
         let mut log = IohLog::new(&o.label, &info);
         for (pi, (p, problem)) in plan.problems.iter().enumerate() {
             let function = IohFunction::of_bench_problem(&p.name, &p.label, pi);
@@ -50,4 +41,28 @@ pub(crate) fn write_logs(
         log.write(&dir)?;
     }
     Ok(())
+}
+
+/// `out/name`, emptied: the logs are regenerated whole from the records.
+pub(crate) fn fresh_dir(out: &Path, name: &str) -> std::io::Result<std::path::PathBuf> {
+    let root = out.join(name);
+    if root.exists() {
+        std::fs::remove_dir_all(&root).map_err(|e| path_error("cannot remove", &root, &e))?;
+    }
+    Ok(root)
+}
+
+/// An optimiser's description in the bench's logs (IOH's `info`, COCO's comment line):
+/// tmdopt's version, the optimiser, its parameters and the master seed.
+pub(crate) fn algorithm_info(
+    plan: &BenchPlan,
+    o: &super::config::Entry,
+) -> serde_json::Result<String> {
+    Ok(format!(
+        "tmdopt {} {} {}; master seed {}",
+        crate::VERSION,
+        o.name,
+        serde_json::to_string(&o.params)?,
+        plan.raw.master_seed
+    ))
 }

@@ -147,15 +147,7 @@ pub fn for_run(
 
 /// Appends a finished `tmdopt run --coco DIR` to DIR, under the optimiser's name.
 pub fn finish_run(dir: &Path, cfg: &crate::config::RunConfig, log: CocoRun) -> anyhow::Result<()> {
-    let mut params = cfg.raw.optimizer.clone();
-    params.remove("name");
-    let info = format!(
-        "tmdopt {} {} {}",
-        crate::VERSION,
-        cfg.optimizer_name,
-        serde_json::to_string(&params)?
-    );
-    append_run(dir, &cfg.optimizer_name, &info, log)
+    append_run(dir, &cfg.optimizer_name, &crate::ioh::run_info(cfg)?, log)
 }
 
 #[cfg(test)]

@@ -82,8 +82,10 @@ impl CocoRun {
         }
     }
 
-    fn line(&self, out: &mut String, x: &[f64], current: f64) {
+    /// One data line at the current evaluation.
+    fn line(&self, x: &[f64], current: f64) -> String {
         let d = &self.data;
+        let mut out = String::new();
         let _ = write!(
             out,
             "{} 0 {} {} {}",
@@ -98,6 +100,7 @@ impl CocoRun {
             }
         }
         out.push('\n');
+        out
     }
 
     /// COCO's log-spaced target trigger (`coco_observer_log_targets_trigger`).
@@ -173,16 +176,12 @@ impl CocoRun {
         if n == 0 {
             return None;
         }
-        let x = std::mem::take(&mut self.best_x);
+        let last = self.line(&self.best_x, self.best);
         if n != self.last_dat {
-            let mut s = std::mem::take(&mut self.data.dat);
-            self.line(&mut s, &x, self.best);
-            self.data.dat = s;
+            self.data.dat.push_str(&last);
         }
         if n != self.last_tdat {
-            let mut s = std::mem::take(&mut self.data.tdat);
-            self.line(&mut s, &x, self.best);
-            self.data.tdat = s;
+            self.data.tdat.push_str(&last);
         }
         self.data.best_gap = self.best - self.data.fopt;
         Some(self.data)
@@ -210,16 +209,14 @@ impl EvaluationLog for CocoRun {
                 log || lin
             };
             if hit {
-                let mut s = std::mem::take(&mut self.data.dat);
-                self.line(&mut s, x, y);
-                self.data.dat = s;
+                let l = self.line(x, y);
+                self.data.dat.push_str(&l);
                 self.last_dat = evaluation;
             }
         }
         if self.evaluation_trigger(evaluation) {
-            let mut s = std::mem::take(&mut self.data.tdat);
-            self.line(&mut s, x, y);
-            self.data.tdat = s;
+            let l = self.line(x, y);
+            self.data.tdat.push_str(&l);
             self.last_tdat = evaluation;
         }
     }

@@ -317,6 +317,19 @@ pub fn instance_of(params: &crate::registry::Params) -> u64 {
         .unwrap_or(1)
 }
 
+/// A run's optimiser as the logs describe it (IOH's `info`, COCO's comment line):
+/// tmdopt's version, the optimiser and its parameters.
+pub fn run_info(cfg: &crate::config::RunConfig) -> serde_json::Result<String> {
+    let mut params = cfg.raw.optimizer.clone();
+    params.remove("name");
+    Ok(format!(
+        "tmdopt {} {} {}",
+        crate::VERSION,
+        cfg.optimizer_name,
+        serde_json::to_string(&params)?,
+    ))
+}
+
 /// Appends the run to the IOHprofiler log in `dir`.
 pub fn write_run(
     dir: &std::path::Path,
@@ -325,15 +338,7 @@ pub fn write_run(
 ) -> anyhow::Result<()> {
     let mut problem_params = cfg.raw.problem.clone();
     problem_params.remove("name");
-    let mut optimizer_params = cfg.raw.optimizer.clone();
-    optimizer_params.remove("name");
-    let info = format!(
-        "tmdopt {} {} {}",
-        crate::VERSION,
-        cfg.optimizer_name,
-        serde_json::to_string(&optimizer_params)?,
-    );
-    let mut log = IohLog::new(&cfg.optimizer_name, &info);
+    let mut log = IohLog::new(&cfg.optimizer_name, &run_info(cfg)?);
     let function = IohFunction::of_problem(&cfg.problem_name);
     let instance = instance_of(&problem_params);
     if let Some(run) = IohRun::from_result(result, cfg.problem.known_optimum(), instance) {
