@@ -22,7 +22,7 @@ use super::super::vehicle::Vehicle;
 use super::rail::rail_span;
 
 /// The ICE 3 intermediate coach (TTB-2D's `TrainProp_AVE_S103_ICE3_Velaro_E_C2367.m`).
-fn ice3() -> CoachParams {
+pub(super) fn ice3() -> CoachParams {
     CoachParams {
         body_mass: 47_800.0,
         body_pitch_inertia: 1_957_888.0,
@@ -39,7 +39,7 @@ fn ice3() -> CoachParams {
 }
 
 /// A ballasted track's support under a wheelset: 2·10⁸ N/m, 1·10⁵ N·s/m.
-fn support() -> TrackSupport {
+pub(super) fn support() -> TrackSupport {
     TrackSupport {
         stiffness: 2e8,
         damping: 1e5,
@@ -91,7 +91,7 @@ fn two_coaches_on_rough_track() -> Crossing {
     )
 }
 
-fn rough() -> Road {
+pub(super) fn rough() -> Road {
     TrackProfile::new(Irregularity::GermanHigh, 3)
         .generate()
         .unwrap()
@@ -107,7 +107,7 @@ fn tmd() -> Vec<Tmd> {
 }
 
 /// Every history of `a` against `b`, relative to the largest |value| of each.
-fn assert_same(a: &Response, b: &Response, tol: f64) {
+pub(super) fn assert_same(a: &Response, b: &Response, tol: f64) {
     let close = |x: &[f64], y: &[f64], what: &str| {
         assert_eq!(x.len(), y.len(), "{what}");
         let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -136,7 +136,7 @@ fn assert_same(a: &Response, b: &Response, tol: f64) {
     for (i, (p, q)) in a.stroke.iter().zip(&b.stroke).enumerate() {
         close(p, q, &format!("stroke[{i}]"));
     }
-    assert!(!a.body_acceleration.is_empty());
+    assert_eq!(a.body_acceleration.len(), b.body_acceleration.len());
     for (i, (p, q)) in a
         .body_acceleration
         .iter()
@@ -156,6 +156,7 @@ fn interaction_equals_dense() {
     let cr = two_coaches_on_rough_track();
     let fast = cr.simulate_interaction(&tmd()).unwrap();
     let dense = cr.simulate_dense(&tmd()).unwrap();
+    assert_eq!(fast.body_acceleration.len(), 2);
     assert_same(&fast, &dense, 1e-9);
     // The track excites the wheels: loads vary by more than 5 % of their static value.
     let q = &fast.contact[0];
@@ -173,6 +174,7 @@ fn interaction_equals_fast_path_on_a_reduced_basis() {
     let cr = crossing(Basis::Modes(Modes::Lowest(4)), &one, &ice3(), rough(), 70.0);
     let a = cr.simulate_interaction(&tmd()).unwrap();
     let b = cr.simulate(&tmd()).unwrap();
+    assert_eq!(a.body_acceleration.len(), 1);
     assert_same(&a, &b, 1e-9);
 }
 

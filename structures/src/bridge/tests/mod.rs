@@ -636,10 +636,12 @@ fn iso_profile_psd_follows_the_class_line() {
     }
 }
 mod closed_forms;
+mod coach_frf;
 mod contact;
 mod convergence;
 mod distribution;
 mod interaction;
+mod interaction_limits;
 mod lanes;
 mod modes;
 mod rail;
