@@ -22,6 +22,7 @@ const SLOW: &[&str] = &[
     "bench --config configs/bench-bbob-10d.toml",             // tests/bench.rs
     "bench --config configs/bench-bbob.toml",                 // tests/bench.rs
     "study pareto",                                           // tests/study.rs (--quick)
+    "study rail",                                             // tests/study.rs (--quick)
     "simulate --design study-paper/results.json",             // needs a study's output
 ];
 

@@ -187,3 +187,71 @@ fn quick_pareto_study() {
     }
     assert!((v["paper_design"][0].as_f64().unwrap() - 4498.2).abs() < 1e-9);
 }
+
+/// `study rail --quick` writes the report, the figure and rail.json: the bare bridge, Den
+/// Hartog and the three optimised designs, each on every crossing under each model. Each
+/// optimisation's best cost is its design's deck acceleration under its own model (the
+/// same crossings evaluated again); none is worse than Den Hartog's under its model (it
+/// was in the first population); every TMD lowers the bare bridge's deck acceleration;
+/// on the bare bridge at resonance the coaches take energy out of the deck (interaction
+/// below moving forces, the reason for EN 1991-2's Δζ); car-body accelerations and wheel
+/// loads are physical.
+#[test]
+fn quick_rail_study() {
+    let dir = quick_study("rail");
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(report.contains("**Quick run**"));
+    assert!(report.contains("under interaction**"), "{report}");
+    assert!(dir.path().join("deck_acceleration_by_speed.svg").exists());
+    assert!(dir.path().join("report.html").exists());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("rail.json")).unwrap())
+            .unwrap();
+    assert!(all_finite(&v));
+    let d = v["designs"].as_array().unwrap();
+    let names: Vec<&str> = d.iter().map(|d| d["design"].as_str().unwrap()).collect();
+    assert_eq!(
+        names,
+        [
+            "no TMD",
+            "Den Hartog",
+            "optimised under moving forces",
+            "optimised under moving forces + Δζ",
+            "optimised under interaction"
+        ]
+    );
+    let f = |i: usize, k: &str| d[i][k].as_f64().unwrap();
+    let own = [
+        "moving_forces_deck_acceleration_m_s2",
+        "delta_zeta_deck_acceleration_m_s2",
+        "interaction_deck_acceleration_m_s2",
+    ];
+    for (i, key) in own.iter().enumerate() {
+        let best = v["optimised"][i]["best_cost"].as_f64().unwrap();
+        assert_eq!(best, f(2 + i, key), "{key}");
+        assert!(
+            best <= f(1, key),
+            "{key}: {best} vs Den Hartog {}",
+            f(1, key)
+        );
+    }
+    for (i, name) in names.iter().enumerate().skip(1) {
+        assert!(
+            f(i, own[2]) < 0.5 * f(0, own[2]),
+            "{name}: {} vs bare {}",
+            f(i, own[2]),
+            f(0, own[2])
+        );
+        let body = f(i, "max_car_body_acceleration_m_s2");
+        assert!(body > 0.01 && body < 2.0, "{body}");
+        let q = f(i, "min_wheel_load_ratio");
+        assert!(q > 0.2 && q < 1.0, "{q}");
+    }
+    assert!(f(0, own[2]) < 0.9 * f(0, own[0]), "{:?}", d[0]);
+    let excess = v["moving_forces_excess"].as_f64().unwrap();
+    assert_eq!(
+        excess,
+        f(2, own[2]) / f(4, own[2]) - 1.0,
+        "the verdict's number is the table's"
+    );
+}

@@ -28,7 +28,10 @@ pub(super) fn at_speed(
             Some(t) => with_train(cfg, t),
             None => cfg.clone(),
         };
-        tmdopt_problems::bridge::simulate::crossing::rows(&c, designs, speed, &DiskFiles)
+        // The comparison with moving forces is simulate's; assess reads the responses.
+        tmdopt_problems::bridge::simulate::crossing::rows_without_comparison(
+            &c, designs, speed, &DiskFiles,
+        )
     };
     let responses = |rows: &[SweepRow]| -> Vec<Responses> {
         rows.iter()
@@ -36,6 +39,8 @@ pub(super) fn at_speed(
                 dynamic_max_mm: r.dynamic_max_mm,
                 daf: r.daf,
                 max_deck_acceleration: r.max_deck_acceleration,
+                max_car_body_acceleration_m_s2: r.max_car_body_acceleration_m_s2,
+                min_wheel_load_ratio: r.min_wheel_load_ratio,
             })
             .collect()
     };
@@ -62,13 +67,33 @@ pub(super) fn at_speed(
     Ok((worst, per_train))
 }
 
-/// `cfg` with `train` as its vehicle (the envelope's crossings).
+/// `cfg` with `train` as its vehicle (the envelope's crossings): as moving forces, or,
+/// when the design's train interacts with the bridge, as the same coaches (model, coach
+/// and track support) on the same `[track]`.
 pub(super) fn with_train(cfg: &SimulateConfig, train: Train) -> SimulateConfig {
     let mut c = cfg.clone();
-    c.vehicle = VehicleConfig::moving_forces(train);
+    c.vehicle = match &cfg.vehicle {
+        VehicleConfig::Train {
+            model,
+            coach,
+            track_stiffness,
+            track_damping,
+            ..
+        } if cfg.vehicle.is_interaction() => VehicleConfig::Train {
+            train: Some(train),
+            axles_file: None,
+            model: *model,
+            coach: coach.clone(),
+            track_stiffness: *track_stiffness,
+            track_damping: *track_damping,
+        },
+        _ => {
+            // Moving forces: no rail profile under them.
+            c.track = Default::default();
+            VehicleConfig::moving_forces(train)
+        }
+    };
     c.vehicles.clear();
-    // The envelope's trains are moving forces: no rail profile under them.
-    c.track = Default::default();
     c
 }
 

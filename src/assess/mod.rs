@@ -20,9 +20,11 @@ mod en1991;
 mod own;
 mod refine;
 mod report;
+mod responses;
 
 use cases::{at_speed, detuned, road_rows};
 pub use config::{AssessConfig, Track};
+pub use responses::Responses;
 use tmdopt_problems::bridge::model::system::Tmd;
 
 use std::path::PathBuf;
@@ -58,27 +60,6 @@ pub struct AssessArgs {
     /// records another config is refused without it).
     #[arg(long, requires = "out")]
     pub force: bool,
-}
-
-/// The responses of one crossing (or the largest over an envelope's trains).
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct Responses {
-    /// d_max (mm).
-    pub dynamic_max_mm: f64,
-    /// DAF.
-    pub daf: f64,
-    /// Largest |deck acceleration| (m/s²).
-    pub max_deck_acceleration: f64,
-}
-
-impl Responses {
-    pub(crate) fn max(self, o: Responses) -> Responses {
-        Responses {
-            dynamic_max_mm: self.dynamic_max_mm.max(o.dynamic_max_mm),
-            daf: self.daf.max(o.daf),
-            max_deck_acceleration: self.max_deck_acceleration.max(o.max_deck_acceleration),
-        }
-    }
 }
 
 /// One speed of the sweep.

@@ -72,6 +72,12 @@ pub fn markdown(r: &AssessReport) -> String {
             number(row.with.max_deck_acceleration)
         );
     }
+    if r.speeds
+        .iter()
+        .any(|row| row.with.max_car_body_acceleration_m_s2.is_some())
+    {
+        s += &ride_table(r);
+    }
     s += &format!(
         "\n## Detuning\n\nThe largest `{}` over the speeds with every TMD's frequency and damping scaled.\n\n",
         r.criterion
@@ -107,6 +113,30 @@ pub fn markdown(r: &AssessReport) -> String {
                 number(row.exceedance_with)
             );
         }
+    }
+    s
+}
+
+/// Trains of interacting coaches: per speed the largest car-body acceleration and the
+/// smallest wheel-load ratio over the trains, without and with the TMDs.
+fn ride_table(r: &AssessReport) -> String {
+    let o = |v: Option<f64>| v.map_or_else(|| "–".to_string(), number);
+    let mut s = String::from(
+        "\n## Passengers and wheels (train–bridge interaction)\n\nThe largest car-body acceleration \
+         (EN 1990 A2.4.4.3, Table A2.9: 1.0 m/s² very good, 1.3 good, 2.0 acceptable) and the smallest \
+         wheel load over its static value Q/Q₀ over the trains.\n\n\
+         | speed (m/s) | car body without (m/s²) | car body with (m/s²) | Q/Q₀ without | Q/Q₀ with |\n\
+         |---:|---:|---:|---:|---:|\n",
+    );
+    for row in &r.speeds {
+        s += &format!(
+            "| {} | {} | {} | {} | {} |\n",
+            number(row.speed),
+            o(row.without.max_car_body_acceleration_m_s2),
+            o(row.with.max_car_body_acceleration_m_s2),
+            o(row.without.min_wheel_load_ratio),
+            o(row.with.min_wheel_load_ratio)
+        );
     }
     s
 }

@@ -4,6 +4,9 @@
 //!   designs, out-of-sample checks, and the robust design of docs/MODEL.md §6 ([`robust`]).
 //! - `pareto` ([`pareto`]): the fronts of TMD mass vs robust d_max vs stroke of
 //!   scenarios 1–3.
+//! - `rail` ([`rail`]): the rail example's TMD optimised under moving forces, moving
+//!   forces with EN 1991-2's Δζ and train–bridge interaction, each evaluated under
+//!   interaction.
 //!
 //! [`report`] writes `report.md` and the typed `results.json`; [`figures`] the SVGs;
 //! [`recommend`] chooses the design to build.
@@ -19,6 +22,7 @@ use crate::registry::build_optimizer;
 pub mod figures;
 pub mod paper;
 pub mod pareto;
+pub mod rail;
 pub mod recommend;
 pub mod report;
 pub mod robust;
@@ -31,6 +35,8 @@ pub enum StudyName {
     Paper,
     /// TMD mass vs robust d_max vs stroke fronts of scenarios 1–3 (NSGA-II).
     Pareto,
+    /// The rail example's TMD under moving forces, Δζ and train–bridge interaction.
+    Rail,
 }
 
 /// Flags of `tmdopt study`.
@@ -39,7 +45,8 @@ pub struct StudyArgs {
     /// Which study.
     #[arg(value_enum, ignore_case = true, default_value = "paper")]
     pub name: StudyName,
-    /// Output folder. Defaults to `study-NAME` (`study-paper`, `study-pareto`).
+    /// Output folder. Defaults to `study-NAME` (`study-paper`, `study-pareto`,
+    /// `study-rail`).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Small budgets for a first look or CI (the report says so).
@@ -73,6 +80,7 @@ impl StudyArgs {
             PathBuf::from(match self.name {
                 StudyName::Paper => "study-paper",
                 StudyName::Pareto => "study-pareto",
+                StudyName::Rail => "study-rail",
             })
         })
     }
@@ -83,11 +91,12 @@ pub fn study(args: StudyArgs) -> anyhow::Result<i32> {
     match args.name {
         StudyName::Paper => paper::run(&args, Progress::of(args.progress)?),
         StudyName::Pareto => pareto::run(&args, Progress::of(args.progress)?),
+        StudyName::Rail => rail::run(&args, Progress::of(args.progress)?),
     }
 }
 
 /// One optimisation run with `population` agents and `iterations` iterations, showing
-/// `progress`; a failed evaluation is an error.
+/// `progress`, from the problem's initial points; a failed evaluation is an error.
 pub(crate) fn optimise(
     p: &dyn Problem,
     optimizer: &str,
@@ -100,6 +109,8 @@ pub(crate) fn optimise(
     let mut params = toml::Table::new();
     params.insert("population".into(), toml::Value::Integer(population as i64));
     let mut opt = build_optimizer(optimizer, &params, "optimizer")?;
+    // As `run` does: a problem's own starting designs (`seed_classical`) come first.
+    opt.set_initial_points(p.initial_points());
     let budget = Budget {
         max_iterations: Some(iterations),
         ..Default::default()

@@ -269,6 +269,7 @@ mod tests {
             tmd_max_stroke: vec![stroke_mm / 1e3],
             tmd_max_force: vec![1e4],
             min_contact_force: vec![min_force, 1e4],
+            max_car_body_acceleration: None,
         }
     }
 

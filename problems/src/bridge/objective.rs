@@ -8,6 +8,8 @@
 //! - `deck-acceleration`: largest |vertical acceleration| of any deck node (m/s²), with
 //!   the modes up to the crossing's acceleration cut-off (EN 1991-2 §6.4.6.5(3) for
 //!   trains);
+//! - `car-body-acceleration`: largest |vertical acceleration| of any car body of a train
+//!   of interacting coaches (m/s²; passenger comfort, EN 1990 A2.4.4.3);
 //! - `stroke-limited`: d_max (mm) with a quadratic exterior penalty on the TMD stroke,
 //!   `d_max·(1 + w·v²)`, `v = max(0, s_max/limit − 1)`, s_max the largest |stroke| of any
 //!   TMD; zero inside the limit, smooth at it, and `w` (default 100) makes a 10% excess
@@ -83,6 +85,8 @@ pub enum Objective {
     MaxAcceleration,
     /// max |acceleration| of any deck node (m/s²).
     DeckAcceleration,
+    /// max |vertical acceleration| of any car body (m/s²): trains of interacting coaches.
+    CarBodyAcceleration,
     /// d_max (mm) with a stroke penalty.
     StrokeLimited {
         /// Stroke limit (m).
@@ -440,6 +444,7 @@ impl BridgeTmd {
             Objective::Daf => p.daf,
             Objective::MaxAcceleration => p.max_acceleration,
             Objective::DeckAcceleration => p.max_deck_acceleration.map_or(f64::NAN, |a| a.0),
+            Objective::CarBodyAcceleration => p.max_car_body_acceleration.unwrap_or(f64::NAN),
             Objective::StrokeLimited { limit, weight } => {
                 let v = (p.max_stroke / limit - 1.0).max(0.0);
                 p.d_max * 1e3 * (1.0 + weight * v * v)
@@ -549,125 +554,7 @@ impl tmdopt_algorithms::SingleObjective for BridgeTmd {
     }
 }
 
-impl tmdopt_algorithms::Report for BridgeTmd {
-    fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
-        match self.worst(x, true) {
-            Ok((i, p)) => self.metrics_of(i, &p),
-            Err(_) => Vec::new(),
-        }
-    }
-
-    /// The metrics, and per TMD its tuning (frequency ratio f = ω_TMD/ω₁ to the bridge's
-    /// first mode, damping ratio ζ = c/(2√(k·m))) and largest stroke (mm); per axle the
-    /// smallest contact force (N) and whether contact was lost, with a warning then (under
-    /// bilateral contact only: [`contact_warning`]) and when a TMD's frequency is too
-    /// coarsely resolved by the time step.
-    fn details(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
-        self.details_of(x)
-    }
-}
-impl BridgeTmd {
-    /// Whether the vehicle stands on tyres (a road vehicle): only then do the road-bridge
-    /// quantities (NBR 7187's DAF limit, tyre contact forces) apply; a train of moving
-    /// forces has neither.
-    fn on_tyres(&self) -> bool {
-        self.crossing
-            .vehicle()
-            .axles
-            .iter()
-            .any(|a| a.tyre.is_some())
-    }
-
-    /// The metrics of the worst crossing `i` with performance `p`.
-    fn metrics_of(&self, i: usize, p: &Performance) -> Vec<(String, f64)> {
-        vec![
-            ("dynamic_max_mm".into(), p.d_max * 1e3),
-            ("static_max_mm".into(), self.case_d_static(i) * 1e3),
-            ("daf".into(), p.daf),
-            (
-                // A road-bridge code (NBR 7187): NaN (null in JSON) for moving forces.
-                "code_limit_daf".into(),
-                if self.on_tyres() {
-                    code_limit_daf(self.crossing.beam().span())
-                } else {
-                    f64::NAN
-                },
-            ),
-            ("max_acceleration".into(), p.max_acceleration),
-            (
-                "max_deck_acceleration".into(),
-                p.max_deck_acceleration.map_or(f64::NAN, |a| a.0),
-            ),
-            ("max_stroke_mm".into(), p.max_stroke * 1e3),
-        ]
-        .into_iter()
-        .chain((!self.others.is_empty()).then(|| ("worst_speed".into(), self.case_label(i).0)))
-        .collect()
-    }
-
-    /// [`tmdopt_algorithms::Report::details`]: the worst crossing is found once and serves the metrics and
-    /// the rest.
-    fn details_of(&self, x: &[f64]) -> serde_json::Map<String, serde_json::Value> {
-        use serde_json::{json, Value};
-        let Ok((worst, p)) = self.worst(x, true) else {
-            return serde_json::Map::new();
-        };
-        let mut out: serde_json::Map<String, Value> = self
-            .metrics_of(worst, &p)
-            .into_iter()
-            .map(|(k, v)| (k, Value::from(v)))
-            .collect();
-        out.insert("superposition".into(), json!(self.superposition()));
-        if !self.others.is_empty() {
-            let (speed, train) = self.case_label(worst);
-            out.insert("crossings".into(), json!(self.case_count()));
-            out.insert("worst_speed".into(), json!(speed));
-            if let Some(t) = train {
-                out.insert("worst_train".into(), json!(t));
-            }
-        }
-        if let Some((_, node)) = p.max_deck_acceleration {
-            out.insert("max_deck_acceleration_node".into(), json!(node));
-        }
-        let tmds = self.tmds_at(x);
-        let (f, zeta): (Vec<f64>, Vec<f64>) = tuning(&tmds, self.crossing.beam().omega1())
-            .into_iter()
-            .map(|t| (t.frequency_ratio, t.damping_ratio))
-            .unzip();
-        let mm: Vec<f64> = p.tmd_max_stroke.iter().map(|s| s * 1e3).collect();
-        out.insert("max_acceleration_m_s2".into(), json!(p.max_acceleration));
-        out.insert("tmd_frequency_ratio".into(), json!(f));
-        out.insert("tmd_damping_ratio".into(), json!(zeta));
-        out.insert("tmd_max_stroke_mm".into(), json!(mm));
-        out.insert("tmd_max_force_n".into(), json!(p.tmd_max_force));
-        if self.on_tyres() {
-            out.insert("min_contact_force_n".into(), json!(p.min_contact_force));
-            out.insert("contact_lost".into(), json!(p.contact_lost()));
-        } else {
-            // Moving forces have no tyres: no contact force to report.
-            out.insert("min_contact_force_n".into(), Value::Null);
-            out.insert("contact_lost".into(), Value::Null);
-        }
-        // The resolved basis: a later change of the default cannot silently change what
-        // a recorded result meant.
-        out.insert("bridge_modes".into(), json!(self.crossing.modes()));
-        // The step used: the resolved one when the config says `dt = "auto"`.
-        out.insert("dt_s".into(), json!(self.crossing.dt()));
-        let mut warnings = self.warnings.clone();
-        warnings.extend(contact_warning(
-            self.crossing.contact(),
-            &p.min_contact_force,
-        ));
-        if let Err(e) = check_time_step(&self.crossing, &tmds) {
-            warnings.push(e.to_string());
-        }
-        if !warnings.is_empty() {
-            out.insert("warnings".into(), json!(warnings));
-        }
-        out
-    }
-}
-
+mod report;
 mod superposed;
 
 #[cfg(test)]

@@ -38,6 +38,10 @@ pub struct Performance {
     /// positive; [`Response::min_contact_force`]): below zero a bilateral tyre pulled the
     /// road, exactly zero a unilateral one left it.
     pub min_contact_force: Vec<f64>,
+    /// Largest |vertical acceleration| of any car body (m/s²): trains of interacting
+    /// coaches only (passenger comfort, EN 1990 A2.4.4.3); `None` for a vehicle without
+    /// car bodies.
+    pub max_car_body_acceleration: Option<f64>,
 }
 
 impl Performance {
@@ -136,5 +140,10 @@ pub fn summarise(r: &Response, d_static: f64, tmds: &[Tmd]) -> Performance {
             .collect(),
         tmd_max_force: tmd_max_forces(r, tmds).2,
         min_contact_force: r.min_contact_force(),
+        max_car_body_acceleration: r
+            .max_body_acceleration()
+            .into_iter()
+            // NaN-propagating: a diverged body is the largest.
+            .reduce(|m, a| if a > m || a.is_nan() { a } else { m }),
     }
 }

@@ -27,6 +27,7 @@ pub use uncertainty::{DistributionName, StatisticName, UncertaintyConfig, Variab
 pub use vehicle::{TruckConfig, VehicleConfig};
 
 use super::model::system::Contact;
+use super::model::train::Train;
 use super::model::trains::Trains;
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
 use super::pareto::{BridgeTmdFront, FrontSettings, Inner, ParetoObjective};
@@ -74,6 +75,10 @@ pub enum ObjectiveName {
     /// the acceleration cut-off (EN 1991-2 §6.4.6.5(3) for trains).
     #[serde(rename = "deck-acceleration", alias = "deck_acceleration")]
     DeckAcceleration,
+    /// The largest |vertical acceleration| of any car body (m/s²; EN 1990 A2.4.4.3's
+    /// passenger comfort): trains of interacting coaches (`model = "interaction"`).
+    #[serde(rename = "car-body-acceleration", alias = "car_body_acceleration")]
+    CarBodyAcceleration,
     /// d_max (mm) plus a penalty on TMD strokes above `stroke_limit`.
     #[serde(rename = "stroke-limited", alias = "stroke_limited")]
     StrokeLimited,
@@ -96,7 +101,9 @@ pub struct BridgeTmdConfig {
     pub speeds: Option<Speeds>,
     /// An envelope over trains (`["HSLM-A1", …]`, or the real trains `AVE`, `ICE2`,
     /// `Talgo350`), or `"HSLM"` (EN 1991-2's HSLM-A1 … A10), each replacing the vehicle;
-    /// the cost is the largest over all trains (and `speeds`).
+    /// the cost is the largest over all trains (and `speeds`). Moving forces, or the
+    /// `model`, `coach` and track support of a `[problem.vehicle] type = "train"` that
+    /// names no train.
     #[serde(skip_serializing_if = "Trains::is_empty")]
     pub trains: Trains,
     /// Time step (s), or `"auto"`: the largest step that resolves every mode that
@@ -107,7 +114,8 @@ pub struct BridgeTmdConfig {
     /// its force (N) would be negative). Also used by the robust problem's sample.
     pub contact: Contact,
     /// `d_max` (mm, default), `daf`, `acceleration` (midspan, m/s²), `deck-acceleration`
-    /// (any deck node, m/s²) or `stroke-limited`.
+    /// (any deck node, m/s²), `car-body-acceleration` (any car body of an interaction
+    /// train, m/s²) or `stroke-limited`.
     pub objective: ObjectiveName,
     /// Stroke limit for `stroke-limited` (m).
     pub stroke_limit: Option<f64>,
@@ -352,6 +360,18 @@ impl BridgeTmdConfig {
             ObjectiveName::Daf => Objective::Daf,
             ObjectiveName::Acceleration => Objective::MaxAcceleration,
             ObjectiveName::DeckAcceleration => Objective::DeckAcceleration,
+            ObjectiveName::CarBodyAcceleration => {
+                let interaction = self.vehicle.is_interaction()
+                    || self.vehicles.iter().any(|v| v.vehicle.is_interaction());
+                if !interaction {
+                    return Err(ConfigError::param(
+                        "objective",
+                        "\"car-body-acceleration\" needs a train of coaches: [problem.vehicle] \
+                         type = \"train\" with model = \"interaction\"",
+                    ));
+                }
+                Objective::CarBodyAcceleration
+            }
             ObjectiveName::StrokeLimited => {
                 let limit = self.stroke_limit.ok_or_else(|| {
                     ConfigError::param(
@@ -402,7 +422,7 @@ impl BridgeTmdConfig {
             None => self.speed,
         };
         let vehicle = match self.trains.first() {
-            Some(t) => VehicleConfig::moving_forces(*t),
+            Some(t) => self.train_vehicle(*t, 0)?,
             None => self.vehicle.clone(),
         };
         Ok(SimulateConfig {
@@ -444,24 +464,14 @@ impl BridgeTmdConfig {
             Some(s) => s.speeds("speeds")?,
             None => vec![self.speed],
         };
-        if !self.trains.is_empty()
-            && (!self.vehicles.is_empty() || self.vehicle != VehicleConfig::default())
-        {
-            return Err(ConfigError::param(
-                "trains",
-                "each train replaces the vehicle: remove [problem.vehicle] / [[problem.vehicles]]",
-            ));
-        }
         let vehicles: Vec<(VehicleConfig, Option<String>)> = if self.trains.is_empty() {
             vec![(self.vehicle.clone(), None)]
         } else {
             self.trains
                 .iter()
-                .map(|t| {
-                    let v = VehicleConfig::moving_forces(*t);
-                    (v, Some(t.name()))
-                })
-                .collect()
+                .enumerate()
+                .map(|(i, t)| Ok((self.train_vehicle(*t, i)?, Some(t.name()))))
+                .collect::<Result<_, ConfigError>>()?
         };
         let mut crossings = Vec::with_capacity(vehicles.len() * speeds.len());
         for (vehicle, name) in &vehicles {
@@ -488,6 +498,30 @@ impl BridgeTmdConfig {
             .with_superposition(self.superposition)
     }
 
+    /// The vehicle of train `t` (the `i`-th of `trains`): moving forces, or interacting
+    /// coaches after a `[problem.vehicle] type = "train"` template without a train
+    /// ([`VehicleConfig::of_train`]); any other vehicle, or a convoy, is refused.
+    fn train_vehicle(&self, t: Train, i: usize) -> Result<VehicleConfig, ConfigError> {
+        let refused = || {
+            ConfigError::param(
+                "trains",
+                "each train replaces the vehicle: remove [problem.vehicle] / [[problem.vehicles]], \
+                 or keep a [problem.vehicle] type = \"train\" without `train` as the trains' \
+                 model and coach",
+            )
+        };
+        if !self.vehicles.is_empty() {
+            return Err(refused());
+        }
+        let v = self.vehicle.of_train(t).ok_or_else(refused)?;
+        // A train the coach model cannot hold (Talgo's single axles) is named here.
+        if v.is_interaction() {
+            v.check()
+                .map_err(|e| ConfigError::param(format!("trains[{i}]"), e.to_string()))?;
+        }
+        Ok(v)
+    }
+
     /// The bridge and vehicle part of the config.
     pub fn parts(&self) -> Parts<'_> {
         Parts {
@@ -509,106 +543,4 @@ fn is_zero(v: &f64) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::build::{params_from, NoFiles};
-
-    /// `contact` reaches every crossing the configs build: the deterministic problem's, a
-    /// simulation's and the robust problem's sample (on a class E road, where tyres leave
-    /// the surface, the sample's d_max depends on it); it defaults to `bilateral`; an
-    /// unknown value is an error naming the key and the known values.
-    #[test]
-    fn contact_reaches_every_crossing() {
-        let json = |v: serde_json::Value| -> BridgeTmdConfig { params_from(&v).unwrap() };
-        assert_eq!(BridgeTmdConfig::default().contact, Contact::Bilateral);
-        let c = json(serde_json::json!({"contact": "unilateral"}));
-        assert_eq!(c.contact, Contact::Unilateral);
-        let p = c.build(&NoFiles).unwrap();
-        assert_eq!(p.crossing().contact(), Contact::Unilateral);
-        assert_eq!(
-            c.design(&[1.7e7, 8e4]).unwrap().contact,
-            Contact::Unilateral
-        );
-        let s: SimulateConfig = params_from(&serde_json::json!({"contact": "unilateral"})).unwrap();
-        assert_eq!(s.build(&NoFiles).unwrap().0.contact(), Contact::Unilateral);
-
-        let robust = |contact: &str| {
-            let c = json(serde_json::json!({
-                "contact": contact,
-                "road": {"class": "E"},
-                "uncertainty": {"samples": 2, "seed": 1},
-            }));
-            let u = c.uncertainty.clone().unwrap();
-            c.build_robust(&u, 0).unwrap().sample_stats(None).unwrap()
-        };
-        let (uni, bil) = (robust("unilateral"), robust("bilateral"));
-        assert!(
-            uni.d_max.iter().zip(&bil.d_max).all(|(u, b)| u != b),
-            "{uni:?} vs {bil:?}"
-        );
-
-        for v in [
-            serde_json::json!({"contact": "sticky"}),
-            serde_json::json!({"contact": "Unilateral"}),
-        ] {
-            let e = params_from::<BridgeTmdConfig>(&v).unwrap_err();
-            assert_eq!(e.field(), "contact", "{e}");
-            assert!(e.to_string().contains("`bilateral` or `unilateral`"), "{e}");
-            let e = params_from::<SimulateConfig>(&v).unwrap_err();
-            assert_eq!(e.field(), "contact", "{e}");
-        }
-    }
-
-    /// Both spellings of an objective in use are accepted and mean the same; a
-    /// misspelling is refused.
-    #[test]
-    fn objective_names_and_aliases() {
-        let parse = |s: &str| serde_json::from_value::<ObjectiveName>(serde_json::json!(s));
-        for s in ["d_max", "d-max", "dynamic-max", "dynamic_max"] {
-            assert_eq!(parse(s).unwrap(), ObjectiveName::DMax, "{s}");
-        }
-        assert_eq!(parse("acceleration").unwrap(), ObjectiveName::Acceleration);
-        for s in ["deck-acceleration", "deck_acceleration"] {
-            assert_eq!(parse(s).unwrap(), ObjectiveName::DeckAcceleration, "{s}");
-        }
-        assert_eq!(
-            parse("stroke_limited").unwrap(),
-            ObjectiveName::StrokeLimited
-        );
-        assert!(parse("dmax").is_err());
-    }
-
-    /// `design(x)` puts k and c of TMD i at x[2i], x[2i+1] on the scenario's nodes and
-    /// masses, keeps the problem's crossing, and refuses a vector of the wrong length.
-    #[test]
-    fn a_design_is_the_problems_crossing_with_its_tmds() {
-        let cfg = BridgeTmdConfig {
-            scenario: Some(2),
-            speed: 20.0,
-            dt: TimeStep::Seconds(1e-3),
-            ..BridgeTmdConfig::default()
-        };
-        let s = cfg.design(&[1.0, 2.0, 3.0, 4.0]).unwrap();
-        assert_eq!((s.speed, s.dt), (20.0, TimeStep::Seconds(1e-3)));
-        assert_eq!(s.road, cfg.road);
-        assert_eq!(
-            s.tmd,
-            vec![
-                TmdConfig {
-                    node: 15,
-                    mass: 2249.1,
-                    k: 1.0,
-                    c: 2.0
-                },
-                TmdConfig {
-                    node: 21,
-                    mass: 2249.1,
-                    k: 3.0,
-                    c: 4.0
-                },
-            ]
-        );
-        let e = cfg.design(&[1.0, 2.0]).unwrap_err().to_string();
-        assert!(e.starts_with("best_x: the layout has 2 TMDs"), "{e}");
-    }
-}
+mod tests;

@@ -194,6 +194,45 @@ impl VehicleConfig {
         }
     }
 
+    /// The vehicle of train `t` in an envelope of `trains`: moving forces under the
+    /// default `[vehicle]`, or, under a `[vehicle] type = "train"` that names no train
+    /// (neither `train` nor `axles_file`), `t` with that vehicle's `model`, `coach` and
+    /// track support: the template of an envelope of interacting trains. `None` for any
+    /// other vehicle (an envelope's train replaces it, so it would be lost).
+    ///
+    /// ```
+    /// use tmdopt_problems::bridge::config::VehicleConfig;
+    /// use tmdopt_problems::bridge::model::train::{Hslm, Train};
+    /// let template: VehicleConfig = serde_json::from_value(serde_json::json!(
+    ///     {"type": "train", "model": "interaction", "coach": "shinkansen-300"})).unwrap();
+    /// let a1 = template.of_train(Train::Hslm(Hslm::A1)).unwrap();
+    /// assert!(a1.is_interaction());
+    /// assert_eq!(VehicleConfig::default().of_train(Train::Hslm(Hslm::A1)),
+    ///            Some(VehicleConfig::moving_forces(Train::Hslm(Hslm::A1))));
+    /// assert_eq!(a1.of_train(Train::Hslm(Hslm::A2)), None);
+    /// ```
+    pub fn of_train(&self, t: Train) -> Option<Self> {
+        match self {
+            v if *v == VehicleConfig::default() => Some(Self::moving_forces(t)),
+            VehicleConfig::Train {
+                train: None,
+                axles_file: None,
+                model,
+                coach,
+                track_stiffness,
+                track_damping,
+            } => Some(VehicleConfig::Train {
+                train: Some(t),
+                axles_file: None,
+                model: *model,
+                coach: coach.clone(),
+                track_stiffness: *track_stiffness,
+                track_damping: *track_damping,
+            }),
+            _ => None,
+        }
+    }
+
     /// Validates (positive masses and stiffnesses, non-negative damping) and builds the
     /// vehicle; errors name `vehicle.<field>`. An `axles_file` cannot be read here: use
     /// [`VehicleConfig::build`].

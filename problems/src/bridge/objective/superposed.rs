@@ -98,5 +98,7 @@ fn from_peaks(p: Peaks, d_static: f64, c: &Crossing) -> Performance {
         tmd_max_stroke: p.tmd_max_stroke,
         tmd_max_force: p.tmd_max_force,
         min_contact_force: c.vehicle().axles.iter().map(|a| a.load).collect(),
+        // Moving forces carry no car bodies.
+        max_car_body_acceleration: None,
     }
 }

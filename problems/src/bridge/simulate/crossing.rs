@@ -83,7 +83,18 @@ pub fn row_without_comparison(
     speed: f64,
     files: &(dyn Files + Sync),
 ) -> Result<SweepRow, ConfigError> {
-    Ok(rows_with(cfg, &[tmds.to_vec()], speed, files, false)?.remove(0))
+    Ok(rows_without_comparison(cfg, &[tmds.to_vec()], speed, files)?.remove(0))
+}
+
+/// [`rows`] without the comparison with moving forces: for `assess`, whose many
+/// crossings read the deck, the car bodies and the wheels.
+pub fn rows_without_comparison(
+    cfg: &SimulateConfig,
+    designs: &[Vec<Tmd>],
+    speed: f64,
+    files: &(dyn Files + Sync),
+) -> Result<Vec<SweepRow>, ConfigError> {
+    rows_with(cfg, designs, speed, files, false)
 }
 
 fn rows_with(

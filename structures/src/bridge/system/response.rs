@@ -136,11 +136,20 @@ impl Response {
     }
 
     /// The largest |vertical acceleration| of every car body over the crossing (m/s²;
-    /// [`Response::body_acceleration`]).
+    /// [`Response::body_acceleration`]); NaN for a body whose history holds a NaN (a
+    /// diverged crossing is not a quiet ride).
     pub fn max_body_acceleration(&self) -> Vec<f64> {
         self.body_acceleration
             .iter()
-            .map(|h| h.iter().fold(0.0f64, |m, a| m.max(a.abs())))
+            .map(|h| {
+                h.iter().fold(0.0f64, |m, a| {
+                    if a.abs() > m || a.is_nan() {
+                        a.abs()
+                    } else {
+                        m
+                    }
+                })
+            })
             .collect()
     }
 
