@@ -72,21 +72,8 @@ pub(super) fn at_speed(
 /// and track support) on the same `[track]`.
 pub(super) fn with_train(cfg: &SimulateConfig, train: Train) -> SimulateConfig {
     let mut c = cfg.clone();
-    c.vehicle = match &cfg.vehicle {
-        VehicleConfig::Train {
-            model,
-            coach,
-            track_stiffness,
-            track_damping,
-            ..
-        } if cfg.vehicle.is_interaction() => VehicleConfig::Train {
-            train: Some(train),
-            axles_file: None,
-            model: *model,
-            coach: coach.clone(),
-            track_stiffness: *track_stiffness,
-            track_damping: *track_damping,
-        },
+    c.vehicle = match cfg.vehicle.with_train(train) {
+        Some(v) if cfg.vehicle.is_interaction() => v,
         _ => {
             // Moving forces: no rail profile under them.
             c.track = Default::default();

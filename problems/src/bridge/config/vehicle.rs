@@ -217,10 +217,23 @@ impl VehicleConfig {
             VehicleConfig::Train {
                 train: None,
                 axles_file: None,
+                ..
+            } => self.with_train(t),
+            _ => None,
+        }
+    }
+
+    /// This train on `t`'s axles, keeping its `model`, `coach` and track support (the
+    /// train or axle table it named is replaced); `None` for a vehicle that is not a
+    /// train.
+    pub fn with_train(&self, t: Train) -> Option<Self> {
+        match self {
+            VehicleConfig::Train {
                 model,
                 coach,
                 track_stiffness,
                 track_damping,
+                ..
             } => Some(VehicleConfig::Train {
                 train: Some(t),
                 axles_file: None,
