@@ -40,4 +40,5 @@ pub use crate::core::problem::{
     Report, SingleObjective, Varying,
 };
 pub use crate::core::rng::{rng_from_seed, Rng};
+pub use crate::core::variables::VariableType;
 pub use crate::solver::{OptimizerConfig, OptimizerEntry};

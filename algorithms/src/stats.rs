@@ -83,10 +83,96 @@ pub fn mann_whitney(a: &[f64], b: &[f64]) -> Option<MannWhitney> {
     Some(MannWhitney { u, p })
 }
 
+/// The standard normal distribution function `Φ(z)` (through libm's `erfc`, accurate to
+/// about 1e-15 relative in both tails).
+pub fn normal_cdf(z: f64) -> f64 {
+    0.5 * libm::erfc(-z / std::f64::consts::SQRT_2)
+}
+
+/// The standard normal quantile `Φ⁻¹(p)` for `0 < p < 1` (NaN outside): Acklam's rational
+/// approximation (relative error 1.15e-9) refined by one Halley step on `Φ`, which brings
+/// it to about 1e-15.
+pub fn normal_quantile(p: f64) -> f64 {
+    if !(p > 0.0 && p < 1.0) {
+        return f64::NAN;
+    }
+    const A: [f64; 6] = [
+        -3.969683028665376e1,
+        2.209460984245205e2,
+        -2.759285104469687e2,
+        1.383_577_518_672_69e2,
+        -3.066479806614716e1,
+        2.506628277459239,
+    ];
+    const B: [f64; 5] = [
+        -5.447609879822406e1,
+        1.615858368580409e2,
+        -1.556989798598866e2,
+        6.680131188771972e1,
+        -1.328068155288572e1,
+    ];
+    const C: [f64; 6] = [
+        -7.784894002430293e-3,
+        -3.223964580411365e-1,
+        -2.400758277161838,
+        -2.549732539343734,
+        4.374664141464968,
+        2.938163982698783,
+    ];
+    const D: [f64; 4] = [
+        7.784695709041462e-3,
+        3.224671290700398e-1,
+        2.445134137142996,
+        3.754408661907416,
+    ];
+    let tail = |q: f64| {
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
+            / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
+    let p_low = 0.02425;
+    let x = if p < p_low {
+        tail((-2.0 * p.ln()).sqrt())
+    } else if p <= 1.0 - p_low {
+        let q = p - 0.5;
+        let r = q * q;
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+    } else {
+        -tail((-2.0 * (1.0 - p).ln()).sqrt())
+    };
+    // Halley's step on Φ(x) − p (Acklam's refinement), with the error taken from the
+    // nearer tail so that it keeps its relative accuracy there.
+    let e = if x < 0.0 {
+        normal_cdf(x) - p
+    } else {
+        (1.0 - p) - normal_cdf(-x)
+    };
+    let u = e * (2.0 * std::f64::consts::PI).sqrt() * (x * x / 2.0).exp();
+    x - u / (1.0 + x * u / 2.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    /// Against scipy 1.17.1 `norm.ppf` and `norm.cdf`; 1e-13 relative: both ends use
+    /// erfc-accurate arithmetic, and Acklam's approximation alone (1e-9) would fail it.
+    #[test]
+    fn normal_quantile_matches_scipy() {
+        for (p, z) in [
+            (0.975, 1.959963984540054),
+            (0.5, 0.0),
+            (0.01, -2.3263478740408408),
+            (1e-10, -6.361340902404056),
+            (0.3, -0.5244005127080409),
+            (0.999, 3.090232306167813),
+        ] {
+            assert_relative_eq!(normal_quantile(p), z, max_relative = 1e-13, epsilon = 1e-15);
+            assert_relative_eq!(normal_cdf(z), p, max_relative = 1e-13);
+        }
+        assert!(normal_quantile(0.0).is_nan() && normal_quantile(1.0).is_nan());
+    }
 
     /// Against scipy 1.17.1 `mannwhitneyu(..., method="asymptotic", use_continuity=True)`;
     /// 1e-9 relative: both evaluate the same closed form, scipy's erfc and libm's agree to

@@ -3,7 +3,9 @@
 //! Every cost an optimiser sees comes through an [`Evaluator`]. It enforces the evaluation
 //! budget exactly (a population is cut short rather than overspending), maps NaN to
 //! `+inf`, keeps the best point ever evaluated and the convergence trace, and turns a
-//! problem's error into a [`Stop`]. Batches are evaluated in parallel; the bookkeeping is
+//! problem's error into a [`Stop`]. On a problem with integer or categorical variables it
+//! rounds every point to valid values before the problem sees it
+//! ([`crate::core::variables`]): what is evaluated, logged and kept is the rounded point. Batches are evaluated in parallel; the bookkeeping is
 //! done afterwards in index order, so the outcome does not depend on the thread count.
 
 use serde::{Deserialize, Serialize};
@@ -12,6 +14,7 @@ use crate::core::error::{EvalError, Stop};
 use crate::core::multi::{Archive, MultiValue};
 use crate::core::observer::EvaluationLog;
 use crate::core::problem::{Bounds, Problem};
+use crate::core::variables::{has_discrete, repair, VariableType};
 use crate::indicators::hypervolume;
 
 /// One point of the convergence trace: the best cost after `evaluations` evaluations.
@@ -52,6 +55,10 @@ pub struct Evaluator<'p> {
     front_trace: Vec<FrontTracePoint>,
     multi_results: Vec<Result<MultiValue, EvalError>>,
     log: Option<&'p mut dyn EvaluationLog>,
+    types: Vec<VariableType>,
+    /// Whether any variable is discrete: points are then rounded into `repaired`.
+    discrete: bool,
+    repaired: Vec<Vec<f64>>,
 }
 
 impl<'p> Evaluator<'p> {
@@ -73,7 +80,15 @@ impl<'p> Evaluator<'p> {
             front_trace: Vec::new(),
             multi_results: Vec::new(),
             log: None,
+            types: problem.variable_types(),
+            discrete: has_discrete(&problem.variable_types()),
+            repaired: Vec::new(),
         }
+    }
+
+    /// The type of every variable (the problem's [`Problem::variable_types`]).
+    pub fn variable_types(&self) -> &[VariableType] {
+        &self.types
     }
 
     /// Tells `log` of every evaluation from now on.
@@ -117,6 +132,8 @@ impl<'p> Evaluator<'p> {
     ) -> Result<(), Stop> {
         assert_eq!(xs.len(), out.len(), "one value slot per point");
         let n = self.allowed(xs.len())?;
+        let mut repaired = std::mem::take(&mut self.repaired);
+        let xs = self.valid(xs, &mut repaired);
         let mut results = std::mem::take(&mut self.multi_results);
         results.clear();
         results.resize(n, Ok(MultiValue::default()));
@@ -161,11 +178,13 @@ impl<'p> Evaluator<'p> {
             }
         }
         self.multi_results = results;
+        let len = xs.len();
+        self.repaired = repaired;
         if m > 1 {
             self.record_front();
         }
         outcome?;
-        if n < xs.len() {
+        if n < len {
             return Err(Stop::Budget);
         }
         Ok(())
@@ -259,13 +278,36 @@ impl<'p> Evaluator<'p> {
         Ok(n)
     }
 
+    /// The points as the problem sees them: `xs` itself when every variable is
+    /// continuous, else `buf` (a buffer kept between batches) filled with copies whose
+    /// discrete coordinates are rounded.
+    fn valid<'a>(&self, xs: &'a [Vec<f64>], buf: &'a mut Vec<Vec<f64>>) -> &'a [Vec<f64>] {
+        if !self.discrete {
+            return xs;
+        }
+        buf.resize_with(xs.len(), Vec::new);
+        let bounds = self.problem.bounds();
+        for (r, x) in buf.iter_mut().zip(xs) {
+            r.clone_from(x);
+            repair(r, &self.types, bounds);
+        }
+        &buf[..xs.len()]
+    }
+
     /// Cost of one point.
     pub fn evaluate(&mut self, x: &[f64]) -> Result<f64, Stop> {
         if self.remaining() == 0 {
             return Err(Stop::Budget);
         }
-        let r = self.problem.evaluate(x);
-        self.record(x, r)
+        let x = if self.discrete {
+            let mut x = x.to_vec();
+            repair(&mut x, &self.types, self.problem.bounds());
+            std::borrow::Cow::Owned(x)
+        } else {
+            std::borrow::Cow::Borrowed(x)
+        };
+        let r = self.problem.evaluate(&x);
+        self.record(&x, r)
     }
 
     /// Costs of a population, in order. If the budget allows only the first `n < len`
@@ -280,6 +322,8 @@ impl<'p> Evaluator<'p> {
     pub fn evaluate_batch_into(&mut self, xs: &[Vec<f64>], costs: &mut [f64]) -> Result<(), Stop> {
         assert_eq!(xs.len(), costs.len(), "one cost slot per point");
         let n = self.allowed(xs.len())?;
+        let mut repaired = std::mem::take(&mut self.repaired);
+        let xs = self.valid(xs, &mut repaired);
         let mut results = std::mem::take(&mut self.results);
         results.clear();
         results.resize(n, Ok(f64::INFINITY));
@@ -301,11 +345,13 @@ impl<'p> Evaluator<'p> {
             }
         }
         self.results = results;
+        let len = xs.len();
+        self.repaired = repaired;
         outcome?;
         for c in &mut costs[n..] {
             *c = f64::INFINITY;
         }
-        if n < xs.len() {
+        if n < len {
             return Err(Stop::Budget);
         }
         Ok(())

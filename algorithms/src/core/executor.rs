@@ -114,6 +114,7 @@ impl<'a> Executor<'a> {
                 ),
             ));
         }
+        self.check_variable_types(&*optimizer)?;
         let reference = self.check_objectives(&*optimizer)?;
         if self.checkpoints.is_some() {
             // Refuses now, not at the first checkpoint, an optimiser without checkpoints.
@@ -288,6 +289,34 @@ impl<'a> Executor<'a> {
             front: ctx.eval.archive().clone(),
             front_trace: ctx.eval.front_trace().to_vec(),
         });
+    }
+
+    /// Refuses an optimiser that cannot search the problem's integer or categorical
+    /// variables, naming the first of them.
+    fn check_variable_types(&self, optimizer: &dyn Optimizer) -> Result<(), AlgoError> {
+        let types = self.problem.variable_types();
+        let Some(i) = types.iter().position(|t| t.is_discrete()) else {
+            return Ok(());
+        };
+        if optimizer.integer_variables() {
+            return Ok(());
+        }
+        let name = self
+            .problem
+            .variable_names()
+            .get(i)
+            .cloned()
+            .unwrap_or_else(|| format!("x[{i}]"));
+        Err(AlgoError::param(
+            "optimizer",
+            format!(
+                "{} searches continuous variables only, but {}'s {name} is {}: use \
+                 cma-es (with margin), de, lshade, ga, woa, nsga2 or random",
+                optimizer.name(),
+                self.problem.name(),
+                types[i].label()
+            ),
+        ))
     }
 
     /// Checks that optimiser, budget and reference point fit the problem's number of

@@ -16,3 +16,4 @@ pub mod optimizer;
 pub mod outcome;
 pub mod problem;
 pub mod rng;
+pub mod variables;

@@ -101,6 +101,15 @@ pub trait Optimizer: Send {
         false
     }
 
+    /// Whether the optimiser can search integer and categorical variables
+    /// ([`crate::VariableType`]): through the evaluator's rounding, or in its own way
+    /// (CMA-ES with margin). The default is `false`: the executor then refuses a problem
+    /// with such variables before the run starts (a simplex or an annealing schedule on
+    /// a rounded landscape stalls on its plateaus without saying so).
+    fn integer_variables(&self) -> bool {
+        false
+    }
+
     /// Whether [`Optimizer::rescore`] is implemented, so that the optimiser can run on a
     /// problem whose objective changes between iterations. The default is `false`: the
     /// executor then refuses such a problem before the run starts.

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, EvalError};
 use crate::core::multi::MultiValue;
+use crate::core::variables::{check_types, VariableType};
 
 /// Closed interval `[lower, upper]` of one design variable. Always finite, `lower <= upper`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -101,6 +102,12 @@ pub trait Problem: Send + Sync {
     /// is `x[0]`, `x[1]`, ...
     fn variable_names(&self) -> Vec<String> {
         (0..self.dim()).map(|i| format!("x[{i}]")).collect()
+    }
+
+    /// The type of every design variable ([`VariableType`]: continuous, integer or
+    /// categorical), in the order of [`Problem::bounds`]; the default is continuous.
+    fn variable_types(&self) -> Vec<VariableType> {
+        vec![VariableType::Continuous; self.dim()]
     }
 
     /// Units of the design variables for text output (`N/m`), in the order of
@@ -471,7 +478,8 @@ pub fn at_bounds(problem: &dyn Problem, x: &[f64]) -> Vec<AtBound> {
     out
 }
 
-/// Checks a problem before a run: non-empty, bounds valid.
+/// Checks a problem before a run: non-empty, bounds valid, one type per variable with
+/// integer bounds for the discrete ones.
 pub(crate) fn check_problem(problem: &dyn Problem) -> Result<(), AlgoError> {
     if problem.dim() == 0 {
         return Err(AlgoError::InvalidProblem(format!(
@@ -484,7 +492,12 @@ pub(crate) fn check_problem(problem: &dyn Problem) -> Result<(), AlgoError> {
             AlgoError::InvalidProblem(format!("{} variable {i}: {e}", problem.name()))
         })?;
     }
-    Ok(())
+    check_types(
+        &problem.name(),
+        &problem.variable_names(),
+        &problem.variable_types(),
+        problem.bounds(),
+    )
 }
 
 type CostFn = dyn Fn(&[f64]) -> Result<f64, EvalError> + Send + Sync;
@@ -495,6 +508,7 @@ pub struct FnProblem {
     bounds: Vec<Bounds>,
     f: Box<CostFn>,
     optimum: Option<f64>,
+    types: Option<Vec<VariableType>>,
 }
 
 impl FnProblem {
@@ -509,12 +523,19 @@ impl FnProblem {
             bounds,
             f: Box::new(f),
             optimum: None,
+            types: None,
         }
     }
 
     /// Declares the known global minimum.
     pub fn with_optimum(mut self, optimum: f64) -> Self {
         self.optimum = Some(optimum);
+        self
+    }
+
+    /// Declares the type of every variable (checked against the bounds by the executor).
+    pub fn with_types(mut self, types: Vec<VariableType>) -> Self {
+        self.types = Some(types);
         self
     }
 }
@@ -531,6 +552,11 @@ impl Problem for FnProblem {
     }
     fn known_optimum(&self) -> Option<f64> {
         self.optimum
+    }
+    fn variable_types(&self) -> Vec<VariableType> {
+        self.types
+            .clone()
+            .unwrap_or_else(|| vec![VariableType::Continuous; self.dim()])
     }
 }
 

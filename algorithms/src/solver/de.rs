@@ -302,6 +302,11 @@ impl Optimizer for De {
         "de"
     }
 
+    /// Through the evaluator's rounding of the discrete coordinates.
+    fn integer_variables(&self) -> bool {
+        true
+    }
+
     /// `population`, or 10 per variable by default (at least the variant's minimum).
     fn evaluations_per_iteration(&self, dim: Option<usize>) -> Option<IterationCost> {
         let np = match self.params.population {

@@ -312,6 +312,11 @@ impl Optimizer for Ga {
         "ga"
     }
 
+    /// Through the evaluator's rounding of the discrete coordinates.
+    fn integer_variables(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.0.population, "population")
     }

@@ -302,6 +302,11 @@ impl Optimizer for Lshade {
         "lshade"
     }
 
+    /// Through the evaluator's rounding of the discrete coordinates.
+    fn integer_variables(&self) -> bool {
+        true
+    }
+
     /// `N_init = round(population_factor · dim)`.
     fn evaluations_per_iteration(&self, dim: Option<usize>) -> Option<IterationCost> {
         let n_init = (self.params.0.population_factor * dim? as f64).round() as usize;

@@ -67,6 +67,9 @@ pub mod random;
 pub mod sa;
 pub mod woa;
 
+#[cfg(test)]
+mod integer_tests;
+
 use rand::Rng as _;
 use serde::de::DeserializeOwned;
 use serde::Serialize;

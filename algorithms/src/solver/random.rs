@@ -1,7 +1,8 @@
 //! Uniform random search: the baseline any result must beat.
 //!
 //! Each iteration draws `population` points uniformly in the box and evaluates them as one
-//! batch (in parallel). Initial points given are evaluated in the first batch.
+//! batch (in parallel). Initial points given are evaluated in the first batch. An integer
+//! or categorical variable takes each of its values with equal probability.
 
 use serde::{Deserialize, Serialize};
 
@@ -69,6 +70,11 @@ impl Optimizer for RandomSearch {
         "random"
     }
 
+    /// Through the evaluator's rounding of the discrete coordinates.
+    fn integer_variables(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.population, "population")
     }
@@ -90,6 +96,17 @@ impl Optimizer for RandomSearch {
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let seeds = std::mem::take(&mut self.seeds);
         self.batch = initial_population(self.params.population, &seeds, ctx.eval.bounds(), ctx.rng);
+        // A discrete variable: the same uniform draw spread over its w + 1 values
+        // equally (rounding it would give the two end values half a share each).
+        let types = ctx.eval.variable_types();
+        for x in self.batch.iter_mut().skip(seeds.len()) {
+            for ((v, t), b) in x.iter_mut().zip(types).zip(ctx.eval.bounds()) {
+                if t.is_discrete() && b.width() > 0.0 {
+                    let u = (*v - b.lower) / b.width();
+                    *v = b.lower + (u * (b.width() + 1.0)).floor().min(b.width());
+                }
+            }
+        }
         ctx.eval.evaluate_batch_into(&self.batch, &mut self.costs)?;
         Ok(StepStatus::Continue)
     }

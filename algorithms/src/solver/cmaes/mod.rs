@@ -28,6 +28,14 @@
 //! on the inner 90 % of each range, so nothing outside the box is ever evaluated. The
 //! CMA update uses the untransformed samples, as pycma does.
 //!
+//! ## Integer and categorical variables
+//! With `integers = "margin"` (the default) the discrete variables are searched by
+//! CMA-ES with margin (Hamano et al. 2022, see [`margin`]): their marginal probability
+//! of rounding away from the mean's value is kept at least `margin` (default `1/(n λ)`).
+//! With `integers = "rounding"` they are searched as continuous ones and only rounded by
+//! the evaluator (plain CMA-ES on the rounded landscape, the baseline the margin is
+//! measured against).
+//!
 //! ## Start, stopping and restarts
 //! The first run starts at the first point given by [`Optimizer::set_initial_points`]
 //! (all given points are evaluated first, in [`Optimizer::init`]) or at a uniform point of
@@ -75,6 +83,7 @@
 //!   <https://github.com/CMA-ES/pycma>.
 
 pub mod bounds;
+pub mod margin;
 pub mod stopping;
 pub mod strategy;
 
@@ -110,6 +119,17 @@ pub enum Restarts {
     Bipop,
 }
 
+/// How CMA-ES searches integer and categorical variables.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntegerHandling {
+    /// CMA-ES with margin (default).
+    #[default]
+    Margin,
+    /// Continuous search, rounded by the evaluator.
+    Rounding,
+}
+
 /// CMA-ES parameters as written in a config file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -127,6 +147,12 @@ pub struct CmaEsConfig {
     /// Factor of λ from one IPOP (or BIPOP large) run to the next, in [1, 10]. Defaults
     /// to 2.
     pub ipop_factor: f64,
+    /// Integer and categorical variables: `margin` (CMA-ES with margin) or `rounding`.
+    /// Defaults to `margin`.
+    pub integers: IntegerHandling,
+    /// The margin α of `integers = "margin"`, in (0, 0.5). Defaults to unset: `1/(n λ)`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub margin: Option<f64>,
 }
 
 impl Default for CmaEsConfig {
@@ -137,6 +163,8 @@ impl Default for CmaEsConfig {
             restarts: Restarts::Ipop,
             max_restarts: None,
             ipop_factor: 2.0,
+            integers: IntegerHandling::Margin,
+            margin: None,
         }
     }
 }
@@ -161,6 +189,14 @@ impl OptimizerConfig for CmaEsConfig {
             ));
         }
         check_range("ipop_factor", self.ipop_factor, 1.0, 10.0)?;
+        if let Some(m) = self.margin {
+            if !(m > 0.0 && m < 0.5) {
+                return Err(AlgoError::param(
+                    "margin",
+                    format!("must be in (0, 0.5), got {m}"),
+                ));
+            }
+        }
         Ok(CmaEsParams(self.clone()))
     }
 
@@ -212,6 +248,9 @@ struct Run {
     dist: Distribution,
     /// Function values for the stopping tests.
     history: History,
+    /// CMA-ES with margin: the scaling `A` of each coordinate (empty: all 1).
+    #[serde(default)]
+    a: Vec<f64>,
 }
 
 impl Run {
@@ -224,6 +263,7 @@ impl Run {
             evaluations: 0,
             dist: Distribution::new(mean, sigma0),
             history: History::default(),
+            a: Vec::new(),
         }
     }
 }
@@ -327,6 +367,11 @@ impl Optimizer for CmaEs {
         "cma-es"
     }
 
+    /// With margin (default) or through the evaluator's rounding (`integers`).
+    fn integer_variables(&self) -> bool {
+        true
+    }
+
     /// λ of the first run when `population` is given; the default counts the
     /// variables of nonzero range, known at `init` only.
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
@@ -382,10 +427,25 @@ impl Optimizer for CmaEs {
             })
             .collect();
         let sample = run.dist.sample(z);
+        let discrete = match self.params.integers {
+            IntegerHandling::Margin => {
+                margin::discrete_coordinates(&bounds, &free, ctx.eval.variable_types())
+            }
+            IntegerHandling::Rounding => Vec::new(),
+        };
+        if !discrete.is_empty() && run.a.len() != n {
+            run.a = vec![1.0; n];
+        }
         let xs: Vec<Vec<f64>> = sample
             .x
             .iter()
-            .map(|g| bounds::phenotype(g, &bounds, &free))
+            .map(|g| {
+                if discrete.is_empty() {
+                    bounds::phenotype(g, &bounds, &free)
+                } else {
+                    margin::evaluated_point(g, &run.dist.mean, &run.a, &discrete, &bounds, &free)
+                }
+            })
             .collect();
         let mut f = vec![f64::INFINITY; lambda];
         ctx.eval.evaluate_batch_into(&xs, &mut f)?;
@@ -394,6 +454,13 @@ impl Optimizer for CmaEs {
         order.sort_by(|&a, &b| f[a].total_cmp(&f[b]));
         let sorted: Vec<f64> = order.iter().map(|&k| f[k]).collect();
         run.dist.update(&sp, &sample, &order);
+        if !discrete.is_empty() {
+            let alpha = self
+                .params
+                .margin
+                .unwrap_or_else(|| margin::default_alpha(n, lambda));
+            margin::correct(&mut run.dist, &mut run.a, &discrete, alpha);
+        }
         let positive_definite = run.dist.decompose_if_due(&sp);
         run.history.record(&sp, &sorted);
         let info = RunInfo {

@@ -235,6 +235,11 @@ impl Optimizer for Nsga2 {
         "nsga2"
     }
 
+    /// Through the evaluator's rounding of the discrete coordinates.
+    fn integer_variables(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.0.population, "population")
     }
