@@ -317,7 +317,7 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         anyhow::bail!(e);
     }
     let report = RunReport::new(&cfg, &result);
-    let json = serde_json::to_string_pretty(&report)?;
+    let json = report.to_json()?;
     if let Some(dir) = &args.out {
         if multi {
             crate::front::write_files(dir, cfg.problem.as_ref(), &result)?;

@@ -166,6 +166,11 @@ pub struct RunReport<'a> {
     pub problem: &'a str,
     /// Problem dimension.
     pub dim: usize,
+    /// Names of the design variables, in the order of `best_x`.
+    pub variable_names: Vec<String>,
+    /// Their types: `continuous`, `integer` or `categorical` (the index of a choice);
+    /// `best_x` writes the values of the last two as JSON integers.
+    pub variable_types: Vec<tmdopt_algorithms::VariableType>,
     /// Run seed.
     pub seed: u64,
     /// Known optimum of the problem, if any.
@@ -213,6 +218,8 @@ impl<'a> RunReport<'a> {
             optimizer: &cfg.optimizer_name,
             problem: &cfg.problem_name,
             dim: problem.dim(),
+            variable_names: problem.variable_names(),
+            variable_types: problem.variable_types(),
             seed: cfg.raw.seed,
             known_optimum: problem.known_optimum(),
             result,
@@ -221,6 +228,33 @@ impl<'a> RunReport<'a> {
             metrics,
             objective_names: (problem.objectives() > 1).then(|| problem.objective_names()),
             reference_point_source: (problem.objectives() > 1).then(|| reference_source(cfg)),
+        }
+    }
+}
+
+impl RunReport<'_> {
+    /// The report as pretty JSON, with the integer and categorical values of `best_x`
+    /// written as JSON integers (`3`, not `3.0`).
+    pub fn to_json(&self) -> serde_json::Result<String> {
+        let mut v = serde_json::to_value(self)?;
+        if let Some(serde_json::Value::Array(xs)) = v.get_mut("best_x") {
+            integers_as_integers(xs, &self.variable_types);
+        }
+        serde_json::to_string_pretty(&v)
+    }
+}
+
+/// The values of `xs` whose type is discrete as JSON integers (they are whole numbers:
+/// the evaluator rounded them).
+pub fn integers_as_integers(
+    xs: &mut [serde_json::Value],
+    types: &[tmdopt_algorithms::VariableType],
+) {
+    for (x, t) in xs.iter_mut().zip(types) {
+        if let (true, Some(f)) = (t.is_discrete(), x.as_f64()) {
+            if f.fract() == 0.0 && f.abs() < 9e15 {
+                *x = serde_json::Value::from(f as i64);
+            }
         }
     }
 }

@@ -6,6 +6,7 @@
 //! [`executor::Executor`] owns the loop and decides when to stop.
 
 pub mod ask_tell;
+pub mod bounds;
 pub mod budget;
 pub mod error;
 pub mod evaluator;

@@ -13,8 +13,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::core::bounds::Bounds;
 use crate::core::error::AlgoError;
-use crate::core::problem::Bounds;
 
 /// The type of one design variable.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]

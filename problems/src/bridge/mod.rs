@@ -9,6 +9,7 @@ pub use tmdopt_structures::bridge as model;
 pub mod objective;
 pub mod pareto;
 pub mod performance;
+pub mod placement;
 pub mod robust;
 pub mod simulate;
 pub mod speeds;

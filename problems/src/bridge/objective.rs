@@ -24,7 +24,7 @@
 //! reported with its speed and train.
 
 use rayon::prelude::*;
-use tmdopt_algorithms::{Bounds, EvalError, Problem};
+use tmdopt_algorithms::{Bounds, EvalError, Problem, VariableType};
 
 use super::model::classical::{design, Method};
 use super::model::system::{check_tmd, Crossing, Response, Tmd, TrainLoads};
@@ -32,6 +32,7 @@ use super::model::timestep::check_time_step;
 pub use super::performance::{
     code_limit_daf, contact_warning, summarise, tuning, Performance, Tuning,
 };
+use super::placement::{self, Placement};
 use crate::error::{eval_error, ConfigError};
 use tmdopt_structures::ModelError;
 
@@ -125,6 +126,8 @@ pub struct BridgeTmd {
     /// The train loads of every case (nominal first) when the crossings are evaluated by
     /// superposition ([`BridgeTmd::with_superposition`]); `None`: step by step.
     superposed: Option<Vec<TrainLoads>>,
+    /// The TMDs whose node is a design variable ([`BridgeTmd::with_placements`]).
+    placements: Vec<Placement>,
 }
 
 impl BridgeTmd {
@@ -210,7 +213,41 @@ impl BridgeTmd {
             seed_classical,
             warnings,
             superposed: None,
+            placements: Vec::new(),
         })
+    }
+
+    /// Makes the node of some TMDs a design variable: one variable per placement after
+    /// the `(k, c)` pairs ([`placement`]). Call before
+    /// [`BridgeTmd::with_superposition`] (the axles' loads depend on the nodes, so a
+    /// placed layout runs step by step).
+    pub fn with_placements(mut self, placements: Vec<Placement>) -> Result<Self, ConfigError> {
+        for p in &placements {
+            if p.tmd >= self.tmds.len() {
+                return Err(ConfigError::param(
+                    "tmd",
+                    format!("a placement names TMD {} of {}", p.tmd, self.tmds.len()),
+                ));
+            }
+            for &node in &p.nodes {
+                let tmd = Tmd {
+                    at: node,
+                    mass: self.tmds[p.tmd].mass,
+                    k: 0.0,
+                    c: 0.0,
+                };
+                check_tmd(self.crossing.beam(), &tmd)
+                    .map_err(|e| e.under(&format!("tmd[{}]", p.tmd)))?;
+            }
+            self.bounds.push(p.bounds());
+        }
+        self.placements = placements;
+        Ok(self)
+    }
+
+    /// The TMDs whose node is a design variable.
+    pub fn placements(&self) -> &[Placement] {
+        &self.placements
     }
 
     /// The envelope problem over `crossings` (the first is the nominal one; each with
@@ -276,13 +313,20 @@ impl BridgeTmd {
         self.d_static
     }
 
+    /// The node of every TMD of design `x`: its fixed node, or its node variable's.
+    pub fn nodes_at(&self, x: &[f64]) -> Vec<usize> {
+        let fixed: Vec<usize> = self.tmds.iter().map(|t| t.node).collect();
+        placement::nodes_of(&fixed, &self.placements, x)
+    }
+
     /// The TMDs of design `x`.
     pub fn tmds_at(&self, x: &[f64]) -> Vec<Tmd> {
+        let nodes = self.nodes_at(x);
         self.tmds
             .iter()
             .enumerate()
             .map(|(i, t)| Tmd {
-                at: t.node,
+                at: nodes[i],
                 mass: t.mass,
                 k: x[2 * i],
                 c: x[2 * i + 1],
@@ -427,14 +471,33 @@ impl BridgeTmd {
 
     /// Each TMD designed by a classical method with its own mass at its own node (the
     /// method is for a single TMD; for several it is the usual heuristic), clamped into
-    /// the bounds.
+    /// the bounds. A placed TMD goes to the candidate where the first mode moves most
+    /// (the smallest modal mass: the classical choice, the antinode).
     pub fn classical(&self, method: Method) -> Result<Vec<f64>, ConfigError> {
-        let mut x = Vec::with_capacity(2 * self.tmds.len());
+        let beam = self.crossing.beam();
+        let mut nodes: Vec<usize> = self.tmds.iter().map(|t| t.node).collect();
+        let mut node_values = Vec::with_capacity(self.placements.len());
+        for p in &self.placements {
+            let mass = self.tmds[p.tmd].mass;
+            let mut best: Option<(f64, usize)> = None;
+            for &n in &p.nodes {
+                if let Ok(d) = design(beam, method, mass, n) {
+                    if best.map_or(true, |(m, _)| d.modal_mass < m) {
+                        best = Some((d.modal_mass, n));
+                    }
+                }
+            }
+            let node = best.map_or(p.nodes[0], |(_, n)| n);
+            nodes[p.tmd] = node;
+            node_values.push(p.value_of(node));
+        }
+        let mut x = Vec::with_capacity(self.bounds.len());
         for (i, t) in self.tmds.iter().enumerate() {
-            let d = design(self.crossing.beam(), method, t.mass, t.node)?;
+            let d = design(beam, method, t.mass, nodes[i])?;
             x.push(self.bounds[2 * i].clamp(d.k));
             x.push(self.bounds[2 * i + 1].clamp(d.c));
         }
+        x.extend(node_values);
         Ok(x)
     }
 
@@ -497,11 +560,21 @@ impl Problem for BridgeTmd {
     }
 
     fn variable_names(&self) -> Vec<String> {
-        tmd_variable_names(self.tmds.len())
+        let mut names = tmd_variable_names(self.tmds.len());
+        names.extend(placement::variable_names(&self.placements));
+        names
     }
 
     fn variable_units(&self) -> Vec<&'static str> {
-        tmd_variable_units(self.tmds.len())
+        let mut units = tmd_variable_units(self.tmds.len());
+        units.resize(units.len() + self.placements.len(), "");
+        units
+    }
+
+    fn variable_types(&self) -> Vec<VariableType> {
+        let mut types = vec![VariableType::Continuous; 2 * self.tmds.len()];
+        types.extend(self.placements.iter().map(Placement::variable_type));
+        types
     }
 
     fn warnings(&self) -> Vec<String> {

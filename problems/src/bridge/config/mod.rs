@@ -31,6 +31,8 @@ use super::model::train::Train;
 use super::model::trains::Trains;
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
 use super::pareto::{BridgeTmdFront, FrontSettings, Inner, ParetoObjective};
+pub use super::placement::NodeChoice;
+use super::placement::Placement;
 use super::robust::{Nominal, RobustBridgeTmd, Statistic, Variable};
 use super::speeds::Speeds;
 use super::time_step::TimeStep;
@@ -39,12 +41,17 @@ use crate::error::ConfigError;
 
 pub use super::performance::code_limit_daf;
 
-/// One `[[problem.tmd]]`: a TMD of fixed mass whose stiffness and damping are designed.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// One `[[problem.tmd]]`: a TMD of fixed mass whose stiffness and damping are designed,
+/// at a fixed node or at one chosen by the optimiser ([`crate::bridge::placement`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TmdDesignConfig {
-    /// 1-based node.
-    pub node: usize,
+    /// 1-based node, or `{ from, to }`: any moving node of the range (a design variable).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub node: Option<NodeChoice>,
+    /// The candidate nodes (a design variable), instead of `node`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nodes: Option<Vec<usize>>,
     /// Mass (kg).
     pub mass: f64,
     /// `[min, max]` stiffness (N/m).
@@ -331,7 +338,26 @@ impl BridgeTmdConfig {
         })
     }
 
+    /// The TMD layout of a problem whose nodes are fixed (the robust and multi-objective
+    /// problems): a placed TMD is refused, naming its `node` or `nodes`.
     fn specs(&self) -> Result<Vec<TmdSpec>, ConfigError> {
+        let (specs, placements) = self.layout()?;
+        if let Some(p) = placements.first() {
+            let t = &self.tmd[p.tmd];
+            let key = if t.nodes.is_some() { "nodes" } else { "node" };
+            return Err(ConfigError::param(
+                format!("tmd[{}].{key}", p.tmd),
+                "a TMD placed by the optimiser works with the single-objective, \
+                 deterministic bridge-tmd only (not with [problem.uncertainty] or `objectives`): \
+                 give one node",
+            ));
+        }
+        Ok(specs)
+    }
+
+    /// The TMD layout: every TMD (a placed one at its first candidate) and the placed
+    /// ones' candidates, checked against the bridge.
+    pub fn layout(&self) -> Result<(Vec<TmdSpec>, Vec<Placement>), ConfigError> {
         Ok(match (self.scenario, self.tmd.is_empty()) {
             (Some(_), false) => {
                 return Err(ConfigError::param(
@@ -339,17 +365,42 @@ impl BridgeTmdConfig {
                     "give either a scenario or a [[problem.tmd]] list, not both",
                 ))
             }
-            (s, true) => scenario(s.unwrap_or(1))?,
-            (None, false) => self
-                .tmd
-                .iter()
-                .map(|t| TmdSpec {
-                    node: t.node,
-                    mass: t.mass,
-                    k_bounds: t.k_bounds,
-                    c_bounds: t.c_bounds,
-                })
-                .collect(),
+            (s, true) => (scenario(s.unwrap_or(1))?, Vec::new()),
+            (None, false) => {
+                let placed = self
+                    .tmd
+                    .iter()
+                    .any(|t| t.nodes.is_some() || matches!(t.node, Some(NodeChoice::Range { .. })));
+                let beam = if placed {
+                    Some(self.bridge.check()?)
+                } else {
+                    None
+                };
+                let mut specs = Vec::with_capacity(self.tmd.len());
+                let mut placements = Vec::new();
+                for (i, t) in self.tmd.iter().enumerate() {
+                    let node = match (&beam, t.node) {
+                        (Some(beam), _) => {
+                            match Placement::resolve(i, t.node, t.nodes.as_deref(), beam)? {
+                                Some(p) => {
+                                    let first = p.nodes[0];
+                                    placements.push(p);
+                                    first
+                                }
+                                None => fixed_node(i, t.node)?,
+                            }
+                        }
+                        (None, node) => fixed_node(i, node)?,
+                    };
+                    specs.push(TmdSpec {
+                        node,
+                        mass: t.mass,
+                        k_bounds: t.k_bounds,
+                        c_bounds: t.c_bounds,
+                    });
+                }
+                (specs, placements)
+            }
         })
     }
 
@@ -404,18 +455,25 @@ impl BridgeTmdConfig {
     /// speed and first train. Errors name `x` when its
     /// length does not match the TMD layout (as `best_x`).
     pub fn design(&self, x: &[f64]) -> Result<SimulateConfig, ConfigError> {
-        let specs = self.specs()?;
-        if x.len() != 2 * specs.len() {
+        let (specs, placements) = self.layout()?;
+        let values = 2 * specs.len() + placements.len();
+        if x.len() != values {
+            let placed = if placements.is_empty() {
+                String::new()
+            } else {
+                format!(" and a node for each of the {} placed", placements.len())
+            };
             return Err(ConfigError::param(
                 "best_x",
                 format!(
-                    "the layout has {} TMDs, so a design has {} values (k, c per TMD), got {}",
+                    "the layout has {} TMDs, so a design has {values} values (k, c per TMD{placed}), got {}",
                     specs.len(),
-                    2 * specs.len(),
                     x.len()
                 ),
             ));
         }
+        let fixed: Vec<usize> = specs.iter().map(|s| s.node).collect();
+        let nodes = super::placement::nodes_of(&fixed, &placements, x);
         // An envelope's nominal crossing: its first speed and first train.
         let speed = match &self.speeds {
             Some(s) => s.speeds("speeds")?[0],
@@ -439,9 +497,10 @@ impl BridgeTmdConfig {
             superposition: self.superposition,
             tmd: specs
                 .iter()
-                .zip(x.chunks(2))
-                .map(|(s, kc)| TmdConfig {
-                    node: s.node,
+                .zip(x.chunks_exact(2))
+                .zip(nodes)
+                .map(|((s, kc), node)| TmdConfig {
+                    node,
                     mass: s.mass,
                     k: kc[0],
                     c: kc[1],
@@ -455,7 +514,7 @@ impl BridgeTmdConfig {
         if self.trains.is_code_selection() {
             self.trains.check_span(&self.bridge.check()?)?;
         }
-        let specs = self.specs()?;
+        let (specs, placements) = self.layout()?;
         let interaction = self.vehicle.is_interaction()
             || self.vehicles.iter().any(|v| v.vehicle.is_interaction());
         track::check_damping(&self.bridge, interaction)?;
@@ -492,9 +551,11 @@ impl BridgeTmdConfig {
         if crossings.len() == 1 {
             let (c, _) = crossings.pop().expect("one crossing");
             return BridgeTmd::new(c, specs, objective, self.seed_classical)?
+                .with_placements(placements)?
                 .with_superposition(self.superposition);
         }
         BridgeTmd::envelope(crossings, specs, objective, self.seed_classical)?
+            .with_placements(placements)?
             .with_superposition(self.superposition)
     }
 
@@ -531,6 +592,17 @@ impl BridgeTmdConfig {
             approach_m: self.approach_m,
             tail_s: self.tail_s,
         }
+    }
+}
+
+/// The fixed node of `[[problem.tmd]]` `i` (`node` given as one node).
+fn fixed_node(i: usize, node: Option<NodeChoice>) -> Result<usize, ConfigError> {
+    match node {
+        Some(NodeChoice::Node(n)) => Ok(n),
+        _ => Err(ConfigError::param(
+            format!("tmd[{i}].node"),
+            "missing: a node, `{ from, to }` or a `nodes` list",
+        )),
     }
 }
 

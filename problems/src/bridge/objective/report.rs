@@ -98,6 +98,10 @@ impl BridgeTmd {
             out.insert("max_deck_acceleration_node".into(), json!(node));
         }
         let tmds = self.tmds_at(x);
+        out.insert(
+            "tmd_nodes".into(),
+            json!(tmds.iter().map(|t| t.at).collect::<Vec<_>>()),
+        );
         let (f, zeta): (Vec<f64>, Vec<f64>) = tuning(&tmds, self.crossing.beam().omega1())
             .into_iter()
             .map(|t| (t.frequency_ratio, t.damping_ratio))

@@ -18,6 +18,15 @@ impl BridgeTmd {
     pub fn with_superposition(mut self, on: Option<bool>) -> Result<Self, ConfigError> {
         let all = || std::iter::once(&self.crossing).chain(self.others.iter().map(|c| &c.crossing));
         let applies = all().all(Crossing::superposable);
+        if on == Some(true) && !self.placements.is_empty() {
+            return Err(ConfigError::param(
+                "superposition",
+                "the axles' loads depend on the TMDs' nodes, which a placed TMD (`node = \
+                 { from, to }` or `nodes`) changes from design to design: set \
+                 superposition = false",
+            ));
+        }
+        let applies = applies && self.placements.is_empty();
         if on == Some(true) && !applies {
             return Err(ConfigError::param(
                 "superposition",

@@ -1,0 +1,81 @@
+//! TMD placement end to end (issue 35): `tmdopt run` of configs/bridge-placement.toml
+//! reports the node variable's type and writes it as a JSON integer, `simulate --design`
+//! puts the TMD at the node the run chose, and an optimiser that cannot search integers
+//! is refused naming the variable.
+
+mod common;
+
+use common::{assert_input_error, json, tmdopt, write};
+
+/// configs/bridge-placement.toml at one speed (84 m/s, the resonance), with `optimizer`
+/// and a budget of `evaluations`.
+fn config(dir: &std::path::Path, optimizer: &str, evaluations: u32) -> String {
+    let text = std::fs::read_to_string("configs/bridge-placement.toml")
+        .unwrap()
+        .replace(
+            "speeds = { from = 78.0, to = 90.0, step = 2.0 }   # m/s",
+            "speed = 84.0",
+        )
+        .replace(
+            "max_evaluations = 300",
+            &format!("max_evaluations = {evaluations}"),
+        )
+        .replace("name = \"cma-es\"", &format!("name = \"{optimizer}\""));
+    assert!(text.contains("speed = 84.0") && text.contains(&format!("= {evaluations}")));
+    write(dir, &format!("{optimizer}.toml"), &text)
+}
+
+#[test]
+fn a_run_chooses_the_node_and_simulate_puts_the_tmd_there() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = config(dir.path(), "cma-es", 40);
+    let out = dir.path().join("run");
+    let v = json(&[
+        "run",
+        "--config",
+        &cfg,
+        "--json",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        v["variable_names"],
+        serde_json::json!(["tmd[0].k", "tmd[0].c", "tmd[0].node"])
+    );
+    assert_eq!(
+        v["variable_types"],
+        serde_json::json!(["continuous", "continuous", "categorical"])
+    );
+    // The candidate's index, a JSON integer; the node is in the details.
+    let index = v["best_x"][2].as_u64().expect("an integer");
+    let node = v["tmd_nodes"][0].as_u64().unwrap();
+    // Candidates 2..=12 (indices 0..=10), then 14..=24: node 13 is the support.
+    assert_eq!(node, if index <= 10 { index + 2 } else { index + 3 });
+    // The seeded classical designs put the TMD at the first mode's antinode, node 19,
+    // where the exhaustive search of the library's test finds the best node too.
+    assert_eq!(node, 19);
+    // The design read back from the result: the same crossing, the same d_max.
+    let result = out.join("result.json");
+    let o = tmdopt(&["simulate", "--design", result.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(s["dynamic_max_mm"], v["dynamic_max_mm"]);
+}
+
+#[test]
+fn optimisers_of_continuous_variables_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["nelder-mead", "pso", "sa"] {
+        // A budget of whole iterations, so that no budget warning comes first.
+        let cfg = config(dir.path(), name, 400);
+        assert_input_error(
+            &["run", "--config", &cfg, "-q"],
+            &[
+                name,
+                "bridge-tmd's tmd[0].node is categorical",
+                "cma-es (with margin)",
+            ],
+        );
+    }
+}
