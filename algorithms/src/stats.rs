@@ -148,7 +148,12 @@ pub fn normal_quantile(p: f64) -> f64 {
         (1.0 - p) - normal_cdf(-x)
     };
     let u = e * (2.0 * std::f64::consts::PI).sqrt() * (x * x / 2.0).exp();
-    x - u / (1.0 + x * u / 2.0)
+    let refined = x - u / (1.0 + x * u / 2.0);
+    if refined.is_finite() {
+        refined
+    } else {
+        x
+    }
 }
 
 #[cfg(test)]

@@ -146,6 +146,7 @@ fn ask_tell_equals_the_executor_for_every_optimizer_and_survives_a_restore() {
             bounds: p.bounds.clone(),
             objectives: if multi { 2 } else { 1 },
             constraints: usize::from(multi),
+            types: Vec::new(),
         };
         let start = || {
             AskTell::new(
@@ -179,6 +180,7 @@ fn ask_tell_refuses_what_it_cannot_use() {
         bounds: vec![Bounds::new(-1.0, 1.0).unwrap(); 2],
         objectives: 1,
         constraints: 0,
+        types: Vec::new(),
     };
     let b = Budget {
         max_evaluations: Some(50),
@@ -237,6 +239,7 @@ fn dropping_mid_run_ends_the_worker() {
         bounds: vec![Bounds::new(-1.0, 1.0).unwrap(); 3],
         objectives: 1,
         constraints: 0,
+        types: Vec::new(),
     };
     for name in ["cma-es", "nelder-mead", "nsga2"] {
         let opt = AskTell::new(
@@ -251,4 +254,44 @@ fn dropping_mid_run_ends_the_worker() {
         assert!(opt.ask().is_some() && opt.stop().is_none());
         drop(opt);
     }
+}
+
+/// The points asked hold valid values of the discrete variables (the evaluator rounds
+/// them before the caller sees them, as in a run), and an optimiser of continuous
+/// variables is refused on them.
+#[test]
+fn ask_tell_asks_valid_integers() {
+    use tmdopt_algorithms::VariableType;
+    let space = Space {
+        bounds: vec![Bounds::new(0.0, 5.0).unwrap(); 2],
+        objectives: 1,
+        constraints: 0,
+        types: vec![VariableType::Integer, VariableType::Continuous],
+    };
+    let b = Budget {
+        max_evaluations: Some(60),
+        ..Default::default()
+    };
+    let mut opt = AskTell::new(
+        "cma-es",
+        &serde_json::json!({}),
+        space.clone(),
+        b.clone(),
+        0,
+        None,
+    )
+    .unwrap();
+    let mut fractional = 0;
+    while let Some(xs) = opt.ask() {
+        let xs = xs.to_vec();
+        assert!(xs.iter().all(|x| x[0].fract() == 0.0), "{xs:?}");
+        fractional += xs.iter().filter(|x| x[1].fract() != 0.0).count();
+        let costs = xs.iter().map(|x| (x[0] - 2.0).powi(2) + x[1]).collect();
+        opt.tell(&xs, Told::Costs(costs)).unwrap();
+    }
+    assert!(fractional > 0, "the continuous variable is not rounded");
+    let e = AskTell::new("nelder-mead", &serde_json::json!({}), space, b, 0, None)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("x[0] is integer"), "{e}");
 }

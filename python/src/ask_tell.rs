@@ -69,6 +69,7 @@ impl PyOptimizer {
                     bounds: p.bounds().to_vec(),
                     objectives: p.objectives(),
                     constraints: p.constraints(),
+                    types: p.variable_types(),
                 };
                 let reference = reference_point.clone().or_else(|| p.reference_point());
                 (space, Some((p.initial_points(), reference)))
@@ -78,6 +79,7 @@ impl PyOptimizer {
                     bounds: self::bounds(bounds)?,
                     objectives: n_objectives,
                     constraints: n_constraints,
+                    types: Vec::new(),
                 },
                 None,
             ),

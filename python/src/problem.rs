@@ -171,6 +171,17 @@ impl PyProblem {
         self.problem.variable_names()
     }
 
+    /// Types of the design variables: `continuous`, `integer` or `categorical` (the
+    /// index of a choice); the values of the last two are whole numbers.
+    #[getter]
+    fn variable_types(&self) -> Vec<&'static str> {
+        self.problem
+            .variable_types()
+            .into_iter()
+            .map(|t| t.label())
+            .collect()
+    }
+
     /// Units of the design variables (`N/m`; empty: none).
     #[getter]
     fn variable_units(&self) -> Vec<&'static str> {

@@ -97,3 +97,21 @@ def test_refusals():
         tmdopt.Optimizer("de", [(0, 1)], population=-3)
     with pytest.raises(ValueError, match="not a tmdopt ask-tell state"):
         tmdopt.Optimizer.from_state(b"junk")
+
+
+def test_a_placed_tmd_is_asked_at_whole_nodes(repo):
+    """configs/bridge-placement.toml: the node variable is categorical, and every point an
+    Optimizer built on the problem asks holds a whole candidate index (the evaluator's
+    rounding, as in a run); the continuous k and c are not rounded."""
+    p = tmdopt.Problem.from_toml(repo / "configs" / "bridge-placement.toml")
+    assert p.variable_types == ["continuous", "continuous", "categorical"]
+    assert p.variable_names[2] == "tmd[0].node"
+    opt = tmdopt.Optimizer("cma-es", p, seed=1, budget={"max_evaluations": 12})
+    seen = 0
+    while opt.stop is None:
+        X = opt.ask()
+        assert (X[:, 2] == np.round(X[:, 2])).all(), X
+        assert (X[:, 0] != np.round(X[:, 0])).any()
+        seen += len(X)
+        opt.tell(X, p.evaluate(X))
+    assert seen == 12

@@ -284,6 +284,9 @@ impl Problem for Distributed<'_> {
     fn variable_units(&self) -> Vec<&'static str> {
         self.inner.variable_units()
     }
+    fn variable_types(&self) -> Vec<tmdopt_algorithms::VariableType> {
+        self.inner.variable_types()
+    }
     fn warnings(&self) -> Vec<String> {
         self.inner.warnings()
     }

@@ -31,6 +31,7 @@ use crate::core::error::{AlgoError, EvalError};
 use crate::core::executor::{Checkpoint, Executor, RunResult, Termination};
 use crate::core::multi::MultiValue;
 use crate::core::problem::{Bounds, MultiObjective, Objective, Problem, SingleObjective};
+use crate::core::variables::VariableType;
 
 /// The values of the points of one ask, as [`AskTell::tell`] takes them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -59,6 +60,10 @@ pub struct Space {
     pub objectives: usize,
     /// Number of inequality constraints `g(x) <= 0` (multi-objective runs only).
     pub constraints: usize,
+    /// The type of every variable (empty: all continuous): the points asked are rounded
+    /// to valid values of the discrete ones, as a run's evaluations are.
+    #[serde(default)]
+    pub types: Vec<VariableType>,
 }
 
 /// Everything needed to rebuild an [`AskTell`] where it stood.
@@ -97,7 +102,7 @@ enum ToCaller {
 ///
 /// ```
 /// use tmdopt_algorithms::{AskTell, Bounds, Budget, Space, Told};
-/// let space = Space { bounds: vec![Bounds::new(-5.0, 5.0).unwrap(); 3], objectives: 1, constraints: 0 };
+/// let space = Space { bounds: vec![Bounds::new(-5.0, 5.0).unwrap(); 3], objectives: 1, constraints: 0, types: vec![] };
 /// let budget = Budget { max_evaluations: Some(600), ..Default::default() };
 /// let mut opt = AskTell::new("cma-es", &serde_json::json!({}), space, budget, 1, None).unwrap();
 /// while let Some(xs) = opt.ask().map(<[_]>::to_vec) {
@@ -512,6 +517,14 @@ impl Problem for Channel {
 
     fn bounds(&self) -> &[Bounds] {
         &self.space.bounds
+    }
+
+    fn variable_types(&self) -> Vec<VariableType> {
+        if self.space.types.is_empty() {
+            vec![VariableType::Continuous; self.space.bounds.len()]
+        } else {
+            self.space.types.clone()
+        }
     }
 
     fn objective(&self) -> Objective<'_> {

@@ -295,7 +295,10 @@ impl<'a> Executor<'a> {
     /// variables, naming the first of them.
     fn check_variable_types(&self, optimizer: &dyn Optimizer) -> Result<(), AlgoError> {
         let types = self.problem.variable_types();
-        let Some(i) = types.iter().position(|t| t.is_discrete()) else {
+        let bounds = self.problem.bounds();
+        // A discrete variable of one value is not searched.
+        let searched = |i: usize| bounds.get(i).is_some_and(|b| b.width() > 0.0);
+        let Some(i) = (0..types.len()).find(|&i| types[i].is_discrete() && searched(i)) else {
             return Ok(());
         };
         if optimizer.integer_variables() {

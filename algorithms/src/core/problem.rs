@@ -407,13 +407,15 @@ pub struct AtBound {
 }
 
 /// The variables of `x` within 1e-9 of the box's width of a bound (a box of zero width
-/// reports nothing: there was no choice).
+/// reports nothing: there was no choice; nor does a categorical variable, whose first
+/// and last choices have nothing beyond them).
 pub fn at_bounds(problem: &dyn Problem, x: &[f64]) -> Vec<AtBound> {
     let names = problem.variable_names();
+    let types = problem.variable_types();
     let mut out = Vec::new();
     for (i, (b, &v)) in problem.bounds().iter().zip(x).enumerate() {
         let tol = 1e-9 * b.width();
-        if tol <= 0.0 {
+        if tol <= 0.0 || types.get(i) == Some(&VariableType::Categorical) {
             continue;
         }
         let bound = if v <= b.lower + tol {

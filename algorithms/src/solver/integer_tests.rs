@@ -157,3 +157,28 @@ fn random_search_draws_every_value_equally() {
         assert!((9_700..=10_300).contains(&c), "{counts:?}");
     }
 }
+
+/// A discrete variable of one value is not searched, so an optimiser of continuous
+/// variables may run; a categorical variable at its first or last choice is not reported
+/// at a bound (nothing lies beyond a list), an integer one is.
+#[test]
+fn fixed_discrete_variables_are_not_searched() {
+    let b = |l, u| Bounds::new(l, u).unwrap();
+    let p = FnProblem::new("fixed", vec![b(2.0, 2.0), b(-1.0, 1.0)], |x: &[f64]| {
+        Ok(x[0] + x[1] * x[1])
+    })
+    .with_types(vec![VariableType::Integer, VariableType::Continuous]);
+    let mut nm = crate::solver::find("nelder-mead")
+        .unwrap()
+        .build(&serde_json::json!({}))
+        .unwrap();
+    let r = Executor::new(&p, budget(200), 0).run(nm.as_mut()).unwrap();
+    assert_eq!(r.best_x[0], 2.0);
+    let c = FnProblem::new("choice", vec![b(0.0, 3.0), b(0.0, 3.0)], |_: &[f64]| {
+        Ok(0.0)
+    })
+    .with_types(vec![VariableType::Categorical, VariableType::Integer]);
+    let at = crate::at_bounds(&c, &[0.0, 3.0]);
+    assert_eq!(at.len(), 1);
+    assert_eq!(at[0].variable, "x[1]");
+}

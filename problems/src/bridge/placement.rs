@@ -17,7 +17,7 @@ use crate::error::ConfigError;
 
 /// `node` of a `[[problem.tmd]]`: one node, or a range to choose from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(untagged, expecting = "a 1-based node, or { from, to }")]
 pub enum NodeChoice {
     /// A fixed 1-based node.
     Node(usize),

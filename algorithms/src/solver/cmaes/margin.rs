@@ -104,6 +104,8 @@ fn thresholds(m: f64, steps: f64) -> (Option<f64>, Option<f64>) {
 /// changed so that each marginal puts at least `alpha` beyond the thresholds around the
 /// mean ([module docs](self)).
 pub(super) fn correct(dist: &mut Distribution, a: &mut [f64], discrete: &[Discrete], alpha: f64) {
+    // The default 1/(n λ) is at least 1.5e-11 (n ≤ 1000 searched, λ ≤ 65 536).
+    let alpha = alpha.clamp(1e-12, 0.5 - 1e-10);
     let sigma = dist.sigma;
     for d in discrete {
         let k = d.k;

@@ -150,7 +150,7 @@ pub struct CmaEsConfig {
     /// Integer and categorical variables: `margin` (CMA-ES with margin) or `rounding`.
     /// Defaults to `margin`.
     pub integers: IntegerHandling,
-    /// The margin α of `integers = "margin"`, in (0, 0.5). Defaults to unset: `1/(n λ)`.
+    /// The margin α of `integers = "margin"`, in [1e-10, 0.5). Defaults to unset: `1/(n λ)`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub margin: Option<f64>,
 }
@@ -190,10 +190,17 @@ impl OptimizerConfig for CmaEsConfig {
         }
         check_range("ipop_factor", self.ipop_factor, 1.0, 10.0)?;
         if let Some(m) = self.margin {
-            if !(m > 0.0 && m < 0.5) {
+            // Below 1e-10 the tail quantiles leave double precision's reach.
+            if !(1e-10..0.5).contains(&m) {
                 return Err(AlgoError::param(
                     "margin",
-                    format!("must be in (0, 0.5), got {m}"),
+                    format!("must be in [1e-10, 0.5), got {m}"),
+                ));
+            }
+            if self.integers == IntegerHandling::Rounding {
+                return Err(AlgoError::param(
+                    "margin",
+                    "applies to integers = \"margin\" only, not \"rounding\"",
                 ));
             }
         }

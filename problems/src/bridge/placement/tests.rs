@@ -81,6 +81,7 @@ fn bad_placements_name_the_field() {
             "tmd[0].nodes: give either `node` or `nodes`",
         ),
         ("", "tmd[0].node: missing"),
+        ("node = -1", "a 1-based node, or { from, to }"),
     ] {
         let e = err(&format!("{tmd}\n{kc}"));
         assert!(e.contains(field), "{tmd}: {e}");
