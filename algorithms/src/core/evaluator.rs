@@ -65,6 +65,7 @@ impl<'p> Evaluator<'p> {
     /// Wraps `problem`; `max_evaluations = None` means no limit. With `parallel`, batches go
     /// through [`crate::SingleObjective::evaluate_batch`] (rayon); otherwise points are evaluated in turn.
     pub fn new(problem: &'p dyn Problem, max_evaluations: Option<u64>, parallel: bool) -> Self {
+        let types = problem.variable_types();
         Self {
             problem,
             max_evaluations,
@@ -80,8 +81,8 @@ impl<'p> Evaluator<'p> {
             front_trace: Vec::new(),
             multi_results: Vec::new(),
             log: None,
-            types: problem.variable_types(),
-            discrete: has_discrete(&problem.variable_types()),
+            discrete: has_discrete(&types),
+            types,
             repaired: Vec::new(),
         }
     }
