@@ -121,6 +121,33 @@ pub trait SingleObjective: Send + Sync {
             .zip(out.par_iter_mut())
             .for_each(|(x, o)| *o = self.evaluate(x));
     }
+
+    /// Number of inequality constraints `g(x) <= 0` on the cost; the default has none.
+    /// A constrained problem also overrides [`SingleObjective::evaluate_constrained`];
+    /// its [`SingleObjective::evaluate`] is then the cost alone, which the framework
+    /// never takes as the result without the constraints.
+    fn constraints(&self) -> usize {
+        0
+    }
+
+    /// The cost of `x` (the one objective) and its constraint values, feasible when all
+    /// are `<= 0` (as many as [`SingleObjective::constraints`]). The default is the cost
+    /// with no constraint.
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        Ok(MultiValue::new(vec![self.evaluate(x)?]))
+    }
+
+    /// [`SingleObjective::evaluate_constrained`] of many points, in parallel like
+    /// [`SingleObjective::evaluate_batch`].
+    fn evaluate_constrained_batch(
+        &self,
+        xs: &[Vec<f64>],
+        out: &mut [Result<MultiValue, EvalError>],
+    ) {
+        xs.par_iter()
+            .zip(out.par_iter_mut())
+            .for_each(|(x, o)| *o = self.evaluate_constrained(x));
+    }
 }
 
 /// A problem with several objectives (and inequality constraints), run by an optimiser
@@ -274,17 +301,19 @@ impl dyn Problem + '_ {
         }
     }
 
-    /// Number of constraints (none for a cost).
+    /// Number of constraints (of the cost or of the objectives).
     pub fn constraints(&self) -> usize {
         match self.objective() {
-            Objective::Single(_) => 0,
+            Objective::Single(p) => p.constraints(),
             Objective::Multi(p) => p.constraints(),
         }
     }
 
-    /// Every objective and constraint of `x`: the one cost for a single objective.
+    /// Every objective and constraint of `x`: the one cost (and its constraints) for a
+    /// single objective.
     pub fn evaluate_multi(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
         match self.objective() {
+            Objective::Single(p) if p.constraints() > 0 => p.evaluate_constrained(x),
             Objective::Single(p) => Ok(MultiValue::new(vec![p.evaluate(x)?])),
             Objective::Multi(p) => p.evaluate_multi(x),
         }
@@ -293,6 +322,7 @@ impl dyn Problem + '_ {
     /// [`MultiObjective::evaluate_multi`] of many points, in parallel.
     pub fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
         match self.objective() {
+            Objective::Single(p) if p.constraints() > 0 => p.evaluate_constrained_batch(xs, out),
             // Through the problem's own batch evaluation (a vectorised path, a caller's
             // batch function), not point by point.
             Objective::Single(p) => {
@@ -457,6 +487,7 @@ pub(crate) fn check_problem(problem: &dyn Problem) -> Result<(), AlgoError> {
 }
 
 type CostFn = dyn Fn(&[f64]) -> Result<f64, EvalError> + Send + Sync;
+type ConstraintFn = dyn Fn(&[f64]) -> Vec<f64> + Send + Sync;
 
 /// A problem from a closure; handy in tests, examples and for quick experiments.
 pub struct FnProblem {
@@ -465,6 +496,7 @@ pub struct FnProblem {
     f: Box<CostFn>,
     optimum: Option<f64>,
     types: Option<Vec<VariableType>>,
+    constraints: Option<(usize, Box<ConstraintFn>)>,
 }
 
 impl FnProblem {
@@ -480,7 +512,19 @@ impl FnProblem {
             f: Box::new(f),
             optimum: None,
             types: None,
+            constraints: None,
         }
+    }
+
+    /// Declares `m` inequality constraints `g(x) <= 0` on the cost, their values given by
+    /// `g` (a vector of length `m`).
+    pub fn with_constraints(
+        mut self,
+        m: usize,
+        g: impl Fn(&[f64]) -> Vec<f64> + Send + Sync + 'static,
+    ) -> Self {
+        self.constraints = Some((m, Box::new(g)));
+        self
     }
 
     /// Declares the known global minimum.
@@ -519,6 +563,19 @@ impl Problem for FnProblem {
 impl SingleObjective for FnProblem {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         (self.f)(x)
+    }
+    fn constraints(&self) -> usize {
+        self.constraints.as_ref().map_or(0, |c| c.0)
+    }
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        let cost = (self.f)(x)?;
+        Ok(MultiValue {
+            objectives: vec![cost],
+            constraints: self
+                .constraints
+                .as_ref()
+                .map_or_else(Vec::new, |c| (c.1)(x)),
+        })
     }
 }
 
