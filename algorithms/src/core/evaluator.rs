@@ -5,13 +5,23 @@
 //! `+inf`, keeps the best point ever evaluated and the convergence trace, and turns a
 //! problem's error into a [`Stop`]. On a problem with integer or categorical variables it
 //! rounds every point to valid values before the problem sees it
-//! ([`crate::core::variables`]): what is evaluated, logged and kept is the rounded point. Batches are evaluated in parallel; the bookkeeping is
-//! done afterwards in index order, so the outcome does not depend on the thread count.
+//! ([`crate::core::variables`]): what is evaluated, logged and kept is the rounded point.
+//! Batches are evaluated in parallel; the bookkeeping is done afterwards in index order,
+//! so the outcome does not depend on the thread count.
+//!
+//! On a cost with constraints ([`crate::SingleObjective::constraints`]) the best point
+//! follows Deb's feasibility rules (Deb 2000): a feasible point beats an infeasible one,
+//! two feasible points compare by cost, two infeasible ones by total violation
+//! `Σ max(0, g_i)`. The best cost is the best *feasible* cost (`+inf` while no point was
+//! feasible, when the best point is the least violating one), and the trace records
+//! feasible improvements only. A caller that asks for costs alone
+//! ([`Evaluator::evaluate_batch_into`]) gets `+inf` for an infeasible point; the
+//! constraint-handling optimisers ask for the values ([`Evaluator::evaluate_multi_into`]).
 
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{EvalError, Stop};
-use crate::core::multi::{Archive, MultiValue};
+use crate::core::multi::{total_violation, Archive, MultiValue};
 use crate::core::observer::EvaluationLog;
 use crate::core::problem::{Bounds, Problem};
 use crate::core::variables::{has_discrete, repair, VariableType};
@@ -59,6 +69,12 @@ pub struct Evaluator<'p> {
     /// Whether any variable is discrete: points are then rounded into `repaired`.
     discrete: bool,
     repaired: Vec<Vec<f64>>,
+    /// Number of constraints of a single-objective problem (0: unconstrained).
+    constraints: usize,
+    /// The best point's constraint values (a constrained cost).
+    best_g: Vec<f64>,
+    /// Its total violation (`+inf` before the first evaluation, 0 once one was feasible).
+    best_violation: f64,
 }
 
 impl<'p> Evaluator<'p> {
@@ -66,6 +82,11 @@ impl<'p> Evaluator<'p> {
     /// through [`crate::SingleObjective::evaluate_batch`] (rayon); otherwise points are evaluated in turn.
     pub fn new(problem: &'p dyn Problem, max_evaluations: Option<u64>, parallel: bool) -> Self {
         let types = problem.variable_types();
+        let constraints = if problem.objectives() == 1 {
+            problem.constraints()
+        } else {
+            0
+        };
         Self {
             problem,
             max_evaluations,
@@ -84,6 +105,31 @@ impl<'p> Evaluator<'p> {
             discrete: has_discrete(&types),
             types,
             repaired: Vec::new(),
+            constraints,
+            best_g: Vec::new(),
+            best_violation: f64::INFINITY,
+        }
+    }
+
+    /// Number of constraints on a single objective (0: none; a multi-objective problem's
+    /// constraints are in its [`MultiValue`]s).
+    pub fn constraints(&self) -> usize {
+        self.constraints
+    }
+
+    /// The best point's constraint values (empty without constraints or before the first
+    /// evaluation).
+    pub fn best_constraints(&self) -> &[f64] {
+        &self.best_g
+    }
+
+    /// Whether the best point is feasible (every constraint `<= 0`; `false` before the
+    /// first evaluation).
+    pub fn best_feasible(&self) -> bool {
+        if self.constraints == 0 {
+            !self.best_x.is_empty()
+        } else {
+            self.best_violation == 0.0
         }
     }
 
@@ -156,14 +202,9 @@ impl<'p> Evaluator<'p> {
                 Ok(v) => {
                     let v = v.sanitised();
                     if m == 1 {
-                        // One objective: the best point and trace, as for a cost; an
-                        // infeasible point's cost is +inf.
-                        let c = if v.violation() > 0.0 {
-                            f64::INFINITY
-                        } else {
-                            v.objectives[0]
-                        };
-                        self.note(&xs[i], c);
+                        // One objective: the best point and trace by the feasibility
+                        // rules.
+                        self.note_constrained(&xs[i], v.objectives[0], &v.constraints);
                     } else {
                         self.archive.insert(&xs[i], &v);
                     }
@@ -269,6 +310,17 @@ impl<'p> Evaluator<'p> {
         self.last_cost = last_cost;
     }
 
+    /// Restores the best point's constraint values saved in a checkpoint (after
+    /// [`Evaluator::restore`]).
+    pub fn restore_constraints(&mut self, best_g: Vec<f64>) {
+        self.best_violation = if self.best_x.is_empty() {
+            f64::INFINITY
+        } else {
+            total_violation(&best_g)
+        };
+        self.best_g = best_g;
+    }
+
     /// How many of a batch of `len` points the budget allows; `Err(Stop::Budget)` when
     /// it allows none of a non-empty batch.
     fn allowed(&self, len: usize) -> Result<usize, Stop> {
@@ -307,6 +359,10 @@ impl<'p> Evaluator<'p> {
         } else {
             std::borrow::Cow::Borrowed(x)
         };
+        if self.constraints > 0 {
+            let r = self.problem.evaluate_multi(&x);
+            return self.record_constrained(&x, r);
+        }
         let r = self.problem.evaluate(&x);
         self.record(&x, r)
     }
@@ -322,6 +378,19 @@ impl<'p> Evaluator<'p> {
     /// As [`Evaluator::evaluate_batch`], writing into `costs` (same length as `xs`).
     pub fn evaluate_batch_into(&mut self, xs: &[Vec<f64>], costs: &mut [f64]) -> Result<(), Stop> {
         assert_eq!(xs.len(), costs.len(), "one cost slot per point");
+        if self.constraints > 0 {
+            // Costs alone: an infeasible point's is +inf (the caller cannot tell).
+            let mut values = vec![MultiValue::default(); xs.len()];
+            let outcome = self.evaluate_multi_into(xs, &mut values);
+            for (c, v) in costs.iter_mut().zip(&values) {
+                *c = if v.constraints.len() == self.constraints && v.violation() == 0.0 {
+                    v.objectives[0]
+                } else {
+                    f64::INFINITY
+                };
+            }
+            return outcome;
+        }
         let n = self.allowed(xs.len())?;
         let mut repaired = std::mem::take(&mut self.repaired);
         let xs = self.valid(xs, &mut repaired);
@@ -369,9 +438,15 @@ impl<'p> Evaluator<'p> {
             return Err(Stop::Budget);
         }
         let x = std::mem::take(&mut self.best_x);
-        let r = self.problem.evaluate(&x);
         self.best_cost = f64::INFINITY;
-        let outcome = self.record(&x, r);
+        let outcome = if self.constraints > 0 {
+            self.best_violation = f64::INFINITY;
+            let r = self.problem.evaluate_multi(&x);
+            self.record_constrained(&x, r)
+        } else {
+            let r = self.problem.evaluate(&x);
+            self.record(&x, r)
+        };
         if self.best_x.is_empty() {
             // The point failed: keep it as the best so far, with an infinite cost.
             self.best_x = x;
@@ -393,6 +468,63 @@ impl<'p> Evaluator<'p> {
         };
         self.note(x, cost);
         Ok(cost)
+    }
+
+    fn record_constrained(
+        &mut self,
+        x: &[f64],
+        r: Result<MultiValue, EvalError>,
+    ) -> Result<f64, Stop> {
+        self.evaluations += 1;
+        match r {
+            Ok(v) => {
+                let v = v.sanitised();
+                let cost = v.objectives.first().copied().unwrap_or(f64::INFINITY);
+                self.note_constrained(x, cost, &v.constraints);
+                Ok(if v.violation() == 0.0 {
+                    cost
+                } else {
+                    f64::INFINITY
+                })
+            }
+            Err(error) => Err(Stop::Problem {
+                evaluation: self.evaluations,
+                error,
+            }),
+        }
+    }
+
+    /// The bookkeeping of one counted cost and its constraint values, by the
+    /// feasibility rules: the log and the last cost see `+inf` for an infeasible point
+    /// (its cost is not a result); the best point is the best feasible one, else the
+    /// least violating one.
+    fn note_constrained(&mut self, x: &[f64], cost: f64, g: &[f64]) {
+        let violation = total_violation(g);
+        let feasible = violation == 0.0;
+        self.last_cost = if feasible { cost } else { f64::INFINITY };
+        if let Some(log) = self.log.as_mut() {
+            log.evaluated(self.evaluations, x, self.last_cost);
+        }
+        let better = if feasible {
+            self.best_violation > 0.0 || cost < self.best_cost
+        } else {
+            violation < self.best_violation
+        };
+        if !better {
+            return;
+        }
+        if feasible && cost < self.best_cost {
+            self.trace.push(TracePoint {
+                evaluations: self.evaluations,
+                best_cost: cost,
+            });
+        }
+        self.best_cost = self.last_cost;
+        self.best_violation = violation;
+        self.best_x.clear();
+        self.best_x.extend_from_slice(x);
+        self.best_g.clear();
+        self.best_g.extend_from_slice(g);
     }
 
     /// The bookkeeping of one counted cost: last cost, best point, trace.

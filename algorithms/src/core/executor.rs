@@ -115,6 +115,7 @@ impl<'a> Executor<'a> {
             ));
         }
         self.check_variable_types(&*optimizer)?;
+        self.check_constraints(&*optimizer)?;
         let reference = self.check_objectives(&*optimizer)?;
         if self.checkpoints.is_some() {
             // Refuses now, not at the first checkpoint, an optimiser without checkpoints.
@@ -151,6 +152,7 @@ impl<'a> Executor<'a> {
                 ck.last_cost.unwrap_or(f64::INFINITY),
             );
             eval.restore_front(ck.front.clone(), ck.front_trace.clone());
+            eval.restore_constraints(ck.best_constraints.clone());
             iterations = ck.iterations;
             start = start
                 .checked_sub(std::time::Duration::from_secs_f64(ck.elapsed_s))
@@ -255,6 +257,17 @@ impl<'a> Executor<'a> {
             error,
             trace: eval.trace().to_vec(),
             last_cost: eval.last_cost(),
+            best_constraints: eval.best_constraints().to_vec(),
+            feasible: (eval.constraints() > 0).then(|| eval.best_feasible()),
+            max_violation: (eval.constraints() > 0).then(|| {
+                eval.best_constraints().iter().fold(0.0, |m: f64, &g| {
+                    if g.is_nan() {
+                        f64::INFINITY
+                    } else {
+                        m.max(g)
+                    }
+                })
+            }),
         })
     }
 
@@ -288,6 +301,7 @@ impl<'a> Executor<'a> {
             elapsed_s: start.elapsed().as_secs_f64(),
             front: ctx.eval.archive().clone(),
             front_trace: ctx.eval.front_trace().to_vec(),
+            best_constraints: ctx.eval.best_constraints().to_vec(),
         });
     }
 
@@ -318,6 +332,28 @@ impl<'a> Executor<'a> {
                 optimizer.name(),
                 self.problem.name(),
                 types[i].label()
+            ),
+        ))
+    }
+
+    /// Refuses an optimiser that cannot handle a constrained cost.
+    fn check_constraints(&self, optimizer: &dyn Optimizer) -> Result<(), AlgoError> {
+        if self.problem.objectives() > 1
+            || self.problem.constraints() == 0
+            || optimizer.constraints()
+            || optimizer.multi_objective()
+        {
+            return Ok(());
+        }
+        Err(AlgoError::param(
+            "optimizer",
+            format!(
+                "{} does not handle constraints, but {} has {}: use cma-es (augmented \
+                 Lagrangian), de or lshade (feasibility rules or epsilon), ga, woa, nsga2 \
+                 or random",
+                optimizer.name(),
+                self.problem.name(),
+                self.problem.constraints()
             ),
         ))
     }

@@ -48,14 +48,7 @@ impl MultiValue {
     /// Total constraint violation `Σ max(0, g_i)` (0 when feasible; a NaN constraint counts
     /// as infinitely violated).
     pub fn violation(&self) -> f64 {
-        // A fold from +0: an empty `sum` of f64 is -0, which would print as "-0".
-        self.constraints.iter().fold(0.0, |acc, &g| {
-            acc + if g.is_nan() {
-                f64::INFINITY
-            } else {
-                g.max(0.0)
-            }
-        })
+        total_violation(&self.constraints)
     }
 
     /// The value with NaN objectives mapped to `+inf` (the framework's rule for costs).
@@ -67,6 +60,19 @@ impl MultiValue {
         }
         self
     }
+}
+
+/// Total violation `Σ max(0, g_i)` of constraint values (0 when feasible; a NaN counts as
+/// infinitely violated).
+pub fn total_violation(g: &[f64]) -> f64 {
+    // A fold from +0: an empty `sum` of f64 is -0, which would print as "-0".
+    g.iter().fold(0.0, |acc, &g| {
+        acc + if g.is_nan() {
+            f64::INFINITY
+        } else {
+            g.max(0.0)
+        }
+    })
 }
 
 /// Whether `a` Pareto-dominates `b`: no worse in every objective and better in one.

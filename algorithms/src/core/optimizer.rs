@@ -110,6 +110,15 @@ pub trait Optimizer: Send {
         false
     }
 
+    /// Whether the optimiser handles the constraints of a single cost
+    /// ([`crate::SingleObjective::constraints`]): by the feasibility rules, an
+    /// ε-constraint or an augmented Lagrangian. The default is `false`: the executor then
+    /// refuses a constrained cost before the run starts (the evaluator's `+inf` for an
+    /// infeasible point is a plateau a local method cannot leave).
+    fn constraints(&self) -> bool {
+        false
+    }
+
     /// Whether [`Optimizer::rescore`] is implemented, so that the optimiser can run on a
     /// problem whose objective changes between iterations. The default is `false`: the
     /// executor then refuses such a problem before the run starts.

@@ -86,6 +86,26 @@ pub struct RunResult {
     /// The archive after every batch of a multi-objective run.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub front_trace: Vec<FrontTracePoint>,
+    /// A constrained cost's result: the constraint values `g_i` of `best_x` (absent
+    /// without constraints).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub best_constraints: Vec<f64>,
+    /// Whether `best_x` is feasible (every `g_i <= 0`; absent without constraints). When
+    /// no evaluated point was feasible, `best_x` is the least violating one and
+    /// `best_cost` is `null`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feasible: Option<bool>,
+    /// The largest violation `max_i max(0, g_i)` at `best_x` (0 when feasible; absent
+    /// without constraints).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_violation: Option<f64>,
+}
+
+impl RunResult {
+    /// Whether the result counts as a solution: feasible, or unconstrained.
+    pub fn is_feasible(&self) -> bool {
+        self.feasible != Some(false)
+    }
 }
 
 fn infinity() -> f64 {
@@ -126,6 +146,9 @@ pub struct Checkpoint {
     /// Its trace so far.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub front_trace: Vec<FrontTracePoint>,
+    /// The best point's constraint values (a constrained cost).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub best_constraints: Vec<f64>,
 }
 
 /// `+inf` (nothing evaluated) as JSON `null` and back; finite values unchanged.

@@ -67,6 +67,10 @@ use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
+use crate::solver::constraints::{
+    better, evaluate_fitness, fit_length, no_worse, ranking, Comparison, ConstraintHandling,
+    EpsilonConfig,
+};
 use crate::solver::{
     check_count, check_range, evaluate_initial, initial_population, OptimizerConfig,
 };
@@ -131,6 +135,15 @@ pub struct DeConfig {
     pub archive: bool,
     /// JADE's adaptation of `F` and `CR`; `current-to-pbest-1-bin` only. Defaults to false.
     pub adaptive: bool,
+    /// On a constrained cost: `feasibility` (Deb's rules, the default) or `epsilon`
+    /// (the ε-constraint method, [`crate::solver::constraints`]).
+    pub constraint_handling: ConstraintHandling,
+    /// ε-constraint: fraction θ of the initial population whose violation sets ε₀.
+    pub epsilon_theta: f64,
+    /// ε-constraint: fraction of the evaluation budget after which ε = 0.
+    pub epsilon_tc: f64,
+    /// ε-constraint: exponent cp of ε's decrease.
+    pub epsilon_cp: f64,
 }
 
 impl Default for DeConfig {
@@ -143,6 +156,10 @@ impl Default for DeConfig {
             p: 0.05,
             archive: false,
             adaptive: false,
+            constraint_handling: ConstraintHandling::Feasibility,
+            epsilon_theta: EpsilonConfig::default().epsilon_theta,
+            epsilon_tc: EpsilonConfig::default().epsilon_tc,
+            epsilon_cp: EpsilonConfig::default().epsilon_cp,
         }
     }
 }
@@ -157,6 +174,18 @@ pub struct DeParams {
     p: f64,
     archive: bool,
     adaptive: bool,
+    handling: ConstraintHandling,
+    epsilon: EpsilonConfig,
+}
+
+impl DeConfig {
+    fn epsilon(&self) -> EpsilonConfig {
+        EpsilonConfig {
+            epsilon_theta: self.epsilon_theta,
+            epsilon_tc: self.epsilon_tc,
+            epsilon_cp: self.epsilon_cp,
+        }
+    }
 }
 
 impl OptimizerConfig for DeConfig {
@@ -186,6 +215,7 @@ impl OptimizerConfig for DeConfig {
                 format!("must be a finite number in (0, 1], got {}", self.p),
             ));
         }
+        self.epsilon().check()?;
         for (field, on) in [("archive", self.archive), ("adaptive", self.adaptive)] {
             if on && self.variant != DeVariant::CurrentToPbest1Bin {
                 return Err(AlgoError::param(
@@ -205,10 +235,13 @@ impl OptimizerConfig for DeConfig {
             p: self.p,
             archive: self.archive,
             adaptive: self.adaptive,
+            handling: self.constraint_handling,
+            epsilon: self.epsilon(),
         })
     }
 
     fn build(params: DeParams) -> Box<dyn Optimizer> {
+        // (`check` checked the ε parameters.)
         Box::new(De::new(params))
     }
 }
@@ -216,6 +249,7 @@ impl OptimizerConfig for DeConfig {
 /// Differential evolution (and JADE).
 pub struct De {
     params: DeParams,
+    comparison: Comparison,
     seeds: Vec<Vec<f64>>,
     /// `NP`, fixed by `prepare` (it may depend on the dimension).
     np: usize,
@@ -235,6 +269,13 @@ struct DeState {
     mu_f: f64,
     /// JADE's `μ_CR`.
     mu_cr: f64,
+    /// Total constraint violation of each of `pop` (0 unconstrained; absent in
+    /// checkpoints of earlier versions).
+    #[serde(default)]
+    violation: Vec<f64>,
+    /// The ε-constraint's initial level ε₀ (0 with the feasibility rules).
+    #[serde(default)]
+    eps0: f64,
 }
 
 impl De {
@@ -242,6 +283,7 @@ impl De {
     pub fn new(params: DeParams) -> Self {
         Self {
             params,
+            comparison: Comparison::feasibility(),
             seeds: Vec::new(),
             np: 0,
             state: DeState::default(),
@@ -316,7 +358,13 @@ impl Optimizer for De {
         IterationCost::new(np.max(self.params.variant.min_population()), "population")
     }
 
-    fn prepare(&mut self, bounds: &[Bounds], _horizon: Horizon) -> Result<(), AlgoError> {
+    /// Deb's feasibility rules, or the ε-constraint method.
+    fn constraints(&self) -> bool {
+        true
+    }
+
+    fn prepare(&mut self, bounds: &[Bounds], horizon: Horizon) -> Result<(), AlgoError> {
+        self.comparison = Comparison::new(self.params.handling, self.params.epsilon, horizon)?;
         self.np = self
             .params
             .population
@@ -334,6 +382,8 @@ impl Optimizer for De {
             archive: Vec::new(),
             mu_f: self.params.f,
             mu_cr: self.params.cr,
+            violation: vec![f64::INFINITY; self.np],
+            eps0: 0.0,
         };
         Ok(())
     }
@@ -344,12 +394,15 @@ impl Optimizer for De {
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let s = &mut self.state;
-        if evaluate_initial(ctx, &s.pop, &mut s.cost, &mut s.evaluated)? {
+        if evaluate_initial(ctx, &s.pop, &mut s.cost, &mut s.violation, &mut s.evaluated)? {
+            s.eps0 = self.comparison.initial_level(&s.violation);
             return Ok(StepStatus::Continue);
         }
+        fit_length(&mut s.violation, s.pop.len());
+        let eps = self.comparison.level(s.eps0, ctx.eval.evaluations());
         let bounds = ctx.eval.bounds().to_vec();
         let n = self.state.pop.len();
-        let ranking = ranking(&self.state.cost);
+        let ranking = ranking(&self.state.cost, &self.state.violation, eps);
         let mut trials = Vec::with_capacity(n);
         let mut used = Vec::with_capacity(n);
         for i in 0..n {
@@ -364,14 +417,16 @@ impl Optimizer for De {
             used.push((f, cr));
         }
         let mut trial_cost = vec![f64::INFINITY; n];
-        ctx.eval.evaluate_batch_into(&trials, &mut trial_cost)?;
+        let mut trial_violation = vec![f64::INFINITY; n];
+        evaluate_fitness(ctx, &trials, &mut trial_cost, &mut trial_violation)?;
 
         let s = &mut self.state;
         let (mut s_f, mut s_cr) = (Vec::new(), Vec::new());
         for (i, (u, c)) in trials.into_iter().zip(trial_cost).enumerate() {
-            if c <= s.cost[i] {
+            let v = trial_violation[i];
+            if no_worse(c, v, s.cost[i], s.violation[i], eps) {
                 let parent = std::mem::replace(&mut s.pop[i], u);
-                if c < s.cost[i] {
+                if better(c, v, s.cost[i], s.violation[i], eps) {
                     if self.params.archive {
                         s.archive.push(parent);
                     }
@@ -379,6 +434,7 @@ impl Optimizer for De {
                     s_cr.push(used[i].1);
                 }
                 s.cost[i] = c;
+                s.violation[i] = v;
             }
         }
         trim_randomly(&mut s.archive, n, ctx.rng);
@@ -407,13 +463,6 @@ pub(crate) fn jade_means(mu_f: f64, mu_cr: f64, s_f: &[f64], s_cr: &[f64]) -> (f
 }
 
 // ---- Operators shared with L-SHADE -------------------------------------------------
-
-/// Indices sorted by cost, ties by index (costs are never NaN).
-pub(crate) fn ranking(cost: &[f64]) -> Vec<usize> {
-    let mut idx: Vec<usize> = (0..cost.len()).collect();
-    idx.sort_by(|&a, &b| cost[a].total_cmp(&cost[b]).then(a.cmp(&b)));
-    idx
-}
 
 /// A uniform index in `0..n` not in `taken`, drawn again until it is not (`n` must exceed
 /// the number of distinct values in `taken`).

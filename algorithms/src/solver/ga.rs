@@ -27,6 +27,7 @@ use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::core::rng::Rng;
+use crate::solver::constraints::{better, evaluate_fitness, fit_length, ranking};
 use crate::solver::{
     check_count, check_range, clamp_point, evaluate_initial, initial_population, OptimizerConfig,
 };
@@ -162,6 +163,10 @@ struct GaState {
     cost: Vec<f64>,
     /// Whether `cost` holds the costs of `pop` (false before the first generation).
     evaluated: bool,
+    /// Total constraint violation of each of `pop` (0 unconstrained; absent in
+    /// checkpoints of earlier versions).
+    #[serde(default)]
+    violation: Vec<f64>,
 }
 
 impl Ga {
@@ -174,15 +179,10 @@ impl Ga {
         }
     }
 
-    /// Indices of the population sorted by cost (ties by index, NaN-free: costs are never NaN).
+    /// Indices of the population sorted best first by the feasibility rules (ties by
+    /// index; costs are never NaN).
     fn ranking(&self) -> Vec<usize> {
-        let mut idx: Vec<usize> = (0..self.state.pop.len()).collect();
-        idx.sort_by(|&a, &b| {
-            self.state.cost[a]
-                .total_cmp(&self.state.cost[b])
-                .then(a.cmp(&b))
-        });
-        idx
+        ranking(&self.state.cost, &self.state.violation, 0.0)
     }
 
     fn select(&self, n: usize, ranking: &[usize], rng: &mut Rng) -> Vec<usize> {
@@ -194,7 +194,8 @@ impl Ga {
                     let mut best = rng.random_range(0..len);
                     for _ in 1..p.tournament_size {
                         let c = rng.random_range(0..len);
-                        if self.state.cost[c] < self.state.cost[best] {
+                        let (cost, v) = (&self.state.cost, &self.state.violation);
+                        if better(cost[c], v[c], cost[best], v[best], 0.0) {
                             best = c;
                         }
                     }
@@ -317,6 +318,11 @@ impl Optimizer for Ga {
         true
     }
 
+    /// Deb's feasibility rules in the tournament, the ranking and the elite.
+    fn constraints(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.0.population, "population")
     }
@@ -326,6 +332,7 @@ impl Optimizer for Ga {
         self.state.pop =
             initial_population(self.params.0.population, &self.seeds, &bounds, ctx.rng);
         self.state.cost = vec![f64::INFINITY; self.state.pop.len()];
+        self.state.violation = vec![f64::INFINITY; self.state.pop.len()];
         self.state.evaluated = false;
         Ok(())
     }
@@ -336,9 +343,10 @@ impl Optimizer for Ga {
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let s = &mut self.state;
-        if evaluate_initial(ctx, &s.pop, &mut s.cost, &mut s.evaluated)? {
+        if evaluate_initial(ctx, &s.pop, &mut s.cost, &mut s.violation, &mut s.evaluated)? {
             return Ok(StepStatus::Continue);
         }
+        fit_length(&mut s.violation, s.pop.len());
         let bounds = ctx.eval.bounds().to_vec();
         let n = self.state.pop.len();
         let elite = self.params.0.elite;
@@ -360,17 +368,22 @@ impl Optimizer for Ga {
         }
         children.truncate(n_children);
         let mut child_cost = vec![f64::INFINITY; n_children];
-        let outcome = ctx.eval.evaluate_batch_into(&children, &mut child_cost);
+        let mut child_violation = vec![f64::INFINITY; n_children];
+        let outcome = evaluate_fitness(ctx, &children, &mut child_cost, &mut child_violation);
         let mut next = Vec::with_capacity(n);
         let mut next_cost = Vec::with_capacity(n);
+        let mut next_violation = Vec::with_capacity(n);
         for &i in &ranking[..elite] {
             next.push(self.state.pop[i].clone());
             next_cost.push(self.state.cost[i]);
+            next_violation.push(self.state.violation[i]);
         }
         next.extend(children);
         next_cost.extend(child_cost);
+        next_violation.extend(child_violation);
         self.state.pop = next;
         self.state.cost = next_cost;
+        self.state.violation = next_violation;
         outcome?;
         Ok(StepStatus::Continue)
     }

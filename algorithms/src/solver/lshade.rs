@@ -77,9 +77,13 @@ use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
+use crate::solver::constraints::{
+    better, evaluate_fitness, fit_length, no_worse, ranking, same_class, Comparison,
+    ConstraintHandling, EpsilonConfig,
+};
 use crate::solver::de::{
     binomial_trial, cauchy_scale_factor, current_to_pbest, distinct_index, normal_crossover_rate,
-    ranking, trim_randomly,
+    trim_randomly,
 };
 use crate::solver::{
     check_count, check_count_in, check_range, evaluate_initial, initial_population, OptimizerConfig,
@@ -105,6 +109,15 @@ pub struct LshadeConfig {
     pub p: f64,
     /// Archive capacity `round(archive_rate · N)`. In [0, 100]. Defaults to 2.6.
     pub archive_rate: f64,
+    /// On a constrained cost: `feasibility` (Deb's rules, the default) or `epsilon`
+    /// (the ε-constraint method, [`crate::solver::constraints`]).
+    pub constraint_handling: ConstraintHandling,
+    /// ε-constraint: fraction θ of the initial population whose violation sets ε₀.
+    pub epsilon_theta: f64,
+    /// ε-constraint: fraction of the evaluation budget after which ε = 0.
+    pub epsilon_tc: f64,
+    /// ε-constraint: exponent cp of ε's decrease.
+    pub epsilon_cp: f64,
 }
 
 impl Default for LshadeConfig {
@@ -115,6 +128,10 @@ impl Default for LshadeConfig {
             memory_size: 6,
             p: 0.11,
             archive_rate: 2.6,
+            constraint_handling: ConstraintHandling::Feasibility,
+            epsilon_theta: EpsilonConfig::default().epsilon_theta,
+            epsilon_tc: EpsilonConfig::default().epsilon_tc,
+            epsilon_cp: EpsilonConfig::default().epsilon_cp,
         }
     }
 }
@@ -122,6 +139,16 @@ impl Default for LshadeConfig {
 /// Validated L-SHADE parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LshadeParams(LshadeConfig);
+
+impl LshadeConfig {
+    fn epsilon(&self) -> EpsilonConfig {
+        EpsilonConfig {
+            epsilon_theta: self.epsilon_theta,
+            epsilon_tc: self.epsilon_tc,
+            epsilon_cp: self.epsilon_cp,
+        }
+    }
+}
 
 impl OptimizerConfig for LshadeConfig {
     type Params = LshadeParams;
@@ -147,6 +174,7 @@ impl OptimizerConfig for LshadeConfig {
             ));
         }
         check_range("archive_rate", self.archive_rate, 0.0, 100.0)?;
+        self.epsilon().check()?;
         Ok(LshadeParams(self.clone()))
     }
 
@@ -235,6 +263,7 @@ fn archive_capacity(rate: f64, n: usize) -> usize {
 pub struct Lshade {
     params: LshadeParams,
     seeds: Vec<Vec<f64>>,
+    comparison: Comparison,
     /// `N_init` and `MAX_NFE`, fixed by `prepare`.
     n_init: usize,
     max_nfe: u64,
@@ -250,6 +279,13 @@ struct LshadeState {
     evaluated: bool,
     archive: Vec<Vec<f64>>,
     memory: Memory,
+    /// Total constraint violation of each of `pop` (0 unconstrained; absent in
+    /// checkpoints of earlier versions).
+    #[serde(default)]
+    violation: Vec<f64>,
+    /// The ε-constraint's initial level ε₀ (0 with the feasibility rules).
+    #[serde(default)]
+    eps0: f64,
 }
 
 impl Lshade {
@@ -259,6 +295,7 @@ impl Lshade {
         Self {
             params,
             seeds: Vec::new(),
+            comparison: Comparison::feasibility(),
             n_init: 0,
             max_nfe: 0,
             state: LshadeState {
@@ -267,6 +304,8 @@ impl Lshade {
                 evaluated: false,
                 archive: Vec::new(),
                 memory,
+                violation: Vec::new(),
+                eps0: 0.0,
             },
         }
     }
@@ -313,8 +352,14 @@ impl Optimizer for Lshade {
         IterationCost::new(n_init, "population_factor")
     }
 
+    /// Deb's feasibility rules, or the ε-constraint method.
+    fn constraints(&self) -> bool {
+        true
+    }
+
     fn prepare(&mut self, bounds: &[Bounds], horizon: Horizon) -> Result<(), AlgoError> {
         let p = &self.params.0;
+        self.comparison = Comparison::new(p.constraint_handling, p.epsilon(), horizon)?;
         self.max_nfe = horizon.max_evaluations.ok_or_else(|| {
             AlgoError::param(
                 "budget",
@@ -345,6 +390,8 @@ impl Optimizer for Lshade {
             evaluated: false,
             archive: Vec::new(),
             memory: Memory::new(self.params.0.memory_size),
+            violation: vec![f64::INFINITY; self.n_init],
+            eps0: 0.0,
         };
         Ok(())
     }
@@ -355,15 +402,18 @@ impl Optimizer for Lshade {
 
     fn step(&mut self, ctx: &mut Context<'_, '_>) -> Result<StepStatus, Stop> {
         let s = &mut self.state;
-        if evaluate_initial(ctx, &s.pop, &mut s.cost, &mut s.evaluated)? {
+        if evaluate_initial(ctx, &s.pop, &mut s.cost, &mut s.violation, &mut s.evaluated)? {
+            s.eps0 = self.comparison.initial_level(&s.violation);
             return Ok(StepStatus::Continue);
         }
         let p = &self.params.0;
         let bounds = ctx.eval.bounds().to_vec();
         let s = &mut self.state;
+        fit_length(&mut s.violation, s.pop.len());
+        let eps = self.comparison.level(s.eps0, ctx.eval.evaluations());
         let n = s.pop.len();
         let h = s.memory.f.len();
-        let ranking = ranking(&s.cost);
+        let ranking = ranking(&s.cost, &s.violation, eps);
         let p_num = ((p.p * n as f64).round() as usize).max(2).min(n);
         let mut trials = Vec::with_capacity(n);
         let mut used = Vec::with_capacity(n);
@@ -387,15 +437,17 @@ impl Optimizer for Lshade {
             used.push((f, cr));
         }
         let mut trial_cost = vec![f64::INFINITY; n];
-        ctx.eval.evaluate_batch_into(&trials, &mut trial_cost)?;
+        let mut trial_violation = vec![f64::INFINITY; n];
+        evaluate_fitness(ctx, &trials, &mut trial_cost, &mut trial_violation)?;
 
         // Selection, archive, successes.
         let cap = archive_capacity(p.archive_rate, n);
         let (mut s_f, mut s_cr, mut delta) = (Vec::new(), Vec::new(), Vec::new());
         for (i, (u, c)) in trials.into_iter().zip(trial_cost).enumerate() {
-            if c <= s.cost[i] {
+            let v = trial_violation[i];
+            if no_worse(c, v, s.cost[i], s.violation[i], eps) {
                 let parent = std::mem::replace(&mut s.pop[i], u);
-                if c < s.cost[i] {
+                if better(c, v, s.cost[i], s.violation[i], eps) {
                     if s.archive.len() < cap {
                         s.archive.push(parent);
                     } else if cap > 0 {
@@ -404,9 +456,16 @@ impl Optimizer for Lshade {
                     }
                     s_f.push(used[i].0);
                     s_cr.push(used[i].1);
-                    delta.push((s.cost[i] - c).abs());
+                    // The improvement's size: in cost, or in violation when the
+                    // trial won by it (constrained SHADE's weights).
+                    delta.push(if same_class(v, s.violation[i], eps) {
+                        (s.cost[i] - c).abs()
+                    } else {
+                        (s.violation[i] - v).abs()
+                    });
                 }
                 s.cost[i] = c;
+                s.violation[i] = v;
             }
         }
         s.memory.update(&s_f, &s_cr, &delta);
@@ -421,12 +480,19 @@ impl Optimizer for Lshade {
         while s.pop.len() > plan {
             let mut worst = 0;
             for j in 1..s.cost.len() {
-                if s.cost[j] > s.cost[worst] {
+                if better(
+                    s.cost[worst],
+                    s.violation[worst],
+                    s.cost[j],
+                    s.violation[j],
+                    eps,
+                ) {
                     worst = j;
                 }
             }
             s.pop.remove(worst);
             s.cost.remove(worst);
+            s.violation.remove(worst);
         }
         let cap = archive_capacity(p.archive_rate, s.pop.len());
         trim_randomly(&mut s.archive, cap, ctx.rng);

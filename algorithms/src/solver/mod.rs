@@ -50,13 +50,20 @@ macro_rules! rescore_whole_population {
             ctx: &mut $crate::core::optimizer::Context<'_, '_>,
         ) -> Result<(), $crate::Stop> {
             let s = &mut self.$field;
-            $crate::solver::rescore_population(ctx, &s.pop, &mut s.cost, s.evaluated)
+            $crate::solver::rescore_population(
+                ctx,
+                &s.pop,
+                &mut s.cost,
+                &mut s.violation,
+                s.evaluated,
+            )
         }
     };
 }
 
 pub mod argmin_adapter;
 pub mod cmaes;
+pub mod constraints;
 pub mod de;
 pub mod ga;
 pub mod lshade;
@@ -67,6 +74,8 @@ pub mod random;
 pub mod sa;
 pub mod woa;
 
+#[cfg(test)]
+mod constraint_tests;
 #[cfg(test)]
 mod integer_tests;
 
@@ -272,17 +281,20 @@ pub(crate) fn initial_population(
 }
 
 /// The population methods' shared bookkeeping (GA, DE, L-SHADE): the first step only
-/// evaluates the initial population. Returns `true` when it did (the step is over).
+/// evaluates the initial population (costs and total violations, [`constraints`]).
+/// Returns `true` when it did (the step is over).
 pub(crate) fn evaluate_initial(
     ctx: &mut Context<'_, '_>,
     pop: &[Vec<f64>],
     cost: &mut [f64],
+    violation: &mut Vec<f64>,
     evaluated: &mut bool,
 ) -> Result<bool, Stop> {
     if *evaluated {
         return Ok(false);
     }
-    ctx.eval.evaluate_batch_into(pop, cost)?;
+    constraints::fit_length(violation, pop.len());
+    constraints::evaluate_fitness(ctx, pop, cost, violation)?;
     *evaluated = true;
     Ok(true)
 }
@@ -293,10 +305,12 @@ pub(crate) fn rescore_population(
     ctx: &mut Context<'_, '_>,
     pop: &[Vec<f64>],
     cost: &mut [f64],
+    violation: &mut Vec<f64>,
     evaluated: bool,
 ) -> Result<(), Stop> {
     if evaluated {
-        ctx.eval.evaluate_batch_into(pop, cost)?;
+        constraints::fit_length(violation, pop.len());
+        constraints::evaluate_fitness(ctx, pop, cost, violation)?;
     }
     Ok(())
 }

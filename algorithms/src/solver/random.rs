@@ -75,6 +75,11 @@ impl Optimizer for RandomSearch {
         true
     }
 
+    /// Keeps nothing: the evaluator's best point follows the feasibility rules.
+    fn constraints(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.population, "population")
     }

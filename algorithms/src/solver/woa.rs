@@ -37,6 +37,7 @@ use crate::core::budget::Horizon;
 use crate::core::error::{AlgoError, Stop};
 use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
+use crate::solver::constraints::{better, evaluate_fitness, fit_length};
 use crate::solver::{check_count, check_range, clamp_point, initial_population, OptimizerConfig};
 
 /// Which form of the update to use.
@@ -115,6 +116,13 @@ struct WoaState {
     leader_score: f64,
     /// Iterations done.
     t: u64,
+    /// Total constraint violation of each whale (0 unconstrained; absent in checkpoints
+    /// of earlier versions).
+    #[serde(default)]
+    violation: Vec<f64>,
+    /// The leader's violation (0 unconstrained).
+    #[serde(default)]
+    leader_violation: f64,
 }
 
 impl Woa {
@@ -142,10 +150,13 @@ impl Woa {
         for x in &mut s.positions {
             clamp_point(x, &bounds);
         }
-        let outcome = ctx.eval.evaluate_batch_into(&s.positions, &mut s.fitness);
-        for (x, &f) in s.positions.iter().zip(&s.fitness) {
-            if f < s.leader_score {
+        fit_length(&mut s.violation, s.positions.len());
+        let outcome = evaluate_fitness(ctx, &s.positions, &mut s.fitness, &mut s.violation);
+        for ((x, &f), &v) in s.positions.iter().zip(&s.fitness).zip(&s.violation) {
+            // Deb's feasibility rules; unconstrained, `f < leader_score`.
+            if better(f, v, s.leader_score, s.leader_violation, 0.0) {
                 s.leader_score = f;
+                s.leader_violation = v;
                 s.leader_pos.clone_from(x);
             }
         }
@@ -210,6 +221,11 @@ impl Optimizer for Woa {
         true
     }
 
+    /// Deb's feasibility rules for the leader.
+    fn constraints(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.population, "population")
     }
@@ -233,6 +249,14 @@ impl Optimizer for Woa {
             leader_pos: vec![0.0; bounds.len()],
             leader_score: f64::INFINITY,
             t: 0,
+            violation: Vec::new(),
+            // The start leader (the origin, never evaluated) loses to any evaluated whale
+            // of a constrained cost, and to a finite cost as before without constraints.
+            leader_violation: if ctx.eval.constraints() > 0 {
+                f64::INFINITY
+            } else {
+                0.0
+            },
         };
         Ok(())
     }
@@ -244,8 +268,10 @@ impl Optimizer for Woa {
     /// The leader's score is the only cost WOA keeps.
     fn rescore(&mut self, ctx: &mut Context<'_, '_>) -> Result<(), Stop> {
         let s = &mut self.state;
-        if s.leader_score < f64::INFINITY {
-            s.leader_score = ctx.eval.evaluate(&s.leader_pos)?;
+        if s.leader_score < f64::INFINITY || s.leader_violation < f64::INFINITY {
+            let (mut f, mut v) = ([f64::INFINITY], [f64::INFINITY]);
+            evaluate_fitness(ctx, std::slice::from_ref(&s.leader_pos), &mut f, &mut v)?;
+            (s.leader_score, s.leader_violation) = (f[0], v[0]);
         }
         Ok(())
     }

@@ -36,6 +36,12 @@
 //! the evaluator (plain CMA-ES on the rounded landscape, the baseline the margin is
 //! measured against).
 //!
+//! ## Constraints
+//! On a cost with constraints `g(x) <= 0` the samples are ranked by an augmented
+//! Lagrangian whose coefficients adapt every generation (Atamna, Auger, Hansen 2016,
+//! 2017, as pycma's `ConstrainedFitnessAL`; see [`lagrangian`]); the best point is the
+//! best feasible one the evaluator saw.
+//!
 //! ## Start, stopping and restarts
 //! The first run starts at the first point given by [`Optimizer::set_initial_points`]
 //! (all given points are evaluated first, in [`Optimizer::init`]) or at a uniform point of
@@ -83,6 +89,7 @@
 //!   <https://github.com/CMA-ES/pycma>.
 
 pub mod bounds;
+mod lagrangian;
 pub mod margin;
 pub mod stopping;
 pub mod strategy;
@@ -95,10 +102,12 @@ use rand_distr::{Distribution as _, StandardNormal};
 use serde::{Deserialize, Serialize};
 
 use crate::core::error::{AlgoError, Stop};
+use crate::core::multi::MultiValue;
 use crate::core::optimizer::{Context, IterationCost, Optimizer, StepStatus};
 use crate::core::problem::Bounds;
 use crate::solver::{check_count, check_range, initial_population, uniform_point, OptimizerConfig};
 
+use lagrangian::AugmentedLagrangian;
 pub use stopping::Criterion;
 use stopping::{max_generations, History, RunInfo};
 use strategy::{Distribution, Strategy};
@@ -236,6 +245,10 @@ struct CmaEsState {
     budget_large: u64,
     /// The criterion that ended the last run.
     last_stop: Option<Criterion>,
+    /// A constrained cost's augmented Lagrangian (kept across restarts: its multipliers
+    /// estimate the problem's, not the run's).
+    #[serde(default)]
+    lagrangian: AugmentedLagrangian,
 }
 
 /// One run of CMA-ES, from a start point until a stopping criterion.
@@ -379,6 +392,11 @@ impl Optimizer for CmaEs {
         true
     }
 
+    /// By an augmented Lagrangian ([`lagrangian`]).
+    fn constraints(&self) -> bool {
+        true
+    }
+
     /// λ of the first run when `population` is given; the default counts the
     /// variables of nonzero range, known at `init` only.
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
@@ -454,8 +472,16 @@ impl Optimizer for CmaEs {
                 }
             })
             .collect();
-        let mut f = vec![f64::INFINITY; lambda];
-        ctx.eval.evaluate_batch_into(&xs, &mut f)?;
+        let f = if ctx.eval.constraints() > 0 {
+            let mut values = vec![MultiValue::default(); lambda];
+            ctx.eval.evaluate_multi_into(&xs, &mut values)?;
+            self.state.lagrangian.rank_values(n, &values)
+        } else {
+            let mut f = vec![f64::INFINITY; lambda];
+            ctx.eval.evaluate_batch_into(&xs, &mut f)?;
+            f
+        };
+        let run = &mut self.state.run;
         run.evaluations += lambda as u64;
         let mut order: Vec<usize> = (0..lambda).collect();
         order.sort_by(|&a, &b| f[a].total_cmp(&f[b]));
@@ -476,6 +502,7 @@ impl Optimizer for CmaEs {
             sigma0_config: self.params.sigma0,
             max_generations: run.max_generations,
             positive_definite,
+            changing: ctx.eval.constraints() > 0,
         };
         match stopping::check(&sp, &run.dist, &run.history, &info) {
             None => Ok(StepStatus::Continue),

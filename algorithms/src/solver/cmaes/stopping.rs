@@ -156,6 +156,11 @@ pub(super) struct RunInfo<'a> {
     pub max_generations: f64,
     /// Whether the last decomposition found `C` positive definite.
     pub positive_definite: bool,
+    /// Whether the values ranked change with the generation (a constrained cost's
+    /// augmented Lagrangian, whose coefficients adapt): the tests that compare values of
+    /// different generations, TolHistFun and Stagnation, are then off (pycma's example
+    /// of `ConstrainedFitnessAL` turns `tolstagnation` off likewise).
+    pub changing: bool,
 }
 
 /// The first criterion met, in the order of the module documentation.
@@ -172,7 +177,7 @@ pub(super) fn check(
     if g as f64 >= info.max_generations {
         return Some(Criterion::MaxIter);
     }
-    if hist.best.len() >= tol_hist_len(sp) && range(&hist.best) < TOL_FUN {
+    if !info.changing && hist.best.len() >= tol_hist_len(sp) && range(&hist.best) < TOL_FUN {
         return Some(Criterion::TolHistFun);
     }
     if !hist.best.is_empty() && range(info.sorted) < TOL_FUN && range(&hist.best) < TOL_FUN {
@@ -184,7 +189,7 @@ pub(super) fn check(
             return Some(Criterion::EqualFunValues);
         }
     }
-    if stagnated(sp, g, hist) {
+    if !info.changing && stagnated(sp, g, hist) {
         return Some(Criterion::Stagnation);
     }
     let tol_x = TOL_X * info.sigma0_config;

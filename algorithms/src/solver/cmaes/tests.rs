@@ -607,6 +607,7 @@ fn stopping_criteria_on_the_distribution() {
         sigma0_config: 0.2,
         max_generations: 1000.0,
         positive_definite: true,
+        changing: false,
     };
     let base = Distribution {
         generation: 5,
@@ -648,6 +649,7 @@ fn stopping_criteria_on_the_distribution() {
     );
     let info = RunInfo {
         positive_definite: false,
+        changing: false,
         ..info
     };
     assert_eq!(
@@ -678,6 +680,7 @@ fn stagnation_compares_old_and_new_medians() {
             sigma0_config: 0.2,
             max_generations: 1e9,
             positive_definite: true,
+            changing: false,
         };
         check(&sp, &dist, &hist, &info)
     };

@@ -212,7 +212,11 @@ fn defaults_are_the_papers() {
     );
     assert_eq!(
         solver::find("lshade").unwrap().defaults(),
-        serde_json::json!({"population_factor": 18.0, "min_population": 4, "memory_size": 6, "p": 0.11, "archive_rate": 2.6})
+        serde_json::json!({
+            "population_factor": 18.0, "min_population": 4, "memory_size": 6, "p": 0.11,
+            "archive_rate": 2.6, "constraint_handling": "feasibility", "epsilon_theta": 0.2,
+            "epsilon_tc": 0.2, "epsilon_cp": 5.0
+        })
     );
     let p = shifted_sphere(10);
     let mut o = lshade();

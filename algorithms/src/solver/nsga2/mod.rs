@@ -240,6 +240,11 @@ impl Optimizer for Nsga2 {
         true
     }
 
+    /// Deb's constraint domination (also on one objective).
+    fn constraints(&self) -> bool {
+        true
+    }
+
     fn evaluations_per_iteration(&self, _dim: Option<usize>) -> Option<IterationCost> {
         IterationCost::new(self.params.0.population, "population")
     }
