@@ -348,6 +348,12 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
         outln!("optimizer    {}", cfg.optimizer_name)?;
         outln!("seed         {}", cfg.raw.seed)?;
         outln!("best cost    {:.10e}", result.best_cost)?;
+        if let (Some(f), Some(v)) = (result.feasible, result.max_violation) {
+            outln!(
+                "feasible     {} (largest violation {v:.3e})",
+                ["no", "yes"][f as usize]
+            )?;
+        }
         if let Some(opt) = cfg.problem.known_optimum() {
             outln!(
                 "optimum      {opt:.10e} (best - optimum = {:.3e})",
@@ -388,6 +394,9 @@ fn run(args: RunArgs) -> anyhow::Result<i32> {
                 tmdopt_algorithms::BoundSide::Upper => "upper",
             }
         );
+    }
+    if result.feasible == Some(false) {
+        errln!("warning: no evaluated point was feasible; best_x is the least violating one");
     }
     if let Some(e) = &result.error {
         errln!("error: run stopped: {e} (best result so far reported)");

@@ -9,7 +9,10 @@
 //! row and column (1-based, counting the header as row 1 when there is one), exit code 2.
 //! Output: one cost per line, or with `--json` one object with `problem`, `dim`, `costs`
 //! and `metrics` (the problem's details of every point, as in `run --json`), and the
-//! version, seed and config that produced them.
+//! version, seed and config that produced them. A problem with constraints `g(x) <= 0`
+//! prints the cost of every point whether feasible or not; `--json` adds `constraints`
+//! (the values of every point, one list per point) and `feasible`. An integer or
+//! categorical variable takes whole numbers only.
 
 use std::path::PathBuf;
 
@@ -80,6 +83,16 @@ pub struct EvaluateReport<'a> {
     pub metrics: Vec<serde_json::Map<String, serde_json::Value>>,
     /// Failed evaluations: `{row, error}` (row as in the file).
     pub errors: Vec<RowError>,
+    /// The constraint values `g_i` of every point (`g_i <= 0` is feasible; a problem
+    /// with constraints only; empty where the evaluation failed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub constraints: Option<Vec<Vec<f64>>>,
+    /// Names of the constraints, in the order of every `constraints` list.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub constraint_names: Option<Vec<String>>,
+    /// Whether every point is feasible (a problem with constraints only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feasible: Option<Vec<bool>>,
     /// The config as read.
     pub config: &'a RawEvaluateConfig,
 }
@@ -103,6 +116,7 @@ pub fn parse_points(
     let dim = problem.dim();
     let names = problem.variable_names();
     let bounds = problem.bounds();
+    let types = problem.variable_types();
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -145,6 +159,12 @@ pub fn parse_points(
                 return Err(InputError::new(format!(
                     "{origin}: row {row}, column {column} ({name}): {v} is outside the bounds [{}, {}]",
                     b.lower, b.upper
+                )));
+            }
+            if let Some(t) = types.get(j).filter(|t| t.is_discrete() && v.fract() != 0.0) {
+                return Err(InputError::new(format!(
+                    "{origin}: row {row}, column {column} ({name}): {v} is not a whole number ({name} is {})",
+                    t.label()
                 )));
             }
             x.push(v);
@@ -204,15 +224,35 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
         }
         None => None,
     };
+    let constrained = problem.constraints() > 0;
     let mut results: Vec<Result<f64, EvalError>> = vec![Ok(f64::NAN); points.len()];
-    problem.evaluate_batch(&points, &mut results);
+    let mut constraints = vec![Vec::new(); points.len()];
+    if constrained {
+        let mut values = vec![Ok(tmdopt_algorithms::MultiValue::default()); points.len()];
+        problem.evaluate_multi_batch(&points, &mut values);
+        for ((r, g), v) in results.iter_mut().zip(&mut constraints).zip(values) {
+            *r = v.map(|v| {
+                *g = v.constraints;
+                v.objectives[0]
+            });
+        }
+    } else {
+        problem.evaluate_batch(&points, &mut results);
+    }
     let mut costs = Vec::with_capacity(points.len());
     let mut errors = Vec::new();
     for (i, r) in results.into_iter().enumerate() {
         match r {
             Ok(c) => {
                 if let Some(log) = coco.as_mut() {
-                    let c = if c.is_nan() { f64::INFINITY } else { c };
+                    // An infeasible point's cost is not a result (as in a run's log).
+                    let infeasible =
+                        tmdopt_algorithms::core::multi::total_violation(&constraints[i]) > 0.0;
+                    let c = if c.is_nan() || infeasible {
+                        f64::INFINITY
+                    } else {
+                        c
+                    };
                     tmdopt_algorithms::EvaluationLog::evaluated(log, i as u64 + 1, &points[i], c);
                 }
                 costs.push(c)
@@ -242,6 +282,16 @@ pub fn evaluate(args: EvaluateArgs) -> anyhow::Result<i32> {
             metrics: points.iter().map(|x| problem.details(x)).collect(),
             errors,
             config: &raw,
+            feasible: constrained.then(|| {
+                constraints
+                    .iter()
+                    .map(|g| {
+                        !g.is_empty() && tmdopt_algorithms::core::multi::total_violation(g) == 0.0
+                    })
+                    .collect()
+            }),
+            constraints: constrained.then_some(constraints),
+            constraint_names: constrained.then(|| problem.constraint_names()),
         };
         outln!("{}", serde_json::to_string_pretty(&report)?)?;
         return Ok(if report.errors.is_empty() { 0 } else { 1 });

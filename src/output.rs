@@ -194,6 +194,10 @@ pub struct RunReport<'a> {
     /// of its `front` (absent for one objective).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub objective_names: Option<Vec<String>>,
+    /// Names of a constrained cost's constraints, in the order of `best_constraints`
+    /// (absent without constraints).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub constraint_names: Option<Vec<String>>,
     /// Where `reference_point` came from: `config`, `problem` or `front` (absent for one
     /// objective).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -227,6 +231,8 @@ impl<'a> RunReport<'a> {
             at_bounds,
             metrics,
             objective_names: (problem.objectives() > 1).then(|| problem.objective_names()),
+            constraint_names: (problem.objectives() == 1 && problem.constraints() > 0)
+                .then(|| problem.constraint_names()),
             reference_point_source: (problem.objectives() > 1).then(|| reference_source(cfg)),
         }
     }

@@ -69,10 +69,15 @@ pub(crate) fn write_summary(
         vs.as_str(),
         "indicator",
     ];
+    let constrained = rows.iter().any(|r| r.feasible_rate.is_some());
+    let mut header = header.to_vec();
+    if constrained {
+        header.insert(9, "feasible");
+    }
     let table: Vec<Vec<String>> = rows
         .iter()
         .map(|r| {
-            vec![
+            let mut row = vec![
                 r.problem.clone(),
                 r.optimizer.clone(),
                 r.runs.to_string(),
@@ -88,7 +93,14 @@ pub(crate) fn write_summary(
                 opt_num(r.p_vs_reference, |v| format!("{v:.2e}")),
                 r.vs_reference.clone(),
                 r.indicator.to_string(),
-            ]
+            ];
+            if constrained {
+                row.insert(
+                    9,
+                    opt_num(r.feasible_rate, |v| format!("{:.0}%", v * 100.0)),
+                );
+            }
+            row
         })
         .collect();
     s.push_str(&markdown_table(&header, &table));

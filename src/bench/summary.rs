@@ -25,8 +25,14 @@ pub struct SummaryRow {
     pub std: f64,
     /// Worst final cost.
     pub worst: f64,
-    /// Share of runs within the tolerance of the target (when there is one).
+    /// Share of runs within the tolerance of the target (when there is one); a run of a
+    /// constrained problem succeeds only with a feasible point (its best cost is the best
+    /// feasible one).
     pub success_rate: Option<f64>,
+    /// Share of runs that ended with a feasible point (a constrained problem only; the
+    /// finals of the others are `+inf`, ranked after every feasible one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feasible_rate: Option<f64>,
     /// Median evaluations to reach the target, over the successful runs.
     pub median_evals_to_target: Option<f64>,
     /// Median wall time per run (s).
@@ -145,6 +151,10 @@ pub fn summarise(plan: &BenchPlan, records: &[RunRecord]) -> Vec<SummaryRow> {
                 std,
                 worst: s * quantile(&f, 1.0),
                 success_rate: target.map(|_| hits.len() as f64 / runs.len() as f64),
+                feasible_rate: runs.iter().any(|r| r.result.feasible.is_some()).then(|| {
+                    runs.iter().filter(|r| r.result.is_feasible()).count() as f64
+                        / runs.len() as f64
+                }),
                 median_evals_to_target: (!hits.is_empty()).then(|| quantile(&hits, 0.5)),
                 median_wall_s: quantile(&walls, 0.5),
                 time_per_eval_us: quantile(&per_eval, 0.5),

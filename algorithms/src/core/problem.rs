@@ -130,6 +130,13 @@ pub trait SingleObjective: Send + Sync {
         0
     }
 
+    /// Names of the constraints for outputs (`max_stroke_mm`), in the order of
+    /// [`SingleObjective::evaluate_constrained`]'s values; the default is `g[0]`, `g[1]`,
+    /// ...
+    fn constraint_names(&self) -> Vec<String> {
+        (0..self.constraints()).map(|i| format!("g[{i}]")).collect()
+    }
+
     /// The cost of `x` (the one objective) and its constraint values, feasible when all
     /// are `<= 0` (as many as [`SingleObjective::constraints`]). The default is the cost
     /// with no constraint.
@@ -306,6 +313,15 @@ impl dyn Problem + '_ {
         match self.objective() {
             Objective::Single(p) => p.constraints(),
             Objective::Multi(p) => p.constraints(),
+        }
+    }
+
+    /// Names of a cost's constraints (none for several objectives, whose constraints are
+    /// unnamed).
+    pub fn constraint_names(&self) -> Vec<String> {
+        match self.objective() {
+            Objective::Single(p) => p.constraint_names(),
+            Objective::Multi(_) => Vec::new(),
         }
     }
 

@@ -4,6 +4,7 @@
 //! objectives (TMD mass, response, stroke), and [`config`] is the TOML schema of all.
 
 pub mod config;
+pub mod limits;
 /// The physics, from [`tmdopt_structures::bridge`].
 pub use tmdopt_structures::bridge as model;
 pub mod objective;

@@ -24,8 +24,9 @@
 //! reported with its speed and train.
 
 use rayon::prelude::*;
-use tmdopt_algorithms::{Bounds, EvalError, Problem, VariableType};
+use tmdopt_algorithms::{Bounds, EvalError, MultiValue, Problem, VariableType};
 
+use super::limits::{Limit, Quantity};
 use super::model::classical::{design, Method};
 use super::model::system::{check_tmd, Crossing, Response, Tmd, TrainLoads};
 use super::model::timestep::check_time_step;
@@ -128,6 +129,8 @@ pub struct BridgeTmd {
     superposed: Option<Vec<TrainLoads>>,
     /// The TMDs whose node is a design variable ([`BridgeTmd::with_placements`]).
     placements: Vec<Placement>,
+    /// Limits on the response as constraints ([`BridgeTmd::with_limits`]).
+    limits: Vec<Limit>,
 }
 
 impl BridgeTmd {
@@ -214,6 +217,7 @@ impl BridgeTmd {
             warnings,
             superposed: None,
             placements: Vec::new(),
+            limits: Vec::new(),
         })
     }
 
@@ -248,6 +252,27 @@ impl BridgeTmd {
     /// The TMDs whose node is a design variable.
     pub fn placements(&self) -> &[Placement] {
         &self.placements
+    }
+
+    /// Makes limits on the response constraints of the design ([`super::limits`]): one
+    /// `g = q/L − 1 <= 0` per limit, in order.
+    pub fn with_limits(mut self, limits: Vec<Limit>) -> Self {
+        self.limits = limits;
+        self
+    }
+
+    /// The limits that are constraints.
+    pub fn limits(&self) -> &[Limit] {
+        &self.limits
+    }
+
+    /// Whether an evaluation needs the deck acceleration (the objective's or a limit's).
+    fn needs_deck(&self) -> bool {
+        self.objective == Objective::DeckAcceleration
+            || self
+                .limits
+                .iter()
+                .any(|l| l.quantity == Quantity::DeckAcceleration)
     }
 
     /// The envelope problem over `crossings` (the first is the nominal one; each with
@@ -609,6 +634,36 @@ impl tmdopt_algorithms::SingleObjective for BridgeTmd {
     /// With an objective of d_max alone, [`LANES`](super::model::system::LANES) designs
     /// at a time through each crossing (chunks of the population in parallel); the same
     /// costs as [`tmdopt_algorithms::SingleObjective::evaluate`], bit for bit.
+    fn constraints(&self) -> usize {
+        self.limits.len()
+    }
+
+    fn constraint_names(&self) -> Vec<String> {
+        self.limits
+            .iter()
+            .map(|l| l.quantity.key().to_string())
+            .collect()
+    }
+
+    /// The cost (the envelope's largest, as [`tmdopt_algorithms::SingleObjective::evaluate`])
+    /// and every limit's `g = q/L − 1` over all crossings.
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        let all = self
+            .performances(&self.tmds_at(x), self.needs_deck())
+            .map_err(eval_error)?;
+        let mut cost = self.cost(&all[0]);
+        for p in &all[1..] {
+            let c = self.cost(p);
+            if replaces_worst(c, cost) {
+                cost = c;
+            }
+        }
+        Ok(MultiValue {
+            objectives: vec![cost],
+            constraints: self.limits.iter().map(|l| l.constraint(&all)).collect(),
+        })
+    }
+
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         let Some(per_d_max) = self.d_max_cost().filter(|_| self.superposed.is_none()) else {
             xs.par_iter()

@@ -26,6 +26,7 @@ pub use track::TrackConfig;
 pub use uncertainty::{DistributionName, StatisticName, UncertaintyConfig, VariableConfig};
 pub use vehicle::{TruckConfig, VehicleConfig};
 
+use super::limits::LimitsConfig;
 use super::model::system::Contact;
 use super::model::train::Train;
 use super::model::trains::Trains;
@@ -128,6 +129,12 @@ pub struct BridgeTmdConfig {
     pub stroke_limit: Option<f64>,
     /// Penalty weight for `stroke-limited`. Defaults to 100.
     pub stroke_penalty: f64,
+    /// `[problem.constraints]`: limits on the response (`max_stroke_mm`,
+    /// `max_deflection_mm`, `max_acceleration_m_s2`, `max_deck_acceleration_m_s2`,
+    /// `max_car_body_acceleration_m_s2`) as constraints of the design, not penalties
+    /// ([`crate::bridge::limits`]). Defaults to none.
+    #[serde(skip_serializing_if = "LimitsConfig::is_empty")]
+    pub constraints: LimitsConfig,
     /// Put the Den Hartog and Warburton designs in the initial population. Defaults to false.
     pub seed_classical: bool,
     /// Evaluate trains by superposition of their axles (the step-by-step numbers to
@@ -190,6 +197,7 @@ impl Default for BridgeTmdConfig {
             objective: ObjectiveName::DMax,
             stroke_limit: None,
             stroke_penalty: 100.0,
+            constraints: LimitsConfig::default(),
             seed_classical: false,
             superposition: None,
             road: RoadConfig::default(),
@@ -223,6 +231,14 @@ impl BridgeTmdConfig {
         run_seed: u64,
         files: &dyn Files,
     ) -> Result<Box<dyn tmdopt_algorithms::Problem>, ConfigError> {
+        if !self.constraints.is_empty() && (self.objectives.is_some() || self.uncertainty.is_some())
+        {
+            return Err(ConfigError::param(
+                "constraints",
+                "limits are constraints of the deterministic single-objective problem; a \
+                 robust or multi-objective problem does not take them yet",
+            ));
+        }
         let Some(objectives) = &self.objectives else {
             for (key, given) in [
                 ("mass_bounds", self.mass_bounds.is_some()),
@@ -548,14 +564,17 @@ impl BridgeTmdConfig {
             }
         }
         let objective = self.objective()?;
+        let limits = self.constraints.check(interaction)?;
         if crossings.len() == 1 {
             let (c, _) = crossings.pop().expect("one crossing");
             return BridgeTmd::new(c, specs, objective, self.seed_classical)?
                 .with_placements(placements)?
+                .with_limits(limits)
                 .with_superposition(self.superposition);
         }
         BridgeTmd::envelope(crossings, specs, objective, self.seed_classical)?
             .with_placements(placements)?
+            .with_limits(limits)
             .with_superposition(self.superposition)
     }
 
