@@ -139,7 +139,7 @@ fn with_scratch<R>(d: usize, f: impl FnOnce(&mut [f64], &mut [f64], &mut [f64]) 
 
 /// `out_i = x_i − shift_i`.
 #[inline]
-fn sub(x: &[f64], shift: &[f64], out: &mut [f64]) {
+pub(super) fn sub(x: &[f64], shift: &[f64], out: &mut [f64]) {
     for ((o, a), b) in out.iter_mut().zip(x).zip(shift) {
         *o = a - b;
     }
@@ -147,7 +147,7 @@ fn sub(x: &[f64], shift: &[f64], out: &mut [f64]) {
 
 /// `Σ_k (10^(6k/(D−1))·z_k)·z_k` with the first coefficient exactly 1 (f2, f10).
 #[inline]
-fn ellipsoid(z: &[f64], coef: &[f64]) -> f64 {
+pub(super) fn ellipsoid(z: &[f64], coef: &[f64]) -> f64 {
     let mut s = z[0] * z[0];
     for (c, zi) in coef.iter().zip(z).skip(1) {
         s += c * zi * zi;
@@ -157,7 +157,7 @@ fn ellipsoid(z: &[f64], coef: &[f64]) -> f64 {
 
 /// Rastrigin's `10(D − Σ cos 2πz_i) + Σ z_i²` (f3, f4, f15).
 #[inline]
-fn rastrigin(z: &[f64]) -> f64 {
+pub(super) fn rastrigin(z: &[f64]) -> f64 {
     let (mut c, mut s) = (0.0, 0.0);
     for &zi in z {
         c += (std::f64::consts::TAU * zi).cos();

@@ -83,7 +83,9 @@
 //! - C. Doerr, H. Wang, F. Ye, S. van Rijn, T. Bäck (2018). IOHprofiler: a benchmarking
 //!   and profiling tool for iterative optimization heuristics. arXiv:1810.05281
 
+pub mod constrained;
 mod functions;
+pub mod mixint;
 mod transforms;
 
 use serde::{Deserialize, Serialize};

@@ -118,8 +118,9 @@ pub(crate) fn xopt(dim: usize, seed: i64) -> Vec<f64> {
         .collect()
 }
 
-/// The optimum value `f_opt` of `function` (1..=24) in `instance`: a Cauchy-distributed
-/// number (ratio of two normals) rounded to 2 decimals and clipped to [−1000, 1000].
+/// The optimum value `f_opt` of `function` (1..=24; bbob-constrained passes its own
+/// 1..=54) in `instance`: a Cauchy-distributed number (ratio of two normals) rounded to
+/// 2 decimals and clipped to [−1000, 1000].
 /// Functions 4 and 18 use the seeds of functions 3 and 17.
 pub(crate) fn fopt(function: u32, instance: u64) -> f64 {
     let base: i64 = match function {
