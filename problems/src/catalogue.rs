@@ -23,6 +23,8 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use tmdopt_algorithms::Problem;
 
+use crate::bbob::constrained::{self, BbobConstrained};
+use crate::bbob::mixint::BbobMixint;
 use crate::bbob::{self, Bbob, BbobConfig};
 use crate::bridge::config::BridgeTmdConfig;
 pub use crate::build::{params_from, BuildContext, Files, NoFiles, ProblemConfig};
@@ -160,6 +162,33 @@ fn bbob_function(id: u32) -> ProblemEntry {
     )
 }
 
+/// `bbob-constrained-f<id>` (1072–1125 in the suite `tmdopt`).
+fn bbob_constrained_function(id: u32) -> ProblemEntry {
+    let objective = constrained::OBJECTIVES[(id as usize - 1) / 6];
+    let active = ["1", "2", "6", "6+D/2", "6+D", "6+3D"][(id as usize - 1) % 6];
+    ProblemEntry::with_builder::<BbobConfig>(
+        1071 + id,
+        &format!("bbob-constrained-f{id}"),
+        &[],
+        &format!("COCO bbob-constrained f{id}: {objective}, {active} active linear constraints"),
+        move |c, _| Ok(Box::new(BbobConstrained::new(id, c)?)),
+    )
+}
+
+/// `bbob-mixint-f<id>` (1126–1149 in the suite `tmdopt`).
+fn bbob_mixint_function(id: u32) -> ProblemEntry {
+    ProblemEntry::with_builder::<BbobConfig>(
+        1125 + id,
+        &format!("bbob-mixint-f{id}"),
+        &[],
+        &format!(
+            "COCO bbob-mixint f{id}: BBOB {} with 80 % integer variables (D = 5..45)",
+            bbob::ALIASES[id as usize - 1]
+        ),
+        move |c, _| Ok(Box::new(BbobMixint::new(id, c)?)),
+    )
+}
+
 static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
     let mut all = vec![ProblemEntry::of::<BridgeTmdConfig>(
         1001,
@@ -175,6 +204,8 @@ static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
             .map(|&f| test_function(f, true)),
     );
     all.extend((1..=bbob::COUNT).map(bbob_function));
+    all.extend((1..=constrained::COUNT).map(bbob_constrained_function));
+    all.extend((1..=bbob::COUNT).map(bbob_mixint_function));
     all.push(ProblemEntry::of::<BuildingTmdConfig>(
         1062,
         "building-tmd",
@@ -255,8 +286,9 @@ mod tests {
             let p = e.build(&e.defaults(), &ctx).unwrap();
             assert_eq!(p.name(), e.name, "{}", e.name);
         }
-        // bridge, building, sdof, footbridge; F1–F23, shifted F1–F13, BBOB, ZDT/DTLZ.
-        assert_eq!(catalogue().len(), 4 + 23 + 13 + 24 + 7);
+        // bridge, building, sdof, footbridge; F1–F23, shifted F1–F13, BBOB,
+        // bbob-constrained, bbob-mixint, ZDT/DTLZ.
+        assert_eq!(catalogue().len(), 4 + 23 + 13 + 24 + 54 + 24 + 7);
     }
 
     /// The 24 BBOB functions are `bbob-f1` … `bbob-f24` with their readable aliases, and
@@ -291,6 +323,62 @@ mod tests {
             "instance: BBOB instances are numbered from 1, got 0"
         );
         assert!(msg(serde_json::json!({"function": 3})).starts_with("function: unknown field"));
+    }
+
+    /// `bbob-constrained-f1` … `f54` and `bbob-mixint-f1` … `f24` take BBOB's config
+    /// (`dim`, `instance`), carry their constraints and integer variables through the
+    /// `dyn Problem`, and refuse what they cannot build, naming the field and the value.
+    #[test]
+    fn coco_suite_entries() {
+        use tmdopt_algorithms::{Objective, VariableType};
+        let ctx = BuildContext {
+            seed: 0,
+            files: &NoFiles,
+        };
+        assert!(find("bbob-constrained-f55").is_none());
+        assert!(find("bbob-mixint-f25").is_none());
+        let e = find("BBOB-CONSTRAINED-F40").unwrap();
+        assert_eq!(e.defaults(), serde_json::json!({"dim": 10, "instance": 1}));
+        let p = e
+            .build(&serde_json::json!({"dim": 10, "instance": 2}), &ctx)
+            .unwrap();
+        assert_eq!(p.name(), "bbob-constrained-f40");
+        // COCO's best value of bbob-constrained_f040_i02_d10 and 11 + 5 constraints.
+        assert_eq!(p.known_optimum(), Some(-11586.424787650594));
+        let Objective::Single(s) = p.objective() else {
+            panic!("single objective")
+        };
+        assert_eq!(s.constraints(), 16);
+        let x0 = &p.initial_points()[0];
+        let v = s.evaluate_constrained(x0).unwrap();
+        assert!((v.objectives[0] - -10699.87892457591).abs() < 1e-8);
+        assert!(v.constraints.iter().all(|g| *g <= 0.0));
+        let msg = |e: &ProblemEntry, v| e.build(&v, &ctx).err().unwrap().to_string();
+        assert_eq!(
+            msg(e, serde_json::json!({"instance": 0})),
+            "instance: BBOB instances are numbered from 1, got 0"
+        );
+        let e = find("bbob-mixint-f1").unwrap();
+        let p = e.build(&serde_json::json!({"dim": 5}), &ctx).unwrap();
+        assert_eq!(p.name(), "bbob-mixint-f1");
+        assert_eq!(p.variable_types()[..4], [VariableType::Integer; 4]);
+        assert_eq!(p.variable_types()[4], VariableType::Continuous);
+        assert_eq!(p.bounds()[3].upper, 15.0);
+        assert_eq!(p.known_optimum(), Some(79.48));
+        let Objective::Single(s) = p.objective() else {
+            panic!("single objective")
+        };
+        assert_eq!(
+            s.evaluate(&[1.0, 2.0, 4.0, 8.0, 0.0]).unwrap(),
+            93.56006469194584
+        );
+        assert_eq!(
+            msg(e, serde_json::json!({"dim": 7})),
+            "dim: bbob-mixint needs a positive multiple of 5 dimensions, got 7"
+        );
+        assert!(
+            msg(e, serde_json::json!({"dim": 80})).starts_with("dim: bbob-mixint in 80 dimensions")
+        );
     }
 
     #[test]

@@ -4,7 +4,9 @@
 //! - [`testfns`]: the 23 classical benchmark functions F1–F23 of the WOA paper, and
 //!   shifted F1–F13;
 //! - [`bbob`]: the 24 noiseless BBOB functions of COCO's `bbob` suite (`bbob-f1` …
-//!   `bbob-f24`), any dimension ≥ 2, numbered instances;
+//!   `bbob-f24`), any dimension ≥ 2, numbered instances; COCO's `bbob-constrained`
+//!   ([`bbob::constrained`], `bbob-constrained-f1` … `f54`) and `bbob-mixint`
+//!   ([`bbob::mixint`], `bbob-mixint-f1` … `f24`);
 //! - [`bridge`]: the vehicle–pavement–bridge–TMD model of docs/MODEL.md (`bridge-tmd`,
 //!   deterministic or robust), with its config schema in [`bridge::config`];
 //! - [`building`]: shear buildings with TMDs under earthquake ground motion
