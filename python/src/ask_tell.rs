@@ -131,7 +131,8 @@ impl PyOptimizer {
     }
 
     /// The values of the points `X` of the last `ask()`: costs (k,) for one objective,
-    /// objectives (k, n_objectives) and constraints `G` (k, n_constraints) for several.
+    /// objectives (k, n_objectives) for several, and the constraints `G`
+    /// (k, n_constraints) of a run with constraints (of one cost or of several).
     /// NaN counts as `+inf`.
     #[pyo3(signature = (x, values, g = None))]
     fn tell(
@@ -146,17 +147,23 @@ impl PyOptimizer {
             Ok((s.bounds.len(), s.objectives, s.constraints))
         })?;
         let (xs, _) = points(x, dim, "X")?;
-        let told = if m == 1 {
+        let costs = || -> PyResult<Vec<f64>> {
             let np = py.import("numpy")?;
-            let v: Vec<f64> = np
-                .call_method1("asarray", (values, "float64"))
+            np.call_method1("asarray", (values, "float64"))
                 .and_then(|a| a.call_method0("ravel"))
                 .and_then(|a| a.call_method0("tolist"))
                 .and_then(|l| l.extract())
-                .map_err(|e| input(format!("costs: not an array of numbers: {e}")))?;
-            Told::Costs(v)
+                .map_err(|e| input(format!("costs: not an array of numbers: {e}")))
+        };
+        let told = if m == 1 && c == 0 {
+            Told::Costs(costs()?)
         } else {
-            let (f, _) = points(values, m, "F")?;
+            // Several objectives, or a cost with constraints (costs (k,) and G).
+            let f = if m == 1 {
+                costs()?.into_iter().map(|c| vec![c]).collect()
+            } else {
+                points(values, m, "F")?.0
+            };
             let g = match g {
                 Some(g) => points(g, c, "G")?.0,
                 None if c == 0 => vec![Vec::new(); f.len()],

@@ -1,6 +1,6 @@
 //! A Python callable as a [`Problem`]: `fun(x) -> float` once per point, or with
-//! `batch=True` `fun(X) -> array` once per population; several objectives as a vector
-//! per point, followed by the constraint values `g(x) <= 0` where there are any.
+//! `batch=True` `fun(X) -> array` once per population; the cost or several objectives as
+//! a vector per point, followed by the constraint values `g(x) <= 0` where there are any.
 //!
 //! Points are evaluated in order on the calling thread, with the GIL taken once per
 //! population (a user's function need not be thread-safe; a batch function can
@@ -207,6 +207,23 @@ impl SingleObjective for Callable {
         for (o, r) in out.iter_mut().zip(self.values(xs)) {
             *o = r.map(|v| v[0]);
         }
+    }
+
+    /// A cost with constraints: `fun` returns the cost and then the constraint values.
+    fn constraints(&self) -> usize {
+        self.constraints
+    }
+
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        MultiObjective::evaluate_multi(self, x)
+    }
+
+    fn evaluate_constrained_batch(
+        &self,
+        xs: &[Vec<f64>],
+        out: &mut [Result<MultiValue, EvalError>],
+    ) {
+        MultiObjective::evaluate_multi_batch(self, xs, out);
     }
 }
 

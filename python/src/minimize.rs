@@ -166,6 +166,15 @@ pub fn result_dict<'py>(
         .map(|t| vec![t.evaluations as f64, t.best_cost])
         .collect();
     d.set_item("trace", matrix(py, &trace, 2)?)?;
+    // A constrained cost: feasibility, the largest violation and the constraint values
+    // of `x` (None without constraints).
+    d.set_item("feasible", r.feasible)?;
+    d.set_item("max_violation", r.max_violation)?;
+    d.set_item(
+        "constraints",
+        r.feasible
+            .map(|_| PyArray1::from_vec(py, r.best_constraints.clone())),
+    )?;
     if objectives > 1 {
         let xs: Vec<Vec<f64>> = r.front.iter().map(|p| p.x.clone()).collect();
         let fs: Vec<Vec<f64>> = r.front.iter().map(|p| p.objectives.clone()).collect();
@@ -406,11 +415,6 @@ pub fn minimize<'py>(
     let bounds = self::bounds(bounds)?;
     if n_objectives == 0 {
         return Err(input("n_objectives: must be at least 1, got 0"));
-    }
-    if n_constraints > 0 && n_objectives < 2 {
-        return Err(input(
-            "n_constraints: constraints are for a multi-objective run (n_objectives >= 2, nsga2); for one cost, add a penalty to it",
-        ));
     }
     let problem = Callable::new(
         fun.clone().unbind(),

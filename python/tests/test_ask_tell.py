@@ -115,3 +115,30 @@ def test_a_placed_tmd_is_asked_at_whole_nodes(repo):
         seen += len(X)
         opt.tell(X, p.evaluate(X))
     assert seen == 12
+
+
+def test_a_constrained_cost_asked_and_told_equals_minimize():
+    """A cost with constraints through ask-tell (costs and G told) gives minimize's
+    result bit for bit, and best is the best feasible point told."""
+    def fg(X):
+        X = np.atleast_2d(X)
+        return (X * X).sum(axis=1), np.stack([X[:, 0] + 1.0, X[:, 1]], axis=1)
+
+    def f(x):
+        c, g = fg(x)
+        return [c[0], *g[0]]
+
+    r = tmdopt.minimize(f, bounds=[(-5, 5)] * 3, optimizer="de", n_constraints=2,
+                        budget=900, seed=2)
+    opt = tmdopt.Optimizer("de", [(-5, 5)] * 3, seed=2, budget=900, n_constraints=2)
+    while opt.stop is None:
+        X = opt.ask()
+        c, g = fg(X)
+        opt.tell(X, c, g)
+    a = opt.result()
+    same(a, r)
+    assert a.feasible is True and opt.best[1] == r.cost
+    with pytest.raises(ValueError, match="2 constraints"):
+        o = tmdopt.Optimizer("de", [(-5, 5)] * 3, seed=2, budget=900, n_constraints=2)
+        X = o.ask()
+        o.tell(X, fg(X)[0])

@@ -240,5 +240,25 @@ def test_a_constrained_two_objective_callable():
     with pytest.raises(tmdopt.EvaluationError, match=r"3 numbers \(2 objectives, then 1 constraints"):
         tmdopt.minimize(lambda x: [1.0, 2.0], bounds=[(0, 1)], optimizer="nsga2", n_objectives=2,
                         n_constraints=1, budget=100)
-    with pytest.raises(ValueError, match="n_constraints: constraints are for a multi-objective run"):
-        tmdopt.minimize(f, bounds=[(0, 1)], n_constraints=1)
+
+
+def test_a_constrained_cost():
+    """One cost with constraints: the sphere with x0 + 1 <= 0 and x1 <= 0 (pycma's
+    ConstrainedFitnessAL example), optimum (-1, 0, 0) with f = 1. CMA-ES's augmented
+    Lagrangian and L-SHADE's feasibility rules end feasible within 1e-6 (measured in
+    Rust's tests: 1e-8 and 1e-15 at 6000 evaluations); the result says so; Nelder-Mead
+    is refused."""
+    def f(x):
+        return [float(x @ x), float(x[0] + 1.0), float(x[1])]
+
+    for optimizer in ["cma-es", "lshade"]:
+        r = tmdopt.minimize(f, bounds=[(-5, 5)] * 3, optimizer=optimizer, n_constraints=2,
+                            budget=6000, seed=3)
+        assert r.feasible is True and r.max_violation == 0.0, optimizer
+        assert 1.0 <= r.cost < 1.0 + 1e-6, (optimizer, r.cost)
+        assert r.constraints.shape == (2,) and r.constraints[0] <= 0.0
+    with pytest.raises(ValueError, match="nelder-mead does not handle constraints"):
+        tmdopt.minimize(f, bounds=[(-5, 5)] * 3, optimizer="nelder-mead", n_constraints=2,
+                        budget=100)
+    plain = tmdopt.minimize(lambda x: float(x @ x), bounds=[(-5, 5)] * 3, budget=100)
+    assert plain.feasible is None and plain.constraints is None

@@ -52,8 +52,11 @@ class Result:
     evaluated), ``evaluations``, ``iterations``, ``termination`` (``max-evaluations``,
     ``converged``, ``target-reached``, ...), ``trace`` (array (k, 2): evaluations and
     best cost at every improvement), ``front`` (several objectives: dict of ``x``, ``f``,
-    ``violation`` arrays; else ``None``), ``wall_s``, ``hypervolume``, ``error``, and
-    ``report`` (for a ``tmdopt.Problem``: the document ``tmdopt run --json`` prints).
+    ``violation`` arrays; else ``None``), ``wall_s``, ``hypervolume``, ``error``,
+    ``report`` (for a ``tmdopt.Problem``: the document ``tmdopt run --json`` prints), and
+    for a cost with constraints ``feasible``, ``max_violation`` and ``constraints`` (the
+    values ``g(x)`` of the best point; ``cost`` is then the best *feasible* cost, ``inf``
+    when no point was feasible), else ``None``.
     """
 
     x: np.ndarray
@@ -67,6 +70,9 @@ class Result:
     hypervolume: Optional[float] = None
     error: Optional[str] = None
     report: Optional[Dict[str, Any]] = None
+    feasible: Optional[bool] = None
+    max_violation: Optional[float] = None
+    constraints: Optional[np.ndarray] = None
 
     @classmethod
     def _of(cls, d: Dict[str, Any]) -> "Result":
@@ -111,8 +117,12 @@ def minimize(
     shape (k, dim)). A callable needs ``bounds``: a list of ``(low, high)`` pairs, a
     tuple ``(lower, upper)`` of arrays, or a ``scipy.optimize.Bounds``. For several
     objectives give ``n_objectives`` and a multi-objective optimiser (``nsga2``); the
-    callable then returns one row of objectives per point, followed by
-    ``n_constraints`` constraint values ``g(x) <= 0`` where there are any.
+    callable then returns one row of objectives per point. With ``n_constraints``, the
+    row (of the cost, or of the objectives) is followed by that many constraint values
+    ``g(x) <= 0``: one cost is then minimised over its feasible points by an optimiser
+    with constraint handling (``cma-es``'s augmented Lagrangian, ``de``/``lshade``'s
+    feasibility rules or ``constraint_handling="epsilon"``, ``ga``, ``woa``, ``nsga2``,
+    ``random``), and the result's ``cost`` is the best feasible one.
 
     ``budget`` is ``max_evaluations`` or a dict of ``[budget]`` keys; ``options`` the
     optimiser's TOML keys (``{"population_factor": 18}``). ``checkpoint`` is a file

@@ -29,10 +29,6 @@ pub struct SummaryRow {
     /// constrained problem succeeds only with a feasible point (its best cost is the best
     /// feasible one).
     pub success_rate: Option<f64>,
-    /// Share of runs that ended with a feasible point (a constrained problem only; the
-    /// finals of the others are `+inf`, ranked after every feasible one).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub feasible_rate: Option<f64>,
     /// Median evaluations to reach the target, over the successful runs.
     pub median_evals_to_target: Option<f64>,
     /// Median wall time per run (s).
@@ -46,6 +42,10 @@ pub struct SummaryRow {
     /// What `best` … `worst` are: `cost` (the final best cost, lower is better) or, for a
     /// multi-objective problem, `hypervolume` (of the final front, higher is better).
     pub indicator: &'static str,
+    /// Share of runs that ended with a feasible point (a constrained problem only, empty
+    /// otherwise; the finals of the others are `+inf`, ranked after every feasible one).
+    /// The last column, so that earlier columns keep their places.
+    pub feasible_rate: Option<f64>,
 }
 
 /// The runs of one (problem label, optimiser label), in record order.

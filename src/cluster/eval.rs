@@ -310,6 +310,22 @@ impl SingleObjective for Distributed<'_> {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
         self.inner.evaluate(x)
     }
+    fn constraints(&self) -> usize {
+        self.inner.constraints()
+    }
+    fn constraint_names(&self) -> Vec<String> {
+        self.inner.constraint_names()
+    }
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        self.inner.evaluate_multi(x)
+    }
+    fn evaluate_constrained_batch(
+        &self,
+        xs: &[Vec<f64>],
+        out: &mut [Result<MultiValue, EvalError>],
+    ) {
+        self.spread_multi(xs, out);
+    }
     fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
         let Some(world) = self.world().filter(|_| !xs.is_empty()) else {
             return self.inner.evaluate_batch(xs, out);
@@ -361,6 +377,20 @@ impl MultiObjective for Distributed<'_> {
         self.inner.evaluate_multi(x)
     }
     fn evaluate_multi_batch(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
+        self.spread_multi(xs, out);
+    }
+    fn reference_point(&self) -> Option<Vec<f64>> {
+        self.inner.reference_point()
+    }
+    fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
+        self.inner.known_front(n)
+    }
+}
+
+impl Distributed<'_> {
+    /// Objectives and constraints of `xs` across the ranks (a multi-objective problem,
+    /// or a cost with constraints).
+    fn spread_multi(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
         let Some(world) = self.world().filter(|_| !xs.is_empty()) else {
             return self.inner.evaluate_multi_batch(xs, out);
         };
@@ -379,12 +409,6 @@ impl MultiObjective for Distributed<'_> {
             }
             Err(e) => out.iter_mut().for_each(|o| *o = Err(e.clone())),
         }
-    }
-    fn reference_point(&self) -> Option<Vec<f64>> {
-        self.inner.reference_point()
-    }
-    fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
-        self.inner.known_front(n)
     }
 }
 

@@ -58,7 +58,8 @@ pub struct Space {
     pub bounds: Vec<Bounds>,
     /// Number of objectives (1: a cost).
     pub objectives: usize,
-    /// Number of inequality constraints `g(x) <= 0` (multi-objective runs only).
+    /// Number of inequality constraints `g(x) <= 0` (of the objectives, or of the one
+    /// cost: then every point is told with [`Told::Values`]).
     pub constraints: usize,
     /// The type of every variable (empty: all continuous): the points asked are rounded
     /// to valid values of the discrete ones, as a run's evaluations are.
@@ -319,6 +320,16 @@ impl AskTell {
                     format!("one cost per point, but the run has {m} objectives"),
                 ))
             }
+            Told::Costs(_) if self.state.space.constraints > 0 => {
+                return Err(AlgoError::param(
+                    "tell",
+                    format!(
+                        "one cost per point, but the run has {} constraints: tell the cost \
+                         and the constraint values of every point",
+                        self.state.space.constraints
+                    ),
+                ))
+            }
             Told::Values(v) => {
                 let c = self.state.space.constraints;
                 if let Some((i, bad)) = v
@@ -376,10 +387,19 @@ impl AskTell {
     }
 
     fn note_best(&mut self, xs: &[Vec<f64>], values: &Told) {
-        let Told::Costs(costs) = values else {
-            return;
+        let costs: Vec<f64> = match values {
+            Told::Costs(c) => c.clone(),
+            // A constrained cost: only feasible points compete.
+            Told::Values(v) if self.state.space.objectives == 1 => v
+                .iter()
+                .map(|v| match (v.violation() == 0.0, v.objectives.first()) {
+                    (true, Some(&c)) => c,
+                    _ => f64::INFINITY,
+                })
+                .collect(),
+            Told::Values(_) => return,
         };
-        for (x, &c) in xs.iter().zip(costs) {
+        for (x, &c) in xs.iter().zip(&costs) {
             let c = if c.is_nan() { f64::INFINITY } else { c };
             if self.best.as_ref().map_or(true, |(_, b)| c < *b) {
                 self.best = Some((x.clone(), c));
@@ -473,12 +493,6 @@ impl Channel {
         if space.objectives == 0 {
             return Err(AlgoError::param("objectives", "must be at least 1"));
         }
-        if space.objectives == 1 && space.constraints > 0 {
-            return Err(AlgoError::param(
-                "constraints",
-                "constraints need a multi-objective run (objectives >= 2)",
-            ));
-        }
         Ok(Self {
             space,
             to_caller: None,
@@ -553,6 +567,22 @@ impl SingleObjective for Channel {
                 .for_each(|(o, v)| *o = Ok(v.objectives.first().copied().unwrap_or(f64::NAN))),
             Err(e) => out.iter_mut().for_each(|o| *o = Err(e.clone())),
         }
+    }
+
+    fn constraints(&self) -> usize {
+        self.space.constraints
+    }
+
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        MultiObjective::evaluate_multi(self, x)
+    }
+
+    fn evaluate_constrained_batch(
+        &self,
+        xs: &[Vec<f64>],
+        out: &mut [Result<MultiValue, EvalError>],
+    ) {
+        MultiObjective::evaluate_multi_batch(self, xs, out);
     }
 }
 

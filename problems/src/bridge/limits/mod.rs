@@ -154,37 +154,4 @@ impl LimitsConfig {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Limits come out in the fixed order with their values; a bad one names its key.
-    #[test]
-    fn limits_are_checked() {
-        let c = LimitsConfig {
-            max_deck_acceleration_m_s2: Some(3.5),
-            max_stroke_mm: Some(40.0),
-            ..Default::default()
-        };
-        let l = c.check(false).unwrap();
-        assert_eq!(
-            l.iter()
-                .map(|l| (l.quantity.key(), l.value))
-                .collect::<Vec<_>>(),
-            vec![("max_stroke_mm", 40.0), ("max_deck_acceleration_m_s2", 3.5)]
-        );
-        let bad = LimitsConfig {
-            max_stroke_mm: Some(-1.0),
-            ..Default::default()
-        };
-        let e = bad.check(false).unwrap_err().to_string();
-        assert!(
-            e.contains("constraints.max_stroke_mm") && e.contains("-1"),
-            "{e}"
-        );
-        let car = LimitsConfig {
-            max_car_body_acceleration_m_s2: Some(1.0),
-            ..Default::default()
-        };
-        assert!(car.check(false).is_err() && car.check(true).is_ok());
-    }
-}
+mod tests;
