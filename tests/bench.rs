@@ -77,9 +77,11 @@ fn bench_writes_every_output() {
         (f1_woa[0].as_str(), f1_woa[1].as_str(), f1_woa[2].as_str()),
         ("f1", "woa", "6")
     );
-    // The last two columns: the verdict, then what the numbers are.
-    assert_eq!(f1_woa[f1_woa.len() - 2], "reference");
-    assert_eq!(f1_woa.last().unwrap(), "cost");
+    // The last three columns: the verdict, what the numbers are, and the share of
+    // feasible runs (empty: f1 has no constraints).
+    assert_eq!(f1_woa[f1_woa.len() - 3], "reference");
+    assert_eq!(f1_woa[f1_woa.len() - 2], "cost");
+    assert_eq!(f1_woa.last().unwrap(), "");
     let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
     assert!(md.contains("| f16 | random |") && md.contains("better") || md.contains("worse"));
 }

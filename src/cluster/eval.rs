@@ -248,6 +248,28 @@ impl<'a> Distributed<'a> {
     pub(crate) fn size(&self) -> usize {
         self.size
     }
+
+    /// Objectives and constraints of `xs` across the ranks (several, or a cost's).
+    fn spread_multi(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
+        let Some(world) = self.world().filter(|_| !xs.is_empty()) else {
+            return self.inner.evaluate_multi_batch(xs, out);
+        };
+        let m = self.inner.objectives();
+        match self.spread(&world, MULTI, xs, 0) {
+            Ok(results) => {
+                for (o, r) in out.iter_mut().zip(results) {
+                    *o = r.map(|mut v| {
+                        let constraints = v.split_off(m.min(v.len()));
+                        MultiValue {
+                            objectives: v,
+                            constraints,
+                        }
+                    });
+                }
+            }
+            Err(e) => out.iter_mut().for_each(|o| *o = Err(e.clone())),
+        }
+    }
 }
 
 impl Drop for Distributed<'_> {
@@ -384,31 +406,6 @@ impl MultiObjective for Distributed<'_> {
     }
     fn known_front(&self, n: usize) -> Option<Vec<Vec<f64>>> {
         self.inner.known_front(n)
-    }
-}
-
-impl Distributed<'_> {
-    /// Objectives and constraints of `xs` across the ranks (a multi-objective problem,
-    /// or a cost with constraints).
-    fn spread_multi(&self, xs: &[Vec<f64>], out: &mut [Result<MultiValue, EvalError>]) {
-        let Some(world) = self.world().filter(|_| !xs.is_empty()) else {
-            return self.inner.evaluate_multi_batch(xs, out);
-        };
-        let m = self.inner.objectives();
-        match self.spread(&world, MULTI, xs, 0) {
-            Ok(results) => {
-                for (o, r) in out.iter_mut().zip(results) {
-                    *o = r.map(|mut v| {
-                        let constraints = v.split_off(m.min(v.len()));
-                        MultiValue {
-                            objectives: v,
-                            constraints,
-                        }
-                    });
-                }
-            }
-            Err(e) => out.iter_mut().for_each(|o| *o = Err(e.clone())),
-        }
     }
 }
 

@@ -95,7 +95,7 @@ enum ToCaller {
         xs: Vec<Vec<f64>>,
         checkpoint: Option<Box<Checkpoint>>,
     },
-    Done(Result<RunResult, AlgoError>),
+    Done(Result<Box<RunResult>, AlgoError>),
 }
 
 /// An optimiser driven from outside: [`AskTell::ask`] gives the points to evaluate,
@@ -235,7 +235,7 @@ impl AskTell {
                     exec = exec.resume_from(c);
                 }
                 let result = exec.run(optimizer.as_mut());
-                let _ = to_caller.send(ToCaller::Done(result));
+                let _ = to_caller.send(ToCaller::Done(result.map(Box::new)));
             })
             .map_err(|e| AlgoError::param("", format!("cannot start the worker: {e}")))?;
         let mut at = Self {
@@ -430,7 +430,7 @@ impl AskTell {
             }
             Ok(ToCaller::Done(result)) => {
                 self.asked = None;
-                let r = result?;
+                let r = *result?;
                 if !r.best_x.is_empty() && self.state.space.objectives == 1 {
                     // The executor's best is the reference (the same point: both keep
                     // the first of equal costs).

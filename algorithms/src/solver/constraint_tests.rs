@@ -29,10 +29,11 @@ fn cut_sphere() -> FnProblem {
     .with_constraints(2, |x: &[f64]| vec![x[0] + 1.0, x[1]])
 }
 
-/// G06 of the CEC 2006 constrained suite (Liang et al. 2006, Table 1): `f = (x₁ − 10)³
-/// + (x₂ − 20)³` on [13, 100] × [0, 100] with `100 − (x₁ − 5)² − (x₂ − 5)² <= 0` and
-/// `(x₁ − 6)² + (x₂ − 5)² − 82.81 <= 0`; `f* = −6961.8138755801664` at (14.0950…,
-/// 0.8429…), both constraints active. The feasible region is 0.0066 % of the box.
+/// G06 of the CEC 2006 constrained suite (Liang et al. 2006, Table 1):
+/// `f = (x₁ − 10)³ + (x₂ − 20)³` on [13, 100] × [0, 100] with
+/// `100 − (x₁ − 5)² − (x₂ − 5)² <= 0` and `(x₁ − 6)² + (x₂ − 5)² − 82.81 <= 0`;
+/// `f* = −6961.8138755801664` at (14.0950…, 0.8429…), both constraints active. The
+/// feasible region is 0.0066 % of the box.
 fn g06() -> FnProblem {
     FnProblem::new(
         "g06",
@@ -50,7 +51,7 @@ fn g06() -> FnProblem {
     })
 }
 
-const G06_OPTIMUM: f64 = -6961.813_875_580_166_4;
+const G06_OPTIMUM: f64 = -6_961.813_875_580_166_4;
 
 /// A feasible point beats any infeasible one; infeasible ones compare by violation; the
 /// best cost is the best feasible cost (`+inf` until one is feasible) and the trace

@@ -89,7 +89,7 @@
 //!   <https://github.com/CMA-ES/pycma>.
 
 pub mod bounds;
-mod lagrangian;
+pub mod lagrangian;
 pub mod margin;
 pub mod stopping;
 pub mod strategy;
