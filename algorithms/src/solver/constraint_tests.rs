@@ -124,7 +124,7 @@ fn results_report_feasibility() {
 
 /// Each handler, on each problem, ends feasible and near the optimum. The relative
 /// tolerances are about ten times what each reaches at these budgets with seed 3
-/// (measured: cut sphere, CMA-ES 1e-8, DE and L-SHADE 1e-15, GA 2e-4, WOA 2e-2, NSGA-II
+/// (measured: cut sphere, CMA-ES 6e-9, DE and L-SHADE 1e-15, GA 2e-4, WOA 2e-2, NSGA-II
 /// 5e-3, random search 1.04; G06, CMA-ES 4e-8, L-SHADE 2e-15, DE 8e-2, GA 4e-2, WOA 3e-2,
 /// NSGA-II 1.4e-2). A handler that ignored the constraints would report a cost below
 /// the optimum, which fails at once; one that ranked infeasible points as feasible

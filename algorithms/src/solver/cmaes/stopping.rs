@@ -157,9 +157,12 @@ pub(super) struct RunInfo<'a> {
     /// Whether the last decomposition found `C` positive definite.
     pub positive_definite: bool,
     /// Whether the values ranked change with the generation (a constrained cost's
-    /// augmented Lagrangian, whose coefficients adapt): the tests that compare values of
-    /// different generations, TolHistFun and Stagnation, are then off (pycma's example
-    /// of `ConstrainedFitnessAL` turns `tolstagnation` off likewise).
+    /// augmented Lagrangian, whose coefficients adapt): the tests on values, TolHistFun,
+    /// TolFun and Stagnation, are then off, and the run ends on the distribution (TolX
+    /// and the others). pycma's example of `ConstrainedFitnessAL` turns `tolstagnation`
+    /// off likewise; TolFun goes too because at an active constraint the Lagrangian is
+    /// flat to second order where the cost is not (its range 1e-12 leaves the cost
+    /// 1e-7 from the optimum on bbob-constrained-f3, measured).
     pub changing: bool,
 }
 
@@ -180,7 +183,11 @@ pub(super) fn check(
     if !info.changing && hist.best.len() >= tol_hist_len(sp) && range(&hist.best) < TOL_FUN {
         return Some(Criterion::TolHistFun);
     }
-    if !hist.best.is_empty() && range(info.sorted) < TOL_FUN && range(&hist.best) < TOL_FUN {
+    if !info.changing
+        && !hist.best.is_empty()
+        && range(info.sorted) < TOL_FUN
+        && range(&hist.best) < TOL_FUN
+    {
         return Some(Criterion::TolFun);
     }
     if g as usize >= n && hist.equal.len() >= n {
