@@ -130,6 +130,30 @@ fn every_shipped_config_runs() {
             // A million crossings (minutes): tests/robust.rs runs it with a small sample.
             continue;
         }
+        if file == "rail-hslm-tmd-en1991.toml" {
+            // 330 crossings per design (72 s): one train at two speeds here, so that the
+            // shipped EN 1991-2 damping keys still parse and run.
+            let text = std::fs::read_to_string(&path)
+                .unwrap()
+                .replace("speeds = { from = 40.0, to = 120.0, step = 2.5 }", "speeds = [70.0, 80.0]")
+                .replace("trains = [\"HSLM-A1\", \"HSLM-A2\", \"HSLM-A3\", \"HSLM-A4\", \"HSLM-A5\",\n          \"HSLM-A6\", \"HSLM-A7\", \"HSLM-A8\", \"HSLM-A9\", \"HSLM-A10\"]", "trains = [\"HSLM-A1\"]");
+            assert!(
+                text.contains("speeds = [70.0, 80.0]") && text.contains("trains = [\"HSLM-A1\"]")
+            );
+            let dir = tempfile::tempdir().unwrap();
+            let small = dir.path().join(file);
+            std::fs::write(&small, text).unwrap();
+            let v = json_of(&tmdopt(
+                &["run", "--config", small.to_str().unwrap(), "--json"],
+                None,
+            ));
+            assert!(
+                v["best_cost"].as_f64().is_some_and(f64::is_finite),
+                "{file}"
+            );
+            n += 1;
+            continue;
+        }
         if file == "rail-hslm-tmd.toml" {
             // 330 crossings per design (minutes): tests/rail_cli.rs runs it on two trains
             // and three speeds.

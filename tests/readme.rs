@@ -24,6 +24,9 @@ const SLOW: &[&str] = &[
     "study pareto",                                           // tests/study.rs (--quick)
     "study rail",                                             // tests/study.rs (--quick)
     "simulate --design study-paper/results.json",             // needs a study's output
+    // 90 s: 16 speeds of interacting coaches; tests/declared_outputs.rs runs the config
+    // at one speed, tests/rail_cli.rs and tests/bit_pins.rs the speed sweeps.
+    "simulate --config configs/simulate/rail-interaction.toml --speed-range",
 ];
 
 /// The program's name as the README writes it, then the arguments.
