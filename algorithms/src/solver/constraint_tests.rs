@@ -5,17 +5,9 @@
 //! refused; a checkpoint in the middle resumes to the same result.
 
 use crate::core::error::EvalError;
+use crate::solver::test_budget as budget;
 use crate::solver::CATALOGUE;
 use crate::{Bounds, Budget, Evaluator, Executor, FnProblem, Problem};
-
-fn budget(evaluations: u64) -> crate::BudgetLimits {
-    Budget {
-        max_evaluations: Some(evaluations),
-        ..Default::default()
-    }
-    .check()
-    .unwrap()
-}
 
 /// The sphere on [−5, 5]³ with `x₀ + 1 <= 0` and `x₁ <= 0` (pycma's example for
 /// `ConstrainedFitnessAL`): the optimum is (−1, 0, 0), `f* = 1`, with the first

@@ -3,8 +3,9 @@
 //! a mixed-integer ellipsoid that CMA-ES with rounding does not at the same budget.
 
 use crate::core::error::EvalError;
+use crate::solver::test_budget as budget;
 use crate::solver::CATALOGUE;
-use crate::{Bounds, Budget, Executor, FnProblem, Problem, VariableType};
+use crate::{Bounds, Executor, FnProblem, Problem, VariableType};
 
 /// A problem that fails any evaluation of an invalid integer or categorical value.
 fn strict() -> FnProblem {
@@ -28,15 +29,6 @@ fn strict() -> FnProblem {
         VariableType::Categorical,
         VariableType::Integer,
     ])
-}
-
-fn budget(evaluations: u64) -> crate::BudgetLimits {
-    Budget {
-        max_evaluations: Some(evaluations),
-        ..Default::default()
-    }
-    .check()
-    .unwrap()
 }
 
 /// Every optimiser that accepts integer variables runs on the strict problem without one

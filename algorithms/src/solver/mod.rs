@@ -74,6 +74,17 @@ pub mod random;
 pub mod sa;
 pub mod woa;
 
+/// An evaluation budget of `evaluations` (the solver tests' budget).
+#[cfg(test)]
+pub(crate) fn test_budget(evaluations: u64) -> crate::BudgetLimits {
+    crate::Budget {
+        max_evaluations: Some(evaluations),
+        ..Default::default()
+    }
+    .check()
+    .unwrap()
+}
+
 #[cfg(test)]
 mod constraint_tests;
 #[cfg(test)]

@@ -248,6 +248,17 @@ impl BbobConfig {
     }
 }
 
+/// Refuses a function number outside `1..=count` of `suite`, naming `name`.
+pub(crate) fn check_function(suite: &str, function: u32, count: u32) -> Result<(), ConfigError> {
+    if !(1..=count).contains(&function) {
+        return Err(ConfigError::param(
+            "name",
+            format!("{suite} has functions 1 to {count}, got {function}"),
+        ));
+    }
+    Ok(())
+}
+
 /// A BBOB function in one dimension and instance, as a [`Problem`] on `[−5, 5]^D`.
 #[derive(Debug, Clone)]
 pub struct Bbob {
@@ -259,12 +270,7 @@ pub struct Bbob {
 impl Bbob {
     /// Function `function` (1..=24) from its config; errors name the field.
     pub fn new(function: u32, config: &BbobConfig) -> Result<Self, ConfigError> {
-        if !(1..=COUNT).contains(&function) {
-            return Err(ConfigError::param(
-                "name",
-                format!("BBOB has functions 1 to {COUNT}, got {function}"),
-            ));
-        }
+        check_function("BBOB", function, COUNT)?;
         config.check()?;
         Ok(Self {
             model: Model::new(function, config.dim, config.instance),
@@ -366,5 +372,7 @@ impl tmdopt_algorithms::SingleObjective for Bbob {
         }
     }
 }
+#[cfg(test)]
+mod reference_table;
 #[cfg(test)]
 mod tests;

@@ -7,6 +7,7 @@ use tmdopt_algorithms::SingleObjective;
 use tmdopt_algorithms::Problem;
 
 use super::*;
+use crate::bbob::reference_table::{key, parse_vec, rows, Key};
 
 /// `function,dim,instance,x_1;…;x_D,f` rows computed by COCO (scripts/bbob_reference.py).
 const REFERENCE: &str = include_str!("reference.csv");
@@ -23,26 +24,6 @@ const OPTIMA: &str = include_str!("reference_optima.csv");
 /// `T_osz` changes coordinates by up to 10 %, a wrong `Λ^α` exponent changes terms by
 /// factors of `α^(1/(D−1))`.
 const RTOL: f64 = 1e-9;
-
-type Key = (u32, usize, u64);
-
-fn parse_key(fields: &[&str]) -> Key {
-    (
-        fields[0].parse().unwrap(),
-        fields[1].parse().unwrap(),
-        fields[2].parse().unwrap(),
-    )
-}
-
-fn parse_vec(s: &str) -> Vec<f64> {
-    s.split(';').map(|t| t.parse().unwrap()).collect()
-}
-
-fn rows(text: &str) -> impl Iterator<Item = Vec<&str>> {
-    text.lines()
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .map(|l| l.split(',').collect())
-}
 
 /// The problems of the table, built once each.
 fn problems(keys: impl Iterator<Item = Key>) -> BTreeMap<Key, Bbob> {
@@ -67,7 +48,7 @@ fn problems(keys: impl Iterator<Item = Key>) -> BTreeMap<Key, Bbob> {
 #[test]
 fn bbob_values_match_coco() {
     let table: Vec<(Key, Vec<f64>, f64)> = rows(REFERENCE)
-        .map(|r| (parse_key(&r), parse_vec(r[3]), r[4].parse().unwrap()))
+        .map(|r| (key(&r), parse_vec(r[3]), r[4].parse().unwrap()))
         .collect();
     assert!(table.len() >= 1200, "only {} reference rows", table.len());
     let probs = problems(table.iter().map(|(k, _, _)| *k));
@@ -114,7 +95,7 @@ fn bbob_optima_match_coco_and_ioh() {
     let table: Vec<(Key, Vec<f64>, f64, f64)> = rows(OPTIMA)
         .map(|r| {
             (
-                parse_key(&r),
+                key(&r),
                 parse_vec(r[3]),
                 r[4].parse().unwrap(),
                 r[5].parse().unwrap(),

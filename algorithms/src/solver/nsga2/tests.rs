@@ -6,6 +6,7 @@ use super::*;
 use crate::core::error::EvalError;
 use crate::core::problem::{MultiObjective, Objective, Problem};
 use crate::indicators::hypervolume;
+use crate::solver::test_budget as budget;
 use crate::{Budget, Checkpoint, Executor, RunResult};
 
 /// ZDT1 in `n` variables (Zitzler, Deb, Thiele 2000), optionally with the constraint
@@ -69,15 +70,6 @@ fn nsga2(population: usize) -> Nsga2 {
         .check()
         .unwrap(),
     )
-}
-
-fn budget(evaluations: u64) -> crate::BudgetLimits {
-    Budget {
-        max_evaluations: Some(evaluations),
-        ..Default::default()
-    }
-    .check()
-    .unwrap()
 }
 
 fn run_on(threads: usize, p: &dyn Problem, evaluations: u64, seed: u64) -> RunResult {

@@ -97,12 +97,7 @@ impl BbobConstrained {
     /// Function `function` (1..=54) from its config (dimension ≥ 2, instance ≥ 1);
     /// errors name the field.
     pub fn new(function: u32, config: &BbobConfig) -> Result<Self, ConfigError> {
-        if !(1..=COUNT).contains(&function) {
-            return Err(ConfigError::param(
-                "name",
-                format!("bbob-constrained has functions 1 to {COUNT}, got {function}"),
-            ));
-        }
+        crate::bbob::check_function("bbob-constrained", function, COUNT)?;
         config.check()?;
         let (d, instance) = (config.dim, config.instance);
         let kind = (function - 1) / 6 + 1;

@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use tmdopt_algorithms::{Problem, SingleObjective};
 
 use super::*;
+use crate::bbob::reference_table::{key, parse_vec, rows, Key};
 
 /// `function,dim,instance,number_of_constraints,best_value,initial_solution` rows.
 const PROBLEMS: &str = include_str!("reference_problems.csv");
@@ -22,26 +23,6 @@ const POINTS: &str = include_str!("reference.csv");
 /// The initial solution comes from COCO's root finder with relative tolerance 10⁻¹⁰,
 /// which this module replicates step by step; it is compared to 10⁻⁹ absolute.
 const TOL: f64 = 1e-9;
-
-type Key = (u32, usize, u64);
-
-fn rows(text: &str) -> impl Iterator<Item = Vec<&str>> {
-    text.lines()
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .map(|l| l.split(',').collect())
-}
-
-fn key(r: &[&str]) -> Key {
-    (
-        r[0].parse().unwrap(),
-        r[1].parse().unwrap(),
-        r[2].parse().unwrap(),
-    )
-}
-
-fn parse_vec(s: &str) -> Vec<f64> {
-    s.split(';').map(|t| t.parse().unwrap()).collect()
-}
 
 fn build(k: Key) -> BbobConstrained {
     BbobConstrained::new(

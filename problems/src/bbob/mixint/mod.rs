@@ -70,12 +70,7 @@ impl BbobMixint {
     /// Function `function` (1..=24) from its config; errors name the field. The
     /// dimension must be a multiple of 5 below [`LARGESCALE_DIM`].
     pub fn new(function: u32, config: &BbobConfig) -> Result<Self, ConfigError> {
-        if !(1..=COUNT).contains(&function) {
-            return Err(ConfigError::param(
-                "name",
-                format!("bbob-mixint has functions 1 to {COUNT}, got {function}"),
-            ));
-        }
+        crate::bbob::check_function("bbob-mixint", function, COUNT)?;
         let d = config.dim;
         if d == 0 || d % 5 != 0 {
             return Err(ConfigError::param(

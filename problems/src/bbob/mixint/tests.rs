@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use tmdopt_algorithms::{Problem, SingleObjective, VariableType};
 
 use super::*;
+use crate::bbob::reference_table::{key, parse_vec, rows, Key};
 
 /// `function,dim,instance,number_of_integer_variables,lower,upper,best_value,initial_solution`.
 const PROBLEMS: &str = include_str!("reference_problems.csv");
@@ -17,26 +18,6 @@ const POINTS: &str = include_str!("reference.csv");
 /// arity or rounding moves an inner coordinate by at least `8/17 ≈ 0.5`, a wrong
 /// scaling factor changes `f` tenfold.
 const RTOL: f64 = 1e-9;
-
-type Key = (u32, usize, u64);
-
-fn rows(text: &str) -> impl Iterator<Item = Vec<&str>> {
-    text.lines()
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .map(|l| l.split(',').collect())
-}
-
-fn key(r: &[&str]) -> Key {
-    (
-        r[0].parse().unwrap(),
-        r[1].parse().unwrap(),
-        r[2].parse().unwrap(),
-    )
-}
-
-fn parse_vec(s: &str) -> Vec<f64> {
-    s.split(';').map(|t| t.parse().unwrap()).collect()
-}
 
 fn build(k: Key) -> BbobMixint {
     BbobMixint::new(
