@@ -3,10 +3,13 @@
 use serde_json::{Map, Value};
 
 /// The unit of an output field from its name's suffix (`_mm` → mm, `_m_s2` → m/s², `_n` →
-/// N, `_hz` → Hz, `_s` → s); empty for dimensionless fields (DAF, ratios, counts).
+/// N, `_n_m` → N/m, `_ns_m` → N·s/m, `_kg` → kg, `_hz` → Hz, `_s` → s); empty for dimensionless fields (DAF, ratios, counts).
 pub fn unit_of(key: &str) -> &'static str {
-    const SUFFIXES: [(&str, &str); 7] = [
+    const SUFFIXES: [(&str, &str); 10] = [
         ("_mm", "mm"),
+        ("_ns_m", "N·s/m"),
+        ("_n_m", "N/m"),
+        ("_kg", "kg"),
         ("_m_s2", "m/s²"),
         ("_kn", "kN"),
         ("_n", "N"),

@@ -130,9 +130,10 @@ fn every_shipped_config_runs() {
             // A million crossings (minutes): tests/robust.rs runs it with a small sample.
             continue;
         }
-        if file == "rail-hslm-tmd-en1991.toml" {
-            // 330 crossings per design (72 s): one train at two speeds here, so that the
-            // shipped EN 1991-2 damping keys still parse and run.
+        if file == "rail-hslm-tmd-en1991.toml" || file == "rail-hslm-mtmd.toml" {
+            // 330 crossings per design (72 s, 113 s with five TMDs): one train at two
+            // speeds here, so that the shipped EN 1991-2 damping keys and the spread
+            // still parse and run.
             let text = std::fs::read_to_string(&path)
                 .unwrap()
                 .replace("speeds = { from = 40.0, to = 120.0, step = 2.5 }", "speeds = [70.0, 80.0]")

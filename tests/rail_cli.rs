@@ -200,6 +200,47 @@ fn assess_judges_rail_and_road_designs() {
     for f in ["report.md", "assess.json", "speed.svg", "detuning.svg"] {
         assert!(out.join(f).exists(), "{f}");
     }
+    assert!(v.get("single_tmd").is_none(), "one TMD has no comparison");
+
+    // Two TMDs are set against one Den Hartog TMD of their mass, detuned alike.
+    let two = write(
+        d,
+        "two.toml",
+        &format!(
+            "dt = 0.002\n{SPAN}modes = 3\n[vehicle]\ntype = \"train\"\ntrain = \"HSLM-A1\"\n\
+             [road]\nclass = \"smooth\"\n[[tmd]]\nnode = 19\nmass = 4500.0\nk = 3.6e6\nc = 3.0e4\n\
+             [[tmd]]\nnode = 21\nmass = 4500.0\nk = 4.3e6\nc = 3.0e4\n\
+             [assess]\ntrains = [\"HSLM-A1\"]\nspeeds = {{ from = 85.0, to = 95.0, step = 5.0 }}\n"
+        ),
+    );
+    let out = d.join("two-out");
+    let v = json(&[
+        "assess",
+        "--config",
+        &two,
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let one = &v["single_tmd"];
+    assert_eq!(
+        (one["node"].as_u64(), one["mass"].as_f64()),
+        (Some(21), Some(9000.0))
+    );
+    assert_eq!(one["tuning"], "den-hartog");
+    let rows = one["detuning"].as_array().unwrap();
+    assert_eq!(rows.len(), 9);
+    let nominal = rows
+        .iter()
+        .find(|r| r["frequency_factor"] == 1.0 && r["damping_factor"] == 1.0)
+        .unwrap();
+    assert_eq!(nominal["response"], one["worst"][0]);
+    // Den Hartog's TMD of 9 t tames the resonance as the rail design above does.
+    assert!(one["worst"][0].as_f64().unwrap() < 0.5 * without);
+    // Three speeds, one train: no TMDs, the design and its 8 variants, the single TMD and its 8.
+    assert_eq!(v["crossings"], 3 * 19);
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Against one TMD of the same mass"), "{md}");
 
     let road = write(
         d,

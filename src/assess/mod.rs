@@ -16,6 +16,7 @@
 
 mod cases;
 mod config;
+mod detuning;
 mod en1991;
 mod own;
 mod refine;
@@ -24,6 +25,7 @@ mod responses;
 
 use cases::{at_speed, detuned, road_rows};
 pub use config::{AssessConfig, Track};
+pub use detuning::{DetuneRow, SingleTmd};
 pub use responses::Responses;
 use tmdopt_problems::bridge::model::system::Tmd;
 
@@ -73,17 +75,6 @@ pub struct SpeedRow {
     pub with: Responses,
 }
 
-/// One detuned design.
-#[derive(Debug, Clone, Serialize)]
-pub struct DetuneRow {
-    /// Frequency of every TMD relative to the design's.
-    pub frequency_factor: f64,
-    /// Damping of every TMD relative to the design's.
-    pub damping_factor: f64,
-    /// The judged response over the sweep (m/s² for rail, DAF for road).
-    pub response: f64,
-}
-
 /// The fresh roads of one class.
 #[derive(Debug, Clone, Serialize)]
 pub struct RoadRow {
@@ -131,6 +122,10 @@ pub struct AssessReport {
     pub worst_with_refined: Option<refine::RefinedWorst>,
     /// The design detuned.
     pub detuning: Vec<DetuneRow>,
+    /// A design of several TMDs: one TMD of their total mass (Den Hartog), judged and
+    /// detuned alike.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub single_tmd: Option<detuning::SingleTmd>,
     /// Fresh roads of classes A–E (road bridges).
     pub roads: Vec<RoadRow>,
     /// Railway bridges: EN 1991-2 §6.4.6.5 per train and speed, the design values and
@@ -250,16 +245,17 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
     let judged = |r: &Responses| if rail { r.max_deck_acceleration } else { r.daf };
 
     // Detuning: frequency ±20% at the design damping, damping ±50% at the design frequency.
-    let variants: Vec<(f64, f64)> = [0.8, 0.9, 1.1, 1.2]
-        .iter()
-        .map(|&f| (f, 1.0))
-        .chain([0.5, 0.75, 1.25, 1.5].iter().map(|&c| (1.0, c)))
-        .collect();
+    let variants = detuning::variants();
     // Every design at every speed, each crossing built once: without the TMDs, with
     // them, then every detuned variant.
+    // A design of several TMDs is also set against one TMD of their mass, detuned alike.
+    let one = detuning::single_tmd(crossing.beam(), &tmds);
     let designs: Vec<Vec<Tmd>> = [Vec::new(), tmds.clone()]
         .into_iter()
         .chain(variants.iter().map(|&(f, c)| detuned(&tmds, f, c)))
+        .chain(one.iter().flat_map(|t| {
+            std::iter::once(vec![*t]).chain(variants.iter().map(|&(f, c)| detuned(&[*t], f, c)))
+        }))
         .collect();
     let (per_speed_designs, per_train): (Vec<Vec<Responses>>, Vec<_>) = speeds
         .par_iter()
@@ -298,27 +294,19 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
     let worst_without = worst(&|r| judged(&r.without));
     let worst_with = worst(&|r| judged(&r.with));
 
-    let mut detuning: Vec<DetuneRow> = variants
-        .iter()
-        .enumerate()
-        .map(|(k, &(f, c))| DetuneRow {
-            frequency_factor: f,
-            damping_factor: c,
-            response: per_speed_designs
-                .iter()
-                .map(|r| judged(&r[2 + k]))
-                .fold(f64::NEG_INFINITY, f64::max),
-        })
-        .collect();
-    detuning.push(DetuneRow {
-        frequency_factor: 1.0,
-        damping_factor: 1.0,
-        response: worst_with.0,
-    });
-    detuning.sort_by(|x, y| {
-        (x.frequency_factor, x.damping_factor)
-            .partial_cmp(&(y.frequency_factor, y.damping_factor))
-            .expect("finite factors")
+    let detuning_of = |at: usize| detuning::rows(&per_speed_designs, at, &variants, &judged);
+    let detuning = detuning_of(1);
+    let single_tmd = one.map(|t| {
+        let at = 2 + variants.len();
+        detuning::SingleTmd {
+            tuning: "den-hartog",
+            node: t.at,
+            mass: t.mass,
+            k: t.k,
+            c: t.c,
+            worst: detuning::worst(&speeds, &per_speed_designs, at, &judged),
+            detuning: detuning_of(at),
+        }
     });
 
     let limit_daf = code_limit_daf(crossing.beam().span());
@@ -345,7 +333,7 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
         .iter()
         .map(|d| d.response)
         .fold(f64::NEG_INFINITY, f64::max);
-    let crossings = speeds.len() * per_speed * (2 + variants.len())
+    let crossings = speeds.len() * per_speed * designs.len()
         + roads.iter().map(|r| 2 * r.daf_with.len()).sum::<usize>();
     let report = AssessReport {
         tmdopt_version: crate::VERSION,
@@ -371,6 +359,7 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
         worst_without_refined,
         worst_with_refined,
         detuning,
+        single_tmd,
         roads,
         en1991,
         approach_m: cfg.approach_m,

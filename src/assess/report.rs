@@ -91,6 +91,9 @@ pub fn markdown(r: &AssessReport) -> String {
             number(d.response)
         );
     }
+    if let Some(one) = &r.single_tmd {
+        s += &super::detuning::markdown(one, &r.detuning, r.config.tmd.len(), unit);
+    }
     if let Some(c) = &r.en1991 {
         s += &super::en1991::markdown(c);
     }

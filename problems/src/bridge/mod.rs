@@ -14,4 +14,5 @@ pub mod placement;
 pub mod robust;
 pub mod simulate;
 pub mod speeds;
+pub mod spread;
 pub mod time_step;

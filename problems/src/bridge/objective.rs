@@ -24,7 +24,7 @@
 //! reported with its speed and train.
 
 use rayon::prelude::*;
-use tmdopt_algorithms::{Bounds, EvalError, MultiValue, Problem, VariableType};
+use tmdopt_algorithms::{Bounds, EvalError};
 
 use super::limits::{Limit, Quantity};
 use super::model::classical::{design, Method};
@@ -34,6 +34,7 @@ pub use super::performance::{
     code_limit_daf, contact_warning, summarise, tuning, Performance, Tuning,
 };
 use super::placement::{self, Placement};
+use super::spread::Spread;
 use crate::error::{eval_error, ConfigError};
 use tmdopt_structures::ModelError;
 
@@ -131,6 +132,9 @@ pub struct BridgeTmd {
     placements: Vec<Placement>,
     /// Limits on the response as constraints ([`BridgeTmd::with_limits`]).
     limits: Vec<Limit>,
+    /// The TMDs as a frequency spread ([`BridgeTmd::with_spread`]): the design is
+    /// `(r, β, ζ[, s])`, not `(k, c)` per TMD.
+    spread: Option<Spread>,
 }
 
 impl BridgeTmd {
@@ -218,7 +222,38 @@ impl BridgeTmd {
             superposed: None,
             placements: Vec::new(),
             limits: Vec::new(),
+            spread: None,
         })
+    }
+
+    /// Makes the TMDs a frequency spread ([`super::spread`]): the design variables become
+    /// the spread's `(r, β, ζ[, s])`. The layout given to [`BridgeTmd::new`] must be the
+    /// spread's TMDs (their nodes, equal shares of the mass); a spread is not placed.
+    pub fn with_spread(mut self, spread: Spread) -> Result<Self, ConfigError> {
+        if !self.placements.is_empty() {
+            return Err(ConfigError::param(
+                "spread",
+                "the TMDs of a spread hang at given nodes; they are not placed",
+            ));
+        }
+        if spread.count() != self.tmds.len() {
+            return Err(ConfigError::param(
+                "spread.count",
+                format!(
+                    "the layout has {} TMDs, the spread {}",
+                    self.tmds.len(),
+                    spread.count()
+                ),
+            ));
+        }
+        self.bounds = spread.bounds.clone();
+        self.spread = Some(spread);
+        Ok(self)
+    }
+
+    /// The spread of the TMDs, if they are one.
+    pub fn spread(&self) -> Option<&Spread> {
+        self.spread.as_ref()
     }
 
     /// Makes the node of some TMDs a design variable: one variable per placement after
@@ -346,6 +381,9 @@ impl BridgeTmd {
 
     /// The TMDs of design `x`.
     pub fn tmds_at(&self, x: &[f64]) -> Vec<Tmd> {
+        if let Some(s) = &self.spread {
+            return s.tmds(x);
+        }
         let nodes = self.nodes_at(x);
         self.tmds
             .iter()
@@ -500,6 +538,12 @@ impl BridgeTmd {
     /// (the smallest modal mass: the classical choice, the antinode).
     pub fn classical(&self, method: Method) -> Result<Vec<f64>, ConfigError> {
         let beam = self.crossing.beam();
+        if let Some(s) = &self.spread {
+            // One TMD of the total mass at the spread's first node, as a spread of no
+            // bandwidth.
+            let d = design(beam, method, s.total_mass, s.nodes[0])?;
+            return Ok(s.single(d.f, d.zeta));
+        }
         let mut nodes: Vec<usize> = self.tmds.iter().map(|t| t.node).collect();
         let mut node_values = Vec::with_capacity(self.placements.len());
         for p in &self.placements {
@@ -575,113 +619,7 @@ fn tmds_performance(
     Ok(summarise(&r, d_static, tmds))
 }
 
-impl Problem for BridgeTmd {
-    fn name(&self) -> String {
-        "bridge-tmd".into()
-    }
-
-    fn bounds(&self) -> &[Bounds] {
-        &self.bounds
-    }
-
-    fn variable_names(&self) -> Vec<String> {
-        let mut names = tmd_variable_names(self.tmds.len());
-        names.extend(placement::variable_names(&self.placements));
-        names
-    }
-
-    fn variable_units(&self) -> Vec<&'static str> {
-        let mut units = tmd_variable_units(self.tmds.len());
-        units.resize(units.len() + self.placements.len(), "");
-        units
-    }
-
-    fn variable_types(&self) -> Vec<VariableType> {
-        let mut types = vec![VariableType::Continuous; 2 * self.tmds.len()];
-        types.extend(self.placements.iter().map(Placement::variable_type));
-        types
-    }
-
-    fn warnings(&self) -> Vec<String> {
-        self.warnings.clone()
-    }
-
-    fn initial_points(&self) -> Vec<Vec<f64>> {
-        if !self.seed_classical {
-            return Vec::new();
-        }
-        [Method::DenHartog, Method::Warburton]
-            .into_iter()
-            .filter_map(|m| self.classical(m).ok())
-            .collect()
-    }
-
-    fn objective(&self) -> tmdopt_algorithms::Objective<'_> {
-        tmdopt_algorithms::Objective::Single(self)
-    }
-
-    fn as_report(&self) -> Option<&dyn tmdopt_algorithms::Report> {
-        Some(self)
-    }
-}
-
-impl tmdopt_algorithms::SingleObjective for BridgeTmd {
-    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let p = self.performance(x).map_err(eval_error)?;
-        Ok(self.cost(&p))
-    }
-
-    /// With an objective of d_max alone, [`LANES`](super::model::system::LANES) designs
-    /// at a time through each crossing (chunks of the population in parallel); the same
-    /// costs as [`tmdopt_algorithms::SingleObjective::evaluate`], bit for bit.
-    fn constraints(&self) -> usize {
-        self.limits.len()
-    }
-
-    fn constraint_names(&self) -> Vec<String> {
-        self.limits
-            .iter()
-            .map(|l| l.quantity.key().to_string())
-            .collect()
-    }
-
-    /// The cost (the envelope's largest, as [`tmdopt_algorithms::SingleObjective::evaluate`])
-    /// and every limit's `g = q/L − 1` over all crossings.
-    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        let all = self
-            .performances(&self.tmds_at(x), self.needs_deck())
-            .map_err(eval_error)?;
-        let mut cost = self.cost(&all[0]);
-        for p in &all[1..] {
-            let c = self.cost(p);
-            if replaces_worst(c, cost) {
-                cost = c;
-            }
-        }
-        Ok(MultiValue {
-            objectives: vec![cost],
-            constraints: self.limits.iter().map(|l| l.constraint(&all)).collect(),
-        })
-    }
-
-    fn evaluate_batch(&self, xs: &[Vec<f64>], out: &mut [Result<f64, EvalError>]) {
-        let Some(per_d_max) = self.d_max_cost().filter(|_| self.superposed.is_none()) else {
-            xs.par_iter()
-                .zip(out.par_iter_mut())
-                .for_each(|(x, o)| *o = self.evaluate(x));
-            return;
-        };
-        let chunk = super::model::system::LANES;
-        xs.par_chunks(chunk)
-            .zip(out.par_chunks_mut(chunk))
-            .for_each(|(xs, out)| {
-                for (o, c) in out.iter_mut().zip(self.d_max_costs(xs, per_d_max)) {
-                    *o = c;
-                }
-            });
-    }
-}
-
+mod interface;
 mod report;
 mod superposed;
 

@@ -36,6 +36,8 @@ pub use super::placement::NodeChoice;
 use super::placement::Placement;
 use super::robust::{Nominal, RobustBridgeTmd, Statistic, Variable};
 use super::speeds::Speeds;
+use super::spread::Spread;
+pub use super::spread::{MassDistribution, SpreadConfig};
 use super::time_step::TimeStep;
 use crate::build::{BuildContext, Files, ProblemConfig};
 use crate::error::ConfigError;
@@ -101,6 +103,11 @@ pub struct BridgeTmdConfig {
     pub scenario: Option<u32>,
     /// An explicit TMD list instead of a scenario.
     pub tmd: Vec<TmdDesignConfig>,
+    /// `[problem.spread]`: `count` TMDs with a frequency spread instead of a scenario or
+    /// a TMD list, designed by their centre frequency ratio, bandwidth and damping ratio
+    /// ([`super::spread`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spread: Option<SpreadConfig>,
     /// Vehicle speed (m/s). Defaults to 25.
     pub speed: f64,
     /// An envelope over speeds (m/s): `{ from, to, step }` or a list, replacing `speed`;
@@ -189,6 +196,7 @@ impl Default for BridgeTmdConfig {
         Self {
             scenario: None,
             tmd: Vec::new(),
+            spread: None,
             speed: 25.0,
             speeds: None,
             trains: Trains::default(),
@@ -231,6 +239,13 @@ impl BridgeTmdConfig {
         run_seed: u64,
         files: &dyn Files,
     ) -> Result<Box<dyn tmdopt_algorithms::Problem>, ConfigError> {
+        if self.spread.is_some() && (self.objectives.is_some() || self.uncertainty.is_some()) {
+            return Err(ConfigError::param(
+                "spread",
+                "a frequency spread is a design of the deterministic single-objective problem; a \
+                 robust or multi-objective problem does not take it yet",
+            ));
+        }
         if !self.constraints.is_empty() && (self.objectives.is_some() || self.uncertainty.is_some())
         {
             return Err(ConfigError::param(
@@ -374,6 +389,9 @@ impl BridgeTmdConfig {
     /// The TMD layout: every TMD (a placed one at its first candidate) and the placed
     /// ones' candidates, checked against the bridge.
     pub fn layout(&self) -> Result<(Vec<TmdSpec>, Vec<Placement>), ConfigError> {
+        if let Some(spread) = self.spread()? {
+            return Ok((spread.specs(), Vec::new()));
+        }
         Ok(match (self.scenario, self.tmd.is_empty()) {
             (Some(_), false) => {
                 return Err(ConfigError::param(
@@ -418,6 +436,21 @@ impl BridgeTmdConfig {
                 (specs, placements)
             }
         })
+    }
+
+    /// The checked `[problem.spread]`, if given (alone: without a scenario or a TMD list).
+    pub fn spread(&self) -> Result<Option<Spread>, ConfigError> {
+        let Some(spread) = &self.spread else {
+            return Ok(None);
+        };
+        if self.scenario.is_some() || !self.tmd.is_empty() {
+            return Err(ConfigError::param(
+                "spread",
+                "give one of `scenario`, [[problem.tmd]] or [problem.spread]",
+            ));
+        }
+        let beam = self.bridge.check()?;
+        spread.check(beam.nodes(), beam.omega1()).map(Some)
     }
 
     /// The objective with its parameters; errors name `stroke_limit`, `stroke_penalty`.
@@ -472,7 +505,20 @@ impl BridgeTmdConfig {
     /// length does not match the TMD layout (as `best_x`).
     pub fn design(&self, x: &[f64]) -> Result<SimulateConfig, ConfigError> {
         let (specs, placements) = self.layout()?;
-        let values = 2 * specs.len() + placements.len();
+        let spread = self.spread()?;
+        let values = spread
+            .as_ref()
+            .map_or(2 * specs.len() + placements.len(), |s| s.bounds.len());
+        if let Some(s) = spread.as_ref().filter(|s| s.bounds.len() != x.len()) {
+            return Err(ConfigError::param(
+                "best_x",
+                format!(
+                    "a spread's design has {values} values ({}), got {}",
+                    s.variable_names().join(", "),
+                    x.len()
+                ),
+            ));
+        }
         if x.len() != values {
             let placed = if placements.is_empty() {
                 String::new()
@@ -511,17 +557,29 @@ impl BridgeTmdConfig {
             road: self.road.clone(),
             track: self.track.clone(),
             superposition: self.superposition,
-            tmd: specs
-                .iter()
-                .zip(x.chunks_exact(2))
-                .zip(nodes)
-                .map(|((s, kc), node)| TmdConfig {
-                    node,
-                    mass: s.mass,
-                    k: kc[0],
-                    c: kc[1],
-                })
-                .collect(),
+            tmd: match spread {
+                Some(s) => s
+                    .tmds(x)
+                    .into_iter()
+                    .map(|t| TmdConfig {
+                        node: t.at,
+                        mass: t.mass,
+                        k: t.k,
+                        c: t.c,
+                    })
+                    .collect(),
+                None => specs
+                    .iter()
+                    .zip(x.chunks_exact(2))
+                    .zip(nodes)
+                    .map(|((s, kc), node)| TmdConfig {
+                        node,
+                        mass: s.mass,
+                        k: kc[0],
+                        c: kc[1],
+                    })
+                    .collect(),
+            },
         })
     }
 
@@ -565,15 +623,17 @@ impl BridgeTmdConfig {
         }
         let objective = self.objective()?;
         let limits = self.constraints.check(interaction)?;
-        if crossings.len() == 1 {
+        let problem = if crossings.len() == 1 {
             let (c, _) = crossings.pop().expect("one crossing");
-            return BridgeTmd::new(c, specs, objective, self.seed_classical)?
-                .with_placements(placements)?
-                .with_limits(limits)
-                .with_superposition(self.superposition);
-        }
-        BridgeTmd::envelope(crossings, specs, objective, self.seed_classical)?
-            .with_placements(placements)?
+            BridgeTmd::new(c, specs, objective, self.seed_classical)?
+        } else {
+            BridgeTmd::envelope(crossings, specs, objective, self.seed_classical)?
+        };
+        let problem = match self.spread()? {
+            Some(s) => problem.with_spread(s)?,
+            None => problem.with_placements(placements)?,
+        };
+        problem
             .with_limits(limits)
             .with_superposition(self.superposition)
     }

@@ -6,6 +6,7 @@ use crate::bridge::model::system::Contact;
 use approx::assert_relative_eq;
 use tmdopt_algorithms::solver::woa::{Woa, WoaConfig};
 use tmdopt_algorithms::OptimizerConfig;
+use tmdopt_algorithms::Problem as _;
 use tmdopt_algorithms::{Budget, Executor, Optimizer};
 use tmdopt_algorithms::{Report, SingleObjective};
 
