@@ -175,6 +175,10 @@ pub struct RunReport<'a> {
     pub seed: u64,
     /// Known optimum of the problem, if any.
     pub known_optimum: Option<f64>,
+    /// The best-known value of a benchmark problem without a proven optimum (the
+    /// tmdopt-rw suite); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_known: Option<f64>,
     /// What the run produced.
     #[serde(flatten)]
     pub result: &'a RunResult,
@@ -226,6 +230,7 @@ impl<'a> RunReport<'a> {
             variable_types: problem.variable_types(),
             seed: cfg.raw.seed,
             known_optimum: problem.known_optimum(),
+            best_known: problem.best_known(),
             result,
             config: &cfg.raw,
             at_bounds,

@@ -353,6 +353,24 @@ fn runs_that_agree_to_the_tolerance_are_tied_without_a_known_optimum() {
     assert_eq!(col(&rows[2], "vs_reference"), "worse");
 }
 
+/// A tmdopt-rw member is solved within 0.1 % of its best-known value (it has no known
+/// optimum): CMA-ES reaches it on the 2-variable building in 300 evaluations, random
+/// search does not on the 26-variable road bridge.
+#[test]
+fn rw_members_are_solved_near_their_best_known_values() {
+    let (h, rows) = bench_summary("runs = 2\n[budget]\nmax_evaluations = 300\n[[problem]]\nnames = [\"rw-building-1\", \"rw-road-13tmd\"]\n[[optimizer]]\nname = \"cma-es\"\n[[optimizer]]\nname = \"random\"\n");
+    let col = |r: &csv::StringRecord, name: &str| {
+        r[h.iter().position(|c| c == name).unwrap()].to_string()
+    };
+    let row = |p: &str, o: &str| {
+        rows.iter()
+            .find(|r| col(r, "problem") == p && col(r, "optimizer") == o)
+            .unwrap()
+    };
+    assert_eq!(col(row("rw-building-1", "cma-es"), "success_rate"), "1.0");
+    assert_eq!(col(row("rw-road-13tmd", "random"), "success_rate"), "0.0");
+}
+
 /// Runs a bench of `config` (TOML text) quietly in a temporary folder and returns the
 /// header and rows of its summary.csv.
 /// A multi-objective bench compares hypervolumes: the summary's `indicator` is

@@ -116,6 +116,39 @@ fn out_dir_gets_result_and_trace() {
     assert_eq!(rows.last().unwrap().1, v["best_cost"].as_f64().unwrap());
 }
 
+/// Every member of the tmdopt-rw suite has its long-run config in `configs/rw/`, naming
+/// the member, and the config validates (its seed and budget are a run's).
+#[test]
+fn rw_long_run_configs_are_shipped() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/rw");
+    let mut n = 0;
+    for m in tmdopt_problems::rw::SUITE {
+        let path = dir.join(format!("{}.toml", &m.name[3..]));
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let doc: toml::Table = toml::from_str(&text).unwrap();
+        assert_eq!(
+            doc["problem"]["name"].as_str(),
+            Some(m.name),
+            "{}",
+            path.display()
+        );
+        let best = tmdopt_problems::rw::best_known(m.name).unwrap();
+        assert_eq!(best.config, format!("configs/rw/{}.toml", &m.name[3..]));
+        assert!(
+            text.contains("with seeds "),
+            "{}: the seeds tried",
+            path.display()
+        );
+        n += 1;
+    }
+    assert_eq!(
+        n,
+        std::fs::read_dir(&dir).unwrap().count(),
+        "a config of no member"
+    );
+}
+
 /// Every shipped config parses, validates and runs.
 #[test]
 fn every_shipped_config_runs() {

@@ -110,7 +110,8 @@ fn the_log_matches_the_ioh_packages_own() {
                 let r = Executor::new(p.as_ref(), budget.check().unwrap(), 0)
                     .run(&mut Replay(pts, 0))
                     .unwrap();
-                let run = IohRun::from_result(&r, p.known_optimum(), instance).unwrap();
+                let run = IohRun::from_result(&r, &p.variable_types(), p.known_optimum(), instance)
+                    .unwrap();
                 log.add(&IohFunction::of_problem(&name), dim, run);
             }
         }

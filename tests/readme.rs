@@ -21,6 +21,9 @@ const SLOW: &[&str] = &[
     "bench --config configs/bench-classic.toml",              // tests/bench.rs
     "bench --config configs/bench-bbob-10d.toml",             // tests/bench.rs
     "bench --config configs/bench-bbob.toml",                 // tests/bench.rs
+    "bench --config configs/bench-rw.toml",                   // tests/bench.rs (rw)
+    "run --config configs/rail-hslm-mtmd.toml",               // problems' spread tests
+    "assess --config configs/designs/rail-hslm-mtmd-optimum.toml", // tests/rail_cli.rs
     "study pareto",                                           // tests/study.rs (--quick)
     "study rail",                                             // tests/study.rs (--quick)
     "simulate --design study-paper/results.json",             // needs a study's output
@@ -110,6 +113,29 @@ fn every_readme_command_runs_or_is_classified() {
         assert!(
             all.iter().any(|a| a.starts_with(s)),
             "SLOW lists `{s}`, which the README no longer has"
+        );
+    }
+}
+
+/// The README's table of the tmdopt-rw suite has a row for every member, with its IOH id,
+/// dimension and best-known value (to the 6 digits it prints) as the suite records them.
+#[test]
+fn readme_lists_the_rw_suite_with_its_best_known_values() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    for m in tmdopt_problems::rw::SUITE {
+        let row = readme
+            .lines()
+            .find(|l| l.starts_with(&format!("| `{}` |", m.name)))
+            .unwrap_or_else(|| panic!("README lacks a row for {}", m.name));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        assert_eq!(cells[2], m.ioh_id.to_string(), "{row}");
+        let best = tmdopt_problems::rw::best_known(m.name).unwrap().value;
+        let printed: f64 = cells[5].parse().unwrap_or_else(|_| panic!("{row}"));
+        assert!(
+            ((printed - best) / best).abs() < 1e-5,
+            "{}: README {printed}, best known {best}",
+            m.name
         );
     }
 }

@@ -226,6 +226,25 @@ static CATALOGUE: LazyLock<Vec<ProblemEntry>> = LazyLock::new(|| {
         &[],
         "TMDs on a footbridge against the crowd check of HiVoSS or Sétra (largest acceleration)",
     ));
+    // The tmdopt-rw suite logs as 1150 on.
+    all.extend(crate::rw::SUITE.iter().map(|m| {
+        ProblemEntry::with_builder::<crate::rw::RwConfig>(
+            m.ioh_id,
+            m.name,
+            &[],
+            m.summary,
+            move |_, ctx| {
+                let (inner, params) = m.definition()?;
+                let entry = find(&inner).ok_or_else(|| {
+                    ConfigError::param(m.name, format!("definition: unknown problem {inner}"))
+                })?;
+                let problem = entry
+                    .build(&params, ctx)
+                    .map_err(|e| ConfigError::param(m.name, format!("definition: {e}")))?;
+                Ok(m.named(problem))
+            },
+        )
+    }));
     // ZDT1–4, ZDT6, DTLZ1, DTLZ2 log as 1063–1069.
     all.extend(MultiFunction::ALL.iter().zip(1063..).map(|(&f, ioh_id)| {
         ProblemEntry::with_builder::<MultiTestConfig>(
@@ -287,8 +306,11 @@ mod tests {
             assert_eq!(p.name(), e.name, "{}", e.name);
         }
         // bridge, building, sdof, footbridge; F1–F23, shifted F1–F13, BBOB,
-        // bbob-constrained, bbob-mixint, ZDT/DTLZ.
-        assert_eq!(catalogue().len(), 4 + 23 + 13 + 24 + 54 + 24 + 7);
+        // bbob-constrained, bbob-mixint, tmdopt-rw, ZDT/DTLZ.
+        assert_eq!(
+            catalogue().len(),
+            4 + 23 + 13 + 24 + 54 + 24 + crate::rw::SUITE.len() + 7
+        );
     }
 
     /// The 24 BBOB functions are `bbob-f1` … `bbob-f24` with their readable aliases, and

@@ -59,12 +59,43 @@ fn problems(py: Python<'_>) -> PyResult<Vec<Bound<'_, pyo3::types::PyDict>>> {
         .collect()
 }
 
+/// The problems of a benchmark suite: `"rw"` (tmdopt-rw, the real-world TMD problems), a
+/// list of dicts with `name`, `ioh_id`, `summary`, `unit`, `budget` (the default
+/// evaluations of a run) and `best_known` (the value, or `None`), with `x`, `config` and
+/// `seed` of the run that found it.
+#[pyfunction]
+fn suite<'py>(py: Python<'py>, name: &str) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+    if name != "rw" {
+        return Err(errors::input(format!(
+            "suite: unknown suite {name:?}; known: \"rw\" (the bbob suites are the problems bbob-f*, bbob-constrained-f*, bbob-mixint-f*)"
+        )));
+    }
+    tmdopt_problems::rw::SUITE
+        .iter()
+        .map(|m| {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("name", m.name)?;
+            d.set_item("ioh_id", m.ioh_id)?;
+            d.set_item("summary", m.summary)?;
+            d.set_item("unit", m.unit)?;
+            d.set_item("budget", m.budget)?;
+            let b = tmdopt_problems::rw::best_known(m.name);
+            d.set_item("best_known", b.map(|b| b.value))?;
+            d.set_item("x", b.map(|b| b.x.clone()))?;
+            d.set_item("config", b.map(|b| b.config.clone()))?;
+            d.set_item("seed", b.map(|b| b.seed))?;
+            Ok(d)
+        })
+        .collect()
+}
+
 /// The module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", tmdopt::VERSION)?;
     m.add_function(wrap_pyfunction!(optimizers, m)?)?;
     m.add_function(wrap_pyfunction!(problems, m)?)?;
+    m.add_function(wrap_pyfunction!(suite, m)?)?;
     m.add_function(wrap_pyfunction!(minimize::minimize, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::design, m)?)?;

@@ -200,6 +200,13 @@ impl PyProblem {
         self.problem.known_optimum()
     }
 
+    /// The best-known value of a benchmark problem without a proven optimum (the
+    /// `tmdopt-rw` suite), or `None`.
+    #[getter]
+    fn best_known(&self) -> Option<f64> {
+        self.problem.best_known()
+    }
+
     /// The seed it was built with.
     #[getter]
     fn seed(&self) -> u64 {

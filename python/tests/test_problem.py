@@ -116,6 +116,26 @@ def test_attributes():
     assert b.variable_names == ["tmd[0].k", "tmd[0].c"] and b.known_optimum is None
 
 
+def test_the_rw_suite_builds_and_its_best_known_designs_cost_their_values():
+    suite = tmdopt.suite("rw")
+    assert len(suite) == 13 and suite[0]["name"] == "rw-road-s1"
+    assert [m["ioh_id"] for m in suite] == list(range(1150, 1163))
+    names = {m["name"] for m in tmdopt.problems()}
+    for m in suite:
+        assert m["name"] in names
+        assert m["best_known"] > 0 and m["config"] == "configs/rw/" + m["name"][3:] + ".toml"
+    # The cheap members (milliseconds an evaluation) give their best-known values back.
+    for m in suite:
+        if m["name"].startswith("rw-rail"):
+            continue
+        p = tmdopt.Problem(m["name"])
+        assert p.best_known == m["best_known"] and p.known_optimum is None
+        assert p.dim == len(m["x"])
+        assert math.isclose(float(p.evaluate(np.array(m["x"]))), m["best_known"], rel_tol=1e-9)
+    with pytest.raises(ValueError, match="unknown suite"):
+        tmdopt.suite("cec2020")
+
+
 def test_multi_objective_values_and_from_toml(repo):
     p = tmdopt.Problem.from_toml(repo / "configs" / "paper-pareto.toml")
     assert (p.n_objectives, p.seed) == (3, 1)

@@ -8,7 +8,8 @@ Every problem and optimiser of the ``tmdopt`` command line, from Python:
 >>> r.cost - p.known_optimum < 1e-6
 True
 
-- ``problems()``, ``optimizers()``: the catalogues.
+- ``problems()``, ``optimizers()``: the catalogues; ``suite("rw")``: the tmdopt-rw
+  benchmark suite with its best-known values (``Problem("rw-road-s1")`` builds one).
 - ``Problem(name, **params)``: a problem of the catalogue; ``evaluate(X)`` in parallel.
 - ``minimize(fun, ...)``: a run on a ``Problem`` (bit for bit ``tmdopt run``) or on any
   Python callable.
@@ -27,7 +28,7 @@ from typing import Any, Callable, Dict, Optional, Union
 import numpy as np
 
 from . import _core
-from ._core import EvaluationError, Optimizer, Problem, optimizers, problems
+from ._core import EvaluationError, Optimizer, Problem, optimizers, problems, suite
 
 __version__ = _core.__version__
 
@@ -41,6 +42,7 @@ __all__ = [
     "optimizers",
     "problems",
     "simulate",
+    "suite",
 ]
 
 

@@ -19,6 +19,9 @@ class EvaluationError(RuntimeError):
 def problems() -> List[Dict[str, Any]]:
     """The problem catalogue: `name`, `aliases`, `summary`, `ioh_id`."""
 
+def suite(name: str) -> List[Dict[str, Any]]:
+    """A benchmark suite's problems (`"rw"`): `name`, `ioh_id`, `summary`, `unit`, `budget`, `best_known`, `x`, `config`, `seed`."""
+
 def optimizers() -> List[Dict[str, Any]]:
     """The optimiser catalogue: `name`, `aliases`, `summary`, `checkpoints`, `multi_objective`."""
 
@@ -46,6 +49,8 @@ class Problem:
     def objective_names(self) -> List[str]: ...
     @property
     def known_optimum(self) -> Optional[float]: ...
+    @property
+    def best_known(self) -> Optional[float]: ...
     @property
     def seed(self) -> int: ...
     @property

@@ -31,7 +31,8 @@ pub(crate) fn write_logs(
                     Some(i) => (i, r.known_optimum),
                     None => (instance_of(&p.params), problem.known_optimum()),
                 };
-                if let Some(run) = IohRun::from_result(&r.result, optimum, instance) {
+                let types = problem.variable_types();
+                if let Some(run) = IohRun::from_result(&r.result, &types, optimum, instance) {
                     log.add(&function, problem.dim(), run);
                 }
             }

@@ -68,13 +68,19 @@ pub(crate) fn finals(records: &[RunRecord], problem: &str, label: &str) -> Vec<f
         .collect()
 }
 
+/// The relative distance to a best-known value within which a run is solved: 0.1 %.
+pub const BEST_KNOWN_TOLERANCE: f64 = 1e-3;
+
 /// Per (problem, optimiser) statistics, in config order.
 pub fn summarise(plan: &BenchPlan, records: &[RunRecord]) -> Vec<SummaryRow> {
     let mut rows = Vec::new();
     for (p, problem) in &plan.problems {
-        // Per-run instances compare gaps f − f_opt: the target is a gap of 0.
+        // Per-run instances compare gaps f − f_opt: the target is a gap of 0. A
+        // best-known value (tmdopt-rw) is reached within 0.1 % of it (rw's module doc).
         let target = if p.instances.is_empty() {
-            p.target.or(problem.known_optimum())
+            p.target.or(problem.known_optimum()).or(problem
+                .best_known()
+                .map(|b| b + BEST_KNOWN_TOLERANCE * b.abs()))
         } else {
             Some(0.0)
         }

@@ -287,9 +287,6 @@ impl Problem for Distributed<'_> {
     fn bounds(&self) -> &[Bounds] {
         self.inner.bounds()
     }
-    fn dim(&self) -> usize {
-        self.inner.dim()
-    }
     /// The inner problem's kind of objective, evaluated here (spread over the ranks).
     fn objective(&self) -> Objective<'_> {
         match self.inner.objective() {
@@ -299,6 +296,9 @@ impl Problem for Distributed<'_> {
     }
     fn known_optimum(&self) -> Option<f64> {
         self.inner.known_optimum()
+    }
+    fn best_known(&self) -> Option<f64> {
+        self.inner.best_known()
     }
     fn variable_names(&self) -> Vec<String> {
         self.inner.variable_names()

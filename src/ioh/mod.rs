@@ -108,8 +108,8 @@ pub struct Best {
     pub evals: u64,
     /// Its value (`f − f_opt` when the optimum is known).
     pub y: f64,
-    /// The point.
-    pub x: Vec<f64>,
+    /// The point: integer and categorical values as JSON integers.
+    pub x: Vec<serde_json::Value>,
 }
 
 /// One run in the JSON file.
@@ -133,9 +133,14 @@ pub struct IohRun {
 }
 
 impl IohRun {
-    /// The log of a finished run; `optimum` is subtracted from every value when known.
-    /// `None` when nothing was evaluated.
-    pub fn from_result(result: &RunResult, optimum: Option<f64>, instance: u64) -> Option<Self> {
+    /// The log of a finished run of a problem whose variables have `types`; `optimum` is
+    /// subtracted from every value when known. `None` when nothing was evaluated.
+    pub fn from_result(
+        result: &RunResult,
+        types: &[tmdopt_algorithms::VariableType],
+        optimum: Option<f64>,
+        instance: u64,
+    ) -> Option<Self> {
         let best = result.trace.last()?;
         let shift = optimum.unwrap_or(0.0);
         let mut rows: Vec<(u64, f64)> = result
@@ -153,7 +158,12 @@ impl IohRun {
                 best: Best {
                     evals: best.evaluations,
                     y: best.best_cost - shift,
-                    x: result.best_x.clone(),
+                    x: {
+                        let mut x: Vec<serde_json::Value> =
+                            result.best_x.iter().map(|&v| v.into()).collect();
+                        crate::output::integers_as_integers(&mut x, types);
+                        x
+                    },
                 },
             },
             rows,
@@ -341,7 +351,8 @@ pub fn write_run(
     let mut log = IohLog::new(&cfg.optimizer_name, &run_info(cfg)?);
     let function = IohFunction::of_problem(&cfg.problem_name);
     let instance = instance_of(&problem_params);
-    if let Some(run) = IohRun::from_result(result, cfg.problem.known_optimum(), instance) {
+    let types = cfg.problem.variable_types();
+    if let Some(run) = IohRun::from_result(result, &types, cfg.problem.known_optimum(), instance) {
         log.add(&function, cfg.problem.dim(), run);
     }
     log.write(dir)?;

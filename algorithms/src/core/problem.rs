@@ -52,6 +52,13 @@ pub trait Problem: Send + Sync {
         None
     }
 
+    /// The best value known where no optimum is proven: a benchmark's best-known value,
+    /// found by long runs (the `tmdopt-rw` suite), which a run may beat; the default has
+    /// none.
+    fn best_known(&self) -> Option<f64> {
+        None
+    }
+
     /// Names of the design variables, for messages and reports (`tmd[0].k`); the default
     /// is `x[0]`, `x[1]`, ...
     fn variable_names(&self) -> Vec<String> {

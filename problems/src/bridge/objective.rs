@@ -51,6 +51,24 @@ pub struct TmdSpec {
     pub c_bounds: [f64; 2],
 }
 
+impl TmdSpec {
+    /// The layout of a spread for [`BridgeTmd::new`]: every TMD at its node with an equal
+    /// share of the mass (the bounds of k and c are unused: the spread's replace them in
+    /// [`BridgeTmd::with_spread`]).
+    pub fn of_spread(s: &Spread) -> Vec<TmdSpec> {
+        let share = s.total_mass / s.count() as f64;
+        s.nodes
+            .iter()
+            .map(|&node| TmdSpec {
+                node,
+                mass: share,
+                k_bounds: [0.0, 0.0],
+                c_bounds: [0.0, 0.0],
+            })
+            .collect()
+    }
+}
+
 /// The case study's TMD layouts (docs/MODEL.md §4): 3% of the bridge mass in 1, 2 or 3 TMDs.
 pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ConfigError> {
     let t = |node, mass, k: f64, c: f64| TmdSpec {

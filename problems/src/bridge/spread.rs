@@ -22,7 +22,6 @@ use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::Bounds;
 
 use super::model::system::Tmd;
-use super::objective::TmdSpec;
 use crate::error::ConfigError;
 
 /// How the total mass is split between the TMDs of a spread.
@@ -200,22 +199,6 @@ impl SpreadConfig {
 }
 
 impl Spread {
-    /// The layout [`super::objective::BridgeTmd::new`] takes: every TMD at its node with an
-    /// equal share of the mass (the bounds of k and c are unused: the spread's replace
-    /// them).
-    pub fn specs(&self) -> Vec<TmdSpec> {
-        let share = self.total_mass / self.count() as f64;
-        self.nodes
-            .iter()
-            .map(|&node| TmdSpec {
-                node,
-                mass: share,
-                k_bounds: [0.0, 0.0],
-                c_bounds: [0.0, 0.0],
-            })
-            .collect()
-    }
-
     /// Number of TMDs.
     pub fn count(&self) -> usize {
         self.nodes.len()

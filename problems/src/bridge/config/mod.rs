@@ -390,7 +390,7 @@ impl BridgeTmdConfig {
     /// ones' candidates, checked against the bridge.
     pub fn layout(&self) -> Result<(Vec<TmdSpec>, Vec<Placement>), ConfigError> {
         if let Some(spread) = self.spread()? {
-            return Ok((spread.specs(), Vec::new()));
+            return Ok((TmdSpec::of_spread(&spread), Vec::new()));
         }
         Ok(match (self.scenario, self.tmd.is_empty()) {
             (Some(_), false) => {
