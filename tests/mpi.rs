@@ -87,6 +87,26 @@ fn the_robust_bridge_with_a_redrawn_sample_is_bit_identical_on_2_and_3_ranks() {
     same_on_every_rank_count(&write(dir.path(), "robust.toml", &text));
 }
 
+/// A constrained cost (rw-road-stroke: the stroke limit, CMA-ES's augmented Lagrangian)
+/// and a placed TMD on a building (an integer floor, CMA-ES with margin): the constraint
+/// values and the integer variable cross the wire, and the results are one process's.
+#[test]
+fn constrained_and_placed_problems_are_bit_identical_on_2_and_3_ranks() {
+    let dir = tempfile::tempdir().unwrap();
+    let stroke = write(
+        dir.path(),
+        "stroke.toml",
+        "seed = 4\n[problem]\nname = \"rw-road-stroke\"\n[optimizer]\nname = \"cma-es\"\n[budget]\nmax_evaluations = 200\n",
+    );
+    same_on_every_rank_count(&stroke);
+    let placed = write(
+        dir.path(),
+        "placed.toml",
+        "seed = 6\n[problem]\nname = \"building-tmd\"\n[[problem.tmd]]\nfloor = { from = 5, to = 10 }\nmass = 41550.0\nk_bounds = [0.0, 2e6]\nc_bounds = [0.0, 2e5]\n[optimizer]\nname = \"cma-es\"\n[budget]\nmax_evaluations = 300\n",
+    );
+    same_on_every_rank_count(&placed);
+}
+
 #[test]
 fn a_front_is_identical_on_2_and_3_ranks() {
     let dir = tempfile::tempdir().unwrap();

@@ -20,6 +20,16 @@ impl ProblemConfig for BuildingTmdConfig {
                 "give either `objective` (one) or `objectives` (several), not both",
             ));
         }
+        if let Some(i) = self
+            .tmd
+            .iter()
+            .position(|t| matches!(t.floor, super::config::FloorChoice::Range { .. }))
+        {
+            return Err(ConfigError::param(
+                format!("tmd[{i}].floor"),
+                "a TMD placed by the optimiser works with one objective (not with `objectives`): give one floor",
+            ));
+        }
         let masses_vary = self.tmd.iter().any(|t| t.mass_bounds.is_some());
         Ok(Box::new(crate::front::Front(BuildingTmdFront::new(
             BuildingTmd::new(self, ctx)?,

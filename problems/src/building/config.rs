@@ -96,12 +96,28 @@ impl BuildingConfig {
     }
 }
 
+/// `floor` of a `[[problem.tmd]]`: one floor, or a range for the optimiser to choose from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(untagged, expecting = "a floor (1 = lowest), or { from, to }")]
+pub enum FloorChoice {
+    /// A fixed floor (1 = lowest).
+    Floor(usize),
+    /// Any floor of `from..=to`: a design variable `tmd[i].floor` (an integer).
+    Range {
+        /// Lowest floor of the range.
+        from: usize,
+        /// Highest floor of the range.
+        to: usize,
+    },
+}
+
 /// A TMD to design: `[[problem.tmd]]` of `building-tmd`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TmdDesignConfig {
-    /// The floor it sits on (1 = lowest, up to the roof).
-    pub floor: usize,
+    /// The floor it sits on (1 = lowest, up to the roof), or `{ from, to }`: a design
+    /// variable after all the others (`tmd[i].floor`).
+    pub floor: FloorChoice,
     /// Mass (kg); the lower end of `mass_bounds` when those are given.
     #[serde(default)]
     pub mass: Option<f64>,

@@ -15,11 +15,12 @@
 //!   bridge.
 
 use tmdopt_algorithms::stats::{mean_std, quantile};
-use tmdopt_algorithms::{Bounds, EvalError, Problem};
+use tmdopt_algorithms::{Bounds, EvalError, Problem, VariableType};
 
 use super::classical::{tune, Rule};
 use super::config::{
-    BuildingTmdConfig, Excitation, ExcitationType, ObjectiveName, StatisticName, TmdDesignConfig,
+    BuildingTmdConfig, Excitation, ExcitationType, FloorChoice, ObjectiveName, StatisticName,
+    TmdDesignConfig,
 };
 use super::history::Propagator;
 use super::model::{rows_of, Building, Quantity, Tmd};
@@ -188,9 +189,12 @@ impl Objective {
 /// One TMD of the problem: floor, fixed mass or mass bounds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct TmdVar {
+    /// Its floor, or the highest of its range when placed.
     floor: usize,
     mass: f64,
     mass_is_variable: bool,
+    /// A placed TMD's range of floors and the index of its floor variable in `x`.
+    placed: Option<(usize, usize, usize)>,
 }
 
 /// The `building-tmd` problem.
@@ -201,6 +205,7 @@ pub struct BuildingTmd {
     bounds: Vec<Bounds>,
     names: Vec<String>,
     units: Vec<&'static str>,
+    types: Vec<VariableType>,
     excitation: Excitation,
     objective: Objective,
     statistic: Statistic,
@@ -228,7 +233,7 @@ pub fn default_tmd_of(building: &Building) -> TmdDesignConfig {
     let mass = 0.03 * building.total_mass();
     let w1 = building.modes().omega[0];
     TmdDesignConfig {
-        floor: building.floors(),
+        floor: FloorChoice::Floor(building.floors()),
         mass: Some(mass),
         k_bounds: [0.0, 4.0 * mass * w1 * w1],
         c_bounds: [0.0, 2.0 * mass * w1],
@@ -253,7 +258,20 @@ impl BuildingTmd {
         let (mut bounds, mut names, mut units) = (Vec::new(), Vec::new(), Vec::new());
         for (i, t) in tmd_list.iter().enumerate() {
             let f = |k: &str| format!("tmd[{i}].{k}");
-            let floor = check_floor(&f("floor"), t.floor, n)?;
+            let (floor, range) = match t.floor {
+                FloorChoice::Floor(floor) => (check_floor(&f("floor"), floor, n)?, None),
+                FloorChoice::Range { from, to } => {
+                    if from == 0 || from > to || to > n {
+                        return Err(ConfigError::param(
+                            f("floor"),
+                            format!(
+                                "{{ from = {from}, to = {to} }} must be a range of floors in 1..={n}"
+                            ),
+                        ));
+                    }
+                    (to, Some((from, to)))
+                }
+            };
             bounds.push(check_bounds(&f("k_bounds"), t.k_bounds, "N/m")?);
             bounds.push(check_bounds(&f("c_bounds"), t.c_bounds, "N·s/m")?);
             names.extend([f("k"), f("c")]);
@@ -287,7 +305,22 @@ impl BuildingTmd {
                 floor,
                 mass,
                 mass_is_variable: variable,
+                placed: range.map(|(from, to)| (from, to, 0)),
             });
+        }
+        // The floor variables of placed TMDs, after all the others.
+        let mut types = vec![VariableType::Continuous; bounds.len()];
+        for (i, t) in tmds.iter_mut().enumerate() {
+            if let Some((from, to, at)) = t.placed.as_mut() {
+                *at = bounds.len();
+                bounds.push(Bounds {
+                    lower: *from as f64,
+                    upper: *to as f64,
+                });
+                names.push(format!("tmd[{i}].floor"));
+                units.push("");
+                types.push(VariableType::Integer);
+            }
         }
         let time_domain = matches!(
             cfg.excitation.kind,
@@ -352,6 +385,7 @@ impl BuildingTmd {
             bounds,
             names,
             units,
+            types,
             excitation,
             objective,
             statistic,
@@ -380,8 +414,21 @@ impl BuildingTmd {
     /// clamped to the bounds.
     pub fn classical(&self, rule: Rule) -> Result<Vec<f64>, ConfigError> {
         let mut x = Vec::new();
+        let mut floors = Vec::new();
         for t in &self.tmds {
-            let d = tune(&self.building, rule, t.mass, t.floor)?;
+            // A placed TMD goes where the first mode moves most in its range.
+            let floor = match t.placed {
+                None => t.floor,
+                Some((from, to, _)) => {
+                    let phi = self.building.modes().shapes.column(0);
+                    let floor = (from..=to)
+                        .max_by(|&a, &b| phi[a - 1].abs().total_cmp(&phi[b - 1].abs()))
+                        .unwrap_or(to);
+                    floors.push(floor as f64);
+                    floor
+                }
+            };
+            let d = tune(&self.building, rule, t.mass, floor)?;
             let i = x.len();
             x.push(self.bounds[i].clamp(d.tmd.k));
             x.push(self.bounds[i + 1].clamp(d.tmd.c));
@@ -389,6 +436,7 @@ impl BuildingTmd {
                 x.push(t.mass);
             }
         }
+        x.extend(floors);
         Ok(x)
     }
 
@@ -406,12 +454,12 @@ impl BuildingTmd {
                 } else {
                     t.mass
                 };
-                Tmd {
-                    at: t.floor,
-                    mass,
-                    k,
-                    c,
-                }
+                let at = match t.placed {
+                    // The evaluator hands whole numbers within the range; round anyway.
+                    Some((from, to, j)) => (x[j].round() as usize).clamp(from, to),
+                    None => t.floor,
+                };
+                Tmd { at, mass, k, c }
             })
             .collect()
     }
@@ -470,6 +518,10 @@ impl Problem for BuildingTmd {
 
     fn variable_units(&self) -> Vec<&'static str> {
         self.units.clone()
+    }
+
+    fn variable_types(&self) -> Vec<VariableType> {
+        self.types.clone()
     }
 
     fn warnings(&self) -> Vec<String> {
@@ -563,6 +615,9 @@ impl tmdopt_algorithms::Report for BuildingTmd {
             self.statistic.of(&bare_values),
         ));
         for (i, t) in self.tmds(x).iter().enumerate() {
+            if self.tmds[i].placed.is_some() {
+                m.push((format!("tmd[{i}].floor"), t.at as f64));
+            }
             let w1 = self.building.modes().omega[0];
             m.push((
                 format!("tmd[{i}].frequency_ratio"),
@@ -576,3 +631,6 @@ impl tmdopt_algorithms::Report for BuildingTmd {
         m
     }
 }
+
+#[cfg(test)]
+mod placement_tests;
