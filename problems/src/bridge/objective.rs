@@ -557,9 +557,16 @@ impl BridgeTmd {
     pub fn classical(&self, method: Method) -> Result<Vec<f64>, ConfigError> {
         let beam = self.crossing.beam();
         if let Some(s) = &self.spread {
-            // One TMD of the total mass at the spread's first node, as a spread of no
-            // bandwidth.
-            let d = design(beam, method, s.total_mass, s.nodes[0])?;
+            // One TMD of the total mass at the spread's node where the first mode moves
+            // most (the smallest modal mass), as a spread of no bandwidth.
+            let mut best: Option<super::model::classical::Design> = None;
+            for &n in &s.nodes {
+                let d = design(beam, method, s.total_mass, n)?;
+                if best.map_or(true, |b| d.modal_mass < b.modal_mass) {
+                    best = Some(d);
+                }
+            }
+            let d = best.expect("a spread has TMDs");
             return Ok(s.single(d.f, d.zeta));
         }
         let mut nodes: Vec<usize> = self.tmds.iter().map(|t| t.node).collect();

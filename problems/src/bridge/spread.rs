@@ -40,7 +40,7 @@ pub enum MassDistribution {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpreadConfig {
-    /// Number of TMDs (at least 1).
+    /// Number of TMDs (at least 2).
     pub count: usize,
     /// The 1-based node every TMD hangs at, or
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -100,10 +100,13 @@ impl SpreadConfig {
     /// is checked where the TMDs are built ([`super::objective::BridgeTmd::new`]).
     pub fn check(&self, nodes: usize, omega1: f64) -> Result<Spread, ConfigError> {
         let field = |k: &str| format!("spread.{k}");
-        if self.count == 0 {
+        if self.count < 2 {
             return Err(ConfigError::param(
                 field("count"),
-                "must be at least 1, got 0",
+                format!(
+                    "must be at least 2 (one TMD is a [[problem.tmd]]: its bandwidth would do nothing), got {}",
+                    self.count
+                ),
             ));
         }
         let nodes_of = match (self.node, &self.nodes) {

@@ -1,5 +1,5 @@
 //! `tmdopt-rw`: a real-world benchmark suite of TMD design problems with best-known values
-//! (docs/BENCHMARKS.md, the suite's table in the README).
+//! (the README's "The real-world suite" has its table and results).
 //!
 //! Every member is a problem of the catalogue (`bridge-tmd`, `building-tmd`,
 //! `footbridge-tmd`) fixed by a definition file here (`rw/<name>.toml`, its `[problem]`
@@ -90,7 +90,7 @@ pub const SUITE: &[Member] = &[
     member!("road-stroke", 1155, "mm", 500, "Road bridge, 1 TMD with its stroke <= 0.8 mm as a constraint: d_max (2 variables, 1 constraint)"),
     member!("rail-hslm", 1156, "m/s²", 300, "Railway span under HSLM-A1..A10 at 100..120 m/s, 1 TMD: deck acceleration (2 variables)"),
     member!("rail-mtmd", 1157, "m/s²", 400, "Railway span under HSLM-A1..A10, 3 TMDs as a frequency spread: deck acceleration (4 variables)"),
-    member!("rail-placement", 1158, "m/s²", 300, "Two-span railway bridge under HSLM-A1, 1 TMD whose node is a variable: deck acceleration (2 + 1 integer)"),
+    member!("rail-placement", 1158, "m/s²", 300, "Two-span railway bridge under HSLM-A1, 1 TMD whose node is a variable: deck acceleration (2 + 1 categorical)"),
     member!("building-1", 1159, "mm", 500, "10-storey building under stationary ground motion, 1 roof TMD: RMS roof displacement (2 variables)"),
     member!("building-2", 1160, "mm", 1000, "10-storey building, 2 TMDs (floors 9, 10): RMS roof displacement (4 variables)"),
     member!("building-5", 1161, "mm", 2500, "10-storey building, 5 TMDs (floors 6..10): RMS roof displacement (10 variables)"),

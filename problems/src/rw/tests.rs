@@ -36,7 +36,13 @@ fn members_build_under_their_names() {
             .unwrap();
         assert_eq!(p.name(), m.name);
         assert_eq!(p.dim(), dim, "{}", m.name);
-        assert!(m.budget >= 100 * 2, "{}", m.name);
+        // At least 100 evaluations per variable: a default budget any optimiser can use.
+        assert!(
+            m.budget >= 100 * dim as u64,
+            "{}: budget {}",
+            m.name,
+            m.budget
+        );
     }
     let p = build("rw-road-stroke");
     assert_eq!(p.constraints(), 1);

@@ -115,7 +115,7 @@ impl BridgeTmd {
         if self.spread.is_some() {
             // The design variables are the spread's: each TMD as built.
             let each = |f: fn(&super::Tmd) -> f64| tmds.iter().map(f).collect::<Vec<_>>();
-            out.insert("tmd_mass_kg".into(), json!(each(|t| t.mass)));
+            out.insert("tmd_masses_kg".into(), json!(each(|t| t.mass)));
             out.insert("tmd_k_n_m".into(), json!(each(|t| t.k)));
             out.insert("tmd_c_ns_m".into(), json!(each(|t| t.c)));
         }

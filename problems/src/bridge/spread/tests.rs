@@ -167,8 +167,8 @@ fn bad_spreads_name_the_field() {
         error(serde_json::json!({ "spread": v }))
     };
     assert_eq!(
-        s(serde_json::json!({"count": 0})),
-        "spread.count: must be at least 1, got 0"
+        s(serde_json::json!({"count": 1})),
+        "spread.count: must be at least 2 (one TMD is a [[problem.tmd]]: its bandwidth would do nothing), got 1"
     );
     assert!(s(serde_json::json!({"nodes": [1, 2, 3]})).starts_with("spread.nodes: give either"));
     assert_eq!(

@@ -67,7 +67,10 @@ fn the_floor_variable_follows_its_range() {
 /// the TMD on the roof (the RMS roof displacement falls floor by floor towards it: the
 /// first mode's shape); the classical seed goes there too; and CMA-ES with margin over
 /// (k, c, floor) from the middle of the box ends on the roof with the cost of the
-/// roof-only optimum (1e-6 relative: both converge to the same smooth minimum).
+/// roof-only optimum. The tolerance, 1e-5 relative, is loose for two CMA-ES runs of 1 500
+/// evaluations on the same smooth 2-D minimum in (k, c) (rw-building-1's long runs agree
+/// to 1e-13), and over 100 times below the step to floor 9 (0.16 % at this tuning,
+/// checked), so a run stuck a floor down fails it.
 #[test]
 fn placement_on_a_building_finds_the_roof() {
     let p = sadek(serde_json::json!({"from": 1, "to": 10})).unwrap();
@@ -93,8 +96,10 @@ fn placement_on_a_building_finds_the_roof() {
     let placed = run(&p);
     assert_eq!(placed.best_x[2], 10.0, "{:?}", placed.best_x);
     let roof = run(&sadek(serde_json::json!(10)).unwrap());
+    let step = (costs[8] - costs[9]) / costs[9];
+    assert!(step > 100.0 * 1e-5, "floor 9 is {step} above the roof");
     assert!(
-        ((placed.best_cost - roof.best_cost) / roof.best_cost).abs() < 1e-6,
+        ((placed.best_cost - roof.best_cost) / roof.best_cost).abs() < 1e-5,
         "{} vs {}",
         placed.best_cost,
         roof.best_cost
