@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 use tmdopt_problems::bridge::model::beam::Beam;
-use tmdopt_problems::bridge::model::classical::{design, Method};
+use tmdopt_problems::bridge::model::classical::{antinode_design, Method};
 use tmdopt_problems::bridge::model::system::Tmd;
 
 use super::Responses;
@@ -108,11 +108,8 @@ pub(super) fn single_tmd(beam: &Beam, tmds: &[Tmd]) -> Option<Tmd> {
         return None;
     }
     let mass: f64 = tmds.iter().map(|t| t.mass).sum();
-    let best = tmds
-        .iter()
-        .filter_map(|t| design(beam, Method::DenHartog, mass, t.at).ok())
-        .min_by(|a, b| a.modal_mass.total_cmp(&b.modal_mass))?;
-    Some(best.into())
+    let nodes: Vec<usize> = tmds.iter().map(|t| t.at).collect();
+    antinode_design(beam, Method::DenHartog, mass, &nodes).map(Tmd::from)
 }
 
 /// The Markdown section: the design against the single TMD, detuned alike.

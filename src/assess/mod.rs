@@ -283,16 +283,9 @@ pub fn assess(args: AssessArgs) -> anyhow::Result<i32> {
             with: r[1],
         })
         .collect();
-    let worst = |f: &dyn Fn(&SpeedRow) -> f64| {
-        rows.iter()
-            .map(|r| (f(r), r.speed))
-            .fold(
-                (f64::NEG_INFINITY, 0.0),
-                |m, v| if v.0 > m.0 { v } else { m },
-            )
-    };
-    let worst_without = worst(&|r| judged(&r.without));
-    let worst_with = worst(&|r| judged(&r.with));
+    // Designs 0 and 1 of every speed: without the TMDs and with them.
+    let worst_without = detuning::worst(&speeds, &per_speed_designs, 0, &judged);
+    let worst_with = detuning::worst(&speeds, &per_speed_designs, 1, &judged);
 
     let detuning_of = |at: usize| detuning::rows(&per_speed_designs, at, &variants, &judged);
     let detuning = detuning_of(1);

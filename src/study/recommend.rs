@@ -235,16 +235,7 @@ pub fn recommend(
         id: chosen.id.clone(),
         design: chosen.label.clone(),
         speed,
-        tmd: chosen
-            .tmds
-            .iter()
-            .map(|t| TmdConfig {
-                node: t.at,
-                mass: t.mass,
-                k: t.k,
-                c: t.c,
-            })
-            .collect(),
+        tmd: chosen.tmds.iter().map(|&t| TmdConfig::from(t)).collect(),
         mass_ratio: mass / bridge_mass,
         tmd_frequency_ratio: chosen.tuning.iter().map(|t| t.frequency_ratio).collect(),
         tmd_damping_ratio: chosen.tuning.iter().map(|t| t.damping_ratio).collect(),

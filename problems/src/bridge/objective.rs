@@ -27,7 +27,7 @@ use rayon::prelude::*;
 use tmdopt_algorithms::{Bounds, EvalError};
 
 use super::limits::{Limit, Quantity};
-use super::model::classical::{design, Method};
+use super::model::classical::{antinode_design, design, Method};
 use super::model::system::{check_tmd, Crossing, Response, Tmd, TrainLoads};
 use super::model::timestep::check_time_step;
 pub use super::performance::{
@@ -559,29 +559,19 @@ impl BridgeTmd {
         if let Some(s) = &self.spread {
             // One TMD of the total mass at the spread's node where the first mode moves
             // most (the smallest modal mass), as a spread of no bandwidth.
-            let mut best: Option<super::model::classical::Design> = None;
-            for &n in &s.nodes {
-                let d = design(beam, method, s.total_mass, n)?;
-                if best.map_or(true, |b| d.modal_mass < b.modal_mass) {
-                    best = Some(d);
-                }
-            }
-            let d = best.expect("a spread has TMDs");
+            let d = antinode_design(beam, method, s.total_mass, &s.nodes).ok_or_else(|| {
+                ConfigError::param(
+                    "spread.node",
+                    "no node of the spread moves in the first mode",
+                )
+            })?;
             return Ok(s.single(d.f, d.zeta));
         }
         let mut nodes: Vec<usize> = self.tmds.iter().map(|t| t.node).collect();
         let mut node_values = Vec::with_capacity(self.placements.len());
         for p in &self.placements {
             let mass = self.tmds[p.tmd].mass;
-            let mut best: Option<(f64, usize)> = None;
-            for &n in &p.nodes {
-                if let Ok(d) = design(beam, method, mass, n) {
-                    if best.map_or(true, |(m, _)| d.modal_mass < m) {
-                        best = Some((d.modal_mass, n));
-                    }
-                }
-            }
-            let node = best.map_or(p.nodes[0], |(_, n)| n);
+            let node = antinode_design(beam, method, mass, &p.nodes).map_or(p.nodes[0], |d| d.node);
             nodes[p.tmd] = node;
             node_values.push(p.value_of(node));
         }

@@ -65,6 +65,20 @@ impl From<Design> for Tmd {
     }
 }
 
+/// The design of `method` for a TMD of `mass` (kg) at the node of `nodes` where the
+/// first mode moves most (the smallest modal mass: the antinode among them; the first of
+/// equal ones); `None` when none of them can take one (supports, nodes the first mode
+/// does not move).
+pub fn antinode_design(beam: &Beam, method: Method, mass: f64, nodes: &[usize]) -> Option<Design> {
+    nodes
+        .iter()
+        .filter_map(|&n| design(beam, method, mass, n).ok())
+        .fold(None, |best: Option<Design>, d| match best {
+            Some(b) if b.modal_mass <= d.modal_mass => Some(b),
+            _ => Some(d),
+        })
+}
+
 /// Designs a TMD of `mass` (kg) at 1-based `node`.
 pub fn design(beam: &Beam, method: Method, mass: f64, node: usize) -> Result<Design, ModelError> {
     positive("mass", mass, "kg")?;

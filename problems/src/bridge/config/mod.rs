@@ -27,7 +27,7 @@ pub use uncertainty::{DistributionName, StatisticName, UncertaintyConfig, Variab
 pub use vehicle::{TruckConfig, VehicleConfig};
 
 use super::limits::LimitsConfig;
-use super::model::system::Contact;
+use super::model::system::{Contact, Tmd};
 use super::model::train::Train;
 use super::model::trains::Trains;
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
@@ -558,28 +558,22 @@ impl BridgeTmdConfig {
             track: self.track.clone(),
             superposition: self.superposition,
             tmd: match spread {
-                Some(s) => s
-                    .tmds(x)
-                    .into_iter()
-                    .map(|t| TmdConfig {
-                        node: t.at,
-                        mass: t.mass,
-                        k: t.k,
-                        c: t.c,
-                    })
-                    .collect(),
+                Some(s) => s.tmds(x),
                 None => specs
                     .iter()
                     .zip(x.chunks_exact(2))
                     .zip(nodes)
-                    .map(|((s, kc), node)| TmdConfig {
-                        node,
+                    .map(|((s, kc), at)| Tmd {
+                        at,
                         mass: s.mass,
                         k: kc[0],
                         c: kc[1],
                     })
                     .collect(),
-            },
+            }
+            .into_iter()
+            .map(TmdConfig::from)
+            .collect(),
         })
     }
 

@@ -41,6 +41,17 @@ impl From<TmdConfig> for Tmd {
     }
 }
 
+impl From<Tmd> for TmdConfig {
+    fn from(t: Tmd) -> TmdConfig {
+        TmdConfig {
+            node: t.at,
+            mass: t.mass,
+            k: t.k,
+            c: t.c,
+        }
+    }
+}
+
 /// One crossing (`tmdopt simulate`); an empty file is the paper case without TMD.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
