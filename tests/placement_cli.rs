@@ -1,7 +1,8 @@
 //! TMD placement end to end (issue 35): `tmdopt run` of configs/bridge-placement.toml
 //! reports the node variable's type and writes it as a JSON integer, `simulate --design`
 //! puts the TMD at the node the run chose, and an optimiser that cannot search integers
-//! is refused naming the variable.
+//! is refused naming the variable; a mass budget chooses the number of TMDs and their
+//! nodes.
 
 mod common;
 
@@ -78,4 +79,45 @@ fn optimisers_of_continuous_variables_are_refused() {
             ],
         );
     }
+}
+
+/// configs/bridge-mass-budget.toml: 1 to 3 TMDs sharing the paper's 4498.2 kg, each
+/// with its node, tuning and share, and the count a variable. Every seed's run finds one
+/// TMD of the whole mass at midspan (node 18), as good as rw-road-s1's best-known value
+/// (0.38375 mm, 10000 evaluations of the 2 variables at node 18): with 800 evaluations of
+/// the 13 variables, seeds 0–2 come within 0.11 % of it, so 0.2 % leaves room without
+/// letting a split that costs more (rw-road-s2's best-known is 1.2 % worse) pass.
+#[test]
+fn a_mass_budget_run_chooses_how_many_tmds_and_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("configs/bridge-mass-budget.toml")
+        .unwrap()
+        .replace("max_evaluations = 3000", "max_evaluations = 800");
+    assert!(text.contains("= 800"));
+    let cfg = write(dir.path(), "budget.toml", &text);
+    let out = dir.path().join("run");
+    let v = json(&[
+        "run",
+        "--config",
+        &cfg,
+        "--json",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let names = v["variable_names"].as_array().unwrap();
+    assert_eq!(names.len(), 13);
+    assert_eq!(names[12], "mass_budget.count");
+    assert_eq!(v["variable_types"][12], "integer");
+    assert_eq!(v["variable_types"][9], "integer");
+    assert_eq!(v["best_x"][12].as_u64(), Some(1));
+    assert_eq!(v["tmd_nodes"], serde_json::json!([18]));
+    assert_eq!(v["tmd_masses_kg"], serde_json::json!([4498.2]));
+    let cost = v["best_cost"].as_f64().unwrap();
+    assert!(cost < 0.38375 * 1.002, "{cost}");
+    let result = out.join("result.json");
+    let o = tmdopt(&["simulate", "--design", result.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(s["dynamic_max_mm"], v["dynamic_max_mm"]);
 }

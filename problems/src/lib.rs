@@ -35,6 +35,7 @@ pub mod footbridge;
 pub mod front;
 pub mod multi;
 pub mod oscillator;
+pub mod range;
 pub mod rw;
 pub mod structure;
 pub mod structures;

@@ -26,74 +26,20 @@
 use rayon::prelude::*;
 use tmdopt_algorithms::{Bounds, EvalError};
 
+use super::budget::Budget;
 use super::limits::{Limit, Quantity};
 use super::model::classical::{antinode_design, design, Method};
 use super::model::system::{check_tmd, Crossing, Response, Tmd, TrainLoads};
 use super::model::timestep::check_time_step;
+use super::parameters::Parameters;
 pub use super::performance::{
     code_limit_daf, contact_warning, summarise, tuning, Performance, Tuning,
 };
 use super::placement::{self, Placement};
 use super::spread::Spread;
+pub use super::tmd_spec::{scenario, TmdSpec};
 use crate::error::{eval_error, ConfigError};
 use tmdopt_structures::ModelError;
-
-/// One TMD to design: where it hangs, its mass and the search box of (k, c).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TmdSpec {
-    /// 1-based node.
-    pub node: usize,
-    /// Mass (kg).
-    pub mass: f64,
-    /// Stiffness bounds (N/m).
-    pub k_bounds: [f64; 2],
-    /// Damping bounds (N·s/m).
-    pub c_bounds: [f64; 2],
-}
-
-impl TmdSpec {
-    /// The layout of a spread for [`BridgeTmd::new`]: every TMD at its node with an equal
-    /// share of the mass (the bounds of k and c are unused: the spread's replace them in
-    /// [`BridgeTmd::with_spread`]).
-    pub fn of_spread(s: &Spread) -> Vec<TmdSpec> {
-        let share = s.total_mass / s.count() as f64;
-        s.nodes
-            .iter()
-            .map(|&node| TmdSpec {
-                node,
-                mass: share,
-                k_bounds: [0.0, 0.0],
-                c_bounds: [0.0, 0.0],
-            })
-            .collect()
-    }
-}
-
-/// The case study's TMD layouts (docs/MODEL.md §4): 3% of the bridge mass in 1, 2 or 3 TMDs.
-pub fn scenario(n: u32) -> Result<Vec<TmdSpec>, ConfigError> {
-    let t = |node, mass, k: f64, c: f64| TmdSpec {
-        node,
-        mass,
-        k_bounds: [0.0, k],
-        c_bounds: [0.0, c],
-    };
-    match n {
-        1 => Ok(vec![t(18, 4498.2, 3e8, 3e5)]),
-        2 => Ok(vec![
-            t(15, 2249.1, 1.5e8, 1.5e5),
-            t(21, 2249.1, 1.5e8, 1.5e5),
-        ]),
-        3 => Ok(vec![
-            t(15, 1499.4, 1e8, 1e5),
-            t(18, 1499.4, 1e8, 1e5),
-            t(21, 1499.4, 1e8, 1e5),
-        ]),
-        other => Err(ConfigError::param(
-            "scenario",
-            format!("must be 1, 2 or 3, got {other}"),
-        )),
-    }
-}
 
 /// What to minimise.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -150,9 +96,9 @@ pub struct BridgeTmd {
     placements: Vec<Placement>,
     /// Limits on the response as constraints ([`BridgeTmd::with_limits`]).
     limits: Vec<Limit>,
-    /// The TMDs as a frequency spread ([`BridgeTmd::with_spread`]): the design is
-    /// `(r, β, ζ[, s])`, not `(k, c)` per TMD.
-    spread: Option<Spread>,
+    /// The TMDs as a frequency spread ([`BridgeTmd::with_spread`]) or a mass budget
+    /// ([`BridgeTmd::with_budget`]): the design is their variables, not `(k, c)` per TMD.
+    parameters: Option<Parameters>,
 }
 
 impl BridgeTmd {
@@ -240,38 +186,61 @@ impl BridgeTmd {
             superposed: None,
             placements: Vec::new(),
             limits: Vec::new(),
-            spread: None,
+            parameters: None,
         })
     }
 
     /// Makes the TMDs a frequency spread ([`super::spread`]): the design variables become
     /// the spread's `(r, β, ζ[, s])`. The layout given to [`BridgeTmd::new`] must be the
-    /// spread's TMDs (their nodes, equal shares of the mass); a spread is not placed.
-    pub fn with_spread(mut self, spread: Spread) -> Result<Self, ConfigError> {
+    /// spread's TMDs ([`Parameters::specs`]); a spread is not placed.
+    pub fn with_spread(self, spread: Spread) -> Result<Self, ConfigError> {
+        self.with_parameters(Parameters::Spread(spread), "spread")
+    }
+
+    /// Makes the TMDs a mass budget ([`super::budget`]): the design variables become the
+    /// budget's. The layout given to [`BridgeTmd::new`] must be the budget's TMDs
+    /// ([`Parameters::specs`]); its nodes are placed by the budget, not by
+    /// [`BridgeTmd::with_placements`].
+    pub fn with_budget(self, budget: Budget) -> Result<Self, ConfigError> {
+        self.with_parameters(Parameters::Budget(budget), "mass_budget")
+    }
+
+    fn with_parameters(mut self, p: Parameters, key: &str) -> Result<Self, ConfigError> {
         if !self.placements.is_empty() {
             return Err(ConfigError::param(
-                "spread",
-                "the TMDs of a spread hang at given nodes; they are not placed",
+                key,
+                "the TMDs' nodes are the section's; a [[problem.tmd]] placement does not apply",
             ));
         }
-        if spread.count() != self.tmds.len() {
+        if p.specs().len() != self.tmds.len() {
             return Err(ConfigError::param(
-                "spread.count",
+                key,
                 format!(
-                    "the layout has {} TMDs, the spread {}",
+                    "the layout has {} TMDs, the {key} {}",
                     self.tmds.len(),
-                    spread.count()
+                    p.specs().len()
                 ),
             ));
         }
-        self.bounds = spread.bounds.clone();
-        self.spread = Some(spread);
+        self.bounds = p.bounds().to_vec();
+        self.parameters = Some(p);
         Ok(self)
     }
 
     /// The spread of the TMDs, if they are one.
     pub fn spread(&self) -> Option<&Spread> {
-        self.spread.as_ref()
+        match &self.parameters {
+            Some(Parameters::Spread(s)) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The mass budget of the TMDs, if they are one.
+    pub fn budget(&self) -> Option<&Budget> {
+        match &self.parameters {
+            Some(Parameters::Budget(b)) => Some(b),
+            _ => None,
+        }
     }
 
     /// Makes the node of some TMDs a design variable: one variable per placement after
@@ -399,8 +368,8 @@ impl BridgeTmd {
 
     /// The TMDs of design `x`.
     pub fn tmds_at(&self, x: &[f64]) -> Vec<Tmd> {
-        if let Some(s) = &self.spread {
-            return s.tmds(x);
+        if let Some(p) = &self.parameters {
+            return p.tmds(x);
         }
         let nodes = self.nodes_at(x);
         self.tmds
@@ -556,16 +525,8 @@ impl BridgeTmd {
     /// (the smallest modal mass: the classical choice, the antinode).
     pub fn classical(&self, method: Method) -> Result<Vec<f64>, ConfigError> {
         let beam = self.crossing.beam();
-        if let Some(s) = &self.spread {
-            // One TMD of the total mass at the spread's node where the first mode moves
-            // most (the smallest modal mass), as a spread of no bandwidth.
-            let d = antinode_design(beam, method, s.total_mass, &s.nodes).ok_or_else(|| {
-                ConfigError::param(
-                    "spread.node",
-                    "no node of the spread moves in the first mode",
-                )
-            })?;
-            return Ok(s.single(d.f, d.zeta));
+        if let Some(p) = &self.parameters {
+            return p.classical(beam, method);
         }
         let mut nodes: Vec<usize> = self.tmds.iter().map(|t| t.node).collect();
         let mut node_values = Vec::with_capacity(self.placements.len());

@@ -14,6 +14,10 @@ use tmdopt_algorithms::{Bounds, VariableType};
 
 use super::model::beam::Beam;
 use crate::error::ConfigError;
+use crate::range::IndexRange;
+
+/// The error of a TMD given neither `node` nor `nodes`.
+pub const MISSING_NODE: &str = "missing: a node, `{ from, to }` or a `nodes` list";
 
 /// `node` of a `[[problem.tmd]]`: one node, or a range to choose from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -22,12 +26,7 @@ pub enum NodeChoice {
     /// A fixed 1-based node.
     Node(usize),
     /// Any node of `from..=to` (1-based): a design variable.
-    Range {
-        /// First node of the range.
-        from: usize,
-        /// Last node of the range.
-        to: usize,
-    },
+    Range(IndexRange),
 }
 
 /// The nodes one TMD may take.
@@ -48,7 +47,17 @@ impl Placement {
         list: Option<&[usize]>,
         beam: &Beam,
     ) -> Result<Option<Self>, ConfigError> {
-        let field = format!("tmd[{tmd}]");
+        Self::resolve_in(&format!("tmd[{tmd}]"), tmd, choice, list, beam)
+    }
+
+    /// [`Placement::resolve`] with errors under `field` (`field.node`, `field.nodes[j]`).
+    pub fn resolve_in(
+        field: &str,
+        tmd: usize,
+        choice: Option<NodeChoice>,
+        list: Option<&[usize]>,
+        beam: &Beam,
+    ) -> Result<Option<Self>, ConfigError> {
         let exists = |n: usize| n >= 1 && n <= beam.nodes();
         let nodes = match (choice, list) {
             (Some(_), Some(_)) => {
@@ -57,14 +66,9 @@ impl Placement {
                     "give either `node` or `nodes`, not both",
                 ))
             }
-            (None, None) => {
-                return Err(ConfigError::param(
-                    format!("{field}.node"),
-                    "missing: a node, `{ from, to }` or a `nodes` list",
-                ))
-            }
+            (None, None) => return Err(ConfigError::param(format!("{field}.node"), MISSING_NODE)),
             (Some(NodeChoice::Node(_)), None) => return Ok(None),
-            (Some(NodeChoice::Range { from, to }), None) => {
+            (Some(NodeChoice::Range(IndexRange { from, to })), None) => {
                 if from > to || !exists(from) || !exists(to) {
                     return Err(ConfigError::param(
                         format!("{field}.node"),

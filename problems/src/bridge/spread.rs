@@ -21,6 +21,8 @@
 use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::Bounds;
 
+use super::model::beam::Beam;
+use super::model::classical::{antinode_design, Method};
 use super::model::system::Tmd;
 use crate::error::ConfigError;
 
@@ -95,10 +97,10 @@ pub struct Spread {
 }
 
 impl SpreadConfig {
-    /// Validates the spread for a bridge of `nodes` nodes and first circular frequency
-    /// `omega1` (rad/s); errors name the field (`spread.count`, …). Whether a node moves
-    /// is checked where the TMDs are built ([`super::objective::BridgeTmd::new`]).
-    pub fn check(&self, nodes: usize, omega1: f64) -> Result<Spread, ConfigError> {
+    /// Validates the spread for `beam`; errors name the field (`spread.count`,
+    /// `spread.node`, …).
+    pub fn check(&self, beam: &Beam) -> Result<Spread, ConfigError> {
+        let (nodes, omega1) = (beam.nodes(), beam.omega1());
         let field = |k: &str| format!("spread.{k}");
         if self.count < 2 {
             return Err(ConfigError::param(
@@ -139,25 +141,20 @@ impl SpreadConfig {
                 format!("node {n} does not exist; nodes are 1..={nodes}"),
             ));
         }
+        if let Some(n) = nodes_of.iter().find(|&&n| beam.is_support(n)) {
+            return Err(ConfigError::param(
+                field(if self.node.is_some() { "node" } else { "nodes" }),
+                format!("node {n} is a support and does not move"),
+            ));
+        }
         if !(self.total_mass.is_finite() && self.total_mass > 0.0) {
             return Err(ConfigError::param(
                 field("total_mass"),
                 format!("must be a positive mass (kg), got {}", self.total_mass),
             ));
         }
-        let range = |key: &str, [lo, hi]: [f64; 2], min: f64, max: f64, open: bool| {
-            let inside = |v: f64| v.is_finite() && v >= min && v <= max && !(open && v == min);
-            if !(inside(lo) && inside(hi)) || lo > hi {
-                let low = if open { "(" } else { "[" };
-                return Err(ConfigError::param(
-                    field(key),
-                    format!("must be [min, max] within {low}{min}, {max}], got [{lo}, {hi}]"),
-                ));
-            }
-            Ok(Bounds {
-                lower: lo,
-                upper: hi,
-            })
+        let range = |key: &str, b: [f64; 2], min: f64, max: f64, open: bool| {
+            bounds_within(&field(key), b, min, max, open)
         };
         let mut bounds = vec![
             range(
@@ -199,6 +196,29 @@ impl SpreadConfig {
             bounds,
         })
     }
+}
+
+/// `[lo, hi]` of field `field` as bounds within `[min, max]` (`(min, max]` if `open`),
+/// finite and ordered; the error names the field and the values.
+pub(super) fn bounds_within(
+    field: &str,
+    [lo, hi]: [f64; 2],
+    min: f64,
+    max: f64,
+    open: bool,
+) -> Result<Bounds, ConfigError> {
+    let inside = |v: f64| v.is_finite() && v >= min && v <= max && !(open && v == min);
+    if !(inside(lo) && inside(hi)) || lo > hi {
+        let low = if open { "(" } else { "[" };
+        return Err(ConfigError::param(
+            field,
+            format!("must be [min, max] within {low}{min}, {max}], got [{lo}, {hi}]"),
+        ));
+    }
+    Ok(Bounds {
+        lower: lo,
+        upper: hi,
+    })
 }
 
 impl Spread {
@@ -246,6 +266,19 @@ impl Spread {
             .zip(&self.bounds)
             .for_each(|(v, b)| *v = b.clamp(*v));
         x
+    }
+
+    /// The classical seed: one TMD of the total mass designed by `method` at the
+    /// spread's node where the first mode moves most (the smallest modal mass), as a
+    /// spread of no bandwidth.
+    pub fn classical(&self, beam: &Beam, method: Method) -> Result<Vec<f64>, ConfigError> {
+        let d = antinode_design(beam, method, self.total_mass, &self.nodes).ok_or_else(|| {
+            ConfigError::param(
+                "spread.node",
+                "no node of the spread moves in the first mode",
+            )
+        })?;
+        Ok(self.single(d.f, d.zeta))
     }
 
     /// Names of the variables.

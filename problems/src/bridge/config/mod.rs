@@ -9,6 +9,7 @@
 
 pub mod beam;
 mod damping;
+mod layout;
 pub mod road;
 pub mod simulate;
 pub mod track;
@@ -26,17 +27,18 @@ pub use track::TrackConfig;
 pub use uncertainty::{DistributionName, StatisticName, UncertaintyConfig, VariableConfig};
 pub use vehicle::{TruckConfig, VehicleConfig};
 
+pub use super::budget::{CountChoice, MassBudgetConfig};
 use super::limits::LimitsConfig;
 use super::model::system::{Contact, Tmd};
 use super::model::train::Train;
 use super::model::trains::Trains;
 use super::objective::{scenario, BridgeTmd, Objective, TmdSpec};
+use super::parameters::Parameters;
 use super::pareto::{BridgeTmdFront, FrontSettings, Inner, ParetoObjective};
 pub use super::placement::NodeChoice;
 use super::placement::Placement;
 use super::robust::{Nominal, RobustBridgeTmd, Statistic, Variable};
 use super::speeds::Speeds;
-use super::spread::Spread;
 pub use super::spread::{MassDistribution, SpreadConfig};
 use super::time_step::TimeStep;
 use crate::build::{BuildContext, Files, ProblemConfig};
@@ -108,6 +110,11 @@ pub struct BridgeTmdConfig {
     /// ([`super::spread`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spread: Option<SpreadConfig>,
+    /// `[problem.mass_budget]`: up to `count` TMDs sharing `total_mass`, their tuning,
+    /// mass shares, nodes and number designed ([`super::budget`]), instead of a
+    /// scenario, a TMD list or a spread.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass_budget: Option<MassBudgetConfig>,
     /// Vehicle speed (m/s). Defaults to 25.
     pub speed: f64,
     /// An envelope over speeds (m/s): `{ from, to, step }` or a list, replacing `speed`;
@@ -197,6 +204,7 @@ impl Default for BridgeTmdConfig {
             scenario: None,
             tmd: Vec::new(),
             spread: None,
+            mass_budget: None,
             speed: 25.0,
             speeds: None,
             trains: Trains::default(),
@@ -239,12 +247,19 @@ impl BridgeTmdConfig {
         run_seed: u64,
         files: &dyn Files,
     ) -> Result<Box<dyn tmdopt_algorithms::Problem>, ConfigError> {
-        if self.spread.is_some() && (self.objectives.is_some() || self.uncertainty.is_some()) {
-            return Err(ConfigError::param(
-                "spread",
-                "a frequency spread is a design of the deterministic single-objective problem; a \
-                 robust or multi-objective problem does not take it yet",
-            ));
+        for (key, given, what) in [
+            ("spread", self.spread.is_some(), "a frequency spread"),
+            ("mass_budget", self.mass_budget.is_some(), "a mass budget"),
+        ] {
+            if given && (self.objectives.is_some() || self.uncertainty.is_some()) {
+                return Err(ConfigError::param(
+                    key,
+                    format!(
+                        "{what} is a design of the deterministic single-objective problem; a \
+                         robust or multi-objective problem does not take it yet"
+                    ),
+                ));
+            }
         }
         if !self.constraints.is_empty() && (self.objectives.is_some() || self.uncertainty.is_some())
         {
@@ -369,90 +384,6 @@ impl BridgeTmdConfig {
         })
     }
 
-    /// The TMD layout of a problem whose nodes are fixed (the robust and multi-objective
-    /// problems): a placed TMD is refused, naming its `node` or `nodes`.
-    fn specs(&self) -> Result<Vec<TmdSpec>, ConfigError> {
-        let (specs, placements) = self.layout()?;
-        if let Some(p) = placements.first() {
-            let t = &self.tmd[p.tmd];
-            let key = if t.nodes.is_some() { "nodes" } else { "node" };
-            return Err(ConfigError::param(
-                format!("tmd[{}].{key}", p.tmd),
-                "a TMD placed by the optimiser works with the single-objective, \
-                 deterministic bridge-tmd only (not with [problem.uncertainty] or `objectives`): \
-                 give one node",
-            ));
-        }
-        Ok(specs)
-    }
-
-    /// The TMD layout: every TMD (a placed one at its first candidate) and the placed
-    /// ones' candidates, checked against the bridge.
-    pub fn layout(&self) -> Result<(Vec<TmdSpec>, Vec<Placement>), ConfigError> {
-        if let Some(spread) = self.spread()? {
-            return Ok((TmdSpec::of_spread(&spread), Vec::new()));
-        }
-        Ok(match (self.scenario, self.tmd.is_empty()) {
-            (Some(_), false) => {
-                return Err(ConfigError::param(
-                    "scenario",
-                    "give either a scenario or a [[problem.tmd]] list, not both",
-                ))
-            }
-            (s, true) => (scenario(s.unwrap_or(1))?, Vec::new()),
-            (None, false) => {
-                let placed = self
-                    .tmd
-                    .iter()
-                    .any(|t| t.nodes.is_some() || matches!(t.node, Some(NodeChoice::Range { .. })));
-                let beam = if placed {
-                    Some(self.bridge.check()?)
-                } else {
-                    None
-                };
-                let mut specs = Vec::with_capacity(self.tmd.len());
-                let mut placements = Vec::new();
-                for (i, t) in self.tmd.iter().enumerate() {
-                    let node = match (&beam, t.node) {
-                        (Some(beam), _) => {
-                            match Placement::resolve(i, t.node, t.nodes.as_deref(), beam)? {
-                                Some(p) => {
-                                    let first = p.nodes[0];
-                                    placements.push(p);
-                                    first
-                                }
-                                None => fixed_node(i, t.node)?,
-                            }
-                        }
-                        (None, node) => fixed_node(i, node)?,
-                    };
-                    specs.push(TmdSpec {
-                        node,
-                        mass: t.mass,
-                        k_bounds: t.k_bounds,
-                        c_bounds: t.c_bounds,
-                    });
-                }
-                (specs, placements)
-            }
-        })
-    }
-
-    /// The checked `[problem.spread]`, if given (alone: without a scenario or a TMD list).
-    pub fn spread(&self) -> Result<Option<Spread>, ConfigError> {
-        let Some(spread) = &self.spread else {
-            return Ok(None);
-        };
-        if self.scenario.is_some() || !self.tmd.is_empty() {
-            return Err(ConfigError::param(
-                "spread",
-                "give one of `scenario`, [[problem.tmd]] or [problem.spread]",
-            ));
-        }
-        let beam = self.bridge.check()?;
-        spread.check(beam.nodes(), beam.omega1()).map(Some)
-    }
-
     /// The objective with its parameters; errors name `stroke_limit`, `stroke_penalty`.
     fn objective(&self) -> Result<Objective, ConfigError> {
         Ok(match self.objective {
@@ -494,86 +425,6 @@ impl BridgeTmdConfig {
                 }
                 Objective::StrokeLimited { limit, weight }
             }
-        })
-    }
-
-    /// The crossing that scores design `x` (k (N/m), c (N·s/m) per TMD, as in `best_x`)
-    /// as a [`SimulateConfig`]: the problem's speed, time step, bridge, vehicle and road
-    /// with the designed TMDs. For a robust problem this is the nominal crossing (one
-    /// road, the nominal bridge and speed), not its sample; for an envelope its first
-    /// speed and first train. Errors name `x` when its
-    /// length does not match the TMD layout (as `best_x`).
-    pub fn design(&self, x: &[f64]) -> Result<SimulateConfig, ConfigError> {
-        let (specs, placements) = self.layout()?;
-        let spread = self.spread()?;
-        let values = spread
-            .as_ref()
-            .map_or(2 * specs.len() + placements.len(), |s| s.bounds.len());
-        if let Some(s) = spread.as_ref().filter(|s| s.bounds.len() != x.len()) {
-            return Err(ConfigError::param(
-                "best_x",
-                format!(
-                    "a spread's design has {values} values ({}), got {}",
-                    s.variable_names().join(", "),
-                    x.len()
-                ),
-            ));
-        }
-        if x.len() != values {
-            let placed = if placements.is_empty() {
-                String::new()
-            } else {
-                format!(" and a node for each of the {} placed", placements.len())
-            };
-            return Err(ConfigError::param(
-                "best_x",
-                format!(
-                    "the layout has {} TMDs, so a design has {values} values (k, c per TMD{placed}), got {}",
-                    specs.len(),
-                    x.len()
-                ),
-            ));
-        }
-        let fixed: Vec<usize> = specs.iter().map(|s| s.node).collect();
-        let nodes = super::placement::nodes_of(&fixed, &placements, x);
-        // An envelope's nominal crossing: its first speed and first train.
-        let speed = match &self.speeds {
-            Some(s) => s.speeds("speeds")?[0],
-            None => self.speed,
-        };
-        let vehicle = match self.trains.first() {
-            Some(t) => self.train_vehicle(*t, 0)?,
-            None => self.vehicle.clone(),
-        };
-        Ok(SimulateConfig {
-            speed,
-            dt: self.dt,
-            contact: self.contact,
-            bridge: self.bridge.clone(),
-            vehicle,
-            vehicles: self.vehicles.clone(),
-            approach_m: self.approach_m,
-            tail_s: self.tail_s,
-            road: self.road.clone(),
-            track: self.track.clone(),
-            superposition: self.superposition,
-            tmd: match spread {
-                Some(s) => s.tmds(x),
-                None => specs
-                    .iter()
-                    .zip(x.chunks_exact(2))
-                    .zip(nodes)
-                    .map(|((s, kc), at)| Tmd {
-                        at,
-                        mass: s.mass,
-                        k: kc[0],
-                        c: kc[1],
-                    })
-                    .collect(),
-            }
-            .into_iter()
-            .map(TmdConfig::from)
-            .collect(),
         })
     }
 
@@ -623,8 +474,9 @@ impl BridgeTmdConfig {
         } else {
             BridgeTmd::envelope(crossings, specs, objective, self.seed_classical)?
         };
-        let problem = match self.spread()? {
-            Some(s) => problem.with_spread(s)?,
+        let problem = match self.parameters()? {
+            Some(Parameters::Spread(s)) => problem.with_spread(s)?,
+            Some(Parameters::Budget(b)) => problem.with_budget(b)?,
             None => problem.with_placements(placements)?,
         };
         problem
@@ -665,17 +517,6 @@ impl BridgeTmdConfig {
             approach_m: self.approach_m,
             tail_s: self.tail_s,
         }
-    }
-}
-
-/// The fixed node of `[[problem.tmd]]` `i` (`node` given as one node).
-fn fixed_node(i: usize, node: Option<NodeChoice>) -> Result<usize, ConfigError> {
-    match node {
-        Some(NodeChoice::Node(n)) => Ok(n),
-        _ => Err(ConfigError::param(
-            format!("tmd[{i}].node"),
-            "missing: a node, `{ from, to }` or a `nodes` list",
-        )),
     }
 }
 

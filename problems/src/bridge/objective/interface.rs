@@ -19,8 +19,8 @@ impl Problem for BridgeTmd {
     }
 
     fn variable_names(&self) -> Vec<String> {
-        if let Some(s) = &self.spread {
-            return s.variable_names();
+        if let Some(p) = &self.parameters {
+            return p.variable_names();
         }
         let mut names = tmd_variable_names(self.tmds.len());
         names.extend(placement::variable_names(&self.placements));
@@ -28,7 +28,8 @@ impl Problem for BridgeTmd {
     }
 
     fn variable_units(&self) -> Vec<&'static str> {
-        if self.spread.is_some() {
+        if self.parameters.is_some() {
+            // Ratios, shares, nodes and counts.
             return vec![""; self.bounds.len()];
         }
         let mut units = tmd_variable_units(self.tmds.len());
@@ -37,8 +38,8 @@ impl Problem for BridgeTmd {
     }
 
     fn variable_types(&self) -> Vec<VariableType> {
-        if self.spread.is_some() {
-            return vec![VariableType::Continuous; self.bounds.len()];
+        if let Some(p) = &self.parameters {
+            return p.variable_types();
         }
         let mut types = vec![VariableType::Continuous; 2 * self.tmds.len()];
         types.extend(self.placements.iter().map(Placement::variable_type));

@@ -112,8 +112,8 @@ impl BridgeTmd {
         out.insert("tmd_damping_ratio".into(), json!(zeta));
         out.insert("tmd_max_stroke_mm".into(), json!(mm));
         out.insert("tmd_max_force_n".into(), json!(p.tmd_max_force));
-        if self.spread.is_some() {
-            // The design variables are the spread's: each TMD as built.
+        if self.parameters.is_some() {
+            // The design variables are the spread's or the budget's: each TMD as built.
             let each = |f: fn(&super::Tmd) -> f64| tmds.iter().map(f).collect::<Vec<_>>();
             out.insert("tmd_masses_kg".into(), json!(each(|t| t.mass)));
             out.insert("tmd_k_n_m".into(), json!(each(|t| t.k)));

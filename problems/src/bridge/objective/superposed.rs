@@ -26,7 +26,17 @@ impl BridgeTmd {
                  superposition = false",
             ));
         }
-        let applies = applies && self.placements.is_empty();
+        let placed = !self.placements.is_empty()
+            || self.parameters.as_ref().is_some_and(|p| !p.fixed_nodes());
+        if on == Some(true) && placed {
+            return Err(ConfigError::param(
+                "superposition",
+                "the axles' loads depend on the TMDs' nodes, which a mass budget's node \
+                 variables or number of TMDs change from design to design: set \
+                 superposition = false",
+            ));
+        }
+        let applies = applies && !placed;
         if on == Some(true) && !applies {
             return Err(ConfigError::param(
                 "superposition",

@@ -82,6 +82,11 @@ fn bad_placements_name_the_field() {
         ),
         ("", "tmd[0].node: missing"),
         ("node = -1", "a 1-based node, or { from, to }"),
+        // An unknown key of the range is refused, not ignored.
+        (
+            "node = { from = 2, to = 24, step = 2 }",
+            "a 1-based node, or { from, to }",
+        ),
     ] {
         let e = err(&format!("{tmd}\n{kc}"));
         assert!(e.contains(field), "{tmd}: {e}");

@@ -191,17 +191,16 @@ fn bad_spreads_name_the_field() {
         s(serde_json::json!({"node": 99})),
         "spread.node: node 99 does not exist; nodes are 1..=35"
     );
-    assert!(
-        s(serde_json::json!({"node": 1})).contains("support"),
-        "{}",
-        s(serde_json::json!({"node": 1}))
+    assert_eq!(
+        s(serde_json::json!({"node": 1})),
+        "spread.node: node 1 is a support and does not move"
     );
     let both = error(serde_json::json!({
         "scenario": 2, "spread": {"count": 2, "node": 18, "total_mass": 1.0}
     }));
     assert_eq!(
         both,
-        "spread: give one of `scenario`, [[problem.tmd]] or [problem.spread]"
+        "spread: give one of `scenario`, [[problem.tmd]], [problem.spread] or [problem.mass_budget]"
     );
     let robust = params_from::<BridgeTmdConfig>(&serde_json::json!({
         "spread": {"count": 2, "node": 18, "total_mass": 1.0},
