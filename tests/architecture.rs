@@ -447,7 +447,7 @@ fn library_files_stay_small() {
         ("problems/src/bbob/functions.rs", 900),
         // The building's schema with its hand-written excitation table; to become a
         // tagged enum with its own module (issue 30, what is left).
-        ("problems/src/building/config.rs", 850),
+        ("problems/src/building/config.rs", 800),
     ];
     for dir in ["algorithms/src", "problems/src", "structures/src"] {
         for (path, text) in files(dir) {

@@ -28,7 +28,7 @@ use crate::bbob::mixint::BbobMixint;
 use crate::bbob::{self, Bbob, BbobConfig};
 use crate::bridge::config::BridgeTmdConfig;
 pub use crate::build::{params_from, BuildContext, Files, NoFiles, ProblemConfig};
-use crate::building::config::BuildingTmdConfig;
+use crate::building::tmd_config::BuildingTmdConfig;
 use crate::error::ConfigError;
 use crate::multi::{MultiFunction, MultiTest, MultiTestConfig};
 use crate::testfns::{Function, TestFunction, TestFunctionConfig};

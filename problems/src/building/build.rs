@@ -3,9 +3,10 @@
 
 use tmdopt_algorithms::Problem;
 
-use super::config::{BuildingTmdConfig, ObjectiveName};
+use super::config::ObjectiveName;
 use super::pareto::BuildingTmdFront;
 use super::problem::BuildingTmd;
+use super::tmd_config::BuildingTmdConfig;
 use crate::build::{BuildContext, ProblemConfig};
 use crate::error::ConfigError;
 
@@ -23,11 +24,18 @@ impl ProblemConfig for BuildingTmdConfig {
         if let Some(i) = self
             .tmd
             .iter()
-            .position(|t| matches!(t.floor, super::config::FloorChoice::Range { .. }))
+            .position(|t| matches!(t.floor, super::config::FloorChoice::Range(_)))
         {
             return Err(ConfigError::param(
                 format!("tmd[{i}].floor"),
                 "a TMD placed by the optimiser works with one objective (not with `objectives`): give one floor",
+            ));
+        }
+        if !self.constraints.is_empty() {
+            return Err(ConfigError::param(
+                "constraints",
+                "limits are constraints of the single-objective problem; a front \
+                 (`objectives`) does not take them",
             ));
         }
         let masses_vary = self.tmd.iter().any(|t| t.mass_bounds.is_some());

@@ -2,7 +2,7 @@
 //!
 //! `[problem.building]` ([`BuildingConfig`]), `[[problem.tmd]]` ([`TmdDesignConfig`]),
 //! `[problem.excitation]` ([`ExcitationConfig`]) and the `[problem]` table of
-//! `building-tmd` ([`BuildingTmdConfig`]); [`SimulateBuildingConfig`] is a simulation
+//! `building-tmd` ([`super::tmd_config::BuildingTmdConfig`]); [`SimulateBuildingConfig`] is a simulation
 //! config with the same sections at the top level and fixed TMDs ([`TmdConfig`]). Field
 //! paths in errors are relative to the problem's section.
 
@@ -16,6 +16,7 @@ use super::stationary::Spectrum;
 use super::synthetic::{Envelope, Synthetic};
 use crate::build::Files;
 use crate::error::ConfigError;
+use crate::range::IndexRange;
 use tmdopt_structures::building::model::check_floor;
 use tmdopt_structures::validate::{non_negative, positive};
 
@@ -103,12 +104,7 @@ pub enum FloorChoice {
     /// A fixed floor (1 = lowest).
     Floor(usize),
     /// Any floor of `from..=to`: a design variable `tmd[i].floor` (an integer).
-    Range {
-        /// Lowest floor of the range.
-        from: usize,
-        /// Highest floor of the range.
-        to: usize,
-    },
+    Range(IndexRange),
 }
 
 /// A TMD to design: `[[problem.tmd]]` of `building-tmd`.
@@ -727,61 +723,6 @@ pub enum StatisticName {
     /// The quantile q over the records.
     #[serde(rename = "quantile")]
     Quantile,
-}
-
-/// `[problem]` of `name = "building-tmd"`. Defaults: the Sadek et al. (1997) 10-storey
-/// building with one roof TMD of 3% of the building's mass, Kanai–Tajimi ground motion,
-/// objective `rms-top-displacement`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct BuildingTmdConfig {
-    /// `rms-top-displacement` (default), `rms-drift`, `peak-top-displacement`,
-    /// `peak-drift`, `peak-acceleration` or `stroke-limited`.
-    pub objective: ObjectiveName,
-    /// `[problem.building]`.
-    pub building: BuildingConfig,
-    /// `[[problem.tmd]]`: the TMDs to design. Without any: one on the roof of 3% of the
-    /// building's mass, `k_bounds = [0, 4 m_d ω₁²]`, `c_bounds = [0, 2 m_d ω₁]`.
-    pub tmd: Vec<TmdDesignConfig>,
-    /// `[problem.excitation]`.
-    pub excitation: ExcitationConfig,
-    /// Over synthetic records: `mean` (default), `mean+std` or `quantile`.
-    pub statistic: StatisticName,
-    /// q of `quantile`. Defaults to 0.95.
-    pub quantile: f64,
-    /// κ of `mean+std`. Defaults to 2.
-    pub kappa: f64,
-    /// Stroke limit (m) of `stroke-limited`: RMS stroke for stationary excitation, peak
-    /// stroke for records.
-    pub stroke_limit: Option<f64>,
-    /// Penalty weight of `stroke-limited`. Defaults to 100.
-    pub stroke_penalty: f64,
-    /// Put the classical designs (Den Hartog, Warburton, Sadek, Tsai–Lin) in the initial
-    /// population. Defaults to false.
-    pub seed_classical: bool,
-    /// Several objectives instead of `objective` (2 or 3 of `tmd-mass`,
-    /// `rms-top-displacement`, `rms-drift`, `peak-top-displacement`, `peak-drift`,
-    /// `peak-acceleration`, `stroke`; see `building::pareto`). Defaults to none.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub objectives: Option<Vec<BuildingParetoObjective>>,
-}
-
-impl Default for BuildingTmdConfig {
-    fn default() -> Self {
-        Self {
-            objective: ObjectiveName::RmsTopDisplacement,
-            tmd: Vec::new(),
-            building: BuildingConfig::default(),
-            excitation: ExcitationConfig::default(),
-            statistic: StatisticName::Mean,
-            quantile: 0.95,
-            kappa: 2.0,
-            stroke_limit: None,
-            stroke_penalty: 100.0,
-            seed_classical: false,
-            objectives: None,
-        }
-    }
 }
 
 /// A building simulation config: `[building]`, `[[tmd]]` (fixed TMDs) and `[excitation]`

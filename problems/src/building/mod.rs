@@ -14,11 +14,14 @@
 
 pub mod build;
 pub mod config;
+pub mod limits;
+mod measures;
 pub mod pareto;
 pub mod problem;
 pub mod record;
 pub mod simulate;
 pub mod structure;
+pub mod tmd_config;
 
 /// The physics, from [`tmdopt_structures::building`].
 pub use tmdopt_structures::building::{classical, history, model, stationary, synthetic};

@@ -143,7 +143,7 @@ impl FrontSource for BuildingTmdFront {
 mod tests {
     use super::*;
     use crate::build::{BuildContext, NoFiles, ProblemConfig};
-    use crate::building::config::BuildingTmdConfig;
+    use crate::building::tmd_config::BuildingTmdConfig;
 
     fn build(v: serde_json::Value) -> Result<Box<dyn Problem>, ConfigError> {
         let cfg: BuildingTmdConfig = serde_json::from_value(v).unwrap();

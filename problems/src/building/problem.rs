@@ -19,12 +19,14 @@ use tmdopt_algorithms::{Bounds, EvalError, Problem, VariableType};
 
 use super::classical::{tune, Rule};
 use super::config::{
-    BuildingTmdConfig, Excitation, ExcitationType, FloorChoice, ObjectiveName, StatisticName,
-    TmdDesignConfig,
+    Excitation, ExcitationType, FloorChoice, ObjectiveName, StatisticName, TmdDesignConfig,
 };
 use super::history::Propagator;
+use super::limits::BuildingLimit;
+pub use super::measures::{Measures, Summary};
 use super::model::{rows_of, Building, Quantity, Tmd};
 use super::stationary::rms;
+use super::tmd_config::BuildingTmdConfig;
 use crate::build::BuildContext;
 use crate::error::ConfigError;
 use tmdopt_structures::building::model::check_floor;
@@ -52,65 +54,6 @@ impl Statistic {
             Statistic::Quantile(q) => quantile(v, q),
         }
     }
-}
-
-/// The responses of one design to one excitation summarised over the building: the
-/// roof's, and the largest of each kind over floors, storeys or TMDs. Displacements (m),
-/// accelerations (m/s²), forces (N).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Measures {
-    /// Roof displacement relative to the ground.
-    pub top: f64,
-    /// Largest storey drift.
-    pub drift: f64,
-    /// Largest TMD stroke.
-    pub stroke: f64,
-    /// Largest absolute floor acceleration.
-    pub acceleration: f64,
-    /// Base shear.
-    pub base_shear: f64,
-    /// Largest drift ratio (drift / storey height; NaN without heights).
-    pub drift_ratio: f64,
-}
-
-impl Measures {
-    /// The measures of a response vector of [`super::model::System::responses`] (RMS or
-    /// peak of every response) of `building` with `tmds` TMDs.
-    fn of(v: &[f64], building: &Building, tmds: usize) -> Self {
-        let n = building.floors();
-        let max_of = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
-        let drift = &v[rows_of(Quantity::Drift, n, tmds)];
-        Self {
-            top: v[n - 1],
-            drift: max_of(drift),
-            stroke: max_of(&v[rows_of(Quantity::Stroke, n, tmds)]),
-            acceleration: max_of(&v[rows_of(Quantity::Acceleration, n, tmds)]),
-            base_shear: v[rows_of(Quantity::BaseShear, n, tmds)][0],
-            drift_ratio: building.heights().map_or(f64::NAN, |h| {
-                drift.iter().zip(h).map(|(d, h)| d / h).fold(0.0, f64::max)
-            }),
-        }
-    }
-
-    /// Every field NaN: the peaks of a stationary excitation.
-    const NAN: Self = Self {
-        top: f64::NAN,
-        drift: f64::NAN,
-        stroke: f64::NAN,
-        acceleration: f64::NAN,
-        base_shear: f64::NAN,
-        drift_ratio: f64::NAN,
-    };
-}
-
-/// The responses of one design to one excitation (one record, or the stationary
-/// process).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Summary {
-    /// RMS: over the process (stationary) or over the record's samples.
-    pub rms: Measures,
-    /// Peaks over the record's samples (NaN for stationary excitation).
-    pub peak: Measures,
 }
 
 /// The responses of `tmds` on `building` under `excitation`, one [`Summary`] per record
@@ -210,8 +153,10 @@ pub struct BuildingTmd {
     objective: Objective,
     statistic: Statistic,
     initial: Vec<Vec<f64>>,
-    /// The response rows the objective reads.
+    /// The response rows the objective and the limits read.
     active: Vec<usize>,
+    /// Limits as constraints ([`super::limits`]).
+    limits: Vec<BuildingLimit>,
 }
 
 fn check_bounds(field: &str, b: [f64; 2], unit: &str) -> Result<Bounds, ConfigError> {
@@ -260,7 +205,7 @@ impl BuildingTmd {
             let f = |k: &str| format!("tmd[{i}].{k}");
             let (floor, range) = match t.floor {
                 FloorChoice::Floor(floor) => (check_floor(&f("floor"), floor, n)?, None),
-                FloorChoice::Range { from, to } => {
+                FloorChoice::Range(crate::range::IndexRange { from, to }) => {
                     if from == 0 || from > to || to > n {
                         return Err(ConfigError::param(
                             f("floor"),
@@ -377,7 +322,22 @@ impl BuildingTmd {
             }
         };
         let excitation = cfg.excitation.check(ctx.files, ctx.seed)?;
-        let active = objective.rows(n, tmds.len());
+        let limits = cfg.constraints.check(building.heights().is_some())?;
+        let mass_limited = limits.iter().any(|l| matches!(l, BuildingLimit::Mass(_)));
+        if mass_limited && !tmds.iter().any(|t| t.mass_is_variable) {
+            return Err(ConfigError::param(
+                "constraints.max_mass",
+                "limits a mass no design changes: give a TMD mass_bounds",
+            ));
+        }
+        let mut active = objective.rows(n, tmds.len());
+        for l in &limits {
+            if let BuildingLimit::Response(m, _) = l {
+                active.extend(m.rows(n, tmds.len()));
+            }
+        }
+        active.sort_unstable();
+        active.dedup();
         let mut p = Self {
             active,
             building,
@@ -390,6 +350,7 @@ impl BuildingTmd {
             objective,
             statistic,
             initial: Vec::new(),
+            limits,
         };
         if cfg.seed_classical {
             p.initial = Rule::ALL
@@ -559,14 +520,9 @@ impl Problem for BuildingTmd {
     }
 }
 
-impl tmdopt_algorithms::SingleObjective for BuildingTmd {
-    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let summaries = respond_to(
-            &self.building,
-            &self.tmds(x),
-            &self.excitation,
-            Some(&self.active),
-        );
+impl BuildingTmd {
+    /// The statistic of the objective over `summaries`; an error if it is not a number.
+    fn cost_of(&self, summaries: &[Summary], x: &[f64]) -> Result<f64, EvalError> {
         let values: Vec<f64> = summaries.iter().map(|s| self.value_of(s)).collect();
         let v = self.statistic.of(&values);
         if v.is_nan() {
@@ -575,6 +531,62 @@ impl tmdopt_algorithms::SingleObjective for BuildingTmd {
             )));
         }
         Ok(v)
+    }
+
+    /// `g = q/L − 1` of `limit` for the TMDs `tmds` and their `summaries`: the measure
+    /// the objective reads (peak for records, RMS for stationary motion), by the
+    /// problem's statistic over the records.
+    fn constraint(&self, limit: &BuildingLimit, tmds: &[Tmd], summaries: &[Summary]) -> f64 {
+        match *limit {
+            BuildingLimit::Mass(l) => tmds.iter().map(|t| t.mass).sum::<f64>() / l - 1.0,
+            BuildingLimit::Response(m, l) => {
+                let time = self.excitation.is_time_domain();
+                let values: Vec<f64> = summaries
+                    .iter()
+                    .map(|s| m.of(if time { &s.peak } else { &s.rms }))
+                    .collect();
+                self.statistic.of(&values) / l - 1.0
+            }
+        }
+    }
+
+    /// The limits that are constraints.
+    pub fn limits(&self) -> &[BuildingLimit] {
+        &self.limits
+    }
+}
+
+impl tmdopt_algorithms::SingleObjective for BuildingTmd {
+    fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
+        let summaries = respond_to(
+            &self.building,
+            &self.tmds(x),
+            &self.excitation,
+            Some(&self.active),
+        );
+        self.cost_of(&summaries, x)
+    }
+
+    fn constraints(&self) -> usize {
+        self.limits.len()
+    }
+
+    fn constraint_names(&self) -> Vec<String> {
+        self.limits.iter().map(|l| l.name().to_string()).collect()
+    }
+
+    /// The cost and every limit's `g = q/L − 1`, from one response of the design.
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<tmdopt_algorithms::MultiValue, EvalError> {
+        let tmds = self.tmds(x);
+        let summaries = respond_to(&self.building, &tmds, &self.excitation, Some(&self.active));
+        Ok(tmdopt_algorithms::MultiValue {
+            objectives: vec![self.cost_of(&summaries, x)?],
+            constraints: self
+                .limits
+                .iter()
+                .map(|l| self.constraint(l, &tmds, &summaries))
+                .collect(),
+        })
     }
 }
 

@@ -21,6 +21,7 @@ use super::history::Propagator;
 use super::model::{Building, Damping, Quantity, Tmd};
 use super::problem::BuildingTmd;
 use super::stationary::{rms, Spectrum};
+use super::tmd_config::BuildingTmdConfig;
 use crate::build::{BuildContext, NoFiles};
 
 const REFERENCE: &str = include_str!("reference.json");

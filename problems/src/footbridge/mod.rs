@@ -11,6 +11,7 @@ pub use tmdopt_structures::footbridge::{crowd, deck, guidelines, stream, walker}
 
 pub mod assess;
 pub mod config;
+pub mod limits;
 pub mod problem;
 pub mod simulate;
 pub mod structure;

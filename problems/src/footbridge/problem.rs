@@ -7,12 +7,15 @@
 //! front for NSGA-II. Microseconds per design (one modal frequency sweep per case).
 
 use serde::{Deserialize, Serialize};
-use tmdopt_algorithms::{Bounds, EvalError, Objective, Problem, Report, SingleObjective};
-use tmdopt_structures::footbridge::crowd::{DeckTmd, PreparedCheck};
-use tmdopt_structures::footbridge::guidelines::Direction;
+use tmdopt_algorithms::{
+    Bounds, EvalError, MultiValue, Objective, Problem, Report, SingleObjective,
+};
+use tmdopt_structures::footbridge::crowd::{CrowdResult, DeckTmd, PreparedCheck};
+use tmdopt_structures::footbridge::guidelines::{ComfortClass, Direction};
 use tmdopt_structures::tmd::{den_hartog, Tmd};
 
 use super::config::{FootbridgeConfig, PedestriansConfig, SimulateFootbridgeConfig};
+use super::limits::{FootLimit, FootLimitsConfig};
 use crate::build::{BuildContext, ProblemConfig};
 use crate::error::ConfigError;
 use crate::front::{refuse_repeats, Front, FrontObjective, FrontSource};
@@ -69,6 +72,9 @@ pub enum CostKind {
     /// The largest acceleration over its direction's CL1 limit (–): vertical and lateral
     /// cases weighed by their comfort limits (1 is the edge of CL1).
     Utilisation,
+    /// The TMDs' total mass (kg): the lightest design that meets `[problem.constraints]`
+    /// (which must then limit the response, and a TMD's mass must be a variable).
+    TmdMass,
 }
 
 /// An objective of the footbridge's front.
@@ -115,10 +121,15 @@ pub struct FootbridgeTmdConfig {
     /// (needs `mass_bounds` on a TMD).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub objectives: Vec<FootbridgeObjective>,
-    /// `acceleration` (m/s², default) or `utilisation` (each case over its direction's
-    /// CL1 limit: for vertical and lateral TMDs together).
+    /// `acceleration` (m/s², default), `utilisation` (each case over its direction's
+    /// CL1 limit: for vertical and lateral TMDs together) or `tmd-mass` (kg, with
+    /// constraints).
     #[serde(default)]
     pub cost: CostKind,
+    /// `[problem.constraints]`: limits on the mass and the response as constraints
+    /// ([`super::limits`]). Defaults to none.
+    #[serde(default, skip_serializing_if = "FootLimitsConfig::is_empty")]
+    pub constraints: FootLimitsConfig,
 }
 
 impl Default for FootbridgeTmdConfig {
@@ -147,6 +158,7 @@ impl Default for FootbridgeTmdConfig {
             }],
             objectives: Vec::new(),
             cost: CostKind::Acceleration,
+            constraints: FootLimitsConfig::default(),
         }
     }
 }
@@ -173,6 +185,8 @@ pub struct FootbridgeTmd {
     slots: Vec<Slot>,
     bounds: Vec<Bounds>,
     start: Vec<f64>,
+    /// Limits as constraints ([`super::limits`]).
+    limits: Vec<FootLimit>,
 }
 
 fn bounds(field: String, b: [f64; 2]) -> Result<Bounds, ConfigError> {
@@ -194,6 +208,7 @@ impl FootbridgeTmdConfig {
             && self.tmd.is_empty()
             && self.objectives.is_empty()
             && self.cost == CostKind::Acceleration
+            && self.constraints.is_empty()
     }
 
     /// The single-objective problem (the example when nothing is given).
@@ -315,6 +330,23 @@ impl FootbridgeTmdConfig {
                 "no mode of the deck is within the pedestrians' pacing ranges (every ψ is 0): there is nothing for a TMD to reduce",
             ));
         }
+        let limits = self.constraints.check()?;
+        if self.cost == CostKind::TmdMass {
+            if !slots.iter().any(|s| s.free_mass) {
+                return Err(ConfigError::param(
+                    "cost",
+                    "\"tmd-mass\" needs a TMD whose mass is a variable: give tmd[i].mass_bounds",
+                ));
+            }
+            if !limits.iter().any(FootLimit::on_response) {
+                return Err(ConfigError::param(
+                    "cost",
+                    "\"tmd-mass\" needs a limit on the response in [problem.constraints] \
+                     (comfort_class, an acceleration or max_stroke_mm): else the lightest \
+                     TMD is the smallest mass",
+                ));
+            }
+        }
         Ok(FootbridgeTmd {
             cost: self.cost,
             method: model.check.method,
@@ -322,6 +354,7 @@ impl FootbridgeTmdConfig {
             slots,
             bounds: bs,
             start,
+            limits,
         })
     }
 }
@@ -331,6 +364,17 @@ impl ProblemConfig for FootbridgeTmdConfig {
         let p = self.problem()?;
         if self.objectives.is_empty() {
             return Ok(Box::new(p));
+        }
+        if !self.constraints.is_empty() || self.cost == CostKind::TmdMass {
+            return Err(ConfigError::param(
+                if self.cost == CostKind::TmdMass {
+                    "cost"
+                } else {
+                    "constraints"
+                },
+                "constraints and cost = \"tmd-mass\" are for the single-objective problem; a \
+                 front (`objectives`) does not take them",
+            ));
         }
         refuse_repeats(&self.objectives)?;
         if self.objectives.len() < 2 {
@@ -375,7 +419,8 @@ impl FootbridgeTmd {
             .collect()
     }
 
-    fn check(
+    /// The crowd check of design `x`.
+    pub fn crowd_check(
         &self,
         x: &[f64],
     ) -> Result<tmdopt_structures::footbridge::crowd::CrowdResult, EvalError> {
@@ -427,28 +472,57 @@ impl Problem for FootbridgeTmd {
     }
 }
 
+impl FootbridgeTmd {
+    /// The cost of design `x` of crowd check `r`.
+    fn cost_of(&self, r: &CrowdResult, x: &[f64]) -> f64 {
+        let utilisation = |c: &tmdopt_structures::footbridge::crowd::CrowdCase| {
+            c.acceleration / ComfortClass::limits(self.method, c.direction)[0]
+        };
+        match self.cost {
+            CostKind::Acceleration => r.cases.iter().map(|c| c.acceleration).fold(0.0, f64::max),
+            CostKind::Utilisation => r.cases.iter().map(utilisation).fold(0.0, f64::max),
+            CostKind::TmdMass => self.tmds(x).iter().map(|t| t.tmd.mass).sum(),
+        }
+    }
+
+    /// The limits that are constraints.
+    pub fn limits(&self) -> &[FootLimit] {
+        &self.limits
+    }
+}
+
 impl SingleObjective for FootbridgeTmd {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let r = self.check(x)?;
-        Ok(r.cases
-            .iter()
-            .map(|c| match self.cost {
-                CostKind::Acceleration => c.acceleration,
-                CostKind::Utilisation => {
-                    c.acceleration
-                        / tmdopt_structures::footbridge::guidelines::ComfortClass::limits(
-                            self.method,
-                            c.direction,
-                        )[0]
-                }
-            })
-            .fold(0.0, f64::max))
+        let r = self.crowd_check(x)?;
+        Ok(self.cost_of(&r, x))
+    }
+
+    fn constraints(&self) -> usize {
+        self.limits.len()
+    }
+
+    fn constraint_names(&self) -> Vec<String> {
+        self.limits.iter().map(|l| l.name().to_string()).collect()
+    }
+
+    /// The cost and every limit's `g = q/L − 1`, from one crowd check.
+    fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
+        let r = self.crowd_check(x)?;
+        let tmds = self.tmds(x);
+        Ok(MultiValue {
+            objectives: vec![self.cost_of(&r, x)],
+            constraints: self
+                .limits
+                .iter()
+                .map(|l| l.constraint(&r, &tmds, self.method))
+                .collect(),
+        })
     }
 }
 
 impl Report for FootbridgeTmd {
     fn metrics(&self, x: &[f64]) -> Vec<(String, f64)> {
-        let Ok(r) = self.check(x) else {
+        let Ok(r) = self.crowd_check(x) else {
             return Vec::new();
         };
         let mut m = vec![

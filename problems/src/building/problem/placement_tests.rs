@@ -9,7 +9,7 @@ use tmdopt_algorithms::{solver, Budget, Executor, Problem, SingleObjective, Vari
 use super::BuildingTmd;
 use crate::build::{params_from, BuildContext, NoFiles};
 use crate::building::classical::Rule;
-use crate::building::config::BuildingTmdConfig;
+use crate::building::tmd_config::BuildingTmdConfig;
 
 /// The building of `configs/building-sadek10.toml` with one 3 % TMD of `floor`.
 fn sadek(floor: serde_json::Value) -> Result<BuildingTmd, String> {
@@ -58,6 +58,11 @@ fn the_floor_variable_follows_its_range() {
         "tmd[0].floor: { from = 1, to = 11 } must be a range of floors in 1..=10"
     );
     assert!(sadek(serde_json::json!("roof"))
+        .err()
+        .unwrap()
+        .contains("a floor (1 = lowest), or { from, to }"));
+    // An unknown key of the range is refused, not ignored.
+    assert!(sadek(serde_json::json!({"from": 1, "to": 10, "step": 2}))
         .err()
         .unwrap()
         .contains("a floor (1 = lowest), or { from, to }"));
