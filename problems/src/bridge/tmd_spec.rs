@@ -18,9 +18,9 @@ pub struct TmdSpec {
 }
 
 impl TmdSpec {
-    /// The layout of a spread for [`BridgeTmd::new`]: every TMD at its node with an equal
+    /// The layout of a spread for [`super::objective::BridgeTmd::new`]: every TMD at its node with an equal
     /// share of the mass (the bounds of k and c are unused: the spread's replace them in
-    /// [`BridgeTmd::with_spread`]).
+    /// [`super::objective::BridgeTmd::with_spread`]).
     pub fn of_spread(s: &Spread) -> Vec<TmdSpec> {
         let share = s.total_mass / s.count() as f64;
         s.nodes

@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 use tmdopt_algorithms::{
-    Bounds, EvalError, MultiValue, Objective, Problem, Report, SingleObjective,
+    Bounds, EvalError, MultiValue, Objective, Problem, Report, SingleObjective, VariableType,
 };
 use tmdopt_structures::footbridge::crowd::{CrowdResult, DeckTmd, PreparedCheck};
 use tmdopt_structures::footbridge::guidelines::{ComfortClass, Direction};
@@ -16,6 +16,7 @@ use tmdopt_structures::tmd::{den_hartog, Tmd};
 
 use super::config::{FootbridgeConfig, PedestriansConfig, SimulateFootbridgeConfig};
 use super::limits::{FootLimit, FootLimitsConfig};
+use crate::bridge::placement::{NodeChoice, Placement, MISSING_NODE};
 use crate::build::{BuildContext, ProblemConfig};
 use crate::error::ConfigError;
 use crate::front::{refuse_repeats, Front, FrontObjective, FrontSource};
@@ -24,8 +25,9 @@ use crate::front::{refuse_repeats, Front, FrontObjective, FrontSource};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DesignTmdConfig {
-    /// 1-based node.
-    pub node: usize,
+    /// 1-based node, or `{ from, to }`: any node of the range that moves in the TMD's
+    /// mode (a design variable `tmd[i].node`, after all the others).
+    pub node: NodeChoice,
     /// `vertical` (default) or `lateral`.
     #[serde(default = "vertical")]
     pub direction: Direction,
@@ -147,7 +149,7 @@ impl Default for FootbridgeTmdConfig {
             },
             pedestrians: PedestriansConfig::default(),
             tmd: vec![DesignTmdConfig {
-                node: 21,
+                node: NodeChoice::Node(21),
                 direction: Direction::Vertical,
                 mode: 1,
                 mass: None,
@@ -164,10 +166,13 @@ impl Default for FootbridgeTmdConfig {
 }
 
 /// One TMD's place, its reference frequency and which variables are its.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct Slot {
     direction: Direction,
+    /// Its node; a placed TMD's start (the antinode of its candidates).
     node: usize,
+    /// A placed TMD's candidates and the index of its node variable.
+    placed: Option<(Placement, usize)>,
     omega: f64,
     mass: f64,
     /// Index of its first variable; the mass is the third when `free_mass`.
@@ -187,6 +192,8 @@ pub struct FootbridgeTmd {
     start: Vec<f64>,
     /// Limits as constraints ([`super::limits`]).
     limits: Vec<FootLimit>,
+    /// The type of every variable (the nodes of placed TMDs are discrete).
+    types: Vec<VariableType>,
 }
 
 fn bounds(field: String, b: [f64; 2]) -> Result<Bounds, ConfigError> {
@@ -239,16 +246,6 @@ impl FootbridgeTmdConfig {
                     "a lateral TMD needs footbridge.lateral_inertia (m^4)",
                 )
             })?;
-            if t.node == 0 || t.node > beam.nodes() || beam.is_support(t.node) {
-                return Err(ConfigError::param(
-                    at("node"),
-                    format!(
-                        "node {} is not a moving node (nodes 1..={}, supports excluded)",
-                        t.node,
-                        beam.nodes()
-                    ),
-                ));
-            }
             if !model.check.directions.contains(&t.direction) {
                 return Err(ConfigError::param(
                     at("direction"),
@@ -264,18 +261,53 @@ impl FootbridgeTmdConfig {
                     format!("must be 1 to {}, got {}", modes.len(), t.mode),
                 )
             })?;
-            let phi = mode.at_nodes[t.node - 1];
-            if phi.abs() < 1e-3 {
-                return Err(ConfigError::param(
-                    at("node"),
-                    format!(
-                        "node {} is on a node line of mode {} (φ = {phi:.1e}); put the TMD near its antinode, node {}",
-                        t.node,
-                        t.mode,
-                        mode.antinode()
-                    ),
-                ));
-            }
+            let moves = |n: usize| mode.at_nodes[n - 1].abs() >= 1e-3;
+            let (node, placed) = match t.node {
+                NodeChoice::Node(node) => {
+                    if node == 0 || node > beam.nodes() || beam.is_support(node) {
+                        return Err(ConfigError::param(
+                            at("node"),
+                            format!(
+                                "node {node} is not a moving node (nodes 1..={}, supports excluded)",
+                                beam.nodes()
+                            ),
+                        ));
+                    }
+                    if !moves(node) {
+                        return Err(ConfigError::param(
+                            at("node"),
+                            format!(
+                                "node {node} is on a node line of mode {} (φ = {:.1e}); put the TMD near its antinode, node {}",
+                                t.mode,
+                                mode.at_nodes[node - 1],
+                                mode.antinode()
+                            ),
+                        ));
+                    }
+                    (node, None)
+                }
+                choice => {
+                    let field = format!("tmd[{i}]");
+                    let mut p = Placement::resolve_in(&field, i, Some(choice), None, beam)?
+                        .ok_or_else(|| ConfigError::param(at("node"), MISSING_NODE))?;
+                    p.nodes.retain(|&n| moves(n));
+                    // The antinode of the candidates: the classical place, and the
+                    // node the mass ratio and the start refer to.
+                    let phi = |n: &usize| mode.at_nodes[n - 1].abs();
+                    let node = *p
+                        .nodes
+                        .iter()
+                        .max_by(|a, b| phi(a).total_cmp(&phi(b)))
+                        .ok_or_else(|| {
+                            ConfigError::param(
+                                at("node"),
+                                format!("no node of the range moves in mode {}", t.mode),
+                            )
+                        })?;
+                    (node, Some((p, 0)))
+                }
+            };
+            let phi = mode.at_nodes[node - 1];
             // The mode's mass seen at the node (the shape has a unit maximum).
             let seen = mode.modal_mass / (phi * phi);
             let mass = match (t.mass, t.mass_ratio) {
@@ -316,12 +348,23 @@ impl FootbridgeTmdConfig {
             }
             slots.push(Slot {
                 direction: t.direction,
-                node: t.node,
+                node,
+                placed,
                 omega: mode.omega(),
                 mass,
                 at: slots.iter().map(|s: &Slot| 2 + s.free_mass as usize).sum(),
                 free_mass: t.mass_bounds.is_some(),
             });
+        }
+        // The node variables of placed TMDs, after all the others.
+        let mut types = vec![VariableType::Continuous; bs.len()];
+        for s in &mut slots {
+            if let Some((p, at)) = s.placed.as_mut() {
+                *at = bs.len();
+                bs.push(p.bounds());
+                start.push(p.value_of(s.node));
+                types.push(p.variable_type());
+            }
         }
         let prepared = model.prepared;
         if prepared.is_empty() {
@@ -355,6 +398,7 @@ impl FootbridgeTmdConfig {
             bounds: bs,
             start,
             limits,
+            types,
         })
     }
 }
@@ -374,6 +418,13 @@ impl ProblemConfig for FootbridgeTmdConfig {
                 },
                 "constraints and cost = \"tmd-mass\" are for the single-objective problem; a \
                  front (`objectives`) does not take them",
+            ));
+        }
+        if let Some(i) = p.slots.iter().position(|s| s.placed.is_some()) {
+            return Err(ConfigError::param(
+                format!("tmd[{i}].node"),
+                "a TMD placed by the optimiser works with one objective (not with `objectives`): \
+                 give one node",
             ));
         }
         refuse_repeats(&self.objectives)?;
@@ -409,7 +460,7 @@ impl FootbridgeTmd {
                 DeckTmd {
                     direction: s.direction,
                     tmd: Tmd {
-                        at: s.node,
+                        at: s.placed.as_ref().map_or(s.node, |(p, j)| p.node_at(x[*j])),
                         mass,
                         k: mass * w * w,
                         c: 2.0 * x[s.at + 1] * mass * w,
@@ -449,7 +500,15 @@ impl Problem for FootbridgeTmd {
                 v.push(format!("tmd[{i}].mass"));
             }
         }
+        for (i, s) in self.slots.iter().enumerate() {
+            if s.placed.is_some() {
+                v.push(format!("tmd[{i}].node"));
+            }
+        }
         v
+    }
+    fn variable_types(&self) -> Vec<VariableType> {
+        self.types.clone()
     }
     fn variable_units(&self) -> Vec<&'static str> {
         self.slots
@@ -461,6 +520,7 @@ impl Problem for FootbridgeTmd {
                     vec!["–", "–"]
                 }
             })
+            .chain(self.slots.iter().filter(|s| s.placed.is_some()).map(|_| ""))
             .collect()
     }
     /// Den Hartog's tuning on each TMD's mode, the classical answer to start from.
@@ -601,3 +661,6 @@ impl FrontSource for FootbridgeTmdFront {
         Report::details(&self.inner, x)
     }
 }
+
+#[cfg(test)]
+mod placement_tests;
