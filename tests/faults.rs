@@ -144,12 +144,14 @@ fn an_edited_or_damaged_checkpoint_is_refused() {
 /// SIGKILL at 20 moments drawn from a fixed seed (no handler runs, no file is closed):
 /// each time the run resumes from whatever checkpoint is on disk, which must always be a
 /// whole one (`--resume` verifies its checksum), and the result at the end is the
-/// uninterrupted run's, bit for bit.
+/// uninterrupted run's, bit for bit. The moments (100 to 400 ms) leave a loaded machine
+/// (the other fault tests run beside this one) time to write a first checkpoint, and
+/// most attempts must have resumed from one.
 #[test]
 fn a_run_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
     let dir = tempfile::tempdir().unwrap();
-    // About a second uninterrupted: 20 kills between 20 and 220 ms all land.
-    let cfg = common::write(dir.path(), "c.toml", &CONFIG.replace("300", "2000"));
+    // About ten seconds uninterrupted: 20 kills between 100 and 400 ms all land.
+    let cfg = common::write(dir.path(), "c.toml", &CONFIG.replace("300", "4000"));
     let ck = dir.path().join("ck.json");
     let ck_s = ck.to_str().unwrap();
     let full = bin()
@@ -158,15 +160,18 @@ fn a_run_killed_at_random_moments_resumes_to_the_uninterrupted_result() {
         .unwrap();
     assert!(full.status.success());
     let full: serde_json::Value = serde_json::from_slice(&full.stdout).unwrap();
-    let (kills, finished) = kill_and_resume(20, moments(0x2545_f491_4f6c_dd1d, 20, 200), || {
+    let mut resumes = 0;
+    let (kills, finished) = kill_and_resume(20, moments(0x2545_f491_4f6c_dd1d, 100, 300), || {
         let mut run = bin();
         run.args(["run", "--config", &cfg, "--json", "--checkpoint", ck_s])
             .args(["--checkpoint-every", "3"]);
         if ck.exists() {
+            resumes += 1;
             run.args(["--resume", ck_s]);
         }
         run
     });
+    assert!(resumes >= 10, "only {resumes} attempts found a checkpoint");
     let out = match finished {
         Some(out) => out,
         None => {
