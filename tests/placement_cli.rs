@@ -26,20 +26,30 @@ fn config(dir: &std::path::Path, optimizer: &str, evaluations: u32) -> String {
     write(dir, &format!("{optimizer}.toml"), &text)
 }
 
-#[test]
-fn a_run_chooses_the_node_and_simulate_puts_the_tmd_there() {
-    let dir = tempfile::tempdir().unwrap();
-    let cfg = config(dir.path(), "cma-es", 40);
-    let out = dir.path().join("run");
+/// `tmdopt run` of `cfg` into `dir`, then `simulate --design` of its result: both JSON
+/// outputs.
+fn run_and_simulate(dir: &std::path::Path, cfg: &str) -> (serde_json::Value, serde_json::Value) {
+    let out = dir.join("run");
     let v = json(&[
         "run",
         "--config",
-        &cfg,
+        cfg,
         "--json",
         "-q",
         "--out",
         out.to_str().unwrap(),
     ]);
+    let result = out.join("result.json");
+    let o = tmdopt(&["simulate", "--design", result.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    (v, serde_json::from_slice(&o.stdout).unwrap())
+}
+
+#[test]
+fn a_run_chooses_the_node_and_simulate_puts_the_tmd_there() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = config(dir.path(), "cma-es", 40);
+    let (v, simulated) = run_and_simulate(dir.path(), &cfg);
     assert_eq!(
         v["variable_names"],
         serde_json::json!(["tmd[0].k", "tmd[0].c", "tmd[0].node"])
@@ -57,11 +67,7 @@ fn a_run_chooses_the_node_and_simulate_puts_the_tmd_there() {
     // where the exhaustive search of the library's test finds the best node too.
     assert_eq!(node, 19);
     // The design read back from the result: the same crossing, the same d_max.
-    let result = out.join("result.json");
-    let o = tmdopt(&["simulate", "--design", result.to_str().unwrap(), "--json"]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(s["dynamic_max_mm"], v["dynamic_max_mm"]);
+    assert_eq!(simulated["dynamic_max_mm"], v["dynamic_max_mm"]);
 }
 
 #[test]
@@ -95,16 +101,7 @@ fn a_mass_budget_run_chooses_how_many_tmds_and_where() {
         .replace("max_evaluations = 3000", "max_evaluations = 800");
     assert!(text.contains("= 800"));
     let cfg = write(dir.path(), "budget.toml", &text);
-    let out = dir.path().join("run");
-    let v = json(&[
-        "run",
-        "--config",
-        &cfg,
-        "--json",
-        "-q",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (v, simulated) = run_and_simulate(dir.path(), &cfg);
     let names = v["variable_names"].as_array().unwrap();
     assert_eq!(names.len(), 13);
     assert_eq!(names[12], "mass_budget.count");
@@ -115,9 +112,5 @@ fn a_mass_budget_run_chooses_how_many_tmds_and_where() {
     assert_eq!(v["tmd_masses_kg"], serde_json::json!([4498.2]));
     let cost = v["best_cost"].as_f64().unwrap();
     assert!(cost < 0.38375 * 1.002, "{cost}");
-    let result = out.join("result.json");
-    let o = tmdopt(&["simulate", "--design", result.to_str().unwrap(), "--json"]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(s["dynamic_max_mm"], v["dynamic_max_mm"]);
+    assert_eq!(simulated["dynamic_max_mm"], v["dynamic_max_mm"]);
 }

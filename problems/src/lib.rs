@@ -40,6 +40,8 @@ pub mod rw;
 pub mod structure;
 pub mod structures;
 pub mod tables;
+#[cfg(test)]
+mod test_support;
 pub mod testfns;
 pub mod text;
 

@@ -23,7 +23,7 @@ use tmdopt_algorithms::{Bounds, VariableType};
 use super::model::beam::Beam;
 use super::model::classical::{antinode_design, Method};
 use super::model::system::Tmd;
-use super::placement::{NodeChoice, Placement};
+use super::placement::{whole_value, NodeChoice, Placement};
 use super::spread::bounds_within;
 use super::tmd_spec::TmdSpec;
 use crate::error::ConfigError;
@@ -227,12 +227,7 @@ impl Budget {
         }
         let b = self.bounds[self.bounds.len() - 1];
         let v = x.get(self.bounds.len() - 1).copied().unwrap_or(b.lower);
-        let v = if v.is_finite() {
-            b.clamp(v.round())
-        } else {
-            b.lower
-        };
-        v as usize
+        whole_value(v, &b) as usize
     }
 
     /// The node of TMD `i` of design `x`.

@@ -212,14 +212,11 @@ impl BridgeTmd {
                 "the TMDs' nodes are the section's; a [[problem.tmd]] placement does not apply",
             ));
         }
-        if p.specs().len() != self.tmds.len() {
+        let count = p.specs().len();
+        if count != self.tmds.len() {
             return Err(ConfigError::param(
                 key,
-                format!(
-                    "the layout has {} TMDs, the {key} {}",
-                    self.tmds.len(),
-                    p.specs().len()
-                ),
+                format!("the layout has {} TMDs, the {key} {count}", self.tmds.len()),
             ));
         }
         self.bounds = p.bounds().to_vec();
@@ -231,14 +228,6 @@ impl BridgeTmd {
     pub fn spread(&self) -> Option<&Spread> {
         match &self.parameters {
             Some(Parameters::Spread(s)) => Some(s),
-            _ => None,
-        }
-    }
-
-    /// The mass budget of the TMDs, if they are one.
-    pub fn budget(&self) -> Option<&Budget> {
-        match &self.parameters {
-            Some(Parameters::Budget(b)) => Some(b),
             _ => None,
         }
     }

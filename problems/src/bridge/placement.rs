@@ -151,12 +151,7 @@ impl Placement {
 
     /// The node of variable value `v` (rounded to the nearest candidate's value).
     pub fn node_at(&self, v: f64) -> usize {
-        let b = self.bounds();
-        let v = if v.is_finite() {
-            b.clamp(v.round())
-        } else {
-            b.lower
-        };
+        let v = whole_value(v, &self.bounds());
         if self.consecutive() {
             v as usize
         } else {
@@ -171,6 +166,16 @@ impl Placement {
         } else {
             self.nodes.iter().position(|&n| n == node).unwrap_or(0) as f64
         }
+    }
+}
+
+/// `v` as a whole value of `bounds`: rounded and clamped into them, the lower bound for
+/// a value that is not finite (the value a discrete variable's design means).
+pub fn whole_value(v: f64, bounds: &Bounds) -> f64 {
+    if v.is_finite() {
+        bounds.clamp(v.round())
+    } else {
+        bounds.lower
     }
 }
 

@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 use tmdopt_structures::building::model::{rows_of, Quantity};
 
 use super::measures::Measures;
+use crate::bridge::limits::positive_limit as positive;
 use crate::error::ConfigError;
 
 /// `[problem.constraints]` of `building-tmd`: each given limit is a constraint.
@@ -97,16 +98,6 @@ impl BuildingLimitsConfig {
     /// The limits, in the order of the keys; `heights` says whether the building has
     /// storey heights (for `max_drift_ratio`). Errors name the key and the value.
     pub fn check(&self, heights: bool) -> Result<Vec<BuildingLimit>, ConfigError> {
-        let positive = |key: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(ConfigError::param(
-                    format!("constraints.{key}"),
-                    format!("must be a positive finite limit, got {v}"),
-                ))
-            }
-        };
         let mut out = Vec::new();
         if let Some(v) = self.max_mass {
             out.push(BuildingLimit::Mass(positive("max_mass", v)?));

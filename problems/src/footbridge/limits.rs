@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 use tmdopt_structures::footbridge::crowd::{CrowdResult, DeckTmd};
 use tmdopt_structures::footbridge::guidelines::{ComfortClass, Direction, Method};
 
+use crate::bridge::limits::positive_limit as positive;
 use crate::error::ConfigError;
 
 /// `[problem.constraints]` of `footbridge-tmd`: each given limit is a constraint.
@@ -57,16 +58,6 @@ impl FootLimitsConfig {
 
     /// The limits, in the order of the keys; errors name the key and the value.
     pub fn check(&self) -> Result<Vec<FootLimit>, ConfigError> {
-        let positive = |key: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(ConfigError::param(
-                    format!("constraints.{key}"),
-                    format!("must be a positive finite limit, got {v}"),
-                ))
-            }
-        };
         let mut out = Vec::new();
         if let Some(v) = self.max_mass {
             out.push(FootLimit::Mass(positive("max_mass", v)?));

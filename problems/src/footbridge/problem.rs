@@ -471,12 +471,14 @@ impl FootbridgeTmd {
     }
 
     /// The crowd check of design `x`.
-    pub fn crowd_check(
-        &self,
-        x: &[f64],
-    ) -> Result<tmdopt_structures::footbridge::crowd::CrowdResult, EvalError> {
+    pub fn crowd_check(&self, x: &[f64]) -> Result<CrowdResult, EvalError> {
+        self.check_tmds(&self.tmds(x))
+    }
+
+    /// The crowd check of the TMDs `tmds`.
+    fn check_tmds(&self, tmds: &[DeckTmd]) -> Result<CrowdResult, EvalError> {
         self.prepared
-            .evaluate(&self.tmds(x))
+            .evaluate(tmds)
             .map_err(crate::error::eval_error)
     }
 }
@@ -533,15 +535,15 @@ impl Problem for FootbridgeTmd {
 }
 
 impl FootbridgeTmd {
-    /// The cost of design `x` of crowd check `r`.
-    fn cost_of(&self, r: &CrowdResult, x: &[f64]) -> f64 {
+    /// The cost of the TMDs `tmds` of crowd check `r`.
+    fn cost_of(&self, r: &CrowdResult, tmds: &[DeckTmd]) -> f64 {
         let utilisation = |c: &tmdopt_structures::footbridge::crowd::CrowdCase| {
             c.acceleration / ComfortClass::limits(self.method, c.direction)[0]
         };
         match self.cost {
             CostKind::Acceleration => r.cases.iter().map(|c| c.acceleration).fold(0.0, f64::max),
             CostKind::Utilisation => r.cases.iter().map(utilisation).fold(0.0, f64::max),
-            CostKind::TmdMass => self.tmds(x).iter().map(|t| t.tmd.mass).sum(),
+            CostKind::TmdMass => tmds.iter().map(|t| t.tmd.mass).sum(),
         }
     }
 
@@ -553,8 +555,8 @@ impl FootbridgeTmd {
 
 impl SingleObjective for FootbridgeTmd {
     fn evaluate(&self, x: &[f64]) -> Result<f64, EvalError> {
-        let r = self.crowd_check(x)?;
-        Ok(self.cost_of(&r, x))
+        let tmds = self.tmds(x);
+        Ok(self.cost_of(&self.check_tmds(&tmds)?, &tmds))
     }
 
     fn constraints(&self) -> usize {
@@ -567,10 +569,10 @@ impl SingleObjective for FootbridgeTmd {
 
     /// The cost and every limit's `g = q/L − 1`, from one crowd check.
     fn evaluate_constrained(&self, x: &[f64]) -> Result<MultiValue, EvalError> {
-        let r = self.crowd_check(x)?;
         let tmds = self.tmds(x);
+        let r = self.check_tmds(&tmds)?;
         Ok(MultiValue {
-            objectives: vec![self.cost_of(&r, x)],
+            objectives: vec![self.cost_of(&r, &tmds)],
             constraints: self
                 .limits
                 .iter()

@@ -10,22 +10,12 @@ use tmdopt_algorithms::{Problem, SingleObjective, VariableType};
 use crate::bridge::config::BridgeTmdConfig;
 use crate::bridge::objective::tuning;
 use crate::build::{params_from, NoFiles};
+use crate::test_support::bridge_error as error;
 
 /// The paper's bridge and truck (docs/MODEL.md §4) with `budget` as
 /// `[problem.mass_budget]`.
 fn config(budget: serde_json::Value) -> BridgeTmdConfig {
     params_from(&serde_json::json!({ "mass_budget": budget })).unwrap()
-}
-
-fn error(v: serde_json::Value) -> String {
-    match params_from::<BridgeTmdConfig>(&v) {
-        Err(e) => e.to_string(),
-        Ok(c) => c
-            .build(&NoFiles)
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default(),
-    }
 }
 
 /// Three possible TMDs over nodes 10..=30 and a count of 1..=3: the variables in the

@@ -4,6 +4,10 @@
 
 use super::*;
 
+/// The TMDs of a layout, the placed ones' candidates, and the spread or budget they come
+/// from.
+pub(super) type Layout = (Vec<TmdSpec>, Vec<Placement>, Option<Parameters>);
+
 impl BridgeTmdConfig {
     /// The TMD layout of a problem whose nodes are fixed (the robust and multi-objective
     /// problems): a placed TMD is refused, naming its `node` or `nodes`.
@@ -25,10 +29,17 @@ impl BridgeTmdConfig {
     /// The TMD layout: every TMD (a placed one at its first candidate) and the placed
     /// ones' candidates, checked against the bridge.
     pub fn layout(&self) -> Result<(Vec<TmdSpec>, Vec<Placement>), ConfigError> {
+        let (specs, placements, _) = self.layout_with_parameters()?;
+        Ok((specs, placements))
+    }
+
+    /// [`BridgeTmdConfig::layout`] and the checked spread or mass budget behind it, from
+    /// one check of the bridge.
+    pub(super) fn layout_with_parameters(&self) -> Result<Layout, ConfigError> {
         if let Some(p) = self.parameters()? {
-            return Ok((p.specs(), Vec::new()));
+            return Ok((p.specs(), Vec::new(), Some(p)));
         }
-        Ok(match (self.scenario, self.tmd.is_empty()) {
+        let (specs, placements) = match (self.scenario, self.tmd.is_empty()) {
             (Some(_), false) => {
                 return Err(ConfigError::param(
                     "scenario",
@@ -71,7 +82,8 @@ impl BridgeTmdConfig {
                 }
                 (specs, placements)
             }
-        })
+        };
+        Ok((specs, placements, None))
     }
 
     /// The checked `[problem.spread]` or `[problem.mass_budget]`, if given (alone:
@@ -107,8 +119,7 @@ impl BridgeTmdConfig {
     /// speed and first train. Errors name `x` when its
     /// length does not match the TMD layout (as `best_x`).
     pub fn design(&self, x: &[f64]) -> Result<SimulateConfig, ConfigError> {
-        let (specs, placements) = self.layout()?;
-        let parameters = self.parameters()?;
+        let (specs, placements, parameters) = self.layout_with_parameters()?;
         let values = parameters
             .as_ref()
             .map_or(2 * specs.len() + placements.len(), |p| p.bounds().len());

@@ -433,7 +433,7 @@ impl BridgeTmdConfig {
         if self.trains.is_code_selection() {
             self.trains.check_span(&self.bridge.check()?)?;
         }
-        let (specs, placements) = self.layout()?;
+        let (specs, placements, parameters) = self.layout_with_parameters()?;
         let interaction = self.vehicle.is_interaction()
             || self.vehicles.iter().any(|v| v.vehicle.is_interaction());
         track::check_damping(&self.bridge, interaction)?;
@@ -474,7 +474,7 @@ impl BridgeTmdConfig {
         } else {
             BridgeTmd::envelope(crossings, specs, objective, self.seed_classical)?
         };
-        let problem = match self.parameters()? {
+        let problem = match parameters {
             Some(Parameters::Spread(s)) => problem.with_spread(s)?,
             Some(Parameters::Budget(b)) => problem.with_budget(b)?,
             None => problem.with_placements(placements)?,

@@ -128,16 +128,10 @@ impl LimitsConfig {
             ),
         ] {
             let Some(value) = v else { continue };
-            let field = format!("constraints.{}", quantity.key());
-            if !(value.is_finite() && value > 0.0) {
-                return Err(ConfigError::param(
-                    field,
-                    format!("must be a positive finite number, got {value}"),
-                ));
-            }
+            let value = positive_limit(quantity.key(), value)?;
             if quantity == Quantity::CarBodyAcceleration && !interaction {
                 return Err(ConfigError::param(
-                    field,
+                    format!("constraints.{}", quantity.key()),
                     "needs a train of coaches: [problem.vehicle] type = \"train\" with \
                      model = \"interaction\"",
                 ));
@@ -150,6 +144,19 @@ impl LimitsConfig {
     /// Whether no limit is given.
     pub fn is_empty(&self) -> bool {
         *self == Self::default()
+    }
+}
+
+/// A limit `v` of `constraints.<key>`: a positive finite number, else an error naming
+/// the key and the value (the bridge's, building's and footbridge's limits alike).
+pub(crate) fn positive_limit(key: &str, v: f64) -> Result<f64, ConfigError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ConfigError::param(
+            format!("constraints.{key}"),
+            format!("must be a positive finite limit, got {v}"),
+        ))
     }
 }
 

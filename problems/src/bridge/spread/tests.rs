@@ -8,21 +8,11 @@ use tmdopt_algorithms::{Problem, SingleObjective};
 use crate::bridge::config::BridgeTmdConfig;
 use crate::bridge::objective::tuning;
 use crate::build::{params_from, NoFiles};
+use crate::test_support::bridge_error as error;
 
 /// The paper's bridge and truck (docs/MODEL.md §4) with `spread` as `[problem.spread]`.
 fn config(spread: serde_json::Value) -> BridgeTmdConfig {
     params_from(&serde_json::json!({ "spread": spread })).unwrap()
-}
-
-fn error(v: serde_json::Value) -> String {
-    match params_from::<BridgeTmdConfig>(&v) {
-        Err(e) => e.to_string(),
-        Ok(c) => c
-            .build(&NoFiles)
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default(),
-    }
 }
 
 /// The TMDs of a designed spread: frequencies evenly from r(1 − β/2) to r(1 + β/2) of

@@ -4,10 +4,15 @@
 //! constraint meets its limit with the constraint active, where the `stroke-limited`
 //! penalty at the same budget ends beyond it.
 
-use tmdopt_algorithms::{solver, Budget, Executor, RunResult, SingleObjective};
+use tmdopt_algorithms::{RunResult, SingleObjective};
 
 use crate::build::{params_from, BuildContext, NoFiles};
 use crate::building::problem::BuildingTmd;
+use crate::test_support::optimise;
+
+fn run(p: &BuildingTmd) -> RunResult {
+    optimise(p, "cma-es", 1500, 0)
+}
 use crate::building::tmd_config::BuildingTmdConfig;
 
 /// The 10-storey building of Sadek et al. (`configs/building-sadek10.toml`) under
@@ -105,20 +110,6 @@ fn constraints_are_the_reports_measures() {
         approx::assert_relative_eq!(v.objectives[0], cost, max_relative = 1e-12);
         assert_eq!(v.objectives[0], p.evaluate(&x).unwrap());
     }
-}
-
-fn run(p: &BuildingTmd) -> RunResult {
-    let budget = Budget {
-        max_evaluations: Some(1500),
-        ..Default::default()
-    };
-    let mut opt = solver::find("cma-es")
-        .unwrap()
-        .build(&serde_json::json!({}))
-        .unwrap();
-    Executor::new(p, budget.check().unwrap(), 0)
-        .run(opt.as_mut())
-        .unwrap()
 }
 
 /// The roof TMD's RMS stroke limited to 60 mm (unconstrained its optimum strokes more):

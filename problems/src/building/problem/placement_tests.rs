@@ -4,12 +4,13 @@
 //! the first mode carries most of the roof's RMS), the optimiser puts the TMD on the roof,
 //! where an exhaustive search over the floors at a fixed tuning puts it.
 
-use tmdopt_algorithms::{solver, Budget, Executor, Problem, SingleObjective, VariableType};
+use tmdopt_algorithms::{Problem, SingleObjective, VariableType};
 
 use super::BuildingTmd;
 use crate::build::{params_from, BuildContext, NoFiles};
 use crate::building::classical::Rule;
 use crate::building::tmd_config::BuildingTmdConfig;
+use crate::test_support::optimise;
 
 /// The building of `configs/building-sadek10.toml` with one 3 % TMD of `floor`.
 fn sadek(floor: serde_json::Value) -> Result<BuildingTmd, String> {
@@ -85,19 +86,7 @@ fn placement_on_a_building_finds_the_roof() {
         .map(|f| p.evaluate(&[seed[0], seed[1], f as f64]).unwrap())
         .collect();
     assert!(costs.windows(2).all(|w| w[1] < w[0]), "{costs:?}");
-    let run = |p: &BuildingTmd| {
-        let budget = Budget {
-            max_evaluations: Some(1500),
-            ..Default::default()
-        };
-        let mut opt = solver::find("cma-es")
-            .unwrap()
-            .build(&serde_json::json!({}))
-            .unwrap();
-        Executor::new(p, budget.check().unwrap(), 3)
-            .run(opt.as_mut())
-            .unwrap()
-    };
+    let run = |p: &BuildingTmd| optimise(p, "cma-es", 1500, 3);
     let placed = run(&p);
     assert_eq!(placed.best_x[2], 10.0, "{:?}", placed.best_x);
     let roof = run(&sadek(serde_json::json!(10)).unwrap());

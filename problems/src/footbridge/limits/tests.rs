@@ -3,12 +3,13 @@
 //! design question they answer, the lightest TMD that reaches a comfort class, checked by
 //! a second optimisation: 3 % less mass cannot reach the class with any tuning.
 
-use tmdopt_algorithms::{solver, Budget, Executor, Problem, RunResult, SingleObjective};
+use tmdopt_algorithms::{Problem, SingleObjective};
 use tmdopt_structures::footbridge::guidelines::{ComfortClass, Direction, Method};
 
 use super::*;
 use crate::build::params_from;
 use crate::footbridge::problem::{FootbridgeTmd, FootbridgeTmdConfig};
+use crate::test_support::optimise;
 
 /// The example of `configs/footbridge-tmd.toml` (50 m steel span, HiVoSS TC2 and TC3,
 /// vertical, one TMD at midspan) with the TMD's mass free in `mass_bounds` and `extra`
@@ -96,20 +97,6 @@ fn constraints_are_the_checks_quantities() {
     }
 }
 
-fn run(p: &FootbridgeTmd, optimizer: &str, evaluations: u64, seed: u64) -> RunResult {
-    let mut opt = solver::find(optimizer)
-        .unwrap()
-        .build(&serde_json::json!({}))
-        .unwrap();
-    let budget = Budget {
-        max_evaluations: Some(evaluations),
-        ..Default::default()
-    }
-    .check()
-    .unwrap();
-    Executor::new(p, budget, seed).run(opt.as_mut()).unwrap()
-}
-
 /// The lightest TMD for CL1 (vertical ≤ 0.5 m/s² under TC2 and TC3; without a TMD the
 /// deck is CL4): `cost = "tmd-mass"` with the comfort class as a constraint ends
 /// feasible with the constraint active (the mass is the cost, so any slack is mass to
@@ -121,7 +108,7 @@ fn the_lightest_tmd_that_reaches_a_comfort_class() {
         "cost": "tmd-mass", "constraints": {"comfort_class": "CL1"}
     }))
     .unwrap();
-    let r = run(&p, "cma-es", 3000, 0);
+    let r = optimise(&p, "cma-es", 3000, 0);
     let v = p.evaluate_constrained(&r.best_x).unwrap();
     let mass = r.best_x[2];
     eprintln!(
@@ -145,7 +132,7 @@ fn the_lightest_tmd_that_reaches_a_comfort_class() {
         .problem()
         .unwrap();
     assert_eq!(lighter.bounds().len(), 2);
-    let best = run(&lighter, "cma-es", 1500, 1).best_cost;
+    let best = optimise(&lighter, "cma-es", 1500, 1).best_cost;
     eprintln!("3 % lighter: {best} m/s²");
     assert!(best > 0.5, "{best}");
 }

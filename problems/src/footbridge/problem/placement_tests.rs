@@ -3,24 +3,11 @@
 //! supported deck under the crowd (first-mode resonance), the optimiser puts the TMD at
 //! midspan, where an exhaustive search over the nodes at a fixed tuning puts it.
 
-use tmdopt_algorithms::{solver, Budget, Executor, Problem, RunResult, SingleObjective};
+use tmdopt_algorithms::{Problem, SingleObjective};
 
 use super::{FootbridgeTmd, FootbridgeTmdConfig};
 use crate::build::params_from;
-
-fn run(p: &FootbridgeTmd, evaluations: u64) -> RunResult {
-    let mut opt = solver::find("cma-es")
-        .unwrap()
-        .build(&serde_json::json!({}))
-        .unwrap();
-    let budget = Budget {
-        max_evaluations: Some(evaluations),
-        ..Default::default()
-    }
-    .check()
-    .unwrap();
-    Executor::new(p, budget, 0).run(opt.as_mut()).unwrap()
-}
+use crate::test_support::optimise;
 
 /// The example of `configs/footbridge-tmd.toml` (50 m steel span, HiVoSS TC2 and TC3,
 /// vertical, a 1052.5 kg TMD) with its node given as `node`.
@@ -67,9 +54,9 @@ fn placement_on_the_footbridge_finds_midspan() {
     let step = cost(20) / cost(21) - 1.0;
     eprintln!("node 20 costs {step:e} more");
     assert!(step > 1e-3, "{step}");
-    let free = run(&p, 1500);
+    let free = optimise(&p, "cma-es", 1500, 0);
     assert_eq!(free.best_x[2], 21.0, "{:?}", free.best_x);
-    let fixed = run(&placed(serde_json::json!(21)).unwrap(), 1500);
+    let fixed = optimise(&placed(serde_json::json!(21)).unwrap(), "cma-es", 1500, 0);
     approx::assert_relative_eq!(free.best_cost, fixed.best_cost, max_relative = 1e-6);
     let e = placed(serde_json::json!({"from": 1, "to": 1})).unwrap_err();
     assert!(
